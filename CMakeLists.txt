@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(dpcheck VERSION 0.1.0 DESCRIPTION "Verification harness for star-tracker DP-matrix variants" LANGUAGES CXX)
+
+# Tests and benchmarks default on only when dpcheck is the top-level project, so that a
+# parent project embedding it with add_subdirectory does not build our test suite.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(DPCHECK_TOP_LEVEL ON)
+else()
+  set(DPCHECK_TOP_LEVEL OFF)
+endif()
+option(DPCHECK_BUILD_TESTS "Build the dpcheck test suite" ${DPCHECK_TOP_LEVEL})
+option(DPCHECK_BUILD_BENCHMARKS "Build the Google Benchmark target" ${DPCHECK_TOP_LEVEL})
+option(DPCHECK_WERROR "Treat compiler warnings as errors" OFF)
+option(DPCHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(MPFR 4.1 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(fmt 9 REQUIRED)
+
+# Every dpcheck target links this for its warning and sanitizer flags.
+add_library(dpcheck_options INTERFACE)
+add_library(dpcheck::options ALIAS dpcheck_options)
+target_compile_options(dpcheck_options INTERFACE -Wall -Wextra -Wpedantic
+                                                 $<$<BOOL:${DPCHECK_WERROR}>:-Werror>)
+if(DPCHECK_SANITIZE)
+  target_compile_options(dpcheck_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                   -fno-sanitize-recover=undefined)
+  target_link_options(dpcheck_options INTERFACE -fsanitize=address,undefined)
+endif()
+target_include_directories(dpcheck_options INTERFACE "${PROJECT_SOURCE_DIR}")
+
+add_subdirectory(variants)
+add_subdirectory(oracle)
+add_subdirectory(properties)
+add_subdirectory(reports)
+add_subdirectory(cli)
+
+if(DPCHECK_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  find_package(rapidcheck REQUIRED)
+  enable_testing()
+  include(DpcheckTest)
+  add_subdirectory(tests)
+endif()
+if(DPCHECK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

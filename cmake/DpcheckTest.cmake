@@ -1,0 +1,13 @@
+include(GoogleTest)
+
+# dpcheck_add_test(NAME SOURCES src... [LIBS lib...] [LABELS label...])
+# The one place a test executable is defined and registered with CTest, so every test
+# gets the same warning flags, sanitizers, GoogleTest main and discovery settings.
+function(dpcheck_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE dpcheck::options GTest::gtest_main ${ARG_LIBS})
+  # Discovery at test time keeps configure fast and lets ctest -j spread the cases.
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${ARG_LABELS}"
+                       ENVIRONMENT "DPCHECK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()

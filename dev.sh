@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# One entry point for a fresh Debian 12 machine: installs what is missing, builds, and runs.
+#   ./dev.sh verify [dpcheck verify flags...]   main job on the built-in default configuration
+#   ./dev.sh test                               the whole test suite (what CI runs)
+#   ./dev.sh deps | build [preset] | bench
+set -euo pipefail
+cd "$(dirname "$0")"
+
+# Debian 12 packages the build and tests need; see README "Dependencies".
+PACKAGES=(build-essential cmake ninja-build pkg-config git
+  libeigen3-dev libboost-dev libmpfr-dev libgmp-dev libgtest-dev librapidcheck-dev
+  libcli11-dev nlohmann-json3-dev libbenchmark-dev libfmt-dev libxml2-utils)
+
+deps() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  echo "dev.sh: installing ${missing[*]}" >&2
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+}
+
+build() {
+  local preset="${1:-default}"
+  cmake --preset "$preset" -G Ninja >/dev/null
+  cmake --build --preset "$preset" -j "$(nproc)"
+}
+
+cmd="${1:-}"
+[ $# -gt 0 ] && shift
+case "$cmd" in
+  deps) deps ;;
+  build) deps; build "${1:-default}" ;;
+  verify) deps; build default >&2; exec ./build/default/cli/dpcheck oracle --delta 0.002 --lambda-ideal 0.041 "$@" ;;
+  test) deps; build ci; ctest --preset ci ;;
+  bench) deps; build default; exec ./build/default/bench/dpcheck_bench "$@" ;;
+  *) echo "usage: ./dev.sh verify|test|deps|build [preset]|bench" >&2; exit 2 ;;
+esac

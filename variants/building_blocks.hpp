@@ -1,0 +1,106 @@
+#pragma once
+// The pieces the memo's variants are assembled from. A variant is a struct naming one
+// matrix form, one end-point treatment and one LOS test, so a new variant (or a test-only
+// mutant) reuses the exact arithmetic of the others except where it differs on purpose.
+#include <cmath>
+
+#include "variants/types.hpp"
+
+namespace dpcheck::variants::blocks {
+
+using std::cos;
+using std::sin;
+using std::sqrt;
+
+/// Flight software as built: the small-angle form, which is not orthogonal.
+struct SmallAngleMatrix {
+  template <class T>
+  static Mat3<T> dp(const T& delta) {
+    Mat3<T> m;
+    m << T(1), -delta, T(0), delta, T(1), T(0), T(0), T(0), T(1);
+    return m;
+  }
+};
+
+/// The memo's recommendation: the exact rotation, with SDP and CDP as supplied by the
+/// ground calibration software (here: the scalar type's own sin and cos).
+struct ExactMatrix {
+  template <class T>
+  static Mat3<T> dp(const T& delta) {
+    const T c = cos(delta);
+    const T s = sin(delta);
+    Mat3<T> m;
+    m << c, -s, T(0), s, c, T(0), T(0), T(0), T(1);
+    return m;
+  }
+};
+
+/// End points used as rotated, un-unitized: what the STS-1 LOS rate test does.
+struct RawEndpoints {
+  template <class T>
+  static Vec3<T> endpoint(const Mat3<T>& dp, const Vec3<T>& v) {
+    return dp * v;
+  }
+};
+
+/// End points unitized after rotation, before the LOS test (memo fix 2).
+struct UnitizedEndpoints {
+  template <class T>
+  static Vec3<T> endpoint(const Mat3<T>& dp, const Vec3<T>& v) {
+    const Vec3<T> r = dp * v;
+    return r / sqrt(r.dot(r));
+  }
+};
+
+/// Alignment vector: every variant unitizes it in the aberration correction (memo 2.1).
+struct UnitizedAlignment {
+  template <class T>
+  static Vec3<T> alignment(const Mat3<T>& dp, const Vec3<T>& v) {
+    const Vec3<T> r = dp * v;
+    return r / sqrt(r.dot(r));
+  }
+};
+
+/// cos ρ = U·V, accepted when above TOL12.
+struct InnerProductTest {
+  static constexpr LosKind kind = LosKind::cosine;
+  template <class T>
+  static T los_value(const Vec3<T>& u, const Vec3<T>& v) {
+    return u.dot(v);
+  }
+  template <class T>
+  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
+    return u.dot(v) > th.tol12;
+  }
+};
+
+/// sin ρ = |U×V| (memo fix 3), accepted when below sin(acos TOL12); U·V > 0 rejects the
+/// antiparallel half-space where a small sine also occurs.
+struct CrossProductTest {
+  static constexpr LosKind kind = LosKind::sine;
+  template <class T>
+  static T los_value(const Vec3<T>& u, const Vec3<T>& v) {
+    const Vec3<T> c = u.cross(v);
+    return sqrt(c.dot(c));
+  }
+  template <class T>
+  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
+    return los_value(u, v) < th.sin_tol && u.dot(v) > T(0);
+  }
+};
+
+/// A variant assembled from one matrix form, one end-point treatment and one LOS test.
+/// The end points are samples 1 and 21 of the 21-sample pass (0-based 0 and 20).
+template <class Matrix, class Endpoints, class Test, class Alignment = UnitizedAlignment>
+struct Assembled : Matrix, Endpoints, Test, Alignment {
+  using Alignment::alignment;
+  using Endpoints::endpoint;
+  using Matrix::dp;
+  using Test::accepts;
+  using Test::kind;
+  using Test::los_value;
+  static constexpr int first_sample = 0;
+  static constexpr int last_sample = 20;
+};
+
+}  // namespace dpcheck::variants::blocks

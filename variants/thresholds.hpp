@@ -1,0 +1,20 @@
+#pragma once
+// Premission constants rounded into a variant's scalar type, as ground software would
+// supply them. Computed in 50-digit arithmetic from the exact decimal TOL12, then rounded
+// once, so a float or double variant starts from the correctly rounded constants.
+#include <string>
+
+#include "variants/types.hpp"
+
+namespace dpcheck::variants {
+
+/// Thresholds for TOL12 given as an exact decimal string (validated by the caller).
+template <class T>
+Thresholds<T> make_thresholds(const std::string& tol12_decimal) {
+  const Mp t(tol12_decimal);
+  // sin(acos t) = sqrt((1 - t)(1 + t)): the factored form keeps 1 - t exact near t = 1.
+  const Mp s = sqrt((Mp(1) - t) * (Mp(1) + t));
+  return Thresholds<T>{static_cast<T>(t), static_cast<T>(s)};
+}
+
+}  // namespace dpcheck::variants

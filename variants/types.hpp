@@ -1,0 +1,36 @@
+#pragma once
+// Scalar and vector types shared by every variant. The variants are generic over the
+// scalar so the same source runs in the flight computer's precision (float stands in for
+// the AP-101's 24-bit short format), in double, long double and a multiprecision type.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <boost/multiprecision/cpp_bin_float.hpp>
+#include <boost/multiprecision/eigen.hpp>
+#include <string_view>
+
+namespace dpcheck::variants {
+
+/// 50 decimal digits, expression templates off so Eigen's fixed-size kernels accept it.
+using Mp = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<50>,
+                                         boost::multiprecision::et_off>;
+
+template <class T>
+using Vec3 = Eigen::Matrix<T, 3, 1>;
+template <class T>
+using Mat3 = Eigen::Matrix<T, 3, 3>;
+
+/// Which trigonometric function of the LOS angle a variant's test computes.
+enum class LosKind { cosine, sine };
+
+constexpr std::string_view to_string(LosKind k) { return k == LosKind::cosine ? "cos" : "sin"; }
+
+/// The LOS-rate test limits as flight software holds them, rounded to the scalar type.
+/// sin_tol = sin(acos TOL12) is a premission constant computed on the ground (like SDP
+/// and CDP), so it is correctly rounded rather than derived from TOL12 in T at run time.
+template <class T>
+struct Thresholds {
+  T tol12;
+  T sin_tol;
+};
+
+}  // namespace dpcheck::variants
