@@ -1,1 +1,5 @@
-dpcheck_add_test(test_variants SOURCES variants/test_registry.cpp LIBS dpcheck::variants LABELS variants)
+# One folder per area; each registers its executables with dpcheck_add_test().
+add_subdirectory(variants)
+add_subdirectory(oracle)
+add_subdirectory(cli)
+add_subdirectory(memo)

@@ -4,6 +4,7 @@
 // once, so a float or double variant starts from the correctly rounded constants.
 #include <string>
 
+#include "variants/decimal.hpp"
 #include "variants/types.hpp"
 
 namespace dpcheck::variants {
@@ -14,7 +15,9 @@ Thresholds<T> make_thresholds(const std::string& tol12_decimal) {
   const Mp t(tol12_decimal);
   // sin(acos t) = sqrt((1 - t)(1 + t)): the factored form keeps 1 - t exact near t = 1.
   const Mp s = sqrt((Mp(1) - t) * (Mp(1) + t));
-  return Thresholds<T>{static_cast<T>(t), static_cast<T>(s)};
+  // TOL12 itself is rounded straight from its decimal text; the sine goes through Mp,
+  // whose 50 digits make the second rounding into T harmless.
+  return Thresholds<T>{from_decimal<T>(tol12_decimal), static_cast<T>(s)};
 }
 
 }  // namespace dpcheck::variants

@@ -1,0 +1,72 @@
+#pragma once
+// The oracle's narrow adapter: exact inputs in, certified answers out. Everything behind
+// it (precision ladders, the two backends, the memo's formulas) is in oracle/ and shares
+// no code with variants/, so a bug in a variant cannot also sit in its judge.
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "oracle/certified.hpp"
+#include "oracle/exact.hpp"
+
+namespace dpcheck::oracle {
+
+/// The LOS-rate test tolerance, given either as TOL12 itself or as the ideal
+/// sensitivity λ_ideal in deg/s (then TOL12 = cos(λ_ideal · interval), eq. (4)).
+struct Tolerance {
+  std::optional<Exact> tol12;
+  std::optional<Exact> lambda_ideal_deg_s;
+};
+
+struct MemoQuery {
+  Exact delta_rad;
+  Tolerance tolerance;
+  Exact interval_s;  ///< time between the first and last samples, 3.2 s in the memo
+  int digits = 30;   ///< significant digits requested for every result
+};
+
+/// A memo-form result checked against its cancellation-free counterpart.
+struct CrossCheck {
+  std::string quantity;  ///< e.g. "eq1 eps_direction_max_rad"
+  Certified memo_form;
+  Certified stable_form;
+  int agreeing_digits = 0;  ///< significant digits on which the two forms agree
+  bool agree = false;       ///< agree to min(certified digits of both)
+};
+
+/// Equations (1)-(5) of JSC-16238 at one δ and tolerance.
+struct MemoAnswer {
+  Certified tol12;
+  Certified eps_direction_max_rad;  ///< eq. (1), V3 = 0: |δ| − atan|δ|
+  Certified eps_los_max_rad;        ///< eq. (3): acos(1/(1+δ²)) = atan(|δ|·sqrt(2+δ²))
+  Certified lambda_ideal_deg_s;     ///< eq. (4)
+  Certified lambda_approx_deg_s;    ///< eq. (5): acos(TOL12/(1+δ²)) / interval
+  Certified degradation;            ///< λ/λ_ideal − 1
+  std::vector<CrossCheck> cross_checks;  ///< memo forms of (1), (3), (4), (5) against the above
+};
+
+/// Evaluates eqs. (1)-(5), each certified to query.digits.
+MemoAnswer memo(const MemoQuery& query);
+
+/// One measured end-point pair (nav-base frame, before the DP matrix).
+struct PairQuery {
+  Exact delta_rad;
+  Tolerance tolerance;
+  Exact interval_s;
+  std::array<Exact, 3> u;
+  std::array<Exact, 3> v;
+  int digits = 30;
+};
+
+struct PairAnswer {
+  Certified true_angle_rad;   ///< angle between u and v: atan2(|u×v|, u·v); rotations keep it
+  Certified true_rate_deg_s;  ///< true_angle / interval
+  /// The ideal test's verdict: true angle < acos(TOL12). Unset when the angle and the
+  /// limit agree to every certified digit, i.e. the oracle cannot tell the side.
+  std::optional<bool> accepted;
+};
+
+/// Certified truth for one pair. u and v must be non-zero.
+PairAnswer pair(const PairQuery& query);
+
+}  // namespace dpcheck::oracle
