@@ -31,6 +31,11 @@ add_library(dpcheck_options INTERFACE)
 add_library(dpcheck::options ALIAS dpcheck_options)
 target_compile_options(dpcheck_options INTERFACE -Wall -Wextra -Wpedantic
                                                  $<$<BOOL:${DPCHECK_WERROR}>:-Werror>)
+# GCC 12 reports a false -Wrestrict inside libstdc++'s std::string whenever Boost's
+# number::str() is inlined at -O2 and above (GCC bug 105329, fixed in GCC 13).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(dpcheck_options INTERFACE -Wno-restrict)
+endif()
 if(DPCHECK_SANITIZE)
   target_compile_options(dpcheck_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                    -fno-sanitize-recover=undefined)

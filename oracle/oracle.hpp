@@ -38,10 +38,13 @@ struct CrossCheck {
 struct MemoAnswer {
   Certified tol12;
   Certified eps_direction_max_rad;  ///< eq. (1), V3 = 0: |δ| − atan|δ|
-  Certified eps_los_max_rad;        ///< eq. (3): acos(1/(1+δ²)) = atan(|δ|·sqrt(2+δ²))
-  Certified lambda_ideal_deg_s;     ///< eq. (4)
-  Certified lambda_approx_deg_s;    ///< eq. (5): acos(TOL12/(1+δ²)) / interval
-  Certified degradation;            ///< λ/λ_ideal − 1
+  /// The true maximum of the direction error over all unit vectors (finding F-1: the
+  /// memo's V3 = 0 is not the worst case; the maximum lies near 45° elevation, ≈ δ²/4).
+  Certified eps_direction_sphere_max_rad;
+  Certified eps_los_max_rad;             ///< eq. (3): acos(1/(1+δ²)) = atan(|δ|·sqrt(2+δ²))
+  Certified lambda_ideal_deg_s;          ///< eq. (4)
+  Certified lambda_approx_deg_s;         ///< eq. (5): acos(TOL12/(1+δ²)) / interval
+  Certified degradation;                 ///< λ/λ_ideal − 1
   std::vector<CrossCheck> cross_checks;  ///< memo forms of (1), (3), (4), (5) against the above
 };
 

@@ -1,0 +1,90 @@
+// The certification machinery: agreement counting, explicit failure states, and the two
+// backends agreeing with each other.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "oracle/certify.hpp"
+#include "oracle/real_vec.hpp"
+
+namespace do_ = dpcheck::oracle;
+
+TEST(Certify, AgreeingDigitsCountsSignificantDigits) {
+  const do_::CompareReal a("1.2345678"), b("1.2345679");
+  // |a − b|/|b| ≈ 8.1e-8 → floor(7.09) = 7 digits.
+  EXPECT_EQ(do_::detail::agreeing_digits(a, b, 30), 7);
+  EXPECT_EQ(do_::detail::agreeing_digits(a, a, 30), 30);
+  EXPECT_EQ(do_::detail::agreeing_digits(a, do_::CompareReal(0), 30), 0);
+  EXPECT_EQ(do_::detail::agreeing_digits(a, -a, 30), 0);
+}
+
+TEST(Certify, ExactQuantityIsCertifiedToRequestedDigits) {
+  const auto c = do_::certify([](auto r) { return decltype(r)(1) / decltype(r)(3); }, 30);
+  EXPECT_TRUE(c.certified) << c.note;
+  EXPECT_EQ(c.certified_digits, 30);
+  EXPECT_EQ(c.decimal, "3.33333333333333333333333333333e-01");
+  EXPECT_EQ(c.value, 1.0 / 3.0);
+  EXPECT_TRUE(c.note.empty());
+}
+
+TEST(Certify, PrecisionDependentQuantityIsNeverCertified) {
+  // Machine epsilon of the working type changes with every rung: no two rungs agree, so
+  // the result must come back uncertified instead of as a number.
+  const auto c =
+      do_::certify([](auto r) { return std::numeric_limits<decltype(r)>::epsilon(); }, 30);
+  EXPECT_FALSE(c.certified);
+  EXPECT_EQ(c.certified_digits, 0);
+  EXPECT_NE(c.note.find("agree to only"), std::string::npos) << c.note;
+}
+
+TEST(Certify, NonFiniteQuantityIsAnExplicitState) {
+  const auto c = do_::certify(
+      [](auto r) {
+        using R = decltype(r);
+        return sqrt(R(-1));
+      },
+      30);
+  EXPECT_FALSE(c.certified);
+  EXPECT_NE(c.note.find("not finite"), std::string::npos) << c.note;
+}
+
+TEST(Certify, CancellationClimbsTheLadder) {
+  // (1 + 1e-45) − 1 is 0 at rung 0 (~40 digits) and 1e-45 from rung 1 on: rungs 0 and 1
+  // disagree, so certification must go on to rung 2 (534 bits) before two rungs agree.
+  const auto c = do_::certify(
+      [](auto r) {
+        using R = decltype(r);
+        return (R(1) + R("1e-45")) - R(1);
+      },
+      30);
+  EXPECT_TRUE(c.certified) << c.note;
+  EXPECT_GE(c.precision_bits, 500);
+  EXPECT_EQ(c.decimal.substr(0, 8), "1.000000");
+}
+
+TEST(Certify, DocumentedBlindSpotCancellationBeyondTwoRungs) {
+  // Agreement of successive precisions is evidence, not proof: a cancellation deeper than
+  // rung 1's ~80 digits gives 0 on rungs 0 and 1 alike, and 0 is "certified". The memo's
+  // quantities cancel at most ~20 digits (eq. (1) memo form at δ = 0.002), far inside
+  // this limit; the README states it. If this test starts failing, the method changed.
+  const auto c = do_::certify(
+      [](auto r) {
+        using R = decltype(r);
+        return (R(1) + R("1e-100")) - R(1);
+      },
+      30);
+  EXPECT_TRUE(c.certified);
+  EXPECT_EQ(c.value, 0.0);
+}
+
+TEST(Backends, MpfrAndCppBinFloatAgreeOnTranscendentals) {
+  auto f = [](auto r) {
+    using R = decltype(r);
+    const do_::RVec3<R> a{R("0.3"), R("-0.4"), R("0.8660254")}, b{R("0.31"), R("-0.39"), R("0.86")};
+    return atan(do_::angle_between(a, b)) + acos(R("0.999997378244306")) + asin(R("1e-3"));
+  };
+  const auto m = do_::detail::widen(f(do_::MpfrRung<2>{}));
+  const auto b = do_::detail::widen(f(do_::BinRung<2>{}));
+  // Rung 2 carries ~160 digits; allow the last few to differ from different rounding paths.
+  EXPECT_GE(do_::detail::agreeing_digits(b, m, 200), 150);
+}
