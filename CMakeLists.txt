@@ -25,6 +25,8 @@ find_package(MPFR 4.1 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(fmt 9 REQUIRED)
+# rapidcheck drives the property library, which `dpcheck verify` runs: not test-only.
+find_package(rapidcheck REQUIRED)
 
 # Every dpcheck target links this for its warning and sanitizer flags.
 add_library(dpcheck_options INTERFACE)
@@ -51,7 +53,6 @@ add_subdirectory(cli)
 
 if(DPCHECK_BUILD_TESTS)
   find_package(GTest REQUIRED)
-  find_package(rapidcheck REQUIRED)
   enable_testing()
   include(DpcheckTest)
   add_subdirectory(tests)

@@ -1,0 +1,200 @@
+#include "properties/driver.hpp"
+
+#include <cstdlib>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "properties/hexfloat.hpp"
+
+namespace dpcheck::properties {
+
+namespace {
+
+std::uint64_t fnv1a(std::uint64_t h, std::string_view s) {
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+std::uint64_t parse_u64(const char* what, std::string_view text) {
+  std::uint64_t v = 0;
+  if (text.empty() || text.size() > 19) throw std::invalid_argument(std::string(what) + ": '" + std::string(text) + "' is not an unsigned integer below 1e19");
+  for (char c : text) {
+    if (c < '0' || c > '9')
+      throw std::invalid_argument(std::string(what) + ": '" + std::string(text) +
+                                  "' is not an unsigned integer below 1e19");
+    v = v * 10 + static_cast<std::uint64_t>(c - '0');
+  }
+  return v;
+}
+
+int parse_cases(const char* what, std::string_view text) {
+  const std::uint64_t n = parse_u64(what, text);
+  if (n < 1 || n > 10000000)
+    throw std::invalid_argument(std::string(what) + ": '" + std::string(text) +
+                                "' is out of range; accepted: 1 to 10000000 cases");
+  return static_cast<int>(n);
+}
+
+// RC_PARAMS is rapidcheck's "key=value key=value" string; only seed and max_success
+// matter to dpcheck.
+std::optional<std::string> rc_param(std::string_view params, std::string_view key) {
+  std::size_t pos = 0;
+  while (pos < params.size()) {
+    while (pos < params.size() && params[pos] == ' ') ++pos;
+    std::size_t end = params.find(' ', pos);
+    if (end == std::string_view::npos) end = params.size();
+    const std::string_view item = params.substr(pos, end - pos);
+    if (item.substr(0, key.size()) == key && item.substr(key.size(), 1) == "=")
+      return std::string(item.substr(key.size() + 1));
+    pos = end;
+  }
+  return std::nullopt;
+}
+
+std::string to_hex(const std::vector<std::uint8_t>& bytes) {
+  static const char* digits = "0123456789abcdef";
+  std::string s;
+  for (std::uint8_t b : bytes) {
+    s += digits[b >> 4];
+    s += digits[b & 15];
+  }
+  return s;
+}
+
+// Counts every case's tags and discards: rapidcheck's own distribution covers only
+// successful runs, and a report needs coverage for failed ones too.
+class CoverageListener : public rc::detail::TestListener {
+ public:
+  void onTestCaseFinished(const rc::detail::CaseDescription& d) override {
+    if (d.result.type == rc::detail::CaseResult::Type::Discard) {
+      ++discards;
+      return;
+    }
+    std::string key;
+    for (const auto& t : d.tags) key += (key.empty() ? "" : ",") + t;
+    ++distribution[key.empty() ? "untagged" : key];
+  }
+  void onShrinkTried(const rc::detail::CaseDescription&, bool) override {}
+  void onTestFinished(const rc::detail::TestMetadata&, const rc::detail::TestResult&) override {}
+
+  int discards = 0;
+  std::map<std::string, int> distribution;
+};
+
+PassCase rounded(Scalar s, const PassCase& raw) {
+  PassCase c = dispatch(s, [&](auto t) { return rounded_to<decltype(t)>(raw); });
+  c.region = raw.region;
+  return c;
+}
+
+}  // namespace
+
+RunSettings settings_from_environment() {
+  RunSettings r;
+  if (const char* rc = std::getenv("RC_PARAMS")) {
+    if (auto seed = rc_param(rc, "seed")) r.seed = parse_u64("RC_PARAMS seed", *seed);
+    if (auto n = rc_param(rc, "max_success")) r.cases = parse_cases("RC_PARAMS max_success", *n);
+  }
+  if (const char* seed = std::getenv("DPCHECK_SEED")) r.seed = parse_u64("DPCHECK_SEED", seed);
+  if (const char* n = std::getenv("DPCHECK_CASES")) r.cases = parse_cases("DPCHECK_CASES", n);
+  return r;
+}
+
+std::uint64_t derived_seed(std::uint64_t run_seed, const std::string& property_id,
+                           const std::string& variant, Scalar scalar) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  h = fnv1a(h, property_id);
+  h = fnv1a(h, "|");
+  h = fnv1a(h, variant);
+  h = fnv1a(h, "|");
+  h = fnv1a(h, name(scalar));
+  return splitmix64(run_seed ^ h);
+}
+
+Verdict check_case(const PropertyDef& def, const variants::Entry& e, Scalar s,
+                   const PassCase& c) {
+  return def.check(e, s, rounded(s, c));
+}
+
+Outcome run_property(const PropertyDef& def, const variants::Entry& e, Scalar s,
+                     const RunSettings& settings) {
+  Outcome out;
+  out.property_id = def.id;
+  out.variant = std::string(e.name);
+  out.scalar = s;
+  out.expectation = def.expectation ? def.expectation(e) : Expectation::holds;
+  out.seed = derived_seed(settings.seed, def.id, out.variant, s);
+  out.cases_requested = settings.cases;
+
+  const auto property = rc::detail::toProperty([&] {
+    const PassCase raw = *def.gen();
+    const PassCase c = rounded(s, raw);
+    RC_TAG(c.region.empty() ? std::string("untagged") : c.region);
+    const Verdict v = def.check(e, s, c);
+    if (v.kind == Verdict::Kind::discard) RC_DISCARD(v.message);
+    if (v.kind == Verdict::Kind::fails) RC_FAIL(v.message);
+  });
+
+  rc::detail::TestParams params;
+  params.seed = out.seed;
+  params.maxSuccess = settings.cases;
+  params.maxSize = 100;
+  params.maxDiscardRatio = 10;
+  rc::detail::TestMetadata meta;
+  meta.id = def.id + "/" + out.variant + "/" + std::string(name(s));
+  meta.description = def.title;
+  CoverageListener listener;
+  const rc::detail::TestResult result = rc::detail::checkProperty(property, meta, params, listener);
+  out.discards = listener.discards;
+  out.distribution = listener.distribution;
+
+  rc::detail::SuccessResult success;
+  rc::detail::FailureResult failure;
+  rc::detail::GaveUpResult gave_up;
+  rc::detail::Error error;
+  if (result.match(success)) {
+    out.status = Outcome::Status::passed;
+    out.cases_run = success.numSuccess;
+  } else if (result.match(failure)) {
+    out.status = Outcome::Status::failed;
+    out.cases_run = failure.numSuccess + 1;
+    Counterexample cx;
+    cx.message = failure.description;
+    for (const auto& [type, value] : failure.counterExample) {
+      // showValue prints "<fields> [region]"; split the region tag off.
+      const auto bracket = value.rfind(" [");
+      cx.fields = bracket == std::string::npos ? value : value.substr(0, bracket);
+      if (bracket != std::string::npos) cx.region = value.substr(bracket + 2, value.size() - bracket - 3);
+    }
+    std::vector<std::uint8_t> bytes;
+    rc::detail::serialize(failure.reproduce, std::back_inserter(bytes));
+    cx.reproduce = to_hex(bytes);
+    cx.corpus_line = def.id + " " + out.variant + " " + std::string(name(s)) + " " + cx.fields;
+    cx.replay = "dpcheck replay '" + cx.corpus_line + "'";
+    out.counterexample = cx;
+  } else if (result.match(gave_up)) {
+    out.status = Outcome::Status::gave_up;
+    out.cases_run = gave_up.numSuccess;
+    out.error = gave_up.description;
+  } else if (result.match(error)) {
+    out.status = Outcome::Status::error;
+    out.error = error.description;
+  }
+  out.as_expected = out.expectation == Expectation::holds ? out.status == Outcome::Status::passed
+                                                          : out.status == Outcome::Status::failed;
+  return out;
+}
+
+}  // namespace dpcheck::properties

@@ -1,0 +1,37 @@
+#pragma once
+// The one generic driver: runs a property for a variant and scalar under rapidcheck and
+// captures everything as data (CORE-MATH style: one driver, each property a binding).
+#include <cstdint>
+#include <string>
+
+#include "properties/outcome.hpp"
+
+namespace dpcheck::properties {
+
+/// The seed used when none is given: the memo's date, October 1979.
+inline constexpr std::uint64_t kDefaultSeed = 19791001;
+inline constexpr int kDefaultCases = 1000;
+
+struct RunSettings {
+  std::uint64_t seed = kDefaultSeed;
+  int cases = kDefaultCases;
+};
+
+/// Settings from the environment: DPCHECK_SEED / DPCHECK_CASES, or RC_PARAMS's seed= and
+/// max_success= (rapidcheck's own variable), else the defaults. Bad values throw.
+RunSettings settings_from_environment();
+
+/// The seed for one (property, variant, scalar), derived from the run seed by a stable
+/// hash so each combination is reproducible on its own and independent of the others.
+std::uint64_t derived_seed(std::uint64_t run_seed, const std::string& property_id,
+                           const std::string& variant, Scalar scalar);
+
+/// Runs def for e in scalar s with settings.cases cases.
+Outcome run_property(const PropertyDef& def, const variants::Entry& e, Scalar s,
+                     const RunSettings& settings);
+
+/// Re-checks one case (a corpus line or a printed counterexample) without rapidcheck.
+Verdict check_case(const PropertyDef& def, const variants::Entry& e, Scalar s,
+                   const PassCase& c);
+
+}  // namespace dpcheck::properties

@@ -1,0 +1,17 @@
+#pragma once
+// Exact text for binary floating-point values: failures are printed so that pasting the
+// line back replays the very same bits.
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace dpcheck::properties {
+
+/// C99 hex-float text ("0x1.0624dd2f1a9fcp-9"), exact for every finite double.
+std::string hex(double x);
+/// Shortest-enough decimal that reads back to the same double (max_digits10 = 17).
+std::string roundtrip(double x);
+/// Parses hex-float or decimal text completely; nullopt on junk, nan or inf.
+std::optional<double> parse_double(std::string_view text);
+
+}  // namespace dpcheck::properties

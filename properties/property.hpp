@@ -1,0 +1,66 @@
+#pragma once
+// A property: one memo claim turned into a check over generated pass cases, with the
+// metadata a reviewer needs to judge it (source, domain, tolerance and its derivation).
+#include <functional>
+#include <rapidcheck.h>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "properties/pass_case.hpp"
+#include "properties/scalar.hpp"
+#include "variants/variant.hpp"
+
+namespace dpcheck::properties {
+
+/// What the outcome of a property should be for a given variant.
+enum class Expectation {
+  holds,             ///< the claim must hold on every case
+  anomaly_expected,  ///< the memo predicts this variant breaks it: a counterexample is evidence
+  finding,           ///< the memo claims it holds, dpcheck found it does not (kept strict)
+};
+
+constexpr std::string_view name(Expectation e) {
+  switch (e) {
+    case Expectation::holds: return "holds";
+    case Expectation::anomaly_expected: return "anomaly-expected";
+    case Expectation::finding: return "finding";
+  }
+  return "?";
+}
+
+/// One case's result. A discard is a case the property cannot judge (say, the oracle
+/// could not certify the digits the tolerance needs); it is counted, never passed.
+struct Verdict {
+  enum class Kind { holds, fails, discard } kind = Kind::holds;
+  std::string message;  ///< for fails/discard: expected, measured, tolerance
+
+  static Verdict ok() { return {}; }
+  static Verdict fail(std::string m) { return {Kind::fails, std::move(m)}; }
+  static Verdict discard(std::string m) { return {Kind::discard, std::move(m)}; }
+};
+
+struct PropertyDef {
+  std::string id;         ///< stable, e.g. "P-NORM-APPROX"
+  std::string title;      ///< one line
+  std::string claim;      ///< the memo claim checked
+  std::string source;     ///< memo section, equation or figure
+  std::string domain;     ///< the input domain generated
+  std::string tolerance;  ///< the bound and its derivation
+  std::vector<Scalar> scalars;
+  /// Whether the property applies to a variant at all.
+  std::function<bool(const variants::Entry&)> applies;
+  /// Expected outcome per variant (most are Expectation::holds).
+  std::function<Expectation(const variants::Entry&)> expectation;
+  /// The generator of cases (shrinking toward simple geometry).
+  std::function<rc::Gen<PassCase>()> gen;
+  /// The check of one case, already rounded into the scalar type.
+  std::function<Verdict(const variants::Entry&, Scalar, const PassCase&)> check;
+};
+
+/// Every property, in a stable order (the catalogue).
+const std::vector<PropertyDef>& catalogue();
+/// The property called id, or nullptr.
+const PropertyDef* find_property(std::string_view id);
+
+}  // namespace dpcheck::properties
