@@ -29,6 +29,9 @@ struct Ops {
 /// A registered variant: its identity and its instantiations in every scalar type.
 struct Entry {
   std::string_view name;
+  /// The production variant whose requirements this entry must meet: its own name, or,
+  /// for a test-only mutant, the variant it is a broken copy of.
+  std::string_view role;
   std::string_view summary;
   LosKind kind;
   int first_sample;  ///< 0-based index of U in the 21-sample pass
