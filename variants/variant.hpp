@@ -50,12 +50,22 @@ Ops<T> make_ops() {
                 &V::template accepts<T>, &V::template alignment<T>};
 }
 
+template <class V>
+constexpr std::string_view role_of() {
+  if constexpr (requires { V::role; })
+    return V::role;
+  else
+    return V::name;
+}
+
 /// Instantiates variant struct V (static members name, summary, kind, dp, endpoint,
-/// los_value, accepts, alignment, first_sample, last_sample) for every scalar type.
+/// los_value, accepts, alignment, first_sample, last_sample; optional role) for every
+/// scalar type.
 template <class V>
 Entry make_entry() {
   return Entry{
       V::name,
+      role_of<V>(),
       V::summary,
       V::kind,
       V::first_sample,
