@@ -49,6 +49,7 @@ add_subdirectory(variants)
 add_subdirectory(oracle)
 add_subdirectory(properties)
 add_subdirectory(reports)
+add_subdirectory(verify)
 add_subdirectory(cli)
 
 if(DPCHECK_BUILD_TESTS)

@@ -1,0 +1,114 @@
+#include <gtest/gtest.h>
+
+#include "verify/config.hpp"
+#include "verify/json_text.hpp"
+#include "verify/sha256.hpp"
+
+namespace dv = dpcheck::verify;
+
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    dv::parse_config(text, "cfg.json");
+  } catch (const dv::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Sha256, MatchesFips180Vectors) {
+  EXPECT_EQ(dv::sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(dv::sha256_hex("abc"),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(dv::sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(dv::sha256_hex(std::string(1000000, 'a')),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST(JsonText, KeepsNumbersAsWrittenAndLines) {
+  const auto v =
+      dv::parse_json_text("{\n  \"a\": 0.1000000000000000000001,\n  \"b\": [1, -2e-3]\n}");
+  ASSERT_EQ(v.members.size(), 2u);
+  EXPECT_EQ(v.members[0].second.text, "0.1000000000000000000001");
+  EXPECT_EQ(v.member_lines[0], 2);
+  EXPECT_EQ(v.member_lines[1], 3);
+  EXPECT_EQ(v.members[1].second.items[1].text, "-2e-3");
+}
+
+TEST(JsonText, RejectsMalformedDocuments) {
+  for (const char* bad :
+       {"", "{", "{\"a\":}", "{\"a\":1,}", "[01]", "{\"a\":1} x", "{\"a\":1,\"a\":2}", "\"\\x\"",
+        "[1.]", "[.5]", "[nan]", "{\"a\":\"\\ud800\"}"})
+    EXPECT_THROW(dv::parse_json_text(bad), dv::JsonSyntaxError) << bad;
+}
+
+TEST(JsonText, DecodesEscapes) {
+  const auto v = dv::parse_json_text("\"\\u03b4 \\\"q\\\" \\ud83d\\ude80\"");
+  EXPECT_EQ(v.text, "\xce\xb4 \"q\" \xf0\x9f\x9a\x80");
+}
+
+TEST(Config, DefaultHasTheMemoReferenceCaseFirst) {
+  const auto c = dv::default_config();
+  ASSERT_EQ(c.tol_cases.size(), 3u);
+  EXPECT_EQ(c.tol_cases[0].name, "STS-1");
+  EXPECT_FALSE(c.tol_cases[0].assumption);
+  EXPECT_TRUE(c.tol_cases[1].assumption);
+  EXPECT_TRUE(c.tol_cases[2].assumption);
+  EXPECT_EQ(c.interval_s, "3.2");
+  EXPECT_EQ(c.candidate, "exact_dp");
+}
+
+TEST(Config, ParsesEveryKey) {
+  const auto c = dv::parse_config(R"({
+    "case_name": "CR test", "change_request": "CR-42", "candidate": "cross_product",
+    "interval_s": 3.2, "delta_rad": "-0.0015", "delta_max_rad": 0.003, "delta_points": 5,
+    "tol12_cases": [{"name": "A", "tol12": 0.999997378244306, "note": "n"},
+                    {"name": "B", "lambda_ideal_deg_s": 0.02, "assumption": true, "test": "cross_product"}],
+    "cases": 200, "seed": 18446744073709551615, "simulation_pairs": 10, "baseline_rel_tolerance": 0
+  })",
+                                  "cfg.json");
+  EXPECT_EQ(c.change_request, "CR-42");
+  EXPECT_EQ(c.delta_rad, "-0.0015");
+  EXPECT_EQ(c.tol_cases[0].tol12.value(), "0.999997378244306");
+  EXPECT_EQ(c.tol_cases[1].test, "cross_product");
+  EXPECT_EQ(c.seed, 18446744073709551615ULL);
+  EXPECT_EQ(c.cases, 200);
+}
+
+TEST(Config, ErrorsNameFileLineKeyAndWhatIsAccepted) {
+  EXPECT_EQ(error_of("{\n \"cases\": 10,\n \"colour\": 1}"),
+            "cfg.json:3: colour: unknown key; accepted keys: case_name, change_request, candidate, "
+            "interval_s, delta_rad, delta_max_rad, delta_points, tol12_cases, cases, seed, "
+            "simulation_pairs, baseline_rel_tolerance");
+  EXPECT_EQ(error_of("{\"cases\": \"many\"}"),
+            "cfg.json:1: cases: expected an integer from 1 to 10000000, got string");
+  EXPECT_EQ(error_of("{\"delta_rad\": 0.5}"),
+            "cfg.json:1: delta_rad: '0.5' is out of range; accepted: |delta| < 0.5 rad");
+  EXPECT_EQ(
+      error_of("{\n\"tol12_cases\": [\n{\"name\": \"x\", \"tol12\": 1}]}"),
+      "cfg.json:3: tol12_cases[0].tol12: '1' is out of range; accepted: strictly between -1 and 1");
+  EXPECT_EQ(error_of("{\"tol12_cases\": [{\"name\": \"x\"}]}"),
+            "cfg.json:1: tol12_cases[0]: give exactly one of lambda_ideal_deg_s and tol12");
+  EXPECT_EQ(error_of("{\"interval_s\": \"fast\"}"),
+            "cfg.json:1: interval_s: 'fast' is not a decimal number; accepted: seconds, > 0");
+  EXPECT_NE(error_of("{\"cases\": 1,,}").find("cfg.json:1: (syntax)"), std::string::npos);
+  EXPECT_NE(error_of("[]").find("expected an object"), std::string::npos);
+  // 0.49999999999999999999999 < 0.5 exactly: a double would have rounded it to 0.5.
+  EXPECT_EQ(error_of("{\"delta_rad\": 0.49999999999999999999999}"), "");
+}
+
+TEST(Config, CanonicalJsonIsStableAndHashable) {
+  const auto a = dv::canonical_json(dv::default_config());
+  const auto b = dv::canonical_json(dv::parse_config("{}", "x"));
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(dv::sha256_hex(a).size(), 64u);
+  EXPECT_NE(a, dv::canonical_json(dv::parse_config("{\"seed\": 1}", "x")));
+}
+
+TEST(Config, UnreadableFileIsAConfigError) {
+  EXPECT_THROW(dv::load_config("/nonexistent/dpcheck.json"), dv::ConfigError);
+}

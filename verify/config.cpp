@@ -1,0 +1,256 @@
+#include "verify/config.hpp"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "oracle/backends.hpp"
+#include "oracle/exact.hpp"
+#include "verify/json_text.hpp"
+
+namespace dpcheck::verify {
+
+namespace {
+
+// Range checks on exact decimals at ~80 digits: far beyond any digit a user would write
+// next to a limit, and never through a double.
+using Real = oracle::MpfrRung<1>;
+
+class Checker {
+ public:
+  explicit Checker(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(int line, const std::string& key, const std::string& what) const {
+    throw ConfigError(file_ + ":" + std::to_string(line) + ": " + key + ": " + what);
+  }
+
+  const JsonValue& require_type(const JsonValue& v, JsonValue::Type t, const std::string& key,
+                                const char* expected) const {
+    if (v.type != t)
+      fail(v.line, key, std::string("expected ") + expected + ", got " + v.type_name());
+    return v;
+  }
+
+  std::string string(const JsonValue& v, const std::string& key, bool allow_empty = false) const {
+    require_type(v, JsonValue::Type::string, key, "a string");
+    if (!allow_empty && v.text.empty()) fail(v.line, key, "must not be empty");
+    if (v.text.size() > 500) fail(v.line, key, "longer than 500 characters");
+    return v.text;
+  }
+
+  bool boolean(const JsonValue& v, const std::string& key) const {
+    require_type(v, JsonValue::Type::boolean, key, "true or false");
+    return v.boolean;
+  }
+
+  /// A decimal given as a JSON number or a string holding one; returns its exact text.
+  std::string decimal(const JsonValue& v, const std::string& key, const char* accepted) const {
+    if (v.type != JsonValue::Type::number && v.type != JsonValue::Type::string)
+      fail(v.line, key,
+           std::string("expected a decimal number (") + accepted + "), got " + v.type_name());
+    if (!oracle::Exact::parse_decimal(v.text))
+      fail(v.line, key, "'" + v.text + "' is not a decimal number; accepted: " + accepted);
+    return v.text;
+  }
+
+  long long integer(const JsonValue& v, const std::string& key, long long lo, long long hi) const {
+    const std::string accepted =
+        "an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
+    if (v.type != JsonValue::Type::number)
+      fail(v.line, key, "expected " + accepted + ", got " + v.type_name());
+    if (v.text.find_first_of(".eE") != std::string::npos || v.text.size() > 19)
+      fail(v.line, key, "'" + v.text + "' is not " + accepted);
+    const long long x = std::stoll(v.text);
+    if (x < lo || x > hi)
+      fail(v.line, key, "'" + v.text + "' is out of range; accepted: " + accepted);
+    return x;
+  }
+
+  void check_keys(const JsonValue& obj, const std::string& where,
+                  std::initializer_list<const char*> known) const {
+    for (std::size_t i = 0; i < obj.members.size(); ++i) {
+      bool ok = false;
+      for (const char* k : known) ok = ok || obj.members[i].first == k;
+      if (!ok) {
+        std::string list;
+        for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+        fail(obj.member_lines[i], where + obj.members[i].first,
+             "unknown key; accepted keys: " + list);
+      }
+    }
+  }
+
+ private:
+  std::string file_;
+};
+
+Real real(const std::string& decimal) { return oracle::Exact::parse_decimal(decimal)->to<Real>(); }
+
+void read_tol_case(const Checker& ck, const JsonValue& v, const std::string& key, TolCaseConfig& t,
+                   const std::string& interval) {
+  ck.require_type(v, JsonValue::Type::object, key, "an object");
+  ck.check_keys(v, key + ".",
+                {"name", "lambda_ideal_deg_s", "tol12", "assumption", "note", "test"});
+  bool have_name = false;
+  for (const auto& [k, m] : v.members) {
+    const std::string mk = key + "." + k;
+    if (k == "name") {
+      t.name = ck.string(m, mk);
+      have_name = true;
+    } else if (k == "lambda_ideal_deg_s") {
+      t.lambda_ideal_deg_s = ck.decimal(m, mk, "deg/s, > 0 and below 180 deg per interval");
+      const Real lam = real(*t.lambda_ideal_deg_s);
+      if (lam <= 0 || lam * real(interval) >= 180)
+        ck.fail(m.line, mk,
+                "'" + m.text +
+                    "' is out of range; accepted: > 0 deg/s and lambda * interval_s < 180 deg");
+    } else if (k == "tol12") {
+      t.tol12 = ck.decimal(m, mk, "strictly between -1 and 1");
+      const Real x = real(*t.tol12);
+      if (x <= -1 || x >= 1)
+        ck.fail(m.line, mk,
+                "'" + m.text + "' is out of range; accepted: strictly between -1 and 1");
+    } else if (k == "assumption") {
+      t.assumption = ck.boolean(m, mk);
+    } else if (k == "note") {
+      t.note = ck.string(m, mk, true);
+    } else if (k == "test") {
+      t.test = ck.string(m, mk);
+      if (t.test != "inner_product" && t.test != "cross_product")
+        ck.fail(m.line, mk,
+                "'" + t.test + "' is not accepted; accepted: inner_product, cross_product");
+    }
+  }
+  if (!have_name) ck.fail(v.line, key + ".name", "missing; every TOL12 case needs a name");
+  if (t.lambda_ideal_deg_s.has_value() == t.tol12.has_value())
+    ck.fail(v.line, key, "give exactly one of lambda_ideal_deg_s and tol12");
+}
+
+}  // namespace
+
+Config default_config() {
+  Config c;
+  c.tol_cases = {
+      {"STS-1", "0.041", std::nullopt, false,
+       "JSC-16238 eq. (4): STS-1 TOL12 gives lambda_ideal = 0.041 deg/s over 3.2 s",
+       "inner_product"},
+      {"minimum recommended TOL12 (Ref. 3)", "0.015", std::nullopt, true,
+       "Figure 3 middle curve uses the minimum recommended TOL12 of the memo's Ref. 3, whose value "
+       "the memo does not give; assumed lambda_ideal = 0.015 deg/s",
+       "inner_product"},
+      {"cross product, hardware limit", "0.005", std::nullopt, true,
+       "Figure 3 bottom curve: the cross-product test at the limit set by hardware inaccuracy, "
+       "not given in the memo; assumed lambda_ideal = 0.005 deg/s",
+       "cross_product"},
+  };
+  return c;
+}
+
+Config parse_config(std::string_view text, const std::string& file) {
+  const Checker ck(file);
+  JsonValue root;
+  try {
+    root = parse_json_text(text);
+  } catch (const JsonSyntaxError& e) {
+    ck.fail(e.line, "(syntax)", std::string(e.what()) + "; the file must be one JSON object");
+  }
+  ck.require_type(root, JsonValue::Type::object, "(top level)", "an object");
+  ck.check_keys(root, "",
+                {"case_name", "change_request", "candidate", "interval_s", "delta_rad",
+                 "delta_max_rad", "delta_points", "tol12_cases", "cases", "seed",
+                 "simulation_pairs", "baseline_rel_tolerance"});
+  Config c = default_config();
+  const JsonValue* tol_cases = nullptr;
+  for (const auto& [k, m] : root.members) {
+    if (k == "case_name")
+      c.case_name = ck.string(m, k);
+    else if (k == "change_request")
+      c.change_request = ck.string(m, k);
+    else if (k == "candidate")
+      c.candidate = ck.string(m, k);
+    else if (k == "interval_s") {
+      c.interval_s = ck.decimal(m, k, "seconds, > 0");
+      if (real(c.interval_s) <= 0)
+        ck.fail(m.line, k, "'" + m.text + "' is out of range; accepted: > 0 s");
+    } else if (k == "delta_rad" || k == "delta_max_rad") {
+      const std::string d = ck.decimal(m, k, "radians, |delta| < 0.5");
+      if (abs(real(d)) >= Real("0.5") || (k == "delta_max_rad" && real(d) <= 0))
+        ck.fail(m.line, k,
+                "'" + m.text + "' is out of range; accepted: " +
+                    (k == "delta_rad" ? "|delta| < 0.5 rad" : "0 < delta_max < 0.5 rad"));
+      (k == "delta_rad" ? c.delta_rad : c.delta_max_rad) = d;
+    } else if (k == "delta_points")
+      c.delta_points = static_cast<int>(ck.integer(m, k, 2, 401));
+    else if (k == "cases")
+      c.cases = static_cast<int>(ck.integer(m, k, 1, 10000000));
+    else if (k == "seed") {
+      const char* accepted = "expected an unsigned 64-bit integer (0 to 18446744073709551615)";
+      if (m.type != JsonValue::Type::number || m.text.find_first_of(".eE-") != std::string::npos ||
+          m.text.size() > 20 || (m.text.size() == 20 && m.text > "18446744073709551615"))
+        ck.fail(m.line, k, accepted);
+      c.seed = std::stoull(m.text);
+    } else if (k == "simulation_pairs")
+      c.simulation_pairs = static_cast<int>(ck.integer(m, k, 1, 1000000));
+    else if (k == "baseline_rel_tolerance") {
+      c.baseline_rel_tolerance = ck.decimal(m, k, ">= 0");
+      if (real(c.baseline_rel_tolerance) < 0)
+        ck.fail(m.line, k, "'" + m.text + "' is out of range; accepted: >= 0");
+    } else if (k == "tol12_cases")
+      tol_cases = &m;
+  }
+  if (tol_cases) {
+    ck.require_type(*tol_cases, JsonValue::Type::array, "tol12_cases", "an array of objects");
+    if (tol_cases->items.empty() || tol_cases->items.size() > 8)
+      ck.fail(tol_cases->line, "tol12_cases", "accepted: 1 to 8 cases, the first the reference");
+    c.tol_cases.clear();
+    for (std::size_t i = 0; i < tol_cases->items.size(); ++i) {
+      TolCaseConfig t;
+      const std::string key = "tol12_cases[" + std::to_string(i) + "]";
+      read_tol_case(ck, tol_cases->items[i], key, t, c.interval_s);
+      for (const auto& other : c.tol_cases)
+        if (other.name == t.name)
+          ck.fail(tol_cases->items[i].line, key + ".name", "duplicate name '" + t.name + "'");
+      c.tol_cases.push_back(std::move(t));
+    }
+  }
+  return c;
+}
+
+Config load_config(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw ConfigError(path.string() + ": cannot be read; give a readable JSON configuration file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw ConfigError(path.string() + ": read error");
+  return parse_config(ss.str(), path.string());
+}
+
+std::string canonical_json(const Config& c) {
+  nlohmann::ordered_json j;
+  j["case_name"] = c.case_name;
+  j["change_request"] = c.change_request;
+  j["candidate"] = c.candidate;
+  j["interval_s"] = c.interval_s;
+  j["delta_rad"] = c.delta_rad;
+  j["delta_max_rad"] = c.delta_max_rad;
+  j["delta_points"] = c.delta_points;
+  j["tol12_cases"] = nlohmann::ordered_json::array();
+  for (const auto& t : c.tol_cases) {
+    nlohmann::ordered_json o;
+    o["name"] = t.name;
+    if (t.lambda_ideal_deg_s) o["lambda_ideal_deg_s"] = *t.lambda_ideal_deg_s;
+    if (t.tol12) o["tol12"] = *t.tol12;
+    o["assumption"] = t.assumption;
+    o["note"] = t.note;
+    o["test"] = t.test;
+    j["tol12_cases"].push_back(o);
+  }
+  j["cases"] = c.cases;
+  j["seed"] = c.seed;
+  j["simulation_pairs"] = c.simulation_pairs;
+  j["baseline_rel_tolerance"] = c.baseline_rel_tolerance;
+  return j.dump();
+}
+
+}  // namespace dpcheck::verify

@@ -1,0 +1,54 @@
+#pragma once
+// The verify configuration: what to check and under which assumptions. Decimal numbers
+// are kept as the text the user wrote (validated) so they reach the oracle exactly.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace dpcheck::verify {
+
+struct TolCaseConfig {
+  std::string name;
+  std::optional<std::string> lambda_ideal_deg_s;  ///< exactly one of these two
+  std::optional<std::string> tol12;
+  bool assumption = false;  ///< true: not in the memo; the report labels it
+  std::string note;         ///< the source, or the assumption spelled out
+  std::string test =
+      "inner_product";  ///< which Figure 3 curve family: inner_product | cross_product
+};
+
+struct Config {
+  std::string case_name = "STS-1 star tracker LOS rate test, roll/pitch DP matrix";
+  std::string change_request = "unassigned";
+  std::string candidate = "exact_dp";
+  std::string interval_s = "3.2";
+  std::string delta_rad = "0.002";      ///< δ at which requirements are evaluated
+  std::string delta_max_rad = "0.002";  ///< figures sweep δ over [0, delta_max]
+  int delta_points = 21;
+  std::vector<TolCaseConfig> tol_cases;  ///< the first is the reference (STS-1)
+  int cases = 1000;
+  std::uint64_t seed = 19791001;
+  int simulation_pairs = 2000;  ///< Figure 2's simulated mean: pairs per δ
+  std::string baseline_rel_tolerance = "1e-9";
+};
+
+/// The built-in configuration (memo values; the two extra TOL12 cases are assumptions).
+Config default_config();
+
+/// A configuration error: file, line, key and what is accepted, as one line.
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Reads and validates a configuration file; throws ConfigError.
+Config load_config(const std::filesystem::path& path);
+/// The same for text already read (file is used in messages).
+Config parse_config(std::string_view text, const std::string& file);
+
+/// The effective configuration as canonical JSON (fixed key order, decimals as strings).
+std::string canonical_json(const Config& c);
+
+}  // namespace dpcheck::verify
