@@ -9,11 +9,14 @@ cd "$(dirname "$0")"
 # Debian 12 packages the build and tests need; see README "Dependencies".
 PACKAGES=(build-essential cmake ninja-build pkg-config git
   libeigen3-dev libboost-dev libmpfr-dev libgmp-dev libgtest-dev librapidcheck-dev
-  libcli11-dev nlohmann-json3-dev libbenchmark-dev libfmt-dev libxml2-utils)
+  libcli11-dev nlohmann-json3-dev libbenchmark-dev libfmt-dev)
+# Only the test suite needs these: xmllint validates junit.xml against the Ant schema,
+# headless Chromium renders report.html.
+TEST_PACKAGES=(libxml2-utils chromium)
 
 deps() {
   local missing=()
-  for p in "${PACKAGES[@]}"; do
+  for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -26,17 +29,18 @@ deps() {
 
 build() {
   local preset="${1:-default}"
+  shift || true
   cmake --preset "$preset" -G Ninja >/dev/null
-  cmake --build --preset "$preset" -j "$(nproc)"
+  cmake --build --preset "$preset" -j "$(nproc)" "$@"
 }
 
 cmd="${1:-}"
 [ $# -gt 0 ] && shift
 case "$cmd" in
-  deps) deps ;;
-  build) deps; build "${1:-default}" ;;
-  verify) deps; build default >&2; exec ./build/default/cli/dpcheck oracle --delta 0.002 --lambda-ideal 0.041 "$@" ;;
-  test) deps; build ci; ctest --preset ci ;;
-  bench) deps; build default; exec ./build/default/bench/dpcheck_bench "$@" ;;
+  deps) deps "${PACKAGES[@]}" "${TEST_PACKAGES[@]}" ;;
+  build) deps "${PACKAGES[@]}"; build "${1:-default}" ;;
+  verify) deps "${PACKAGES[@]}"; build default --target dpcheck >&2; exec ./build/default/cli/dpcheck oracle --delta 0.002 --lambda-ideal 0.041 "$@" ;;
+  test) deps "${PACKAGES[@]}" "${TEST_PACKAGES[@]}"; build ci; ctest --preset ci ;;
+  bench) deps "${PACKAGES[@]}"; build default --target dpcheck_bench; exec ./build/default/bench/dpcheck_bench "$@" ;;
   *) echo "usage: ./dev.sh verify|test|deps|build [preset]|bench" >&2; exit 2 ;;
 esac
