@@ -1,0 +1,152 @@
+#pragma once
+// Mutants of the LOS rate test itself: the comparison, its precision, its threshold and
+// the product it is computed from.
+#include <cmath>
+#include <limits>
+
+#include "tests/mutants/registry.hpp"
+#include "variants/building_blocks.hpp"
+
+namespace dpcheck::mutants {
+
+namespace vb = variants::blocks;
+using variants::LosKind;
+using variants::Thresholds;
+using variants::Vec3;
+
+namespace blocks {
+
+/// U·V and TOL12 both cast to float before the comparison (a single-precision compare
+/// left in a wider build); identical to the production test in float itself.
+struct FloatCompareInnerProductTest : vb::InnerProductTest {
+  template <class T>
+  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
+    return static_cast<float>(u.dot(v)) > static_cast<float>(th.tol12);
+  }
+};
+
+/// ≥ where the requirement says >: differs only when U·V equals TOL12 exactly.
+struct GreaterEqualInnerProductTest : vb::InnerProductTest {
+  template <class T>
+  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
+    return u.dot(v) >= th.tol12;
+  }
+};
+
+/// TOL12 lowered by kUlps ulps of itself (a constant rounded or truncated the wrong way
+/// a few times). TOL12 lies in [1/2, 1), where one ulp is epsilon/2.
+struct BiasedInnerProductTest : vb::InnerProductTest {
+  static constexpr int kUlps = 4;
+  template <class T>
+  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
+    const T ulp = std::numeric_limits<T>::epsilon() / T(2);
+    return u.dot(v) > th.tol12 - T(kUlps) * ulp;
+  }
+};
+
+/// The x and y components only: a loop over i < 2 where i < 3 was meant.
+struct XyOnlyInnerProductTest {
+  static constexpr LosKind kind = LosKind::cosine;
+  template <class T>
+  static T los_value(const Vec3<T>& u, const Vec3<T>& v) {
+    return u.template head<2>().dot(v.template head<2>());
+  }
+  template <class T>
+  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
+    return los_value(u, v) > th.tol12;
+  }
+};
+
+/// The cross-product test computing a dot product: the "sine" is U·V.
+struct DotForCrossTest {
+  static constexpr LosKind kind = LosKind::sine;
+  template <class T>
+  static T los_value(const Vec3<T>& u, const Vec3<T>& v) {
+    return u.dot(v);
+  }
+  template <class T>
+  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
+    return los_value(u, v) < th.sin_tol && u.dot(v) > T(0);
+  }
+};
+
+/// sin(acos TOL12) derived on board in float as sqrt(1 - TOL12²) instead of the
+/// premission constant: 1 - TOL12² cancels, leaving about two correct digits.
+struct FloatSinTolCrossTest : vb::CrossProductTest {
+  template <class T>
+  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
+    const float t = static_cast<float>(th.tol12);
+    const T sin_tol = T(std::sqrt(1.0f - t * t));
+    return los_value(u, v) < sin_tol && u.dot(v) > T(0);
+  }
+};
+
+/// The U·V > 0 guard dropped: antiparallel pairs have a small sine too and are accepted.
+struct NoHemisphereCrossTest : vb::CrossProductTest {
+  template <class T>
+  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
+    return los_value(u, v) < th.sin_tol;
+  }
+};
+
+}  // namespace blocks
+
+struct Tol12ComparedInFloat
+    : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::FloatCompareInnerProductTest> {
+  static constexpr std::string_view name = "mut_tol12_float_compare";
+  static constexpr std::string_view role = "exact_dp";
+  static constexpr std::string_view summary =
+      "exact_dp comparing U.V with TOL12 after casting both to float";
+};
+DPCHECK_REGISTER_MUTANT(310, Tol12ComparedInFloat);
+
+struct GreaterEqual
+    : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::GreaterEqualInnerProductTest> {
+  static constexpr std::string_view name = "mut_threshold_ge";
+  static constexpr std::string_view role = "exact_dp";
+  static constexpr std::string_view summary = "exact_dp accepting when U.V >= TOL12 (not >)";
+};
+DPCHECK_REGISTER_MUTANT(320, GreaterEqual);
+
+struct ThresholdBias
+    : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::BiasedInnerProductTest> {
+  static constexpr std::string_view name = "mut_threshold_4ulp_low";
+  static constexpr std::string_view role = "exact_dp";
+  static constexpr std::string_view summary = "exact_dp with TOL12 lowered by 4 ulps";
+};
+DPCHECK_REGISTER_MUTANT(330, ThresholdBias);
+
+struct MissingZ : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::XyOnlyInnerProductTest> {
+  static constexpr std::string_view name = "mut_dot_missing_z";
+  static constexpr std::string_view role = "exact_dp";
+  static constexpr std::string_view summary = "exact_dp whose dot product drops the z terms";
+};
+DPCHECK_REGISTER_MUTANT(340, MissingZ);
+
+struct DotForCross
+    : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, blocks::DotForCrossTest> {
+  static constexpr std::string_view name = "mut_dot_for_cross";
+  static constexpr std::string_view role = "cross_product";
+  static constexpr std::string_view summary = "cross_product computing U.V where |UxV| was meant";
+};
+DPCHECK_REGISTER_MUTANT(350, DotForCross);
+
+struct SinTolInFloat
+    : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, blocks::FloatSinTolCrossTest> {
+  static constexpr std::string_view name = "mut_sin_tol_float";
+  static constexpr std::string_view role = "cross_product";
+  static constexpr std::string_view summary =
+      "cross_product with sin(acos TOL12) derived on board in float as sqrt(1-TOL12^2)";
+};
+DPCHECK_REGISTER_MUTANT(360, SinTolInFloat);
+
+struct NoHemisphereCheck
+    : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, blocks::NoHemisphereCrossTest> {
+  static constexpr std::string_view name = "mut_no_hemisphere_check";
+  static constexpr std::string_view role = "cross_product";
+  static constexpr std::string_view summary =
+      "cross_product without the U.V > 0 guard: antiparallel pairs accepted";
+};
+DPCHECK_REGISTER_MUTANT(370, NoHemisphereCheck);
+
+}  // namespace dpcheck::mutants

@@ -1,0 +1,12 @@
+#include "tests/mutants/registry.hpp"
+
+#include "tests/mutants/all.hpp"  // instantiates and registers every mutant
+
+namespace dpcheck::mutants {
+
+variants::Registry& registry() {
+  static variants::Registry r;
+  return r;
+}
+
+}  // namespace dpcheck::mutants
