@@ -1,3 +1,27 @@
-add_library(dpcheck_verify json_text.cpp config.cpp sha256.cpp)
+# The commit and dirty flag are regenerated on every build (cmake/GitInfo.cmake).
+set(_git_info "${CMAKE_CURRENT_BINARY_DIR}/git_info.cpp")
+add_custom_target(dpcheck_git_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${_git_info}
+          -DIN=${CMAKE_CURRENT_SOURCE_DIR}/git_info.cpp.in -P ${PROJECT_SOURCE_DIR}/cmake/GitInfo.cmake
+  BYPRODUCTS ${_git_info}
+  COMMENT "Recording git commit for provenance")
+
+# rapidcheck has no version macro; the Debian package version is the honest answer.
+execute_process(COMMAND dpkg-query -W -f=\${Version} librapidcheck-dev
+                OUTPUT_VARIABLE _rc_version RESULT_VARIABLE _rc_status ERROR_QUIET)
+if(NOT _rc_status EQUAL 0 OR _rc_version STREQUAL "")
+  set(_rc_version "unknown")
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+
+add_library(dpcheck_verify json_text.cpp config.cpp sha256.cpp provenance.cpp ${_git_info})
 add_library(dpcheck::verify ALIAS dpcheck_verify)
-target_link_libraries(dpcheck_verify PUBLIC dpcheck::options dpcheck::oracle nlohmann_json::nlohmann_json)
+add_dependencies(dpcheck_verify dpcheck_git_info)
+target_link_libraries(dpcheck_verify PUBLIC dpcheck::options dpcheck::oracle nlohmann_json::nlohmann_json
+                                            fmt::fmt CLI11::CLI11 Eigen3::Eigen)
+target_compile_definitions(dpcheck_verify PRIVATE
+  DPCHECK_VERSION="${PROJECT_VERSION}"
+  DPCHECK_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+  DPCHECK_COMPILER_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}} -Wall -Wextra -Wpedantic$<$<BOOL:${DPCHECK_WERROR}>: -Werror>$<$<BOOL:${DPCHECK_SANITIZE}>: -fsanitize=address,undefined>"
+  DPCHECK_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  DPCHECK_RAPIDCHECK_VERSION="${_rc_version}")
