@@ -1,0 +1,330 @@
+// dpcheck eval: end-point pairs through every registered variant beside the oracle truth.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <fstream>
+#include <memory>
+#include <ostream>
+#include <sstream>
+
+#include "cli/command.hpp"
+#include "cli/json_certified.hpp"
+#include "cli/shared_flags.hpp"
+#include "cli/text_table.hpp"
+#include "oracle/oracle.hpp"
+#include "variants/decimal.hpp"
+#include "variants/registry.hpp"
+#include "variants/thresholds.hpp"
+
+namespace dpcheck::cli {
+namespace {
+
+constexpr std::string_view kScalarAccepted = "float, double or long-double";
+constexpr std::string_view kInputAccepted =
+    "a readable CSV file (or - for stdin) of lines delta,ux,uy,uz,vx,vy,vz";
+constexpr std::array<std::string_view, 7> kFields = {"delta", "ux", "uy", "uz", "vx", "vy", "vz"};
+
+struct EvalFlags {
+  std::string delta, u, v, input, scalar = "double";
+  CLI::Option* delta_opt = nullptr;
+  CLI::Option* u_opt = nullptr;
+  CLI::Option* v_opt = nullptr;
+  CLI::Option* input_opt = nullptr;
+  ToleranceFlags tolerance;
+  bool json = false;
+};
+
+/// One validated pair; line is its 1-based line in --input, 0 when it came from flags.
+struct PairInput {
+  int line = 0;
+  Number delta;
+  std::array<Number, 3> u;
+  std::array<Number, 3> v;
+};
+
+enum class Scalar { single, dbl, extended };
+
+Scalar parse_scalar(const std::string& text) {
+  if (text == "float") return Scalar::single;
+  if (text == "double") return Scalar::dbl;
+  if (text == "long-double") return Scalar::extended;
+  reject("--scalar", text, "unknown scalar type", kScalarAccepted);
+}
+
+std::string_view scalar_name(Scalar s) {
+  switch (s) {
+    case Scalar::single:
+      return "float";
+    case Scalar::dbl:
+      return "double";
+    case Scalar::extended:
+      return "long-double";
+  }
+  return "";
+}
+
+/// Parses one CSV data line; where names the file and line for messages.
+PairInput parse_csv_line(const std::string& where, int line, std::string_view text) {
+  std::vector<std::string_view> fields;
+  for (std::size_t start = 0;;) {
+    const auto comma = text.find(',', start);
+    fields.push_back(
+        trim(text.substr(start, comma == std::string_view::npos ? comma : comma - start)));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  if (fields.size() != kFields.size())
+    reject(where, text, "has " + std::to_string(fields.size()) + " comma-separated fields, not 7",
+           "lines delta,ux,uy,uz,vx,vy,vz");
+  const auto field_where = [&](std::size_t i) {
+    return where + " field " + std::string(kFields[i]);
+  };
+  PairInput p;
+  p.line = line;
+  p.delta = parse_delta(field_where(0), fields[0]);
+  for (std::size_t i = 0; i < 3; ++i) {
+    p.u[i] = parse_component(field_where(1 + i), fields[1 + i]);
+    p.v[i] = parse_component(field_where(4 + i), fields[4 + i]);
+  }
+  const auto joined = [&](std::size_t first) {
+    return std::string(fields[first]) + "," + std::string(fields[first + 1]) + "," +
+           std::string(fields[first + 2]);
+  };
+  check_vector(where + " fields ux,uy,uz", joined(1), p.u);
+  check_vector(where + " fields vx,vy,vz", joined(4), p.v);
+  return p;
+}
+
+/// Reads and validates the whole CSV before anything is evaluated or printed. Blank lines
+/// and lines starting with '#' are skipped; a first content line starting with a letter
+/// is a header.
+std::vector<PairInput> read_csv(std::istream& stdin_stream, const std::string& name) {
+  std::ifstream file;
+  std::istream* in = &stdin_stream;
+  if (name != "-") {
+    file.open(name, std::ios::binary);
+    if (!file) reject("--input", name, "cannot open file", kInputAccepted);
+    in = &file;
+  }
+  std::vector<PairInput> pairs;
+  bool content_seen = false;
+  std::string raw;
+  for (int line = 1; std::getline(*in, raw); ++line) {
+    const std::string_view text = trim(raw);
+    if (text.empty() || text.front() == '#') continue;
+    const bool letter = (text.front() >= 'a' && text.front() <= 'z') ||
+                        (text.front() >= 'A' && text.front() <= 'Z');
+    const bool header = letter && !content_seen;
+    content_seen = true;
+    if (header) continue;
+    pairs.push_back(parse_csv_line("--input '" + printable(name) + "' line " + std::to_string(line),
+                                   line, text));
+  }
+  if (in->bad()) reject("--input", name, "read error", kInputAccepted);
+  if (pairs.empty()) reject("--input", name, "no data lines", kInputAccepted);
+  return pairs;
+}
+
+std::vector<PairInput> read_pairs(const EvalFlags& f, std::istream& in) {
+  if (f.input_opt->count() > 0) {
+    for (const CLI::Option* o : {f.delta_opt, f.u_opt, f.v_opt})
+      if (o->count() > 0)
+        throw UsageError("--input '" + printable(f.input) + "' with " + o->get_name() +
+                         ": both given; accepted: either --input FILE or --delta, --u and --v");
+    return read_csv(in, f.input);
+  }
+  PairInput p;
+  p.delta = parse_delta("--delta", required_flag(f.delta_opt, f.delta, kDeltaAccepted));
+  p.u = parse_vector("--u", required_flag(f.u_opt, f.u, kVectorAccepted));
+  p.v = parse_vector("--v", required_flag(f.v_opt, f.v, kVectorAccepted));
+  return {std::move(p)};
+}
+
+/// TOL12 as decimal text for the variants: the user's own text, or the oracle's certified
+/// cos(lambda_ideal * interval). Never through a double: each variant rounds it once.
+std::string variant_tol12(const ToleranceFlags::Parsed& p) {
+  if (p.tolerance.tol12) return p.tolerance.tol12->text;
+  // 40 digits so that rounding this text into long double (64-bit significand, ~19.3
+  // digits) equals rounding the exact cosine except within 1e-40 of a rounding boundary.
+  const int digits = std::max(p.digits, 40);
+  // TOL12 does not depend on delta; eq. (4) is evaluated at delta = 0.
+  const oracle::MemoAnswer a = oracle::memo(oracle::MemoQuery{
+      *oracle::Exact::parse_decimal("0"), p.tolerance.to_oracle(), p.interval.exact, digits});
+  if (!a.tol12.certified)
+    throw OracleFailure("the oracle could not certify TOL12 = cos(" +
+                        p.tolerance.lambda_ideal->text + " deg/s * " + p.interval.text +
+                        " s): " + a.tol12.note);
+  return a.tol12.decimal;
+}
+
+struct VariantResult {
+  std::string name;
+  std::string_view los;
+  double los_value;
+  double angle_rad;
+  std::string los_text;  ///< shortest round-trip text in the variant's own scalar
+  std::string angle_text;
+  bool accepted;
+};
+
+template <class T>
+std::vector<VariantResult> run_variants(const PairInput& p, const std::string& tol12) {
+  using variants::from_decimal;
+  const variants::Thresholds<T> th = variants::make_thresholds<T>(tol12);
+  const T delta = from_decimal<T>(p.delta.text);
+  const variants::Vec3<T> u(from_decimal<T>(p.u[0].text), from_decimal<T>(p.u[1].text),
+                            from_decimal<T>(p.u[2].text));
+  const variants::Vec3<T> v(from_decimal<T>(p.v[0].text), from_decimal<T>(p.v[1].text),
+                            from_decimal<T>(p.v[2].text));
+  std::vector<VariantResult> out;
+  for (const variants::Entry& e : variants::registry().entries()) {
+    const variants::PairOutcome<T> r = variants::run_pair<T>(e, delta, u, v, th);
+    out.push_back(VariantResult{std::string(e.name), variants::to_string(e.kind),
+                                static_cast<double>(r.los_value), static_cast<double>(r.angle),
+                                fmt::format("{}", r.los_value), fmt::format("{}", r.angle),
+                                r.accepted});
+  }
+  return out;
+}
+
+std::vector<VariantResult> run_variants(Scalar s, const PairInput& p, const std::string& tol12) {
+  switch (s) {
+    case Scalar::single:
+      return run_variants<float>(p, tol12);
+    case Scalar::dbl:
+      return run_variants<double>(p, tol12);
+    case Scalar::extended:
+      return run_variants<long double>(p, tol12);
+  }
+  return {};
+}
+
+oracle::PairAnswer run_oracle(const PairInput& p, const ToleranceFlags::Parsed& t) {
+  return oracle::pair(oracle::PairQuery{p.delta.exact,
+                                        t.tolerance.to_oracle(),
+                                        t.interval.exact,
+                                        {p.u[0].exact, p.u[1].exact, p.u[2].exact},
+                                        {p.v[0].exact, p.v[1].exact, p.v[2].exact},
+                                        t.digits});
+}
+
+Json texts(const std::array<Number, 3>& v) {
+  return Json::array({v[0].text, v[1].text, v[2].text});
+}
+
+Json pair_json(const PairInput& p, int digits, Scalar s, const std::string& tol12,
+               const std::vector<VariantResult>& vr, const oracle::PairAnswer& o) {
+  Json input;
+  if (p.line > 0) input["line"] = p.line;
+  input["delta_rad"] = input_json(p.delta, digits);
+  input["u"] = texts(p.u);
+  input["v"] = texts(p.v);
+  Json list = Json::array();
+  for (const VariantResult& r : vr)
+    list.push_back(Json{{"name", r.name},
+                        {"scalar", scalar_name(s)},
+                        {"los_quantity", r.los},
+                        {"los_value", r.los_value},
+                        {"angle_rad", r.angle_rad},
+                        {"accepted", r.accepted}});
+  Json truth;
+  truth["true_angle_rad"] = certified_json(o.true_angle_rad);
+  truth["true_rate_deg_s"] = certified_json(o.true_rate_deg_s);
+  truth["accepted"] = o.accepted ? Json(*o.accepted) : Json(nullptr);
+  Json j;
+  j["input"] = std::move(input);
+  j["variant_tol12"] = tol12;
+  j["variants"] = std::move(list);
+  j["oracle"] = std::move(truth);
+  return j;
+}
+
+std::string verdict(bool accepted) { return accepted ? "accept" : "reject"; }
+
+std::string certified_text(const oracle::Certified& c) {
+  std::string s = c.decimal + " (" + std::to_string(c.certified_digits) + " digits certified)";
+  if (!c.certified) s += " NOT CERTIFIED: " + c.note;
+  return s;
+}
+
+std::string pair_text(const PairInput& p, std::size_t index, Scalar s,
+                      const std::vector<VariantResult>& vr, const oracle::PairAnswer& o) {
+  const auto vec = [](const std::array<Number, 3>& v) {
+    return "(" + v[0].text + ", " + v[1].text + ", " + v[2].text + ")";
+  };
+  std::string out = "pair " + std::to_string(index + 1);
+  if (p.line > 0) out += " (line " + std::to_string(p.line) + ")";
+  out += ": delta = " + p.delta.text + " rad, u = " + vec(p.u) + ", v = " + vec(p.v) + "\n";
+  std::vector<std::vector<std::string>> rows{
+      {"variant", "scalar", "los", "los_value", "angle_rad", "verdict"}};
+  for (const VariantResult& r : vr)
+    rows.push_back({r.name, std::string(scalar_name(s)), std::string(r.los), r.los_text,
+                    r.angle_text, verdict(r.accepted)});
+  out += format_table(rows, "  ");
+  out += "  oracle true angle: " + certified_text(o.true_angle_rad) + " rad\n";
+  out += "  oracle true rate:  " + certified_text(o.true_rate_deg_s) + " deg/s\n";
+  out +=
+      "  oracle verdict:    " +
+      (o.accepted ? verdict(*o.accepted)
+                  : std::string("undecidable (angle equals the limit to every certified digit)")) +
+      "\n";
+  return out;
+}
+
+}  // namespace
+
+Command make_eval_command() {
+  return Command{
+      "eval", "Run end-point pairs through every registered variant beside the oracle truth",
+      [](CLI::App& sub) -> Action {
+        auto f = std::make_shared<EvalFlags>();
+        f->delta_opt =
+            sub.add_option("--delta", f->delta, "DP nonorthogonality angle in rad, |delta| < 0.5")
+                ->type_name("RAD");
+        f->u_opt = sub.add_option("--u", f->u,
+                                  "first end-point vector as measured (nav-base frame, before the "
+                                  "DP matrix), X,Y,Z; need not be unit length")
+                       ->type_name("X,Y,Z");
+        f->v_opt = sub.add_option("--v", f->v, "last end-point vector, X,Y,Z")->type_name("X,Y,Z");
+        f->input_opt = sub.add_option("--input", f->input,
+                                      "CSV of pairs instead of --delta/--u/--v, - for stdin")
+                           ->type_name("FILE");
+        f->tolerance.add_to(sub);
+        sub.add_option("--scalar", f->scalar,
+                       "variant arithmetic: float, double (default) or long-double")
+            ->type_name("TYPE");
+        sub.add_flag("--json", f->json, "one JSON object per pair, one per line");
+        sub.footer(
+            "--input CSV: each data line is delta,ux,uy,uz,vx,vy,vz (plain decimals, spaces around "
+            "fields allowed). Blank lines and lines starting with # are skipped; the first other "
+            "line may be a header if it starts with a letter. The whole input is validated before "
+            "anything is printed; an error names the line. Nonzero numbers must lie within "
+            "1e-300..1e300 in magnitude; vector components within 1e15, the largest >= 1e-15.\n");
+        return [f](Io& io) {
+          const Scalar scalar = parse_scalar(f->scalar);
+          const ToleranceFlags::Parsed t = f->tolerance.parse();
+          const std::vector<PairInput> pairs = read_pairs(*f, io.in);
+          const std::string tol12 = variant_tol12(t);
+          bool certified = true;
+          if (!f->json)
+            io.out << "variants in " << scalar_name(scalar) << " with TOL12 = " << tol12
+                   << (t.tolerance.tol12 ? std::string(" (as given)")
+                                         : " (oracle cos(" + t.tolerance.lambda_ideal->text +
+                                               " deg/s * " + t.interval.text + " s))")
+                   << "\n";
+          for (std::size_t i = 0; i < pairs.size(); ++i) {
+            const std::vector<VariantResult> vr = run_variants(scalar, pairs[i], tol12);
+            const oracle::PairAnswer o = run_oracle(pairs[i], t);
+            certified = certified && o.true_angle_rad.certified && o.true_rate_deg_s.certified;
+            if (f->json)
+              io.out << pair_json(pairs[i], t.digits, scalar, tol12, vr, o).dump() << '\n';
+            else
+              io.out << "\n" << pair_text(pairs[i], i, scalar, vr, o);
+          }
+          return certified ? 0 : 1;
+        };
+      }};
+}
+
+}  // namespace dpcheck::cli

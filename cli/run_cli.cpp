@@ -1,0 +1,91 @@
+#include "cli/run_cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <sstream>
+#include <utility>
+
+#include "cli/commands.hpp"
+#include "cli/version.hpp"
+
+namespace dpcheck::cli {
+namespace {
+
+std::vector<Command> all_commands() {
+#define DPCHECK_CLI_MAKE_COMMAND(name) make_##name##_command(),
+  return {DPCHECK_CLI_COMMANDS(DPCHECK_CLI_MAKE_COMMAND)};
+#undef DPCHECK_CLI_MAKE_COMMAND
+}
+
+/// CLI11 messages may quote what the user typed; keep the report on one line.
+std::string one_line(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    out += (u < 0x20 || u == 0x7f) ? ' ' : c;
+  }
+  return out;
+}
+
+}  // namespace
+
+int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  return run_cli(args, std::cin, out, err);
+}
+
+int run_cli(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+            std::ostream& err) {
+  CLI::App app{
+      "dpcheck: verification harness for the Shuttle star-tracker DP-matrix memo "
+      "(JSC-16238). Exit status: 0 success, 2 bad input, 1 the oracle could not certify "
+      "a result.",
+      "dpcheck"};
+  app.set_version_flag("--version", std::string("dpcheck ") + DPCHECK_VERSION);
+  // At most one subcommand; "none" is reported after parsing so that an unknown flag is
+  // named rather than hidden behind CLI11's "A subcommand is required".
+  app.require_subcommand(0, 1);
+
+  std::vector<std::pair<CLI::App*, Action>> actions;
+  for (const Command& c : all_commands()) {
+    CLI::App* sub = app.add_subcommand(c.name, c.description);
+    actions.emplace_back(sub, c.attach(*sub));
+  }
+
+  // CLI11 consumes arguments from the back.
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
+      return app.exit(e, out, err);  // --help, --version: to stdout, status 0
+    err << "dpcheck: " << one_line(e.what()) << "; see dpcheck --help\n";
+    return 2;
+  }
+
+  for (auto& [sub, action] : actions) {
+    if (!sub->parsed()) continue;
+    const std::string prefix = "dpcheck " + sub->get_name() + ": ";
+    std::ostringstream buffer;
+    Io io{in, buffer};
+    try {
+      const int status = action(io);
+      out << buffer.str() << std::flush;
+      return status;
+    } catch (const UsageError& e) {
+      err << prefix << one_line(e.what()) << '\n';
+      return 2;
+    } catch (const OracleFailure& e) {
+      err << prefix << one_line(e.what()) << '\n';
+      return 1;
+    } catch (const std::exception& e) {
+      err << prefix << "internal error: " << one_line(e.what()) << '\n';
+      return 1;
+    }
+  }
+  std::string names;
+  for (const auto& [sub, action] : actions) names += (names.empty() ? "" : ", ") + sub->get_name();
+  err << "dpcheck: no subcommand given; accepted: one of " << names << "; see dpcheck --help\n";
+  return 2;
+}
+
+}  // namespace dpcheck::cli
