@@ -173,4 +173,16 @@ R eq5(const R& d, const Tol<R>& tol, const R& interval_s) {
   return acos_from_complement((tol.one_minus_t + d2) / (R(1) + d2)) / interval_s;
 }
 
+/// Not in the memo: the cross-product test's sensitivity with the small-angle matrix, in
+/// rad/s. Worst case U3 = V3 = 0 stretches |U×V| to (1 + δ²)·sin ρ, so the test accepts up
+/// to asin(sin(acos TOL12)/(1 + δ²)): slightly below λ_ideal, the safe side. With
+/// sin(acos t) = sqrt((1 − t)(1 + t)) the complement keeps it free of cancellation.
+template <class R>
+R lambda_cross(const R& d, const Tol<R>& tol, const R& interval_s) {
+  using std::asin;
+  using std::sqrt;
+  const R sin_rho = sqrt(tol.one_minus_t * (R(2) - tol.one_minus_t));
+  return asin(sin_rho / (R(1) + d * d)) / interval_s;
+}
+
 }  // namespace dpcheck::oracle::eq

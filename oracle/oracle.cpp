@@ -54,6 +54,8 @@ MemoAnswer memo(const MemoQuery& q) {
       certify([&](auto r) { return per_s_to_deg(eq::eq4(tol(r), interval(r))); }, n);
   a.lambda_approx_deg_s =
       certify([&](auto r) { return per_s_to_deg(eq::eq5(delta(r), tol(r), interval(r))); }, n);
+  a.lambda_cross_deg_s = certify(
+      [&](auto r) { return per_s_to_deg(eq::lambda_cross(delta(r), tol(r), interval(r))); }, n);
   a.degradation = certify(
       [&](auto r) {
         using R = decltype(r);

@@ -137,3 +137,16 @@ TEST(MemoEquations, FindingDirectionErrorIsNotGreatestInTheV3ZeroPlane) {
   EXPECT_GE(scan_max, sphere_max * (1 - R("1e-7")));
   EXPECT_LE(abs(sphere_max / (d * d / 4) - 1), R("1e-5"));
 }
+
+TEST(MemoEquations, CrossProductBoundaryWithTheSmallAngleMatrix) {
+  // |U×V| = (1+δ²)·sin ρ for U3 = V3 = 0, so sin ρ* = sin(ρ_ideal)/(1+δ²): recomputed here
+  // from λ_ideal by the memo's own acos route (agreement to ~30 digits needs no better).
+  const auto a = do_::memo(memo_point());
+  ASSERT_TRUE(a.lambda_cross_deg_s.certified) << a.lambda_cross_deg_s.note;
+  const CompareReal pi = boost::math::constants::pi<CompareReal>();
+  const CompareReal rho = CompareReal("0.041") * CompareReal("3.2") * pi / 180;
+  const CompareReal d2 = CompareReal("0.002") * CompareReal("0.002");
+  const CompareReal want = asin(sin(rho) / (1 + d2)) / CompareReal("3.2") * 180 / pi;
+  EXPECT_GE(do_::detail::agreeing_digits(CompareReal(a.lambda_cross_deg_s.decimal), want, 40), 29);
+  EXPECT_LT(a.lambda_cross_deg_s.value, a.lambda_ideal_deg_s.value);
+}
