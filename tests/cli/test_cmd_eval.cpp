@@ -133,6 +133,17 @@ TEST(EvalCommand, WellInsideAndWellOutsideEveryoneAgrees) {
   for (const json& v : outside["variants"]) EXPECT_EQ(v["accepted"], false) << v["name"];
 }
 
+TEST(EvalCommand, OracleVerdictIsNullWhenTheAngleSitsOnTheLimit) {
+  // TOL12 = 0 puts the limit at exactly pi/2, the exact angle between x and y: no number
+  // of digits can tell the side, so the oracle must abstain rather than guess.
+  const auto r =
+      run({"eval", "--delta", "0.002", "--tol12", "0", "--u", "1,0,0", "--v", "0,1,0", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_TRUE(j["oracle"]["accepted"].is_null()) << j["oracle"];
+  EXPECT_TRUE(j["oracle"]["true_angle_rad"]["certified"].get<bool>());
+}
+
 TEST(EvalCommand, VectorsAreUsedAsGivenNotUnitized) {
   const auto r = run(
       {"eval", "--delta", "0.002", "--tol12", "0.9", "--u", "2,0,0", "--v", "0,3,0.5", "--json"});
