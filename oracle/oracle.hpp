@@ -45,6 +45,9 @@ struct MemoAnswer {
   Certified lambda_ideal_deg_s;          ///< eq. (4)
   Certified lambda_approx_deg_s;         ///< eq. (5): acos(TOL12/(1+δ²)) / interval
   Certified degradation;                 ///< λ/λ_ideal − 1
+  /// Not in the memo: the cross-product test's λ with the small-angle matrix,
+  /// asin(sin(acos TOL12)/(1+δ²))/interval, 4e-6 relative below λ_ideal at δ = 0.002.
+  Certified lambda_cross_deg_s;
   std::vector<CrossCheck> cross_checks;  ///< memo forms of (1), (3), (4), (5) against the above
 };
 
