@@ -1,1 +1,15 @@
-# (populated by its issue)
+# The report writers: pure functions of a RunRecord (run_record.hpp) to Markdown, HTML,
+# JSON, JUnit XML and SVG, plus the atomic writer of the report directory.
+add_library(dpcheck_reports
+  text_escape.cpp
+  number_format.cpp
+  svg_writer.cpp
+  json_writer.cpp
+  report_document.cpp
+  markdown_writer.cpp
+  html_writer.cpp
+  junit_writer.cpp
+  report_dir.cpp)
+add_library(dpcheck::reports ALIAS dpcheck_reports)
+target_link_libraries(dpcheck_reports
+  PUBLIC dpcheck::options nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,0 +1,48 @@
+#pragma once
+// The report's stylesheet, inlined in report.html (the file must stand alone).
+namespace dpcheck::reports {
+
+inline constexpr const char* kReportCss = R"css(
+:root { color-scheme: light; }
+body { font-family: "DejaVu Sans", "Segoe UI", Roboto, Helvetica, Arial, sans-serif;
+  color: #1b1f24; background: #ffffff; line-height: 1.45; margin: 0 auto; max-width: 1180px;
+  padding: 1.2rem 1.6rem 3rem; }
+h1 { font-size: 1.6rem; margin: 0.4rem 0 0.2rem; }
+h2 { font-size: 1.3rem; border-bottom: 2px solid #d0d7de; padding-bottom: 0.2rem;
+  margin-top: 2.2rem; }
+h3 { font-size: 1.05rem; margin: 1.4rem 0 0.4rem; }
+.subtitle { color: #57606a; margin-top: 0; }
+nav ol { columns: 2; margin: 0.4rem 0; }
+a { color: #0969da; }
+.table-wrap { overflow-x: auto; }
+table { border-collapse: collapse; width: 100%; font-size: 0.84rem; margin: 0.5rem 0 1rem; }
+th, td { border: 1px solid #d0d7de; padding: 0.28rem 0.45rem; text-align: left;
+  vertical-align: top; overflow-wrap: anywhere; }
+th { background: #f3f5f7; }
+tbody tr:nth-child(even) { background: #fafbfc; }
+.pass { background: #dafbe1; color: #116329; font-weight: bold; }
+.fail { background: #ffebe9; color: #a40e26; font-weight: bold; }
+.finding { background: #fff8c5; color: #7d4e00; font-weight: bold; }
+.muted { color: #6e7781; }
+strong.pass, strong.fail, strong.finding { padding: 0 0.3rem; border-radius: 3px; }
+code, pre, td.code { font-family: "DejaVu Sans Mono", Consolas, monospace; font-size: 0.8rem; }
+pre { background: #f6f8fa; border: 1px solid #d0d7de; padding: 0.5rem 0.7rem;
+  white-space: pre-wrap; overflow-wrap: anywhere; }
+figure { margin: 1.2rem 0; }
+figure svg { display: block; max-width: 100%; height: auto; border: 1px solid #eaeef2; }
+figcaption { font-size: 0.9rem; margin-top: 0.4rem; max-width: 720px; }
+@page { size: A4; margin: 14mm; }
+@media print {
+  body { max-width: none; padding: 0; font-size: 10pt; }
+  nav { display: none; }
+  section + section { break-before: page; }  /* the summary stays with the title */
+  .table-wrap { overflow: visible; }
+  table { table-layout: fixed; font-size: 7.5pt; }
+  thead { display: table-header-group; }
+  tr, figure, pre { break-inside: avoid; }
+  h2, h3 { break-after: avoid; }
+  .pass, .fail, .finding, th { -webkit-print-color-adjust: exact; print-color-adjust: exact; }
+}
+)css";
+
+}  // namespace dpcheck::reports

@@ -1,0 +1,17 @@
+#pragma once
+// report.html: one self-contained file (inline CSS and SVG, no script, no external resource)
+// that reads the same on screen and on paper.
+#include <string>
+
+#include "reports/document.hpp"
+#include "reports/run_record.hpp"
+
+namespace dpcheck::reports {
+
+/// The report as HTML. Pure: the same record gives the same bytes.
+std::string to_html(const RunRecord& r);
+
+/// Renders a document model; every string is HTML-escaped, figures are inlined.
+std::string render_html(const doc::Document& d);
+
+}  // namespace dpcheck::reports

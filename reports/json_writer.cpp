@@ -1,0 +1,317 @@
+#include "reports/json_writer.hpp"
+
+#include <cmath>
+#include <concepts>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <type_traits>
+
+namespace dpcheck::reports {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Each struct's fields are listed once, in fields(); the writer and the reader both walk
+// that list, so the two directions cannot drift apart.
+template <class P, class T>
+concept is = std::same_as<std::remove_const_t<P>, T>;
+
+void fields(is<Provenance> auto& p, auto&& f) {
+  f("tool_version", p.tool_version);
+  f("git_commit", p.git_commit);
+  f("git_dirty", p.git_dirty);
+  f("compiler", p.compiler);
+  f("compiler_flags", p.compiler_flags);
+  f("build_type", p.build_type);
+  f("libraries", p.libraries);
+  f("seed", p.seed);
+  f("cases", p.cases);
+  f("config_source", p.config_source);
+  f("config_canonical", p.config_canonical);
+  f("config_sha256", p.config_sha256);
+  f("date_utc", p.date_utc);
+  f("command_line", p.command_line);
+}
+void fields(is<Quantity> auto& q, auto&& f) {
+  f("value", q.value);
+  f("decimal", q.decimal);
+  f("certified_digits", q.certified_digits);
+  f("unit", q.unit);
+  f("label", q.label);
+  f("memo_figure", q.memo_figure);
+}
+void fields(is<TolCase> auto& c, auto&& f) {
+  f("name", c.name);
+  f("tol12_decimal", c.tol12_decimal);
+  f("lambda_ideal_deg_s", c.lambda_ideal_deg_s);
+  f("assumption", c.assumption);
+  f("note", c.note);
+}
+void fields(is<RequirementResult> auto& r, auto&& f) {
+  f("requirement_id", r.requirement_id);
+  f("statement", r.statement);
+  f("source", r.source);
+  f("method", r.method);
+  f("variant", r.variant);
+  f("check", r.check);
+  f("expected", r.expected);
+  f("measured", r.measured);
+  f("margin", r.margin);
+  f("tolerance", r.tolerance);
+  f("verdict", r.verdict);
+  f("detail", r.detail);
+  f("gating", r.gating);
+}
+void fields(is<Gate> auto& g, auto&& f) {
+  f("id", g.id);
+  f("passed", g.passed);
+  f("detail", g.detail);
+}
+void fields(is<AccuracyStats> auto& a, auto&& f) {
+  f("variant", a.variant);
+  f("scalar", a.scalar);
+  f("samples", a.samples);
+  f("max_err_ulps", a.max_err_ulps);
+  f("rms_err_ulps", a.rms_err_ulps);
+  f("max_err_arcsec", a.max_err_arcsec);
+  f("rms_err_arcsec", a.rms_err_arcsec);
+  f("worst_input", a.worst_input);
+  f("max_norm_deviation", a.max_norm_deviation);
+  f("lambda_deg_s", a.lambda_deg_s);
+  f("cosines_above_one", a.cosines_above_one);
+}
+void fields(is<PropertyRun> auto& p, auto&& f) {
+  f("property_id", p.property_id);
+  f("title", p.title);
+  f("variant", p.variant);
+  f("scalar", p.scalar);
+  f("expectation", p.expectation);
+  f("status", p.status);
+  f("as_expected", p.as_expected);
+  f("seed", p.seed);
+  f("cases_run", p.cases_run);
+  f("discards", p.discards);
+  f("distribution", p.distribution);
+  f("counterexample", p.counterexample);
+  f("message", p.message);
+  f("replay", p.replay);
+}
+void fields(is<MutantRun> auto& m, auto&& f) {
+  f("mutant", m.mutant);
+  f("role", m.role);
+  f("summary", m.summary);
+  f("caught_by", m.caught_by);
+}
+void fields(is<Series> auto& s, auto&& f) {
+  f("label", s.label);
+  f("dashed", s.dashed);
+  f("points", s.points);
+}
+void fields(is<Figure> auto& g, auto&& f) {
+  f("id", g.id);
+  f("title", g.title);
+  f("x_label", g.x_label);
+  f("y_label", g.y_label);
+  f("log_x", g.log_x);
+  f("log_y", g.log_y);
+  f("series", g.series);
+  f("caption", g.caption);
+}
+void fields(is<Finding> auto& x, auto&& f) {
+  f("id", x.id);
+  f("title", x.title);
+  f("text", x.text);
+  f("memo_agrees", x.memo_agrees);
+}
+void fields(is<BaselineComparison> auto& b, auto&& f) {
+  f("metric", b.metric);
+  f("baseline", b.baseline);
+  f("current", b.current);
+  f("tolerance", b.tolerance);
+  f("regressed", b.regressed);
+}
+void fields(is<RunRecord> auto& r, auto&& f) {
+  f("schema", r.schema);
+  f("case_name", r.case_name);
+  f("change_request", r.change_request);
+  f("candidate", r.candidate);
+  f("provenance", r.provenance);
+  f("tol_cases", r.tol_cases);
+  f("memo_values", r.memo_values);
+  f("gates", r.gates);
+  f("passed", r.passed);
+  f("requirements", r.requirements);
+  f("requirements_without_check", r.requirements_without_check);
+  f("checks_without_requirement", r.checks_without_requirement);
+  f("accuracy", r.accuracy);
+  f("properties", r.properties);
+  f("mutants", r.mutants);
+  f("figures", r.figures);
+  f("findings", r.findings);
+  f("baseline", r.baseline);
+  f("metrics", r.metrics);
+}
+
+template <class T>
+concept record_struct = requires(T& t) {
+  fields(t, [](const char*, auto&) {});
+};
+
+using Verdict = RequirementResult::Verdict;
+constexpr std::pair<Verdict, const char*> kVerdicts[] = {{Verdict::pass, "pass"},
+                                                         {Verdict::fail, "fail"},
+                                                         {Verdict::finding, "finding"},
+                                                         {Verdict::not_evaluated, "not-evaluated"}};
+
+// ---- writing ----
+
+Json to_json(const std::string& s) { return s; }
+Json to_json(bool b) { return b; }
+Json to_json(int i) { return i; }
+Json to_json(std::uint64_t u) { return u; }
+Json to_json(double d) {
+  if (std::isnan(d)) return "NaN";
+  if (std::isinf(d)) return d > 0 ? "Infinity" : "-Infinity";
+  return d;
+}
+Json to_json(Verdict v) {
+  for (const auto& [e, name] : kVerdicts) {
+    if (e == v) return name;
+  }
+  throw std::logic_error("results.json: unnamed verdict");
+}
+template <record_struct T>
+Json to_json(const T& s);  // declared ahead: containers of records recurse into it
+template <class A, class B>
+Json to_json(const std::pair<A, B>& p) {
+  return Json::array({to_json(p.first), to_json(p.second)});
+}
+template <class T>
+Json to_json(const std::vector<T>& v) {
+  Json a = Json::array();
+  for (const auto& x : v) a.push_back(to_json(x));
+  return a;
+}
+template <class T>
+Json to_json(const std::map<std::string, T>& m) {
+  Json o = Json::object();
+  for (const auto& [k, x] : m) o[k] = to_json(x);
+  return o;
+}
+template <record_struct T>
+Json to_json(const T& s) {
+  Json o = Json::object();
+  fields(s, [&](const char* key, const auto& member) { o[key] = to_json(member); });
+  return o;
+}
+
+// ---- reading ----
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw std::runtime_error("results.json: " + path + ": " + what);
+}
+
+const char* kind(const Json& j) { return j.type_name(); }
+
+void from_json(const Json& j, const std::string& path, std::string& out) {
+  if (!j.is_string()) fail(path, std::string("expected a string, found ") + kind(j));
+  out = j.get<std::string>();
+}
+void from_json(const Json& j, const std::string& path, bool& out) {
+  if (!j.is_boolean()) fail(path, std::string("expected true or false, found ") + kind(j));
+  out = j.get<bool>();
+}
+void from_json(const Json& j, const std::string& path, int& out) {
+  const bool fits = j.is_number_integer() &&
+                    j.get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                    j.get<std::int64_t>() <= std::numeric_limits<int>::max();
+  if (!fits) fail(path, std::string("expected an integer in int range, found ") + kind(j));
+  out = j.get<int>();
+}
+void from_json(const Json& j, const std::string& path, std::uint64_t& out) {
+  if (!j.is_number_unsigned()) {
+    fail(path, std::string("expected an unsigned integer, found ") + kind(j));
+  }
+  out = j.get<std::uint64_t>();
+}
+void from_json(const Json& j, const std::string& path, double& out) {
+  if (j.is_number()) {
+    out = j.get<double>();
+    return;
+  }
+  if (j.is_string()) {
+    const auto& s = j.get_ref<const std::string&>();
+    if (s == "NaN") return void(out = std::numeric_limits<double>::quiet_NaN());
+    if (s == "Infinity") return void(out = std::numeric_limits<double>::infinity());
+    if (s == "-Infinity") return void(out = -std::numeric_limits<double>::infinity());
+  }
+  fail(path, "expected a number (or \"NaN\", \"Infinity\", \"-Infinity\"), found " + j.dump());
+}
+void from_json(const Json& j, const std::string& path, Verdict& out) {
+  if (j.is_string()) {
+    for (const auto& [e, name] : kVerdicts) {
+      if (j.get_ref<const std::string&>() == name) return void(out = e);
+    }
+  }
+  fail(path,
+       "expected one of \"pass\", \"fail\", \"finding\", \"not-evaluated\", found " + j.dump());
+}
+template <record_struct T>
+void from_json(const Json& j, const std::string& path, T& out);
+template <class A, class B>
+void from_json(const Json& j, const std::string& path, std::pair<A, B>& out) {
+  if (!j.is_array() || j.size() != 2) fail(path, "expected a two-element array");
+  from_json(j[0], path + "[0]", out.first);
+  from_json(j[1], path + "[1]", out.second);
+}
+template <class T>
+void from_json(const Json& j, const std::string& path, std::vector<T>& out) {
+  if (!j.is_array()) fail(path, std::string("expected an array, found ") + kind(j));
+  out.assign(j.size(), T{});
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    from_json(j[i], path + "[" + std::to_string(i) + "]", out[i]);
+  }
+}
+template <class T>
+void from_json(const Json& j, const std::string& path, std::map<std::string, T>& out) {
+  if (!j.is_object()) fail(path, std::string("expected an object, found ") + kind(j));
+  out.clear();
+  for (const auto& [k, v] : j.items()) from_json(v, path + "." + k, out[k]);
+}
+template <record_struct T>
+void from_json(const Json& j, const std::string& path, T& out) {
+  if (!j.is_object()) fail(path, std::string("expected an object, found ") + kind(j));
+  fields(out, [&](const char* key, auto& member) {
+    const auto it = j.find(key);
+    if (it == j.end()) fail(path, std::string("missing key \"") + key + "\"");
+    from_json(*it, path + "." + key, member);
+  });
+}
+
+}  // namespace
+
+std::string to_results_json(const RunRecord& r) {
+  // Invalid UTF-8 in a config string is replaced, not fatal: the report must still be written.
+  return to_json(r).dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+RunRecord from_results_json(std::string_view text) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw std::runtime_error(std::string("results.json: not valid JSON: ") + e.what());
+  }
+  if (!j.is_object()) fail("$", std::string("expected an object, found ") + kind(j));
+  const RunRecord defaults;
+  if (!j.contains("schema") || j["schema"] != defaults.schema) {
+    fail("$.schema", "expected \"" + defaults.schema + "\", found " +
+                         (j.contains("schema") ? j["schema"].dump() : std::string("nothing")));
+  }
+  RunRecord r;
+  from_json(j, "$", r);
+  return r;
+}
+
+}  // namespace dpcheck::reports

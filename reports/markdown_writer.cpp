@@ -1,0 +1,89 @@
+#include "reports/markdown_writer.hpp"
+
+#include "reports/report_document.hpp"
+#include "reports/text_escape.hpp"
+
+namespace dpcheck::reports {
+namespace {
+
+std::string rich(const doc::Rich& r) {
+  std::string out;
+  for (const auto& s : r) {
+    switch (s.kind) {
+      case doc::Span::Kind::text:
+        out += md_escape(s.text);
+        break;
+      case doc::Span::Kind::strong:
+        out += s.text.empty() ? "" : "**" + md_escape(s.text) + "**";
+        break;
+      case doc::Span::Kind::code:
+        out += md_code_span(s.text, false);
+        break;
+    }
+  }
+  return out;
+}
+
+std::string cell(const doc::Cell& c) {
+  if (c.code) return md_code_span(c.text, true);
+  // Markdown has no colour: a failing verdict is bold instead.
+  const bool loud = c.tone == doc::Tone::fail && !c.text.empty();
+  return loud ? "**" + md_cell(c.text) + "**" : md_cell(c.text);
+}
+
+std::string row(const std::vector<std::string>& cells) {
+  std::string out = "|";
+  for (const auto& c : cells) out += " " + c + " |";
+  return out + "\n";
+}
+
+struct Render {
+  std::string& out;
+  void operator()(const doc::Heading& h) const { out += "### " + md_escape(h.text) + "\n\n"; }
+  void operator()(const doc::Paragraph& p) const { out += rich(p.text) + "\n\n"; }
+  void operator()(const doc::List& l) const {
+    for (const auto& i : l.items) out += "- " + rich(i) + "\n";
+    out += "\n";
+  }
+  void operator()(const doc::Table& t) const {
+    std::vector<std::string> head, rule;
+    for (const auto& h : t.header) head.push_back(md_cell(h)), rule.push_back("---");
+    out += row(head) + row(rule);
+    for (const auto& r : t.rows) {
+      std::vector<std::string> cells;
+      for (const auto& c : r) cells.push_back(cell(c));
+      out += row(cells);
+    }
+    out += "\n";
+  }
+  void operator()(const doc::Code& c) const { out += md_code_block(c.text) + "\n"; }
+  void operator()(const doc::FigureBlock& f) const {
+    // The path is built from a validated id ([a-z0-9-]), so it needs no escaping.
+    out += "![Figure " + std::to_string(f.number) + ": " + md_escape(f.title) + "](" + f.file +
+           ")\n\n";
+    out += "**Figure " + std::to_string(f.number) + ".** " + md_escape(f.title) +
+           (f.caption.empty() ? "" : ". " + md_escape(f.caption)) + "\n\n";
+  }
+};
+
+}  // namespace
+
+std::string render_markdown(const doc::Document& d) {
+  std::string out = "# " + md_escape(d.title) + "\n\n" + rich(d.subtitle) + "\n\n";
+  out += "**Contents:** ";
+  for (std::size_t i = 0; i < d.sections.size(); ++i) {
+    const auto& s = d.sections[i];
+    out += (i ? " · " : "") + std::string("[") + md_escape(s.title) + "](#" + s.anchor + ")";
+  }
+  out += "\n\n";
+  for (const auto& s : d.sections) {
+    out += "## " + md_escape(s.title) + "\n\n";
+    for (const auto& b : s.blocks) std::visit(Render{out}, b);
+  }
+  while (out.size() > 1 && out[out.size() - 2] == '\n') out.pop_back();  // one final newline
+  return out;
+}
+
+std::string to_markdown(const RunRecord& r) { return render_markdown(build_document(r)); }
+
+}  // namespace dpcheck::reports

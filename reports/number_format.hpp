@@ -1,0 +1,14 @@
+#pragma once
+// Number text for reports: locale-independent (fmt never consults the C locale for these
+// formats) and fixed in precision, so the same record always gives the same bytes.
+#include <string>
+
+namespace dpcheck::reports {
+
+/// `sig` significant digits, shortest of fixed/exponent ("%g" style); "NaN", "inf", "-inf".
+std::string format_number(double v, int sig = 6);
+
+/// Fixed `decimals` after the point; never "-0.00" (a sign flip of zero is not a change).
+std::string format_fixed(double v, int decimals);
+
+}  // namespace dpcheck::reports

@@ -1,0 +1,174 @@
+#pragma once
+// The run record: everything one `dpcheck verify` run measured, decided and came from.
+// Every report (Markdown, HTML, JSON, JUnit, SVG figures) is a pure function of it, so
+// the formats cannot disagree, and results.json is this record serialised.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dpcheck::reports {
+
+/// Where the numbers came from: enough to rebuild the binary and rerun the same inputs.
+struct Provenance {
+  std::string tool_version;    ///< dpcheck project version
+  std::string git_commit;      ///< commit the binary was built from ("unknown" outside git)
+  bool git_dirty = false;      ///< the work tree had uncommitted changes at build time
+  std::string compiler;        ///< e.g. "GNU 12.2.0"
+  std::string compiler_flags;  ///< CMAKE_CXX_FLAGS + build-type flags
+  std::string build_type;      ///< Release, RelWithDebInfo, ...
+  std::map<std::string, std::string>
+      libraries;                 ///< name → version (Eigen, Boost, MPFR, GMP, rapidcheck, ...)
+  std::uint64_t seed = 0;        ///< run seed; each property derives its own from it
+  int cases = 0;                 ///< cases per property, variant and scalar
+  std::string config_source;     ///< "built-in default" or the config file path as given
+  std::string config_canonical;  ///< the effective configuration, canonical JSON
+  std::string config_sha256;     ///< SHA-256 of config_canonical
+  std::string date_utc;          ///< ISO 8601; from SOURCE_DATE_EPOCH when set
+  std::string command_line;      ///< the verify invocation, for replay
+};
+
+/// A number with the digits it can be trusted to (oracle results) or as measured.
+struct Quantity {
+  double value = 0.0;
+  std::string decimal;       ///< full text ("" when only value is meaningful)
+  int certified_digits = 0;  ///< 0 for measured (non-oracle) values
+  std::string unit;          ///< "rad", "arcsec", "deg/s", "1" ...
+  std::string label;         ///< what it is, for the memo table: "eq. (5) λ at δ = 0.002, STS-1"
+  std::string memo_figure;   ///< the memo's printed figure with unit ("0.065 deg/s"), "" if none
+};
+
+/// One TOL12 case of the configuration (memo Figure 3 has three).
+struct TolCase {
+  std::string name;                ///< e.g. "STS-1"
+  std::string tol12_decimal;       ///< exact TOL12 used
+  std::string lambda_ideal_deg_s;  ///< as configured, if given that way
+  bool assumption = false;         ///< not from the memo text: labelled as an assumption
+  std::string note;                ///< where it comes from, or the assumption stated
+};
+
+/// A requirement's evaluation for one variant: a row of the traceability matrix and a
+/// JUnit testcase.
+struct RequirementResult {
+  std::string requirement_id;  ///< e.g. "R-LOS-SENS-1"
+  std::string statement;
+  std::string source;     ///< memo section, equation or figure
+  std::string method;     ///< analysis | oracle | property test | simulation
+  std::string variant;    ///< the variant it was evaluated for
+  std::string check;      ///< the check id (property id, memo-reproduction step, ...)
+  std::string expected;   ///< acceptance criterion with units and tolerance, as text
+  std::string measured;   ///< measured value with units, as text
+  std::string margin;     ///< how far inside (+) or outside (−) the criterion
+  std::string tolerance;  ///< the tolerance and its derivation, short
+  enum class Verdict { pass, fail, finding, not_evaluated } verdict = Verdict::not_evaluated;
+  std::string detail;   ///< failure message / counterexample / replay command
+  bool gating = false;  ///< this row decides a gate (candidate or self-check)
+};
+
+/// A gate: one yes/no a pipeline stops on.
+struct Gate {
+  std::string id;  ///< "self-check: memo reproduced", "candidate: exact_dp", "baseline"
+  bool passed = false;
+  std::string detail;  ///< why, with the requirement ids that failed
+};
+
+/// Accuracy of one variant in one scalar type against the oracle.
+struct AccuracyStats {
+  std::string variant;
+  std::string scalar;
+  int samples = 0;
+  double max_err_ulps = 0;  ///< max |angle − true angle| in ulps of the scalar at the value
+  double rms_err_ulps = 0;
+  double max_err_arcsec = 0;
+  double rms_err_arcsec = 0;
+  std::string worst_input;        ///< round-trip hex-float case text of the worst input
+  double max_norm_deviation = 0;  ///< max ||endpoint| − 1| (relative)
+  double lambda_deg_s = 0;        ///< λ measured from the variant's decisions (STS-1 case)
+  int cosines_above_one = 0;      ///< computed cosines > 1 among the samples
+};
+
+/// One property run (mirror of properties::Outcome, flattened for reports).
+struct PropertyRun {
+  std::string property_id;
+  std::string title;
+  std::string variant;
+  std::string scalar;
+  std::string expectation;  ///< holds | anomaly-expected | finding
+  std::string status;       ///< passed | failed | gave-up | error
+  bool as_expected = false;
+  std::uint64_t seed = 0;
+  int cases_run = 0;
+  int discards = 0;
+  std::map<std::string, int> distribution;
+  std::string counterexample;  ///< hex-float case text, "" if none
+  std::string message;
+  std::string replay;  ///< command that replays the counterexample
+};
+
+/// A mutant of the self-check and the properties that caught it.
+struct MutantRun {
+  std::string mutant;
+  std::string role;
+  std::string summary;
+  std::vector<std::string> caught_by;  ///< property ids; empty = not caught (a failed self-check)
+};
+
+/// A figure as data; the SVG writer draws it. Points are (x, y) in the axis units.
+struct Series {
+  std::string label;
+  bool dashed = false;
+  std::vector<std::pair<double, double>> points;
+};
+struct Figure {
+  std::string id;  ///< "figure-1" → figures/figure-1.svg
+  std::string title;
+  std::string x_label;  ///< with units, as the memo's axes
+  std::string y_label;
+  bool log_x = false;
+  bool log_y = false;
+  std::vector<Series> series;
+  std::string caption;  ///< what is plotted and how it was obtained (simulation definition)
+};
+
+/// A conclusion generated from measured values (never canned text).
+struct Finding {
+  std::string id;  ///< "F-1", ...
+  std::string title;
+  std::string text;         ///< the sentence(s), with the measured numbers in them
+  bool memo_agrees = true;  ///< false when dpcheck contradicts the memo
+};
+
+/// A metric compared with a baseline run.
+struct BaselineComparison {
+  std::string metric;
+  double baseline = 0;
+  double current = 0;
+  double tolerance = 0;  ///< allowed |current − baseline|, absolute, in the metric's unit
+  bool regressed = false;
+};
+
+struct RunRecord {
+  std::string schema = "dpcheck-run/1";
+  std::string case_name;       ///< from the configuration
+  std::string change_request;  ///< change-request number, e.g. "CR-79-0043"
+  std::string candidate;       ///< the variant gated
+  Provenance provenance;
+  std::vector<TolCase> tol_cases;
+  std::map<std::string, Quantity>
+      memo_values;  ///< oracle: eq1, eq3, lambda_ideal, lambda_approx, degradation ...
+  std::vector<Gate> gates;
+  bool passed = false;  ///< every gate passed
+  std::vector<RequirementResult> requirements;
+  std::vector<std::string> requirements_without_check;
+  std::vector<std::string> checks_without_requirement;
+  std::vector<AccuracyStats> accuracy;
+  std::vector<PropertyRun> properties;
+  std::vector<MutantRun> mutants;
+  std::vector<Figure> figures;
+  std::vector<Finding> findings;
+  std::vector<BaselineComparison> baseline;  ///< empty without --baseline
+  std::map<std::string, double> metrics;     ///< flat metric id → value, what --baseline compares
+};
+
+}  // namespace dpcheck::reports

@@ -1,0 +1,184 @@
+#include "reports/text_escape.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+namespace dpcheck::reports {
+namespace {
+
+constexpr std::string_view kReplacement = "\xEF\xBF\xBD";  // U+FFFD
+
+bool xml_allowed(std::uint32_t c) {
+  if (c < 0x20) return c == 0x09 || c == 0x0A || c == 0x0D;
+  return c != 0xFFFE && c != 0xFFFF;
+}
+
+// Length of the valid UTF-8 sequence at s[i] and its code point, or 0 when invalid
+// (overlong forms, surrogates and values above U+10FFFF are invalid).
+std::size_t decode(std::string_view s, std::size_t i, std::uint32_t& cp) {
+  const auto b0 = static_cast<unsigned char>(s[i]);
+  if (b0 < 0x80) {
+    cp = b0;
+    return 1;
+  }
+  std::size_t n = 0;
+  std::uint32_t min = 0;
+  if ((b0 & 0xE0) == 0xC0) {
+    n = 2, cp = b0 & 0x1F, min = 0x80;
+  } else if ((b0 & 0xF0) == 0xE0) {
+    n = 3, cp = b0 & 0x0F, min = 0x800;
+  } else if ((b0 & 0xF8) == 0xF0) {
+    n = 4, cp = b0 & 0x07, min = 0x10000;
+  } else {
+    return 0;
+  }
+  if (i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    const auto b = static_cast<unsigned char>(s[i + k]);
+    if ((b & 0xC0) != 0x80) return 0;
+    cp = (cp << 6) | (b & 0x3F);
+  }
+  if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
+  return n;
+}
+
+std::size_t longest_backtick_run(std::string_view s) {
+  std::size_t best = 0, run = 0;
+  for (char c : s) {
+    run = (c == '`') ? run + 1 : 0;
+    best = std::max(best, run);
+  }
+  return best;
+}
+
+// Escapes a line's first character when it would start a block construct.
+void escape_line_start(std::string_view line, std::string& out) {
+  const auto first = line.find_first_not_of(' ');
+  if (first == std::string_view::npos) return;
+  line.remove_prefix(first);  // leading spaces could make an indented code block
+  std::size_t digits = 0;
+  while (digits < line.size() && line[digits] >= '0' && line[digits] <= '9') ++digits;
+  if (digits > 0 && digits < line.size() && (line[digits] == '.' || line[digits] == ')')) {
+    out.append(line.substr(0, digits)).append("\\").append(line.substr(digits));
+    return;
+  }
+  static constexpr std::string_view kBlockStarts = "#+-=>";
+  if (kBlockStarts.find(line[0]) != std::string_view::npos) out += '\\';
+  out.append(line);
+}
+
+std::string md_inline(std::string_view s, std::string_view line_break) {
+  static constexpr std::string_view kSpecial = "\\`*_{}[]<>|~&$";
+  std::string escaped;
+  for (char c : sanitize_text(s)) {
+    if (c == '\r') continue;
+    if (kSpecial.find(c) != std::string_view::npos) escaped += '\\';
+    escaped += c;
+  }
+  std::string out;
+  std::size_t start = 0;
+  while (true) {
+    const auto end = escaped.find('\n', start);
+    escape_line_start(std::string_view(escaped).substr(start, end - start), out);
+    if (end == std::string::npos) break;
+    out += line_break;
+    start = end + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string sanitize_text(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size();) {
+    std::uint32_t cp = 0;
+    const std::size_t n = decode(s, i, cp);
+    if (n == 0) {
+      out += kReplacement;
+      ++i;
+    } else {
+      if (xml_allowed(cp)) {
+        out.append(s.substr(i, n));
+      } else {
+        out += kReplacement;
+      }
+      i += n;
+    }
+  }
+  return out;
+}
+
+std::string xml_escape(std::string_view s) {
+  std::string out;
+  for (char c : sanitize_text(s)) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string xml_attr(std::string_view s) {
+  std::string out;
+  for (char c : xml_escape(s)) {
+    switch (c) {
+      case '\n':
+        out += "&#10;";
+        break;
+      case '\r':
+        out += "&#13;";
+        break;
+      case '\t':
+        out += "&#9;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string md_escape(std::string_view s) { return md_inline(s, "\\\n"); }
+
+std::string md_cell(std::string_view s) { return md_inline(s, "<br>"); }
+
+std::string md_code_span(std::string_view s, bool in_table) {
+  std::string body;
+  for (char c : sanitize_text(s)) {
+    if (c == '\n' || c == '\r') c = ' ';  // a code span cannot hold a line break
+    if (in_table && c == '|') body += '\\';
+    body += c;
+  }
+  if (body.empty()) return "";
+  const std::string fence(longest_backtick_run(body) + 1, '`');
+  // Padding keeps a leading or trailing backtick from merging with the fence.
+  const bool pad = body.front() == '`' || body.back() == '`';
+  return fence + (pad ? " " : "") + body + (pad ? " " : "") + fence;
+}
+
+std::string md_code_block(std::string_view s) {
+  std::string body = sanitize_text(s);
+  if (!body.empty() && body.back() != '\n') body += '\n';
+  const std::string fence(std::max<std::size_t>(3, longest_backtick_run(body) + 1), '`');
+  return fence + "text\n" + body + fence + "\n";
+}
+
+}  // namespace dpcheck::reports
