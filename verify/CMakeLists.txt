@@ -14,7 +14,14 @@ if(NOT _rc_status EQUAL 0 OR _rc_version STREQUAL "")
 endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 
-add_library(dpcheck_verify json_text.cpp config.cpp sha256.cpp provenance.cpp ${_git_info})
+# The requirements catalogue is compiled in; editing it re-runs CMake.
+set(_req_json "${PROJECT_SOURCE_DIR}/requirements/requirements.json")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_req_json}")
+file(READ "${_req_json}" DPCHECK_REQUIREMENTS_JSON)
+configure_file(requirements_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp" @ONLY)
+
+add_library(dpcheck_verify json_text.cpp config.cpp sha256.cpp provenance.cpp requirements.cpp
+                           "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp" ${_git_info})
 add_library(dpcheck::verify ALIAS dpcheck_verify)
 add_dependencies(dpcheck_verify dpcheck_git_info)
 target_link_libraries(dpcheck_verify PUBLIC dpcheck::options dpcheck::oracle nlohmann_json::nlohmann_json

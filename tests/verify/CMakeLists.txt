@@ -1,1 +1,1 @@
-dpcheck_add_test(test_verify_config SOURCES test_config.cpp test_provenance.cpp LIBS dpcheck::verify LABELS verify)
+dpcheck_add_test(test_verify_config SOURCES test_config.cpp test_provenance.cpp test_requirements.cpp LIBS dpcheck::verify LABELS verify)

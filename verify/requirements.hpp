@@ -1,0 +1,59 @@
+#pragma once
+// The requirements catalogue (requirements/requirements.json, compiled into the binary)
+// and its evaluation against the checks a run produced: the traceability matrix.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reports/run_record.hpp"
+
+namespace dpcheck::verify {
+
+struct MetricCriterion {
+  std::string name;  ///< key in RunRecord::metrics
+  std::string expected;
+  std::string tolerance;
+  std::string unit;
+};
+
+struct Requirement {
+  std::string id;
+  std::string statement;
+  std::string source;
+  std::string method;      ///< analysis | oracle | property test | simulation
+  std::string applies_to;  ///< harness | variants
+  std::string gate;        ///< self-check | candidate | none
+  bool finding_on_fail = false;
+  std::vector<std::string> checks;
+  std::optional<MetricCriterion> metric;
+};
+
+/// The compiled-in catalogue; throws std::runtime_error if it is malformed (a build defect).
+const std::vector<Requirement>& requirements();
+/// Parses a catalogue text (used by requirements() and by tests of bad catalogues).
+std::vector<Requirement> parse_requirements(const std::string& json_text);
+
+/// One check's result for one variant ("harness" for self-checks).
+struct CheckResult {
+  std::string check;
+  std::string variant;
+  bool passed = false;
+  std::string expected;
+  std::string measured;
+  std::string margin;
+  std::string tolerance;
+  std::string detail;
+};
+
+struct Traceability {
+  std::vector<reports::RequirementResult> rows;
+  std::vector<std::string> requirements_without_check;  ///< "R-X (variant)" with no result
+  std::vector<std::string> checks_without_requirement;  ///< check ids no requirement names
+};
+
+/// Builds the matrix: one row per requirement and variant ("harness" rows for self-checks).
+/// candidate is the variant whose rows gate.
+Traceability trace(const std::vector<Requirement>& reqs, const std::vector<CheckResult>& results,
+                   const std::vector<std::string>& variants, const std::string& candidate);
+
+}  // namespace dpcheck::verify
