@@ -31,17 +31,4 @@ inline const dpcheck::oracle::MemoAnswer& sts1(char sign = '+') {
   return sign == '-' ? minus : plus;
 }
 
-/// Half a unit in the last place of a decimal in scientific notation ("d.ddde±xx"): the
-/// largest error of a correctly rounded decimal with that many digits.
-inline Mp half_unit_last_place(const std::string& sci) {
-  const auto e = sci.find_first_of("eE");
-  const auto point = sci.find('.');
-  const int exponent = e == std::string::npos ? 0 : std::stoi(sci.substr(e + 1));
-  const int after_point =
-      point == std::string::npos
-          ? 0
-          : static_cast<int>((e == std::string::npos ? sci.size() : e) - point - 1);
-  return Mp(5) * pow(Mp(10), Mp(exponent - after_point - 1));
-}
-
 }  // namespace memo_test

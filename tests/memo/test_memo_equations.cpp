@@ -6,9 +6,10 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "properties/lambda_window.hpp"
 #include "tests/memo/sts1_point.hpp"
 
-using memo_test::half_unit_last_place;
+using dpcheck::properties::half_unit_last_place;
 using memo_test::Mp;
 using memo_test::sts1;
 

@@ -9,15 +9,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "properties/lambda_window.hpp"
 #include "properties/sensitivity.hpp"
-#include "tests/memo/lambda_window.hpp"
 #include "tests/memo/sts1_point.hpp"
 #include "variants/registry.hpp"
 
 namespace dp = dpcheck::properties;
 namespace dv = dpcheck::variants;
-using memo_test::Mp;
-using memo_test::Window;
+using dp::Mp;
+using dp::Window;
 
 namespace {
 
@@ -36,44 +36,23 @@ struct ScalarNames {
   }
 };
 
+Mp deg_s_to_rad(const Mp& deg_s, const Mp& interval) {
+  return deg_s * interval * boost::math::constants::pi<Mp>() / 180;
+}
+
 const dv::Entry& variant(std::string_view name) {
   const dv::Entry* e = dv::registry().find(name);
   if (e == nullptr) throw std::runtime_error("variant not registered: " + std::string(name));
   return *e;
 }
 
-Mp deg_s_to_rad(const Mp& deg_s, const Mp& interval) {
-  return deg_s * interval * boost::math::constants::pi<Mp>() / 180;
-}
-
-/// Relative uncertainty of a certified oracle decimal: one unit in its last certified digit.
-Mp oracle_rel(const dpcheck::oracle::Certified& c) {
-  return pow(Mp(10), Mp(1 - c.certified_digits));
-}
-
-/// The derived window for variant name in scalar T at δ = sign·0.002.
+/// The derived window for variant name in scalar T at δ = sign·0.002 (properties/lambda_window).
 template <class T>
 Window window_for(std::string_view name, char sign) {
-  const auto& a = memo_test::sts1(sign);
-  const Mp interval(memo_test::kInterval), d(memo_test::kDelta), t(a.tol12.decimal);
-  const Mp u = memo_test::op_unit<T>();
-  // The variants receive TOL12 as the oracle's decimal: correctly rounded to kDigits.
-  const Mp text = memo_test::half_unit_last_place(a.tol12.decimal);
-  const Mp rho = deg_s_to_rad(Mp(a.lambda_ideal_deg_s.decimal), interval);
-  if (name == "cross_product") {
-    const Mp stretch = 1 + d * d;
-    const Mp s = sin(rho) / stretch;
-    // sin_tol = sqrt((1 − t)(1 + t)) in Mp from the text: dsin/dt = −t/sin, and Mp's own
-    // rounding of t is amplified by the cancellation in 1 − t.
-    const Mp e_rel = Mp(memo_test::sine_budget(static_cast<double>(d / s))) * u +
-                     text * t / (1 - t * t) + memo_test::op_unit<Mp>() / (2 * (1 - t));
-    return memo_test::sine_window(rho, oracle_rel(a.lambda_ideal_deg_s), stretch, e_rel);
-  }
-  const Mp e = Mp(memo_test::cosine_budget(name)) * u + text;
-  if (name == "approx_dp")
-    return memo_test::cosine_window(deg_s_to_rad(Mp(a.lambda_approx_deg_s.decimal), interval),
-                                    oracle_rel(a.lambda_approx_deg_s), 1 + d * d, e);
-  return memo_test::cosine_window(rho, oracle_rel(a.lambda_ideal_deg_s), Mp(1), e);
+  const std::string delta = (sign == '-' ? "-" : "") + memo_test::kDelta;
+  const auto w = dp::window_for<T>(name, delta, memo_test::sts1(sign), memo_test::kInterval);
+  if (!w) throw std::runtime_error("no derived window for " + std::string(name));
+  return *w;
 }
 
 /// Measures variant name in T at δ = sign·0.002, scanning the whole derived window (and

@@ -11,14 +11,17 @@
 // together are covered by its 0.05 u allowance.
 #include <algorithm>
 #include <limits>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <type_traits>
 
+#include "oracle/oracle.hpp"
 #include "variants/types.hpp"
 
-namespace memo_test {
+namespace dpcheck::properties {
 
-using dpcheck::variants::Mp;
+using variants::Mp;
 
 /// Per-operation error unit of T. For Mp the variants' cos, sin and sqrt come from Boost,
 /// which documents no error bound for cpp_bin_float: allow them 1024 ulp. This only
@@ -32,6 +35,7 @@ Mp op_unit() {
 /// k such that |fl(U·V) − fl(TOL12) − (U·V − TOL12)| <= k·u for an inner-product variant:
 /// the computed margin of the decision against the exact margin of the exact geometry.
 inline double cosine_budget(std::string_view variant) {
+  // variant is an Entry::role: mutants are judged by the budget of the code they copy.
   if (variant == "approx_dp") {
     // U = (1, δ, 0) exactly (products with 1 and 0). V1 = fl(c − fl(δs)), V2 tiny-weighted.
     //   c = fl(cos θ) < 1 ............................................. 0.5
@@ -69,7 +73,7 @@ inline double cosine_budget(std::string_view variant) {
     //   TOL12 rounded into T ............................................ 0.5
     return 5.75 + 0.05;
   }
-  return -1;  // not an inner-product variant of the memo
+  return -1;  // not an inner-product variant of the memo: no budget derived
 }
 
 /// k such that fl(|U×V|) and fl(sin_tol) are within relative k·u of the exact values, for
@@ -118,4 +122,19 @@ inline Window sine_window(const Mp& rho, const Mp& rel_rho, const Mp& stretch, c
                 asin(sin(rho * (1 + rel_rho)) / stretch * (1 + e_rel))};
 }
 
-}  // namespace memo_test
+/// Half a unit in the last place of a decimal in scientific notation ("d.ddde±xx"): the
+/// largest error of a correctly rounded decimal with that many digits.
+Mp half_unit_last_place(const std::string& sci);
+
+/// Relative uncertainty of a certified oracle decimal: one unit in its last certified digit.
+Mp oracle_rel(const oracle::Certified& c);
+
+/// The derived window for the λ boundary of a variant with role `role` in scalar T at
+/// delta (decimal), for the oracle answer a at that δ and TOL12, over interval_s seconds.
+/// Valid for |δ| ≤ 0.01 (the budgets above treat δ-weighted terms as tiny). Returns
+/// nullopt for a role without a derived budget.
+template <class T>
+std::optional<Window> window_for(std::string_view role, const std::string& delta_decimal,
+                                 const oracle::MemoAnswer& a, const std::string& interval_s);
+
+}  // namespace dpcheck::properties

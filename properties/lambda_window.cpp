@@ -1,0 +1,64 @@
+#include "properties/lambda_window.hpp"
+
+#include <boost/math/constants/constants.hpp>
+
+namespace dpcheck::properties {
+
+Mp half_unit_last_place(const std::string& sci) {
+  const auto e = sci.find_first_of("eE");
+  const auto point = sci.find('.');
+  const int exponent = e == std::string::npos ? 0 : std::stoi(sci.substr(e + 1));
+  const int after_point =
+      point == std::string::npos
+          ? 0
+          : static_cast<int>((e == std::string::npos ? sci.size() : e) - point - 1);
+  return Mp(5) * pow(Mp(10), Mp(exponent - after_point - 1));
+}
+
+Mp oracle_rel(const oracle::Certified& c) { return pow(Mp(10), Mp(1 - c.certified_digits)); }
+
+namespace {
+
+Mp deg_s_to_rad(const Mp& deg_s, const Mp& interval) {
+  return deg_s * interval * boost::math::constants::pi<Mp>() / 180;
+}
+
+}  // namespace
+
+template <class T>
+std::optional<Window> window_for(std::string_view role, const std::string& delta_decimal,
+                                 const oracle::MemoAnswer& a, const std::string& interval_s) {
+  const Mp interval(interval_s), d(delta_decimal), t(a.tol12.decimal);
+  const Mp u = op_unit<T>();
+  // The variants receive TOL12 as the oracle's decimal: correctly rounded to its digits.
+  const Mp text = half_unit_last_place(a.tol12.decimal);
+  const Mp rho = deg_s_to_rad(Mp(a.lambda_ideal_deg_s.decimal), interval);
+  if (role == "cross_product") {
+    const Mp stretch = 1 + d * d;
+    const Mp s = sin(rho) / stretch;
+    // sin_tol = sqrt((1 − t)(1 + t)) in Mp from the text: dsin/dt = −t/sin, and Mp's own
+    // rounding of t is amplified by the cancellation in 1 − t.
+    const Mp e_rel = Mp(sine_budget(static_cast<double>(abs(d) / s))) * u + text * t / (1 - t * t) +
+                     op_unit<Mp>() / (2 * (1 - t));
+    return sine_window(rho, oracle_rel(a.lambda_ideal_deg_s), stretch, e_rel);
+  }
+  const double k = cosine_budget(role);
+  if (k < 0) return std::nullopt;
+  const Mp e = Mp(k) * u + text;
+  if (role == "approx_dp")
+    return cosine_window(deg_s_to_rad(Mp(a.lambda_approx_deg_s.decimal), interval),
+                         oracle_rel(a.lambda_approx_deg_s), 1 + d * d, e);
+  return cosine_window(rho, oracle_rel(a.lambda_ideal_deg_s), Mp(1), e);
+}
+
+template std::optional<Window> window_for<float>(std::string_view, const std::string&,
+                                                 const oracle::MemoAnswer&, const std::string&);
+template std::optional<Window> window_for<double>(std::string_view, const std::string&,
+                                                  const oracle::MemoAnswer&, const std::string&);
+template std::optional<Window> window_for<long double>(std::string_view, const std::string&,
+                                                       const oracle::MemoAnswer&,
+                                                       const std::string&);
+template std::optional<Window> window_for<Mp>(std::string_view, const std::string&,
+                                              const oracle::MemoAnswer&, const std::string&);
+
+}  // namespace dpcheck::properties
