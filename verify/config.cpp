@@ -173,12 +173,15 @@ Config parse_config(std::string_view text, const std::string& file) {
       if (real(c.interval_s) <= 0)
         ck.fail(m.line, k, "'" + m.text + "' is out of range; accepted: > 0 s");
     } else if (k == "delta_rad" || k == "delta_max_rad") {
-      const std::string d = ck.decimal(m, k, "radians, |delta| < 0.5");
-      if (abs(real(d)) >= Real("0.5") || (k == "delta_max_rad" && real(d) <= 0))
-        ck.fail(m.line, k,
-                "'" + m.text + "' is out of range; accepted: " +
-                    (k == "delta_rad" ? "|delta| < 0.5 rad" : "0 < delta_max < 0.5 rad"));
-      (k == "delta_rad" ? c.delta_rad : c.delta_max_rad) = d;
+      // The rounding windows behind the derived tolerances treat δ-weighted terms as tiny
+      // (properties/lambda_window.hpp); that holds to |δ| = 0.01, five times the Shuttle
+      // IMUs' |δ| < 0.002.
+      const bool is_max = k == "delta_max_rad";
+      const char* accepted = is_max ? "0 < delta_max_rad <= 0.01 rad" : "|delta_rad| <= 0.01 rad";
+      const std::string d = ck.decimal(m, k, accepted);
+      if (abs(real(d)) > Real("0.01") || (is_max && real(d) <= 0))
+        ck.fail(m.line, k, "'" + m.text + "' is out of range; accepted: " + accepted);
+      (is_max ? c.delta_max_rad : c.delta_rad) = d;
     } else if (k == "delta_points")
       c.delta_points = static_cast<int>(ck.integer(m, k, 2, 401));
     else if (k == "cases")

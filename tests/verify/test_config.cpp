@@ -86,8 +86,9 @@ TEST(Config, ErrorsNameFileLineKeyAndWhatIsAccepted) {
             "simulation_pairs, baseline_rel_tolerance");
   EXPECT_EQ(error_of("{\"cases\": \"many\"}"),
             "cfg.json:1: cases: expected an integer from 1 to 10000000, got string");
-  EXPECT_EQ(error_of("{\"delta_rad\": 0.5}"),
-            "cfg.json:1: delta_rad: '0.5' is out of range; accepted: |delta| < 0.5 rad");
+  EXPECT_EQ(error_of("{\"delta_rad\": 0.0100000000000000000000001}"),
+            "cfg.json:1: delta_rad: '0.0100000000000000000000001' is out of range; accepted: "
+            "|delta_rad| <= 0.01 rad");
   EXPECT_EQ(
       error_of("{\n\"tol12_cases\": [\n{\"name\": \"x\", \"tol12\": 1}]}"),
       "cfg.json:3: tol12_cases[0].tol12: '1' is out of range; accepted: strictly between -1 and 1");
@@ -97,8 +98,7 @@ TEST(Config, ErrorsNameFileLineKeyAndWhatIsAccepted) {
             "cfg.json:1: interval_s: 'fast' is not a decimal number; accepted: seconds, > 0");
   EXPECT_NE(error_of("{\"cases\": 1,,}").find("cfg.json:1: (syntax)"), std::string::npos);
   EXPECT_NE(error_of("[]").find("expected an object"), std::string::npos);
-  // 0.49999999999999999999999 < 0.5 exactly: a double would have rounded it to 0.5.
-  EXPECT_EQ(error_of("{\"delta_rad\": 0.49999999999999999999999}"), "");
+  EXPECT_EQ(error_of("{\"delta_rad\": -0.01}"), "");
 }
 
 TEST(Config, CanonicalJsonIsStableAndHashable) {
