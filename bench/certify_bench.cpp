@@ -1,0 +1,188 @@
+#include "bench/certify_bench.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include "bench/los_inputs.hpp"
+#include "oracle/backends.hpp"
+#include "oracle/certify.hpp"
+#include "oracle/memo_equations.hpp"
+#include "oracle/oracle.hpp"
+#include "oracle/real_vec.hpp"
+
+namespace dpcheck::bench {
+namespace {
+
+namespace orc = dpcheck::oracle;
+namespace eq = dpcheck::oracle::eq;
+
+/// 154 decimal digits: Boost's smallest fixed MPFR size of at least 512 bits (513).
+using Fixed = orc::MpfrReal<154>;
+
+constexpr std::size_t kPairs = 32;
+constexpr int kDigits = 30;  ///< the oracle's default request
+constexpr const char* kTol12 = "0.999997378244306";
+constexpr const char* kDelta = "0.002";
+constexpr const char* kInterval = "3.2";
+constexpr const char* kLambdaIdeal = "0.041";
+
+orc::Exact dec(const char* s) { return *orc::Exact::parse_decimal(s); }
+
+template <class R>
+orc::RVec3<R> vec(const std::array<orc::Exact, 3>& v) {
+  return {v[0].to<R>(), v[1].to<R>(), v[2].to<R>()};
+}
+
+std::array<orc::Exact, 3> exact(const std::array<double, 3>& v) {
+  return {orc::Exact::from_double(v[0]), orc::Exact::from_double(v[1]),
+          orc::Exact::from_double(v[2])};
+}
+
+[[noreturn]] void fail(const std::string& what) {
+  std::fprintf(stderr, "dpcheck_bench: %s\n", what.c_str());
+  std::abort();
+}
+
+/// A certified decimal rounded to d significant digits differs from the true value by at
+/// most half a unit in its last digit (5e-d relative, d = 30) plus what its certification
+/// left open (< 1e-d); the 513-bit value is ~1e-150 off. Together that is below 1e-(d-1).
+void expect_same(const std::string& what, const orc::Certified& c, const Fixed& fixed) {
+  if (!c.certified) fail(what + ": not certified (" + c.note + ")");
+  const Fixed rel = fixed == 0 ? abs(Fixed(c.decimal)) : abs(Fixed(c.decimal) - fixed) / abs(fixed);
+  if (rel > Fixed("1e-" + std::to_string(kDigits - 1)))
+    fail(what + ": certified " + c.decimal + " differs from fixed 513-bit " +
+         fixed.str(kDigits, std::ios_base::scientific));
+}
+
+template <class F>
+void register_member(const std::string& name, std::int64_t items, F loop) {
+  auto* b = benchmark::RegisterBenchmark(name.c_str(), [items, loop](benchmark::State& s) {
+    for (auto _ : s) loop();
+    s.SetItemsProcessed(s.iterations() * items);
+  });
+  add_min_statistic(b);
+}
+
+Comparison pair_family(const std::vector<orc::PairQuery>& qs, bool whole_pair) {
+  const std::string group = whole_pair ? "BM_Certify/pair" : "BM_Certify/angle";
+  const auto queries = std::make_shared<const std::vector<orc::PairQuery>>(qs);
+  // The oracle's angle lambda (oracle.cpp), rebuilt on the public templates so that
+  // certify itself is timed without the rest of oracle::pair.
+  auto angle = [](const orc::PairQuery& q) {
+    return [&q](auto r) {
+      using R = decltype(r);
+      return orc::angle_between(vec<R>(q.u), vec<R>(q.v));
+    };
+  };
+  // oracle::pair's three quantities at one fixed precision: angle, rate, accept margin.
+  struct Fixed3 {
+    Fixed angle, rate, margin;
+  };
+  auto fixed3 = [](const orc::PairQuery& q) {
+    const Fixed a = orc::angle_between(vec<Fixed>(q.u), vec<Fixed>(q.v));
+    const auto t = eq::tol_from_tol12(q.tolerance.tol12->to<Fixed>());
+    return Fixed3{a, eq::rad_to_deg(a / q.interval_s.to<Fixed>()),
+                  eq::acos_from_complement(t.one_minus_t) - a};
+  };
+
+  for (std::size_t i = 0; i < qs.size(); ++i) {
+    const std::string id = group + " pair " + std::to_string(i);
+    const Fixed3 f = fixed3(qs[i]);
+    if (whole_pair) {
+      const orc::PairAnswer a = orc::pair(qs[i]);
+      expect_same(id + " angle", a.true_angle_rad, f.angle);
+      expect_same(id + " rate", a.true_rate_deg_s, f.rate);
+      if (a.accepted && *a.accepted != (f.margin > 0)) fail(id + ": verdicts differ");
+    } else {
+      expect_same(id, orc::certify(angle(qs[i]), kDigits), f.angle);
+    }
+  }
+
+  const auto items = static_cast<std::int64_t>(qs.size());
+  if (whole_pair) {
+    register_member(group + "/certified", items, [queries] {
+      for (const orc::PairQuery& q : *queries) {
+        orc::PairAnswer a = orc::pair(q);
+        benchmark::DoNotOptimize(a);
+      }
+    });
+    register_member(group + "/fixed512", items, [queries, fixed3] {
+      for (const orc::PairQuery& q : *queries) {
+        auto f = fixed3(q);
+        benchmark::DoNotOptimize(f);
+      }
+    });
+  } else {
+    register_member(group + "/certified", items, [queries, angle] {
+      for (const orc::PairQuery& q : *queries) {
+        orc::Certified c = orc::certify(angle(q), kDigits);
+        benchmark::DoNotOptimize(c);
+      }
+    });
+    register_member(group + "/fixed512", items, [queries] {
+      for (const orc::PairQuery& q : *queries) {
+        Fixed a = orc::angle_between(vec<Fixed>(q.u), vec<Fixed>(q.v));
+        benchmark::DoNotOptimize(a);
+      }
+    });
+  }
+  return Comparison{group, "fixed512", {"certified", "fixed512"}, double(items), {}};
+}
+
+/// The eleven quantities oracle::memo certifies (its stable and memo forms), at 513 bits.
+std::vector<Fixed> memo_fixed(const orc::MemoQuery& q) {
+  const Fixed d = q.delta_rad.to<Fixed>();
+  const Fixed iv = q.interval_s.to<Fixed>();
+  const auto t = eq::tol_from_lambda(q.tolerance.lambda_ideal_deg_s->to<Fixed>(), iv);
+  const Fixed ideal = eq::eq4(t, iv);
+  return {t.t,
+          eq::eq1(d),
+          eq::direction_error_sphere_max(d),
+          eq::eq3(d),
+          eq::rad_to_deg(ideal),
+          eq::rad_to_deg(eq::eq5(d, t, iv)),
+          eq::eq5(d, t, iv) / ideal - Fixed(1),
+          eq::eq1_memo(d),
+          eq::eq3_memo(d),
+          eq::rad_to_deg(eq::eq4_memo(t, iv)),
+          eq::rad_to_deg(eq::eq5_memo(d, t, iv))};
+}
+
+Comparison memo_family() {
+  const std::string group = "BM_Certify/memo";
+  const orc::MemoQuery q{dec(kDelta), orc::Tolerance{std::nullopt, dec(kLambdaIdeal)},
+                         dec(kInterval), kDigits};
+  const orc::MemoAnswer a = orc::memo(q);
+  const std::vector<Fixed> f = memo_fixed(q);
+  expect_same(group + " tol12", a.tol12, f[0]);
+  expect_same(group + " eq1", a.eps_direction_max_rad, f[1]);
+  expect_same(group + " eq3", a.eps_los_max_rad, f[3]);
+  expect_same(group + " eq5", a.lambda_approx_deg_s, f[5]);
+  expect_same(group + " degradation", a.degradation, f[6]);
+  register_member(group + "/certified", 1, [q] {
+    orc::MemoAnswer r = orc::memo(q);
+    benchmark::DoNotOptimize(r);
+  });
+  register_member(group + "/fixed512", 1, [q] {
+    std::vector<Fixed> r = memo_fixed(q);
+    benchmark::DoNotOptimize(r);
+  });
+  return Comparison{group, "fixed512", {"certified", "fixed512"}, 1.0, {}};
+}
+
+}  // namespace
+
+std::vector<Comparison> register_certify_benchmarks(std::uint64_t seed) {
+  const std::vector<PairD> pairs = make_pairs(seed + 2, kPairs, 2 * 2.2898e-3);
+  std::vector<orc::PairQuery> qs;
+  for (const PairD& p : pairs)
+    qs.push_back(orc::PairQuery{dec(kDelta), orc::Tolerance{dec(kTol12), std::nullopt},
+                                dec(kInterval), exact(p.u), exact(p.v), kDigits});
+  return {pair_family(qs, false), pair_family(qs, true), memo_family()};
+}
+
+}  // namespace dpcheck::bench
