@@ -9,12 +9,13 @@ namespace {
 std::string rich(const doc::Rich& r) {
   std::string out;
   for (const auto& s : r) {
+    const bool at_line_start = out.empty();  // later spans continue the line
     switch (s.kind) {
       case doc::Span::Kind::text:
-        out += md_escape(s.text);
+        out += md_escape(s.text, at_line_start);
         break;
       case doc::Span::Kind::strong:
-        out += s.text.empty() ? "" : "**" + md_escape(s.text) + "**";
+        out += s.text.empty() ? "" : "**" + md_escape(s.text, false) + "**";
         break;
       case doc::Span::Kind::code:
         out += md_code_span(s.text, false);
@@ -39,7 +40,9 @@ std::string row(const std::vector<std::string>& cells) {
 
 struct Render {
   std::string& out;
-  void operator()(const doc::Heading& h) const { out += "### " + md_escape(h.text) + "\n\n"; }
+  void operator()(const doc::Heading& h) const {
+    out += "### " + md_escape(h.text, false) + "\n\n";
+  }
   void operator()(const doc::Paragraph& p) const { out += rich(p.text) + "\n\n"; }
   void operator()(const doc::List& l) const {
     for (const auto& i : l.items) out += "- " + rich(i) + "\n";
@@ -59,25 +62,25 @@ struct Render {
   void operator()(const doc::Code& c) const { out += md_code_block(c.text) + "\n"; }
   void operator()(const doc::FigureBlock& f) const {
     // The path is built from a validated id ([a-z0-9-]), so it needs no escaping.
-    out += "![Figure " + std::to_string(f.number) + ": " + md_escape(f.title) + "](" + f.file +
-           ")\n\n";
-    out += "**Figure " + std::to_string(f.number) + ".** " + md_escape(f.title) +
-           (f.caption.empty() ? "" : ". " + md_escape(f.caption)) + "\n\n";
+    out += "![Figure " + std::to_string(f.number) + ": " + md_escape(f.title, false) + "](" +
+           f.file + ")\n\n";
+    out += "**Figure " + std::to_string(f.number) + ".** " + md_escape(f.title, false) +
+           (f.caption.empty() ? "" : ". " + md_escape(f.caption, false)) + "\n\n";
   }
 };
 
 }  // namespace
 
 std::string render_markdown(const doc::Document& d) {
-  std::string out = "# " + md_escape(d.title) + "\n\n" + rich(d.subtitle) + "\n\n";
+  std::string out = "# " + md_escape(d.title, false) + "\n\n" + rich(d.subtitle) + "\n\n";
   out += "**Contents:** ";
   for (std::size_t i = 0; i < d.sections.size(); ++i) {
     const auto& s = d.sections[i];
-    out += (i ? " · " : "") + std::string("[") + md_escape(s.title) + "](#" + s.anchor + ")";
+    out += (i ? " · " : "") + std::string("[") + md_escape(s.title, false) + "](#" + s.anchor + ")";
   }
   out += "\n\n";
   for (const auto& s : d.sections) {
-    out += "## " + md_escape(s.title) + "\n\n";
+    out += "## " + md_escape(s.title, false) + "\n\n";
     for (const auto& b : s.blocks) std::visit(Render{out}, b);
   }
   while (out.size() > 1 && out[out.size() - 2] == '\n') out.pop_back();  // one final newline

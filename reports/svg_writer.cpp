@@ -85,7 +85,7 @@ std::string tick_text(const Tick& t, double x, double y, const char* anchor) {
 
 std::string draw_axes(const Axis& xa, const Axis& ya) {
   const double bottom = kTop + kPlotHeight, right = kLeft + kPlotWidth;
-  std::string grid, ticks;
+  std::string grid, ticks, labels;  // labels apart: text under a stroke would smear
   for (const auto& t : xa.major) {
     const double x = to_x(xa, t.value);
     grid +=
@@ -94,7 +94,7 @@ std::string draw_axes(const Axis& xa, const Axis& ya) {
     ticks += fmt::format(R"(<line x1="{0}" y1="{1}" x2="{0}" y2="{2}"/>)", px(x), px(bottom),
                          px(bottom + 6)) +
              "\n";
-    ticks += tick_text(t, x, bottom + 20, "middle");
+    labels += tick_text(t, x, bottom + 20, "middle");
   }
   for (const auto& t : ya.major) {
     const double y = to_y(ya, t.value);
@@ -104,7 +104,7 @@ std::string draw_axes(const Axis& xa, const Axis& ya) {
     ticks += fmt::format(R"(<line x1="{1}" y1="{0}" x2="{2}" y2="{0}"/>)", px(y), px(kLeft - 6),
                          px(kLeft)) +
              "\n";
-    ticks += tick_text(t, kLeft - 9, y + 4, "end");
+    labels += tick_text(t, kLeft - 9, y + 4, "end");
   }
   for (double v : xa.minor) {
     ticks += fmt::format(R"(<line x1="{0}" y1="{1}" x2="{0}" y2="{2}"/>)", px(to_x(xa, v)),
@@ -120,7 +120,8 @@ std::string draw_axes(const Axis& xa, const Axis& ya) {
          fmt::format(
              R"(<rect class="frame" x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#333333"/>)",
              px(kLeft), px(kTop), px(kPlotWidth), px(kPlotHeight)) +
-         "\n<g class=\"ticks\" stroke=\"#333333\">\n" + ticks + "</g>\n";
+         "\n<g class=\"ticks\" stroke=\"#333333\">\n" + ticks + "</g>\n" +
+         "<g class=\"tick-labels\" fill=\"#1b1f24\">\n" + labels + "</g>\n";
 }
 
 std::string draw_series(const Series& s, std::size_t index, const Axis& xa, const Axis& ya) {

@@ -51,23 +51,35 @@ std::size_t longest_backtick_run(std::string_view s) {
   return best;
 }
 
-// Escapes a line's first character when it would start a block construct.
+// Escapes a line's first character when it would start a block construct: an ATX heading
+// or list marker followed by a space, a setext underline, a quote, an ordered-list number.
 void escape_line_start(std::string_view line, std::string& out) {
-  const auto first = line.find_first_not_of(' ');
+  const auto first = line.find_first_not_of(" \t");
   if (first == std::string_view::npos) return;
-  line.remove_prefix(first);  // leading spaces could make an indented code block
+  line.remove_prefix(first);  // leading blanks could make an indented code block
+  const auto opens_block = [&](std::size_t marker_end) {
+    return marker_end >= line.size() || line[marker_end] == ' ' || line[marker_end] == '\t';
+  };
   std::size_t digits = 0;
   while (digits < line.size() && line[digits] >= '0' && line[digits] <= '9') ++digits;
-  if (digits > 0 && digits < line.size() && (line[digits] == '.' || line[digits] == ')')) {
+  if (digits > 0 && digits < line.size() && (line[digits] == '.' || line[digits] == ')') &&
+      opens_block(digits + 1)) {
     out.append(line.substr(0, digits)).append("\\").append(line.substr(digits));
     return;
   }
-  static constexpr std::string_view kBlockStarts = "#+-=>";
-  if (kBlockStarts.find(line[0]) != std::string_view::npos) out += '\\';
+  static constexpr std::string_view kMarkers = "+-=";
+  const char c = line[0];
+  const bool underline = line.find_first_not_of(std::string{c, ' '}) == std::string_view::npos;
+  // '#' always: "###### x" is a heading however many hashes precede the space.
+  if (c == '#' || (kMarkers.find(c) != std::string_view::npos && (opens_block(1) || underline))) {
+    out += '\\';
+  }
   out.append(line);
 }
 
-std::string md_inline(std::string_view s, std::string_view line_break) {
+// `at_line_start`: whether the text's first line begins a Markdown line (a paragraph or a
+// list item) rather than following other text on it. Table cells never do.
+std::string md_inline(std::string_view s, std::string_view line_break, bool at_line_start) {
   static constexpr std::string_view kSpecial = "\\`*_{}[]<>|~&$";
   std::string escaped;
   for (char c : sanitize_text(s)) {
@@ -77,9 +89,14 @@ std::string md_inline(std::string_view s, std::string_view line_break) {
   }
   std::string out;
   std::size_t start = 0;
-  while (true) {
+  for (bool first = true;; first = false) {
     const auto end = escaped.find('\n', start);
-    escape_line_start(std::string_view(escaped).substr(start, end - start), out);
+    const auto line = std::string_view(escaped).substr(start, end - start);
+    if (first && !at_line_start) {
+      out.append(line);
+    } else {
+      escape_line_start(line, out);
+    }
     if (end == std::string::npos) break;
     out += line_break;
     start = end + 1;
@@ -156,9 +173,21 @@ std::string xml_attr(std::string_view s) {
   return out;
 }
 
-std::string md_escape(std::string_view s) { return md_inline(s, "\\\n"); }
+std::string md_escape(std::string_view s, bool at_line_start) {
+  return md_inline(s, "\\\n", at_line_start);
+}
 
-std::string md_cell(std::string_view s) { return md_inline(s, "<br>"); }
+std::string md_cell(std::string_view s) {
+  std::string out;
+  for (char c : md_inline(s, "\n", false)) {
+    if (c == '\n') {
+      out += "<br>";  // a newline would end the table row
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
 
 std::string md_code_span(std::string_view s, bool in_table) {
   std::string body;

@@ -22,11 +22,13 @@ std::string xml_attr(std::string_view s);
 
 /// Inline Markdown text (GitHub-flavoured): every character that could start emphasis, a
 /// link, raw HTML, an entity, math or a table cell boundary is backslash-escaped, and a line
-/// that would otherwise start a heading, list, quote or code block is neutralised. Line
-/// breaks become hard breaks.
-std::string md_escape(std::string_view s);
+/// that would otherwise start a heading, list, quote or code block is neutralised (the first
+/// line only when `at_line_start`: text following other text on its line cannot open a
+/// block, and keeps its leading spaces). Line breaks become hard breaks.
+std::string md_escape(std::string_view s, bool at_line_start = true);
 
-/// A Markdown table cell: md_escape, with line breaks as <br> (a newline ends a table row).
+/// A Markdown table cell: escaped as md_escape, with line breaks as <br> (a newline would
+/// end the table row); a cell cannot open a block, so line starts are left alone.
 std::string md_cell(std::string_view s);
 
 /// An inline code span whose fence is longer than any backtick run inside it. `in_table`

@@ -1,0 +1,16 @@
+# Report writers: golden files, escaping, determinism, the JUnit schema, the atomic report
+# directory. Golden files: tests/reports/golden/ (regenerate: DPCHECK_UPDATE_GOLDEN=1).
+add_library(dpcheck_reports_testing STATIC fixture_record.cpp golden.cpp xml_check.cpp)
+target_link_libraries(dpcheck_reports_testing PUBLIC dpcheck::options dpcheck::reports GTest::gtest)
+target_compile_definitions(dpcheck_reports_testing
+  PRIVATE DPCHECK_REPORTS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+
+dpcheck_add_test(test_reports
+  SOURCES test_svg_writer.cpp test_json_writer.cpp test_markdown_writer.cpp
+          test_html_writer.cpp test_junit_writer.cpp test_report_dir.cpp
+  LIBS dpcheck_reports_testing LABELS reports)
+
+# A browser start takes seconds: its own executable and label, so it can be run or skipped
+# on its own (ctest -L browser / -LE browser).
+dpcheck_add_test(test_reports_browser SOURCES test_html_chromium.cpp
+  LIBS dpcheck_reports_testing LABELS reports browser)

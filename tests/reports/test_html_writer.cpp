@@ -1,0 +1,74 @@
+// report.html: golden output, self-containment, escaping, print styles, inline figures.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "fixture_record.hpp"
+#include "golden.hpp"
+#include "reports/html_writer.hpp"
+#include "reports/svg_writer.hpp"
+
+namespace dpcheck::reports {
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](char c) {
+    return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
+  });
+  return s;
+}
+
+std::size_t count(const std::string& s, const std::string& what) {
+  std::size_t n = 0;
+  for (auto p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+
+TEST(Html, Golden) { EXPECT_GOLDEN("report.html", to_html(testing::fixture_record())); }
+
+TEST(Html, Deterministic) {
+  const auto r = testing::fixture_record();
+  EXPECT_EQ(to_html(r), to_html(r));
+}
+
+TEST(Html, NoScriptAndEveryRecordStringEscaped) {
+  const std::string html = to_html(testing::fixture_record());
+  EXPECT_EQ(lower(html).find("<script"), std::string::npos);
+  EXPECT_GE(
+      count(html, "&lt;script&gt;alert(1)&lt;/script&gt; | a &amp; b &quot;q&quot; &#39;a&#39;"),
+      10u);
+  // Event-handler attributes would run script without a <script> element.
+  for (const char* attr : {" onload=", " onerror=", " onclick=", "javascript:"}) {
+    EXPECT_EQ(lower(html).find(attr), std::string::npos) << attr;
+  }
+}
+
+TEST(Html, SelfContained) {
+  const std::string html = lower(to_html(testing::fixture_record()));
+  for (const char* external : {"<link", " src=", "url(", "@import", "<img", "<iframe", "<object"}) {
+    EXPECT_EQ(html.find(external), std::string::npos) << external;
+  }
+  // The only URL is the SVG namespace name, which is never fetched.
+  EXPECT_EQ(count(html, "://"), count(html, "xmlns=\"http://www.w3.org/2000/svg\""));
+  EXPECT_NE(html.find("content-security-policy"), std::string::npos);
+}
+
+TEST(Html, FiguresInlinedVerbatimAndSectionsPresent) {
+  const auto r = testing::fixture_record();
+  const std::string html = to_html(r);
+  for (const auto& f : r.figures) EXPECT_NE(html.find(to_svg(f)), std::string::npos) << f.id;
+  EXPECT_EQ(count(html, "<section id="), 10u);
+  EXPECT_GE(count(html, "<table>"), 10u);
+  EXPECT_NE(html.find("<figcaption><strong>Figure 2.</strong>"), std::string::npos);
+}
+
+TEST(Html, ReadablePrinted) {
+  const std::string html = to_html(testing::fixture_record());
+  EXPECT_NE(html.find("@media print"), std::string::npos);
+  EXPECT_NE(html.find("break-before: page"), std::string::npos);
+  EXPECT_NE(html.find("table-layout: fixed"), std::string::npos);
+  EXPECT_NE(html.find("max-width: 100%"), std::string::npos);  // figures shrink to the page
+}
+
+}  // namespace
+}  // namespace dpcheck::reports
