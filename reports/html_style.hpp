@@ -17,7 +17,8 @@ a { color: #0969da; }
 .table-wrap { overflow-x: auto; }
 table { border-collapse: collapse; width: 100%; font-size: 0.84rem; margin: 0.5rem 0 1rem; }
 th, td { border: 1px solid #d0d7de; padding: 0.28rem 0.45rem; text-align: left;
-  vertical-align: top; overflow-wrap: anywhere; }
+  vertical-align: top; overflow-wrap: break-word; }
+td.pass, td.fail, td.finding { white-space: nowrap; }
 th { background: #f3f5f7; }
 tbody tr:nth-child(even) { background: #fafbfc; }
 .pass { background: #dafbe1; color: #116329; font-weight: bold; }
@@ -37,7 +38,9 @@ figcaption { font-size: 0.9rem; margin-top: 0.4rem; max-width: 720px; }
   nav { display: none; }
   section + section { break-before: page; }  /* the summary stays with the title */
   .table-wrap { overflow: visible; }
-  table { table-layout: fixed; font-size: 7.5pt; }
+  /* Paper cannot scroll: any word may break, so no table is wider than the page. */
+  table { font-size: 7.5pt; }
+  th, td, td.pass, td.fail, td.finding, td.muted { overflow-wrap: anywhere; white-space: normal; }
   thead { display: table-header-group; }
   tr, figure, pre { break-inside: avoid; }
   h2, h3 { break-after: avoid; }

@@ -161,12 +161,16 @@ doc::Section traceability(const RunRecord& r) {
   table_or(s, req, "No requirements were evaluated.");
 
   s.blocks.push_back(doc::Heading{"Matrix"});
-  doc::Table m{{"Requirement", "Variant", "Check", "Expected", "Measured", "Margin", "Tolerance",
+  // The tolerance shares the Expected cell: it is part of the criterion, and a ninth column
+  // would not fit a printed page.
+  doc::Table m{{"Requirement", "Variant", "Check", "Expected (tolerance)", "Measured", "Margin",
                 "Verdict", "Gates"},
                {}};
   for (const auto& q : r.requirements) {
-    m.rows.push_back({cell(q.requirement_id), code_cell(q.variant), cell(q.check), cell(q.expected),
-                      cell(q.measured), cell(q.margin), cell(q.tolerance), verdict_cell(q.verdict),
+    const std::string expected =
+        q.expected + (q.tolerance.empty() ? "" : "\ntolerance: " + q.tolerance);
+    m.rows.push_back({cell(q.requirement_id), code_cell(q.variant), cell(q.check), cell(expected),
+                      cell(q.measured), cell(q.margin), verdict_cell(q.verdict),
                       cell(q.gating ? "yes" : "no")});
   }
   table_or(s, m, "No requirement was evaluated.");

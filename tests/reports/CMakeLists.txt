@@ -10,7 +10,8 @@ dpcheck_add_test(test_reports
           test_html_writer.cpp test_junit_writer.cpp test_report_dir.cpp
   LIBS dpcheck_reports_testing LABELS reports)
 
-# A browser start takes seconds: its own executable and label, so it can be run or skipped
-# on its own (ctest -L browser / -LE browser).
+# A browser start takes seconds: its own executable, so it can be run or skipped on its own
+# (ctest -R Chromium / -E Chromium). One label only: dpcheck_add_test passes LABELS through
+# PROPERTIES unquoted, where a second label would be read as a property name.
 dpcheck_add_test(test_reports_browser SOURCES test_html_chromium.cpp
-  LIBS dpcheck_reports_testing LABELS reports browser)
+  LIBS dpcheck_reports_testing LABELS reports)

@@ -66,7 +66,7 @@ TEST(Html, ReadablePrinted) {
   const std::string html = to_html(testing::fixture_record());
   EXPECT_NE(html.find("@media print"), std::string::npos);
   EXPECT_NE(html.find("break-before: page"), std::string::npos);
-  EXPECT_NE(html.find("table-layout: fixed"), std::string::npos);
+  EXPECT_NE(html.find("overflow-wrap: anywhere", html.find("@media print")), std::string::npos);
   EXPECT_NE(html.find("max-width: 100%"), std::string::npos);  // figures shrink to the page
 }
 
