@@ -292,7 +292,8 @@ RunRecord fixture_record() {
   r.gates = {{"self-check: memo reproduced", true, "R-MEMO-3, R-MEMO-5 pass"},
              {"self-check: oracle certified", true, "all 5 values certified to ≥ 20 digits"},
              {"self-check: every mutant caught", true, "3 of 3 mutants caught"},
-             {"candidate: exact_dp", true, "every requirement met"},
+             {"candidate: exact_dp", true,
+              "R-LOS-SENS-1, R-COS-1, R-CFG-1 met (R-REGRESS-1 decides the baseline gate)"},
              {"baseline", false, "R-REGRESS-1: accuracy.exact_dp.f32.max_err_ulps regressed"}};
   r.passed = false;
   r.requirements = requirements();
