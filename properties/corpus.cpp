@@ -1,0 +1,110 @@
+#include "properties/corpus.hpp"
+
+#include <algorithm>
+
+#include "properties/driver.hpp"
+
+namespace dpcheck::properties {
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
+  return s;
+}
+
+/// The next space-separated word of s, advancing s past it.
+std::string_view word(std::string_view& s) {
+  s = trim(s);
+  const auto end = std::min(s.find(' '), s.size());
+  const std::string_view w = s.substr(0, end);
+  s.remove_prefix(end);
+  return w;
+}
+
+}  // namespace
+
+std::optional<CorpusLine> parse_corpus_line(std::string_view line, std::string* error) {
+  if (error) error->clear();
+  CorpusLine c;
+  const auto hash = line.find('#');
+  if (hash != std::string_view::npos) {
+    c.comment = std::string(trim(line.substr(hash + 1)));
+    line = line.substr(0, hash);
+  }
+  line = trim(line);
+  if (line.empty()) return std::nullopt;
+  auto fail = [&](std::string m) -> std::optional<CorpusLine> {
+    if (error) *error = std::move(m);
+    return std::nullopt;
+  };
+  c.property_id = std::string(word(line));
+  c.variant = std::string(word(line));
+  const std::string_view scalar = word(line);
+  if (c.variant.empty() || scalar.empty())
+    return fail("expected '<property-id> <variant> <scalar> delta=... tol12=... u=... v=...'");
+  const auto s = parse_scalar(scalar);
+  if (!s)
+    return fail("unknown scalar '" + std::string(scalar) +
+                "'; accepted: float, double, long-double, mp50");
+  c.scalar = *s;
+  const auto input = parse_fields(trim(line));
+  if (!input)
+    return fail("malformed fields '" + std::string(trim(line)) +
+                "'; expected delta=<x> tol12=<x> u=<x>,<x>,<x> v=<x>,<x>,<x> (hex floats)");
+  c.input = *input;
+  return c;
+}
+
+std::vector<CorpusLine> parse_corpus(std::string_view text, std::vector<std::string>* errors) {
+  std::vector<CorpusLine> out;
+  int n = 0;
+  while (!text.empty()) {
+    const auto end = std::min(text.find('\n'), text.size());
+    const std::string_view line = text.substr(0, end);
+    text.remove_prefix(std::min(end + 1, text.size()));
+    ++n;
+    std::string error;
+    auto c = parse_corpus_line(line, &error);
+    if (c) {
+      c->line_number = n;
+      out.push_back(std::move(*c));
+    } else if (!error.empty() && errors) {
+      errors->push_back("line " + std::to_string(n) + ": " + error);
+    }
+  }
+  return out;
+}
+
+std::optional<Verdict> replay(const CorpusLine& c, const variants::Registry& reg,
+                              std::string* error) {
+  auto fail = [&](std::string m) -> std::optional<Verdict> {
+    if (error) *error = std::move(m);
+    return std::nullopt;
+  };
+  const PropertyDef* def = find_property(c.property_id);
+  if (!def) return fail("unknown property '" + c.property_id + "'");
+  const variants::Entry* e = reg.find(c.variant);
+  if (!e) return fail("unknown variant '" + c.variant + "'; accepted: " + reg.names());
+  if (std::find(def->scalars.begin(), def->scalars.end(), c.scalar) == def->scalars.end())
+    return fail(c.property_id + " does not run in " + std::string(name(c.scalar)));
+  if (def->applies && !def->applies(*e))
+    return fail(c.property_id + " does not apply to " + c.variant);
+  return check_case(*def, *e, c.scalar, c.input);
+}
+
+std::optional<Verdict> replay_line(std::string_view line, const variants::Registry& reg,
+                                   std::string* error) {
+  std::string parse_error;
+  const auto c = parse_corpus_line(line, &parse_error);
+  if (!c) {
+    if (error) *error = parse_error.empty() ? "empty corpus line" : parse_error;
+    return std::nullopt;
+  }
+  return replay(*c, reg, error);
+}
+
+}  // namespace dpcheck::properties

@@ -1,0 +1,43 @@
+#pragma once
+// The regression corpus: shrunk counterexamples kept as text and replayed as ordinary
+// tests. One case a line:
+//   <property-id> <variant> <scalar> delta=<hex> tol12=<hex> u=<hex>,<hex>,<hex> v=...  # comment
+// which is Counterexample::corpus_line plus an optional comment. Blank lines and lines
+// starting with # are ignored.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "properties/property.hpp"
+#include "variants/registry.hpp"
+
+namespace dpcheck::properties {
+
+struct CorpusLine {
+  std::string property_id;
+  std::string variant;
+  Scalar scalar = Scalar::f64;
+  PassCase input;
+  std::string comment;  ///< text after '#', trimmed
+  int line_number = 0;  ///< 1-based, when read from a file
+};
+
+/// Parses one record. nullopt with *error set when malformed; nullopt with *error empty for
+/// a blank or comment-only line.
+std::optional<CorpusLine> parse_corpus_line(std::string_view line, std::string* error);
+
+/// Every record of a corpus text; malformed lines are reported in *errors (one per line,
+/// "line N: ...").
+std::vector<CorpusLine> parse_corpus(std::string_view text, std::vector<std::string>* errors);
+
+/// Re-checks one record against the named property and variant (looked up in reg).
+/// nullopt with *error set when the line is malformed or names an unknown property,
+/// variant or scalar, or a scalar or variant the property does not apply to.
+std::optional<Verdict> replay_line(std::string_view line, const variants::Registry& reg,
+                                   std::string* error);
+/// The same for a parsed record.
+std::optional<Verdict> replay(const CorpusLine& c, const variants::Registry& reg,
+                              std::string* error);
+
+}  // namespace dpcheck::properties

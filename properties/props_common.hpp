@@ -1,0 +1,81 @@
+#pragma once
+// Shared pieces of the property themes (props_*.cpp).
+//
+// Applicability rule. Properties key on Entry::role, never on the name: a test-only mutant
+// carries the role of the production variant it impersonates and is judged exactly like
+// it. The four roles of the memo are approx_dp, exact_dp, unitized_endpoints and
+// cross_product. A role outside these is a user-added variant whose formulas dpcheck does
+// not know: it gets the generic properties only (P-NORM-UNIT on its alignment vectors,
+// P-COS-LE-1 if its LOS test is a cosine, P-DIR-SPHERE, P-DECIDE-ORACLE, P-DEGRADATION),
+// judged against the memo's goal for a fixed variant with the widest allowance any of the
+// memo's fixes of its LOS kind needs.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "properties/budgets.hpp"
+#include "properties/property.hpp"
+#include "properties/truth.hpp"
+
+namespace dpcheck::properties::detail {
+
+namespace role {
+inline constexpr std::string_view approx_dp = "approx_dp";
+inline constexpr std::string_view exact_dp = "exact_dp";
+inline constexpr std::string_view unitized = "unitized_endpoints";
+inline constexpr std::string_view cross = "cross_product";
+}  // namespace role
+
+inline bool known_role(std::string_view r) {
+  return r == role::approx_dp || r == role::exact_dp || r == role::unitized || r == role::cross;
+}
+/// Roles whose DP matrix is the small-angle form (all but exact_dp).
+inline bool small_angle_role(std::string_view r) {
+  return r == role::approx_dp || r == role::unitized || r == role::cross;
+}
+/// Roles whose LOS test takes the rotated end points un-unitized through the small-angle form.
+inline bool raw_small_angle_role(std::string_view r) {
+  return r == role::approx_dp || r == role::cross;
+}
+
+inline const std::vector<Scalar> kEveryScalar{Scalar::f32, Scalar::f64, Scalar::f80, Scalar::mp};
+
+using truth::Hi;
+using truth::HiVec;
+
+/// Bound on a certified truth's own error: rungs 1 and 2 agree to kAgreement on each
+/// quantity, and a comparison combines at most a few of them.
+inline Hi truth_error() { return Hi(truth::kAgreement) * 4; }
+
+template <class T>
+variants::Vec3<T> vec(const std::array<double, 3>& a) {
+  return variants::Vec3<T>(static_cast<T>(a[0]), static_cast<T>(a[1]), static_cast<T>(a[2]));
+}
+
+inline std::string s(const Hi& x) { return truth::str(x, 10); }
+
+inline Hi clamp1(const Hi& x) {
+  if (x > 1) return Hi(1);
+  if (x < -1) return Hi(-1);
+  return x;
+}
+
+/// Wraps a check templated on the scalar into the driver's runtime-scalar form.
+template <class F>
+auto by_scalar(F f) {
+  return [f](const variants::Entry& e, Scalar sc, const PassCase& c) {
+    return dispatch(sc, [&](auto t) { return f(t, e, c); });
+  };
+}
+
+// One function per theme appends its properties to the catalogue.
+void add_norm_properties(std::vector<PropertyDef>& out);
+void add_anomaly_properties(std::vector<PropertyDef>& out);
+void add_direction_properties(std::vector<PropertyDef>& out);
+void add_identity_properties(std::vector<PropertyDef>& out);
+void add_los_error_properties(std::vector<PropertyDef>& out);
+void add_alignment_properties(std::vector<PropertyDef>& out);
+void add_decision_properties(std::vector<PropertyDef>& out);
+void add_degradation_properties(std::vector<PropertyDef>& out);
+
+}  // namespace dpcheck::properties::detail
