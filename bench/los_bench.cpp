@@ -11,7 +11,6 @@
 
 #include "bench/los_inputs.hpp"
 #include "bench/los_plain.hpp"
-#include "bench/what_if.hpp"
 #include "variants/all.hpp"
 #include "variants/thresholds.hpp"
 
@@ -163,25 +162,8 @@ void register_member(const std::string& name, std::int64_t items, F loop) {
   add_min_statistic(b);
 }
 
-/// The what-if W (what_if.hpp) must compute what variant V computes, bit for bit.
-template <class V, class W, class K, class T>
-void check_what_if(const LosCase<T>& c) {
-  const Inputs<T>& in = *c.in;
-  for (std::size_t i = 0; i < in.u.size(); ++i) {
-    const vs::Vec3<T> u = V::template endpoint<T>(c.m, in.u[i]);
-    const vs::Vec3<T> v = V::template endpoint<T>(c.m, in.v[i]);
-    if (std::bit_cast<std::array<unsigned char, sizeof(T)>>(V::template los_value<T>(u, v)) !=
-        std::bit_cast<std::array<unsigned char, sizeof(T)>>(W::template los_value<T>(u, v)))
-      fail(std::string(W::name) + " pair " + std::to_string(i) + " differs from " +
-           std::string(V::name));
-  }
-  if (count_eigen<W, T>(c) != count_plain<K, T>(c))
-    fail(std::string(W::name) + ": accepted count differs from the plain loop");
-}
-
-/// Registers eigen, registry and plain for variant V in T, and for W != void the what-if
-/// W as a fourth member, what_if_scalar_norm.
-template <class V, class K, class T, class W = void>
+/// Registers eigen, registry and plain for variant V in T.
+template <class V, class K, class T>
 Comparison register_group(std::shared_ptr<const Inputs<T>> in) {
   const vs::Entry* entry = vs::registry().find(V::name);
   if (entry == nullptr) fail(std::string(V::name) + " is not in the variant registry");
@@ -197,21 +179,15 @@ Comparison register_group(std::shared_ptr<const Inputs<T>> in) {
   // The target is for the variant structs themselves; the registry's function
   // pointers are timed to show what the indirection costs, with no target.
   Comparison cmp{group, "plain", {"eigen", "registry", "plain"}, double(items), {{"eigen", 1.1}}};
-  if constexpr (!std::is_void_v<W>) {
-    check_what_if<V, W, K, T>(*c);
-    const std::string member = "what_if_scalar_norm";
-    register_member(group + "/" + member, items, [c] { return count_eigen<W, T>(*c); });
-    cmp.members.insert(cmp.members.end() - 1, member);
-  }
   return cmp;
 }
 
-template <class V, class K, class W = void>
+template <class V, class K>
 void register_variant(const std::shared_ptr<const Inputs<float>>& f,
                       const std::shared_ptr<const Inputs<double>>& d,
                       std::vector<Comparison>& out) {
-  out.push_back(register_group<V, K, float, W>(f));
-  out.push_back(register_group<V, K, double, W>(d));
+  out.push_back(register_group<V, K, float>(f));
+  out.push_back(register_group<V, K, double>(d));
 }
 
 }  // namespace
@@ -227,7 +203,7 @@ std::vector<Comparison> register_los_benchmarks(std::uint64_t seed) {
   register_variant<vs::ApproxDp, plain::RawInner>(f, d, out);
   register_variant<vs::ExactDp, plain::RawInner>(f, d, out);
   register_variant<vs::UnitizedEndpointsDp, plain::UnitizedInner>(f, d, out);
-  register_variant<vs::CrossProduct, plain::RawCross, what_if::CrossProductScalarNorm>(f, d, out);
+  register_variant<vs::CrossProduct, plain::RawCross>(f, d, out);
   return out;
 }
 

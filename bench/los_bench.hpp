@@ -7,7 +7,7 @@
 namespace dpcheck::bench {
 
 /// Registers BM_LOS/<variant>/<scalar>/{eigen,registry,plain} for every variant in float
-/// and double (plus cross_product's what_if_scalar_norm, see what_if.hpp), after checking
+/// and double, after checking
 /// that all paths give bit-identical LOS values and the same accepted count on the batch
 /// (aborts with a message otherwise).
 std::vector<Comparison> register_los_benchmarks(std::uint64_t seed);

@@ -98,14 +98,16 @@ struct RawCross {
   template <class T>
   static T los(const Mat<T>& m, const Vec<T>& u, const Vec<T>& v) {
     const Vec<T> c = cross(mul(m, u), mul(m, v));
-    return std::sqrt(dot(c, c));
+    // The variant sums |U×V|² as scalars, left to right, in every type.
+    return std::sqrt(sum_left(c[0] * c[0], c[1] * c[1], c[2] * c[2]));
   }
   template <class T>
   static bool accepts(const Mat<T>& m, const Vec<T>& u, const Vec<T>& v, T /*tol12*/, T sin_tol) {
     const Vec<T> ru = mul(m, u);
     const Vec<T> rv = mul(m, v);
     const Vec<T> c = cross(ru, rv);
-    return std::sqrt(dot(c, c)) < sin_tol && dot(ru, rv) > T(0);
+    return std::sqrt(sum_left(c[0] * c[0], c[1] * c[1], c[2] * c[2])) < sin_tol &&
+           dot(ru, rv) > T(0);
   }
 };
 
