@@ -11,6 +11,14 @@
 
 namespace dp = dpcheck::properties;
 
+namespace dpcheck::properties {
+// gtest prints parameters through PrintTo found by argument-dependent lookup.
+void PrintTo(const CorpusLine& c, std::ostream* os) {
+  *os << "line " << c.line_number << ": " << c.property_id << " " << c.variant << " "
+      << name(c.scalar);
+}
+}  // namespace dpcheck::properties
+
 namespace {
 
 std::string corpus_text() {
