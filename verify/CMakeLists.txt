@@ -32,3 +32,6 @@ target_compile_definitions(dpcheck_verify PRIVATE
   DPCHECK_COMPILER_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}} -Wall -Wextra -Wpedantic$<$<BOOL:${DPCHECK_WERROR}>: -Werror>$<$<BOOL:${DPCHECK_SANITIZE}>: -fsanitize=address,undefined>"
   DPCHECK_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   DPCHECK_RAPIDCHECK_VERSION="${_rc_version}")
+# The analyses behind the figures and the variant comparison.
+target_sources(dpcheck_verify PRIVATE figures.cpp accuracy.cpp simulation.cpp)
+target_link_libraries(dpcheck_verify PUBLIC dpcheck::variants dpcheck::properties dpcheck::reports)

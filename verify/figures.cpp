@@ -1,0 +1,392 @@
+#include "verify/figures.hpp"
+
+#include <boost/math/constants/constants.hpp>
+#include <cmath>
+#include <stdexcept>
+
+#include "oracle/memo_equations.hpp"
+#include "oracle/real_vec.hpp"
+#include "properties/sensitivity.hpp"
+#include "reports/number_format.hpp"
+#include "variants/decimal.hpp"
+#include "variants/registry.hpp"
+
+namespace dpcheck::verify {
+
+namespace {
+
+using R = TruthReal;
+using reports::format_number;
+
+oracle::RVec3<R> to_truth_vec(const variants::Vec3<Mp>& v) {
+  return {to_truth(v[0]), to_truth(v[1]), to_truth(v[2])};
+}
+
+const variants::Entry& entry(std::string_view name) {
+  const variants::Entry* e = variants::registry().find(name);
+  if (e == nullptr) throw std::runtime_error("variant not registered: " + std::string(name));
+  return *e;
+}
+
+const oracle::Certified& certified(const oracle::Certified& c, const char* what) {
+  if (!c.certified)
+    throw std::runtime_error(std::string("oracle could not certify ") + what + ": " + c.note);
+  return c;
+}
+
+double arcsec(double rad) { return rad * (648000.0 / boost::math::constants::pi<double>()); }
+
+/// measured / reference − 1 at 80 digits, as a double.
+double rel_dev(const R& measured, const std::string& reference_decimal) {
+  const R ref(reference_decimal);
+  if (ref == 0) return measured == 0 ? 0.0 : std::numeric_limits<double>::infinity();
+  return static_cast<double>(measured / ref - 1);
+}
+
+/// One variant's alignment error with its DP matrix and the exact δ set up once.
+class AlignmentProbe {
+ public:
+  AlignmentProbe(const variants::Entry& e, const std::string& delta_decimal)
+      : ops_(e.ops<Mp>()),
+        dp_(ops_.dp(variants::from_decimal<Mp>(delta_decimal))),
+        delta_(delta_decimal) {}
+
+  R operator()(const variants::Vec3<Mp>& v) const {
+    const oracle::RVec3<R> truth = oracle::eq::exact_dp(delta_, to_truth_vec(v));
+    return oracle::angle_between(to_truth_vec(ops_.alignment(dp_, v)), truth);
+  }
+
+ private:
+  const variants::Ops<Mp>& ops_;
+  variants::Mat3<Mp> dp_;
+  R delta_;
+};
+
+variants::Vec3<Mp> at_elevation(const Mp& phi) { return {cos(phi), Mp(0), sin(phi)}; }
+
+std::string case_label(const TolCaseConfig& tc) {
+  return tc.name + (tc.assumption ? " (assumption)" : "");
+}
+
+/// The oracle reference for a variant's measured λ, by role in the memo.
+const oracle::Certified* lambda_reference(std::string_view variant, const oracle::MemoAnswer& a,
+                                          std::string& name) {
+  if (variant == "approx_dp") {
+    name = "eq. (5)";
+    return &a.lambda_approx_deg_s;
+  }
+  if (variant == "exact_dp" || variant == "unitized_endpoints") {
+    name = "eq. (4)";
+    return &a.lambda_ideal_deg_s;
+  }
+  if (variant == "cross_product") {
+    name = "cross-product bound";
+    return &a.lambda_cross_deg_s;
+  }
+  name.clear();
+  return nullptr;
+}
+
+}  // namespace
+
+TruthReal alignment_error(const variants::Entry& e, const std::string& delta_decimal,
+                          const variants::Vec3<Mp>& v) {
+  return AlignmentProbe(e, delta_decimal)(v);
+}
+
+ElevationMax max_alignment_error(const variants::Entry& e, const std::string& delta_decimal) {
+  const AlignmentProbe probe(e, delta_decimal);
+  const Mp inv_phi = (sqrt(Mp(5)) - 1) / 2;
+  const Mp width_stop = ldexp(Mp(1), -80);
+  Mp a = 0, b = boost::math::constants::half_pi<Mp>();
+  Mp x1 = b - inv_phi * (b - a), x2 = a + inv_phi * (b - a);
+  R f1 = probe(at_elevation(x1)), f2 = probe(at_elevation(x2));
+  ElevationMax best{f1 >= f2 ? x1 : x2, f1 >= f2 ? f1 : f2};
+  while (b - a > width_stop) {
+    if (f1 < f2) {
+      a = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = a + inv_phi * (b - a);
+      f2 = probe(at_elevation(x2));
+      if (f2 > best.error_rad) best = {x2, f2};
+    } else {
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - inv_phi * (b - a);
+      f1 = probe(at_elevation(x1));
+      if (f1 > best.error_rad) best = {x1, f1};
+    }
+  }
+  return best;
+}
+
+Mp largest_angle_read_as_zero(const variants::Entry& e, const std::string& delta_decimal,
+                              LosGeometry g) {
+  if (e.kind != variants::LosKind::cosine)
+    throw std::invalid_argument("largest_angle_read_as_zero: " + std::string(e.name) +
+                                " does not compute a cosine");
+  const variants::Ops<Mp>& o = e.ops<Mp>();
+  const Mp delta = variants::from_decimal<Mp>(delta_decimal);
+  // Without a stretch only rounding reads an angle as zero: nothing of the DP matrix to see.
+  if (delta == 0) return Mp(0);
+  const variants::Mat3<Mp> m = o.dp(delta);
+  auto reads_zero = [&](const Mp& rho) {
+    variants::Vec3<Mp> u, v;
+    if (g == LosGeometry::memo_plane) {
+      u = {Mp(1), Mp(0), Mp(0)};
+      v = {cos(rho), sin(rho), Mp(0)};
+    } else {
+      const Mp c = cos(rho / 2), s = sin(rho / 2);
+      u = {c, Mp(0), s};
+      v = {c, Mp(0), -s};
+    }
+    return o.los_value(o.endpoint(m, u), o.endpoint(m, v)) >= 1;
+  };
+  Mp lo = 0, hi = boost::math::constants::half_pi<Mp>();
+  if (!reads_zero(lo)) return Mp(0);  // not even parallel end points read above 1
+  if (reads_zero(hi))
+    throw std::runtime_error("largest_angle_read_as_zero: " + std::string(e.name) +
+                             " reads a right angle as zero");
+  const Mp eps = std::numeric_limits<Mp>::epsilon();
+  for (int i = 0; i < 400 && hi - lo > hi * eps; ++i) {
+    const Mp mid = (lo + hi) / 2;
+    if (mid <= lo || mid >= hi) break;
+    (reads_zero(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+Figure1Result figure1(const Config& c, const AnalysisProgress& progress) {
+  const auto grid = log_delta_grid(c.delta_max_rad, c.delta_points);
+  const variants::Entry& approx = entry(kAsBuiltVariant);
+  Figure1Result r;
+  reports::Series eq1{"eq. (1), V3 = 0 (oracle)", false, {}};
+  reports::Series meas{"approx_dp measured at V3 = 0 (mp50)", true, {}};
+  reports::Series sphere{"true maximum over all directions, finding F-1 (oracle)", false, {}};
+  reports::Series meas_sphere{"approx_dp measured at its worst elevation (mp50)", true, {}};
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const std::string& d = grid[k];
+    const auto a = memo_at(d, c.tol_cases.front(), c.interval_s);
+    const auto& e1 = certified(a.eps_direction_max_rad, "eq. (1)");
+    const auto& es = certified(a.eps_direction_sphere_max_rad, "direction-error maximum");
+    DirectionErrorPoint p;
+    p.delta_decimal = d;
+    p.delta_rad = variants::from_decimal<double>(d);
+    p.eq1_rad = e1.value;
+    const R m = alignment_error(approx, d, {Mp(1), Mp(0), Mp(0)});
+    p.measured_v3_zero_rad = static_cast<double>(m);
+    p.rel_dev_v3_zero = rel_dev(m, e1.decimal);
+    p.sphere_max_rad = es.value;
+    const ElevationMax em = max_alignment_error(approx, d);
+    p.measured_sphere_max_rad = static_cast<double>(em.error_rad);
+    p.measured_elevation_rad = static_cast<double>(em.elevation_rad);
+    p.rel_dev_sphere = rel_dev(em.error_rad, es.decimal);
+    r.max_abs_rel_dev_v3_zero = std::max(r.max_abs_rel_dev_v3_zero, std::abs(p.rel_dev_v3_zero));
+    r.max_abs_rel_dev_sphere = std::max(r.max_abs_rel_dev_sphere, std::abs(p.rel_dev_sphere));
+    eq1.points.emplace_back(p.delta_rad, arcsec(p.eq1_rad));
+    meas.points.emplace_back(p.delta_rad, arcsec(p.measured_v3_zero_rad));
+    sphere.points.emplace_back(p.delta_rad, arcsec(p.sphere_max_rad));
+    meas_sphere.points.emplace_back(p.delta_rad, arcsec(p.measured_sphere_max_rad));
+    r.points.push_back(p);
+    if (progress)
+      progress("figure 1: direction error", static_cast<int>(k) + 1, static_cast<int>(grid.size()));
+  }
+  const DirectionErrorPoint& last = r.points.back();
+  const double deg = 180 / boost::math::constants::pi<double>();
+  r.figure.id = "figure-1";
+  r.figure.title =
+      "Figure 1. Star measurement vector directional error versus the outer roll to pitch gimbal "
+      "nonorthogonality angle";
+  r.figure.x_label = "δ, outer roll to pitch gimbal nonorthogonality (rad)";
+  r.figure.y_label = "ε, directional error (seconds of arc)";
+  r.figure.log_x = r.figure.log_y = true;
+  r.figure.series = {eq1, meas, sphere, meas_sphere};
+  r.figure.caption =
+      "Direction error ε of the unitized alignment vector (memo section 2.1), log-log, " +
+      std::to_string(grid.size()) + " values of δ from " + grid.front() + " to " + grid.back() +
+      " rad. eq. (1): the memo's ε_max for V3 = 0, from the oracle (certified to " +
+      std::to_string(kOracleDigits) +
+      " digits). approx_dp measured: the angle between approx_dp's alignment vector for V = (1, "
+      "0, 0), computed in mp50, and the exact DP rotation of the same vector (oracle arithmetic, " +
+      std::to_string(kTruthDigits) + " digits); largest relative deviation from eq. (1) " +
+      format_number(r.max_abs_rel_dev_v3_zero, 3) +
+      ". Finding F-1: the memo states ε is greatest for V3 = 0; it is not. The oracle's maximum "
+      "over all unit vectors and approx_dp's own error maximised over elevation (golden-section "
+      "search; peak at " +
+      format_number(last.measured_elevation_rad * deg, 6) +
+      "° elevation at δ = " + last.delta_decimal +
+      " rad, relative deviation from the oracle at most " +
+      format_number(r.max_abs_rel_dev_sphere, 3) + ") are " +
+      format_number(last.sphere_max_rad / last.eq1_rad, 4) +
+      " times eq. (1) there: " + format_number(arcsec(last.sphere_max_rad), 4) + " against " +
+      format_number(arcsec(last.eq1_rad), 4) + " arcsec.";
+  return r;
+}
+
+Figure2Result figure2(const Config& c, const AnalysisProgress& progress) {
+  const auto grid = log_delta_grid(c.delta_max_rad, c.delta_points);
+  const variants::Entry& approx = entry(kAsBuiltVariant);
+  Figure2Result r;
+  const Mp rho_ref = simulation_rho_ref(c);
+  r.rho_ref_rad = static_cast<double>(rho_ref);
+  r.simulation = simulate_los_error(c, grid, progress);
+  reports::Series eq3{"eq. (3) ε_max (oracle)", false, {}};
+  reports::Series meas{"approx_dp measured ε_max, U3 = V3 = 0 (mp50)", true, {}};
+  reports::Series mean{"simulated ε_mean, approx_dp in double", false, {}};
+  double max_excess = 0;
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const std::string& d = grid[k];
+    const auto a = memo_at(d, c.tol_cases.front(), c.interval_s);
+    const auto& e3 = certified(a.eps_los_max_rad, "eq. (3)");
+    LosErrorPoint p;
+    p.delta_decimal = d;
+    p.delta_rad = variants::from_decimal<double>(d);
+    p.eq3_rad = e3.value;
+    const Mp plane = largest_angle_read_as_zero(approx, d, LosGeometry::memo_plane);
+    const Mp straddle = largest_angle_read_as_zero(approx, d, LosGeometry::straddle);
+    p.measured_rad = static_cast<double>(plane);
+    p.rel_dev = rel_dev(to_truth(plane), e3.decimal);
+    p.measured_straddle_rad = static_cast<double>(straddle);
+    p.straddle_excess_rel = rel_dev(to_truth(straddle), e3.decimal);
+    max_excess = std::max(max_excess, p.straddle_excess_rel);
+    r.max_abs_rel_dev = std::max(r.max_abs_rel_dev, std::abs(p.rel_dev));
+    eq3.points.emplace_back(p.delta_rad, arcsec(p.eq3_rad));
+    meas.points.emplace_back(p.delta_rad, arcsec(p.measured_rad));
+    mean.points.emplace_back(p.delta_rad, arcsec(r.simulation[k].mean_error_rad));
+    r.points.push_back(p);
+    if (progress)
+      progress("figure 2: LOS rate test error", static_cast<int>(k) + 1,
+               static_cast<int>(grid.size()));
+  }
+  const LosErrorPoint& last = r.points.back();
+  const SimulationPoint& last_sim = r.simulation.back();
+  r.figure.id = "figure-2";
+  r.figure.title =
+      "Figure 2. Star LOS rate test error versus the outer roll to pitch gimbal nonorthogonality "
+      "angle";
+  r.figure.x_label = "δ, outer roll to pitch gimbal nonorthogonality (rad)";
+  r.figure.y_label = "ε, LOS rate test error (seconds of arc)";
+  r.figure.log_x = r.figure.log_y = true;
+  r.figure.series = {eq3, meas, mean};
+  r.figure.caption =
+      "Error ε = |ρ − ρ̄| of the LOS angle implied by the computed cosine, log-log, " +
+      std::to_string(grid.size()) + " values of δ from " + grid.front() + " to " + grid.back() +
+      " rad. eq. (3): ε_max = acos(1/(1 + δ²)), the largest true angle whose computed angle is "
+      "zero, from the oracle. approx_dp measured ε_max: the same construction run on approx_dp in "
+      "mp50, by bisection on the true angle of U = (1, 0, 0), V = (cos ρ̄, sin ρ̄, 0) until its "
+      "computed cosine falls below 1; largest relative deviation from eq. (3) " +
+      format_number(r.max_abs_rel_dev, 3) + ". " + simulation_definition(c, rho_ref) +
+      " At δ = " + last.delta_decimal +
+      " rad: ε_mean = " + format_number(arcsec(last_sim.mean_error_rad), 4) +
+      " arcsec against ε_max = " + format_number(arcsec(last.eq3_rad), 4) + " arcsec, and " +
+      format_number(100 * last_sim.fraction_above_one, 3) +
+      " % of the pairs had a computed cosine above 1. Finding F-2 (not in the memo): eq. (3) "
+      "assumes U3 = V3 = 0, but end points mirrored across the x-y plane (V3 = −U3) stretch the "
+      "cosine more; approx_dp, measured in that geometry, reads angles up to " +
+      format_number(max_excess, 3) + " (relative) larger than eq. (3) as zero.";
+  return r;
+}
+
+Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
+  const auto grid = linear_delta_grid(c.delta_max_rad, c.delta_points);
+  Figure3Result r;
+  int total = 0, done = 0;
+  for (const TolCaseConfig& tc : c.tol_cases) {
+    const auto kind =
+        tc.test == "cross_product" ? variants::LosKind::sine : variants::LosKind::cosine;
+    for (const variants::Entry& e : variants::registry().entries())
+      if (e.kind == kind) total += static_cast<int>(grid.size());
+  }
+  std::string cases_text;
+  for (const TolCaseConfig& tc : c.tol_cases) {
+    const std::string tol12 = tol12_decimal(tc, c.interval_s);
+    std::vector<oracle::MemoAnswer> answers;
+    for (const std::string& d : grid) answers.push_back(memo_at(d, tc, c.interval_s));
+    const auto kind =
+        tc.test == "cross_product" ? variants::LosKind::sine : variants::LosKind::cosine;
+    for (const variants::Entry& e : variants::registry().entries()) {
+      if (e.kind != kind) continue;
+      LambdaCurve curve;
+      curve.case_name = tc.name;
+      curve.assumption = tc.assumption;
+      curve.test = tc.test;
+      curve.tol12_decimal = tol12;
+      curve.variant = std::string(e.name);
+      curve.dashed = kind == variants::LosKind::cosine && e.name != kAsBuiltVariant;
+      reports::Series s{case_label(tc) + ": " + curve.variant, curve.dashed, {}};
+      for (std::size_t k = 0; k < grid.size(); ++k) {
+        const auto m = properties::measure_lambda<double>(e, grid[k], tol12, c.interval_s);
+        if (!m.ok)
+          throw std::runtime_error("figure 3: measuring lambda of " + curve.variant + " at delta " +
+                                   grid[k] + ": " + m.note);
+        LambdaPoint p;
+        p.delta_decimal = grid[k];
+        p.delta_rad = variants::from_decimal<double>(grid[k]);
+        p.measured_deg_s = m.lambda_deg_s_value;
+        p.monotone = m.monotone();
+        if (const auto* ref = lambda_reference(e.name, answers[k], curve.reference)) {
+          certified(*ref, "lambda");
+          p.reference_deg_s = ref->value;
+          p.rel_dev = static_cast<double>(m.lambda_deg_s / Mp(ref->decimal) - 1);
+        }
+        curve.max_abs_rel_dev = std::max(curve.max_abs_rel_dev, std::abs(p.rel_dev));
+        s.points.emplace_back(p.delta_rad, p.measured_deg_s);
+        curve.points.push_back(p);
+        if (progress) progress("figure 3: LOS rate test sensitivity", ++done, total);
+      }
+      double& worst = curve.reference == "eq. (5)"   ? r.max_abs_rel_dev_eq5
+                      : curve.reference == "eq. (4)" ? r.max_abs_rel_dev_ideal
+                                                     : r.max_abs_rel_dev_cross;
+      if (!curve.reference.empty()) worst = std::max(worst, curve.max_abs_rel_dev);
+      r.figure.series.push_back(std::move(s));
+      r.curves.push_back(std::move(curve));
+    }
+    cases_text +=
+        " " + case_label(tc) + ": TOL12 = " + tol12 +
+        (tc.lambda_ideal_deg_s ? " (λ_ideal = " + *tc.lambda_ideal_deg_s + " deg/s)" : "") + ", " +
+        (tc.test == "cross_product" ? "cross-product test" : "inner-product test") + "; " +
+        tc.note + ".";
+  }
+  r.figure.id = "figure-3";
+  r.figure.title =
+      "Figure 3. LOS rate test sensitivity versus the outer roll to pitch gimbal nonorthogonality "
+      "angle";
+  r.figure.x_label = "δ, outer roll to pitch gimbal nonorthogonality (rad)";
+  r.figure.y_label = "λ, LOS rate sensitivity (deg/s)";
+  r.figure.caption =
+      "λ = θ*/interval (interval " + c.interval_s +
+      " s), θ* the largest angle between the end points that a variant still accepts, measured "
+      "by bisection on the variant's own accept decision in double at " +
+      std::to_string(grid.size()) + " values of δ from 0 to " + grid.back() +
+      " rad (worst-case geometry U3 = V3 = 0; δ and TOL12 rounded into double as flight software "
+      "holds them). Solid: approx_dp (flight software as built) and the cross-product test; "
+      "dashed: exact_dp and unitized_endpoints (the memo's fixes 1 and 2), which coincide." +
+      cases_text + " Largest relative deviation from the oracle: approx_dp from eq. (5) " +
+      format_number(r.max_abs_rel_dev_eq5, 3) + ", exact_dp and unitized_endpoints from eq. (4) " +
+      format_number(r.max_abs_rel_dev_ideal, 3) +
+      ", cross_product from asin(sin(acos TOL12)/(1 + δ²))/interval (not in the memo; below "
+      "λ_ideal, the safe side) " +
+      format_number(r.max_abs_rel_dev_cross, 3) + ".";
+  return r;
+}
+
+std::vector<reports::Figure> make_figures(const Config& c, FigureExtras* extras,
+                                          const AnalysisProgress& progress) {
+  FigureExtras local;
+  FigureExtras& x = extras != nullptr ? *extras : local;
+  x.figure1 = figure1(c, progress);
+  x.figure2 = figure2(c, progress);
+  x.figure3 = figure3(c, progress);
+  x.simulation_at_delta = simulate_los_error(c, {c.delta_rad}).front();
+  const variants::Entry& approx = entry(kAsBuiltVariant);
+  const Mp plane = largest_angle_read_as_zero(approx, c.delta_rad, LosGeometry::memo_plane);
+  const Mp straddle = largest_angle_read_as_zero(approx, c.delta_rad, LosGeometry::straddle);
+  x.eps_los_plane_at_delta_rad = static_cast<double>(plane);
+  x.eps_los_straddle_at_delta_rad = static_cast<double>(straddle);
+  x.eps_los_straddle_excess_rel = plane == 0 ? 0.0 : static_cast<double>(straddle / plane - 1);
+  return {x.figure1.figure, x.figure2.figure, x.figure3.figure};
+}
+
+}  // namespace dpcheck::verify

@@ -1,0 +1,153 @@
+#pragma once
+// The memo's Figures 1-3, generated from the variants (their own arithmetic and accept
+// decisions) with the oracle's equations beside them for comparison. Each figure comes with
+// the per-point comparison behind it, so the orchestrator can state and gate on the agreement.
+#include <string>
+#include <vector>
+
+#include "reports/run_record.hpp"
+#include "variants/variant.hpp"
+#include "verify/config.hpp"
+#include "verify/simulation.hpp"
+
+namespace dpcheck::verify {
+
+// ---- measurements on one variant (public for the tests) ------------------------------
+
+/// The direction error of variant e's alignment vector (memo 2.1) for measured vector v:
+/// the angle between e's unitized alignment() of v, computed in mp50, and the oracle's exact
+/// DP rotation of the same v at 80 digits, δ taken exactly from its decimal text.
+TruthReal alignment_error(const variants::Entry& e, const std::string& delta_decimal,
+                          const variants::Vec3<Mp>& v);
+
+/// The largest alignment_error over elevations φ ∈ [0, π/2] of v = (cos φ, 0, sin φ), found
+/// by golden-section search on the variant's own error (both DP forms commute with turns
+/// about z, so azimuth does not matter). Bracket narrowed below 2^-80 rad.
+struct ElevationMax {
+  Mp elevation_rad;
+  TruthReal error_rad;
+};
+ElevationMax max_alignment_error(const variants::Entry& e, const std::string& delta_decimal);
+
+/// End-point geometry for the LOS-rate error at a true angle ρ̄ (rad).
+enum class LosGeometry {
+  memo_plane,  ///< the memo's worst case U3 = V3 = 0: U = (1, 0, 0), V = (cos ρ̄, sin ρ̄, 0)
+  /// U and V mirror images across the x-y plane: U = (cos ρ̄/2, 0, sin ρ̄/2), V = (cos ρ̄/2,
+  /// 0, −sin ρ̄/2). Then U1V1 + U2V2 exceeds U·V, and the cosine is stretched more than at
+  /// U3 = V3 = 0: the true worst case (not in the memo).
+  straddle,
+};
+
+/// The largest true angle ρ̄ for which variant e's computed cosine, in mp50, is >= 1 (its
+/// inferred angle is then 0): the memo's construction of eq. (3), run on the variant.
+/// Bisection on [0, π/2] down to Mp's resolution; 0 when δ = 0 or when even ρ̄ = 0 reads
+/// below 1. e must be an inner-product variant (else std::invalid_argument).
+Mp largest_angle_read_as_zero(const variants::Entry& e, const std::string& delta_decimal,
+                              LosGeometry g);
+
+// ---- Figure 1: direction error ---------------------------------------------------------
+
+struct DirectionErrorPoint {
+  std::string delta_decimal;
+  double delta_rad = 0;
+  double eq1_rad = 0;                  ///< oracle, eq. (1)
+  double measured_v3_zero_rad = 0;     ///< approx_dp in mp50 at V3 = 0
+  double rel_dev_v3_zero = 0;          ///< measured / eq. (1) − 1, computed at 80 digits
+  double sphere_max_rad = 0;           ///< oracle, true maximum over the sphere (finding F-1)
+  double measured_sphere_max_rad = 0;  ///< approx_dp in mp50, maximised over elevation
+  double measured_elevation_rad = 0;   ///< where the variant's error peaks
+  double rel_dev_sphere = 0;           ///< measured / oracle sphere max − 1
+};
+
+struct Figure1Result {
+  reports::Figure figure;
+  std::vector<DirectionErrorPoint> points;
+  double max_abs_rel_dev_v3_zero = 0;
+  double max_abs_rel_dev_sphere = 0;
+};
+
+/// Figure 1 over the log grid of δ (log_delta_grid(delta_max, delta_points)), in arcsec.
+Figure1Result figure1(const Config& c, const AnalysisProgress& progress = {});
+
+// ---- Figure 2: LOS-rate test error -----------------------------------------------------
+
+struct LosErrorPoint {
+  std::string delta_decimal;
+  double delta_rad = 0;
+  double eq3_rad = 0;                ///< oracle, eq. (3)
+  double measured_rad = 0;           ///< approx_dp, memo_plane geometry
+  double rel_dev = 0;                ///< measured / eq. (3) − 1, at 80 digits
+  double measured_straddle_rad = 0;  ///< approx_dp, straddle geometry
+  double straddle_excess_rel = 0;    ///< straddle / eq. (3) − 1: by how much eq. (3) is exceeded
+};
+
+struct Figure2Result {
+  reports::Figure figure;
+  std::vector<LosErrorPoint> points;
+  std::vector<SimulationPoint> simulation;  ///< same δ as points
+  double rho_ref_rad = 0;                   ///< the simulation's upper true angle
+  double max_abs_rel_dev = 0;               ///< over points: measured (plane) vs eq. (3)
+};
+
+/// Figure 2 over the log grid of δ, in arcsec.
+Figure2Result figure2(const Config& c, const AnalysisProgress& progress = {});
+
+// ---- Figure 3: LOS-rate sensitivity ----------------------------------------------------
+
+struct LambdaPoint {
+  std::string delta_decimal;
+  double delta_rad = 0;
+  double measured_deg_s = 0;   ///< properties::measure_lambda<double>
+  double reference_deg_s = 0;  ///< the oracle's value for this variant (see LambdaCurve)
+  double rel_dev = 0;          ///< measured / reference − 1, from the Mp bisection result
+  bool monotone = true;        ///< no non-monotone decision seen around the boundary
+};
+
+struct LambdaCurve {
+  std::string case_name;
+  bool assumption = false;
+  std::string test;  ///< inner_product | cross_product
+  std::string tol12_decimal;
+  std::string variant;
+  bool dashed = false;
+  /// "eq. (5)" (approx_dp), "eq. (4)" (exact_dp, unitized_endpoints: λ_ideal),
+  /// "cross-product bound" (asin(sin(acos TOL12)/(1 + δ²)), not in the memo), or "" (none).
+  std::string reference;
+  std::vector<LambdaPoint> points;
+  double max_abs_rel_dev = 0;
+};
+
+struct Figure3Result {
+  reports::Figure figure;
+  std::vector<LambdaCurve> curves;
+  double max_abs_rel_dev_eq5 = 0;    ///< approx_dp vs eq. (5), every inner-product case
+  double max_abs_rel_dev_ideal = 0;  ///< exact_dp and unitized_endpoints vs eq. (4)
+  double max_abs_rel_dev_cross = 0;  ///< cross_product vs the cross-product bound
+};
+
+/// Figure 3 over the linear grid of δ: for an inner_product case every cosine-test variant
+/// of the registry (approx_dp solid, the fixes dashed), for a cross_product case every
+/// sine-test variant (solid, as the memo's bottom curve). Measured in double.
+Figure3Result figure3(const Config& c, const AnalysisProgress& progress = {});
+
+// ---- all three -------------------------------------------------------------------------
+
+struct FigureExtras {
+  Figure1Result figure1;
+  Figure2Result figure2;
+  Figure3Result figure3;
+  /// The simulation at the configuration's delta_rad (the requirements' δ).
+  SimulationPoint simulation_at_delta;
+  /// approx_dp's measured eq. (3)-construction angles at delta_rad (rad, memo_plane and
+  /// straddle geometry) and by how much the straddle exceeds the plane (= eq. (3)).
+  double eps_los_plane_at_delta_rad = 0;
+  double eps_los_straddle_at_delta_rad = 0;
+  double eps_los_straddle_excess_rel = 0;
+};
+
+/// Figures 1, 2 and 3 (ids figure-1, figure-2, figure-3); extras, when given, receives the
+/// comparisons behind them.
+std::vector<reports::Figure> make_figures(const Config& c, FigureExtras* extras = nullptr,
+                                          const AnalysisProgress& progress = {});
+
+}  // namespace dpcheck::verify
