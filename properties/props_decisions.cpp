@@ -13,6 +13,8 @@
 // U1V1 + U2V2 for their angle, (1 + cos ρ̄)/2, so approx_dp accepts up to
 // acos((TOL12 − δ²/2)/(1 + δ²/2)), beyond eq. (5)'s acos(TOL12/(1 + δ²)) by ≈ δ²/4 relative.
 #include <boost/math/constants/constants.hpp>
+#include <boost/math/special_functions/next.hpp>
+#include <cmath>
 
 #include "properties/generators.hpp"
 #include "properties/pass_inputs.hpp"
@@ -88,9 +90,9 @@ Verdict check_oracle(const Entry& e, const PassCase& c) {
   const auto pt = truth::pair(c);
   if (!pt->certified) return Verdict::discard(pt->note);
   const auto in = inputs_for<T>(e, c);
-  const bool accepted =
-      e.ops<T>().accepts(e.ops<T>().endpoint(e.ops<T>().dp(in.delta), in.first),
-                         e.ops<T>().endpoint(e.ops<T>().dp(in.delta), in.last), in.th);
+  const auto& o = e.ops<T>();
+  const auto m = o.dp(in.delta);
+  const bool accepted = o.accepts(o.endpoint(m, in.first), o.endpoint(m, in.last), in.th);
   const bool ideal = pt->theta < pt->theta_tol;
   Hi distance, allowance;
   if (e.kind == variants::LosKind::cosine) {
@@ -153,6 +155,41 @@ Verdict check_eq5(const Entry& e, const PassCase& c, bool memo_bound) {
   return Verdict::ok();
 }
 
+/// The accept rule itself, on the variant's own computed LOS value x: a cosine test accepts
+/// iff x > TOL12, a sine test iff x < sin_tol (and U·V > 0). Judged at the tie (the limit
+/// set to x: must reject) and one step of T past it (must accept), so no rounding margin is
+/// needed: both answers are exact consequences of the rule.
+template <class T>
+Verdict check_rule(const Entry& e, const PassCase& c) {
+  const auto pt = truth::pair(c);
+  if (!pt->certified) return Verdict::discard(pt->note);
+  const auto in = inputs_for<T>(e, c);
+  const auto& o = e.ops<T>();
+  const auto m = o.dp(in.delta);
+  const auto a = o.endpoint(m, in.first), b = o.endpoint(m, in.last);
+  const T x = o.los_value(a, b);
+  using std::isfinite;
+  if (!isfinite(x)) return Verdict::discard("LOS value not finite");
+  variants::Thresholds<T> tie = in.th, past = in.th;
+  if (e.kind == variants::LosKind::cosine) {
+    tie.tol12 = x;
+    past.tol12 = boost::math::float_prior(x);
+  } else {
+    // The sine test also needs U·V > 0: judged only on pairs well inside the hemisphere.
+    if (pt->theta > 1) return Verdict::discard("rho_bar > 1 rad: U.V > 0 not certain");
+    tie.sin_tol = x;
+    past.sin_tol = boost::math::float_next(x);
+  }
+  const std::string value = truth::str(truth::widen(x), 20);
+  if (o.accepts(a, b, tie))
+    return Verdict::fail("accepts with the limit equal to its own LOS value " + value +
+                         " (the rule is strict)");
+  if (!o.accepts(a, b, past))
+    return Verdict::fail("rejects with the limit one step of the scalar past its own LOS value " +
+                         value);
+  return Verdict::ok();
+}
+
 }  // namespace
 
 void add_decision_properties(std::vector<PropertyDef>& out) {
@@ -180,6 +217,23 @@ void add_decision_properties(std::vector<PropertyDef>& out) {
       [] { return gen::pass_case(decision_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {
         return check_oracle<decltype(t)>(e, c);
+      })});
+  out.push_back(PropertyDef{
+      "P-DECIDE-RULE", "the LOS test accepts iff its computed value is strictly past the limit",
+      "measurement data are accepted whenever U.V > TOL12 (strict), the cross-product test "
+      "whenever |U x V| < sin(acos TOL12) (and U.V > 0): the decision is the comparison of the "
+      "test's own LOS value with the limit as held in the scalar type, nothing else",
+      "memo 2.2 ('Measurement data are accepted whenever U.V > TOL12'); 3.0 (cross product)",
+      "21-sample passes of every separation and orientation, the variant's own samples; the "
+      "limit replaced by the variant's computed LOS value x (a tie) and by the adjacent value of "
+      "T past it; sine tests on pairs below 1 rad only; every role",
+      "none needed: at the tie the strict rule must reject and one step of T past it must "
+      "accept, whatever rounding produced x",
+      kEveryScalar, [](const Entry&) { return true; },
+      [](const Entry&) { return Expectation::holds; },
+      [] { return gen::pass_case(decision_weights()); },
+      by_scalar([](auto t, const Entry& e, const PassCase& c) {
+        return check_rule<decltype(t)>(e, c);
       })});
   const char* eq5_tolerance =
       "e = ||U||V| - 1| |P| + (2(1 + |delta|) + 3)u|U||V|(1 + delta^2)(1 + 32u): the computed "
