@@ -180,8 +180,9 @@ void add_degradation_properties(std::vector<PropertyDef>& out) {
       "delta = 0.002)",
       "memo 2.2, final paragraph; eq. (5)",
       "the memo's point: TOL12 = cos(0.041 deg/s x 3.2 s), delta = +-0.002 (two cases; the "
-      "1000 draws are memoized). Float is left out: there the derived window of P-DEGRADATION "
-      "is ~+-11 points wide (the measured value is ~61%), so 0.5 points cannot be resolved",
+      "1000 draws are memoized). Float is left out: there P-DEGRADATION's derived window is "
+      "several points wide (the computed cosine's rounding, ~7u = 4e-7, against 1 - cos = 7e-6; "
+      "tests/memo measures 61.2%), so 0.5 points cannot be resolved",
       "|degradation - 0.59| <= 0.005 (the claim's own precision) and theta* inside "
       "P-DEGRADATION's window",
       {Scalar::f64, Scalar::f80, Scalar::mp},
