@@ -25,7 +25,10 @@ struct FloatCompareInnerProductTest : vb::InnerProductTest {
   }
 };
 
-/// ≥ where the requirement says >: differs only when U·V equals TOL12 exactly.
+/// ≥ where the requirement says >: differs only when U·V equals TOL12 exactly. In float
+/// such ties are common near the limit (one float ulp of the cosine spans ~1% of the limit
+/// angle) but lie inside any oracle comparison's rounding margin; only a check of the rule
+/// on the variant's own LOS value (P-DECIDE-RULE) can see them.
 struct GreaterEqualInnerProductTest : vb::InnerProductTest {
   template <class T>
   static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
@@ -34,9 +37,9 @@ struct GreaterEqualInnerProductTest : vb::InnerProductTest {
 };
 
 /// TOL12 lowered by kUlps ulps of itself (a constant rounded or truncated the wrong way
-/// a few times). TOL12 lies in [1/2, 1), where one ulp is epsilon/2.
+/// kUlps times). TOL12 lies in [1/2, 1), where one ulp is epsilon/2.
+template <int kUlps>
 struct BiasedInnerProductTest : vb::InnerProductTest {
-  static constexpr int kUlps = 4;
   template <class T>
   static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
     const T ulp = std::numeric_limits<T>::epsilon() / T(2);
@@ -108,13 +111,25 @@ struct GreaterEqual
 };
 DPCHECK_REGISTER_MUTANT(320, GreaterEqual);
 
-struct ThresholdBias
-    : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::BiasedInnerProductTest> {
+// Four ulps lies inside a correct exact_dp's own rounding budget for U.V (~23 ulps,
+// budgets.hpp exact_dot), which every oracle comparison must leave as margin: only a check
+// of the rule on the variant's own LOS value (P-DECIDE-RULE) can see it. 64 ulps is beyond
+// that budget, so the oracle comparisons (P-DECIDE-ORACLE, P-DEGRADATION) see it too.
+struct ThresholdBias4
+    : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::BiasedInnerProductTest<4>> {
   static constexpr std::string_view name = "mut_threshold_4ulp_low";
   static constexpr std::string_view role = "exact_dp";
   static constexpr std::string_view summary = "exact_dp with TOL12 lowered by 4 ulps";
 };
-DPCHECK_REGISTER_MUTANT(330, ThresholdBias);
+DPCHECK_REGISTER_MUTANT(330, ThresholdBias4);
+
+struct ThresholdBias64
+    : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::BiasedInnerProductTest<64>> {
+  static constexpr std::string_view name = "mut_threshold_64ulp_low";
+  static constexpr std::string_view role = "exact_dp";
+  static constexpr std::string_view summary = "exact_dp with TOL12 lowered by 64 ulps";
+};
+DPCHECK_REGISTER_MUTANT(335, ThresholdBias64);
 
 struct MissingZ : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::XyOnlyInnerProductTest> {
   static constexpr std::string_view name = "mut_dot_missing_z";

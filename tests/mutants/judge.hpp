@@ -1,0 +1,77 @@
+#pragma once
+// The rule that decides whether a property caught a mutant, and the mutant × property
+// table built from it.
+//
+// Rule: a property catches a mutant when it reaches a definite verdict (passed or failed)
+// that contradicts what the property expects of the mutant's role, the production
+// variant it impersonates:
+//   - the role must satisfy the property (Expectation::holds) and the mutant fails it; or
+//   - the role is expected to break it (anomaly_expected, finding) and the mutant passes:
+//     the suite asserts that the role's failure is found, so a copy that no longer fails
+//     is flagged by the very same assertion.
+// gave-up and error outcomes are not verdicts: they are reported as inconclusive and
+// never count as caught. The same rule applied to the production variants must catch
+// nothing, else it would flag correct code too.
+#include <string>
+#include <vector>
+
+#include "properties/driver.hpp"
+#include "properties/outcome.hpp"
+
+namespace dpcheck::mutants {
+
+enum class Judgement { caught, not_caught, inconclusive };
+
+/// How one outcome is judged; why holds a short reason when caught or inconclusive.
+struct Judged {
+  Judgement judgement = Judgement::not_caught;
+  std::string why;
+};
+
+Judged judge(const properties::Outcome& o);
+
+/// One variant (mutant or production) under one property, over the property's scalars.
+struct Cell {
+  std::string property_id;
+  bool applies = false;
+  std::vector<std::string> caught_in;        ///< scalar names
+  std::vector<std::string> inconclusive_in;  ///< scalar names, with the error text in detail
+  std::string detail;                        ///< first catch: why, counterexample line and message
+  /// Fewest cases any scalar ran before its failure (0: caught by passing, or not caught):
+  /// how far below the case count the catch sits.
+  int cases_to_catch = 0;
+};
+
+struct Row {
+  std::string variant;
+  std::string role;
+  std::string summary;
+  std::vector<Cell> cells;  ///< in catalogue order, one per property
+  bool caught() const;
+};
+
+/// Cases per (property, variant, scalar) for mutant and control runs unless
+/// DPCHECK_MUTANT_CASES says otherwise. Measured at the default seed: every mutant is
+/// caught within 8 cases (the table's @N), while approx_dp's control needs more than 50 to
+/// reproduce its findings (F-2 in P-DECIDE-EQ5); 200 passes for seeds 1-8 (all tests) and
+/// 10-40 (controls). The label then takes ~10 s on 2 cores; 1000 cases took 31 s.
+inline constexpr int kMutantCases = 200;
+
+/// The run seed from properties::settings_from_environment() (DPCHECK_SEED, RC_PARAMS);
+/// cases from DPCHECK_MUTANT_CASES (1 to 10000000), else kMutantCases. Bad values throw
+/// std::invalid_argument naming the variable.
+properties::RunSettings mutant_settings();
+
+/// Runs every property of the catalogue that applies to e, in each of its scalars, with
+/// the given settings, and judges each outcome.
+Row judge_variant(const variants::Entry& e, const properties::RunSettings& settings);
+
+/// Row as lines of tab-separated text, and back (for collecting rows across processes).
+std::string serialize(const Row& r);
+std::vector<Row> deserialize(const std::string& text);
+
+/// The table as Markdown: one line per row, one column per property, then the catching
+/// counterexample of every caught cell.
+std::string markdown(const std::vector<Row>& rows, const std::vector<std::string>& property_ids);
+
+}  // namespace dpcheck::mutants

@@ -1,0 +1,124 @@
+// Every mutant must be caught by at least one property of the catalogue, judged by its
+// role's expectations (rule in judge.hpp); the same rule must catch no production variant. Runs use
+// mutant_settings() (judge.hpp: the environment's seed, 200 cases).
+// Each test records its row under the build directory, in a folder per (seed, cases), so
+// runs with other settings never mix; whichever test finds every row present writes the
+// complete mutant × property table (Markdown) beside them. (A partial rerun after a code
+// change can mix old and new rows of the same settings: rerun the label to refresh.)
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "tests/mutants/judge.hpp"
+#include "tests/mutants/registry.hpp"
+
+namespace dv = dpcheck::variants;
+namespace dm = dpcheck::mutants;
+namespace dp = dpcheck::properties;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kTableDir = DPCHECK_MUTANT_TABLE_DIR;
+
+void write_atomically(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  // Unique per process: ctest runs the tests of this file in parallel processes.
+  const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp);
+    out << text;
+  }
+  fs::rename(tmp, path);
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path rows_dir() {
+  const dp::RunSettings r = dm::mutant_settings();
+  return kTableDir / "rows" /
+         ("seed-" + std::to_string(r.seed) + "-cases-" + std::to_string(r.cases));
+}
+
+std::vector<std::string> property_ids() {
+  std::vector<std::string> ids;
+  for (const dp::PropertyDef& def : dp::catalogue()) ids.push_back(def.id);
+  return ids;
+}
+
+// Writes the table once every row of `entries` is on disk. Each process writes its own row
+// before reading the others, so the last to finish sees them all.
+void write_table_if_complete(std::span<const dv::Entry> entries, const std::string& stem) {
+  std::vector<dm::Row> rows;
+  for (const dv::Entry& e : entries) {
+    const fs::path p = rows_dir() / (std::string(e.name) + ".tsv");
+    if (!fs::exists(p)) return;
+    auto r = dm::deserialize(read_file(p));
+    if (r.size() != 1) return;
+    rows.push_back(r.front());
+  }
+  const dp::RunSettings r = dm::mutant_settings();
+  const std::string md = "Seed " + std::to_string(r.seed) + ", " + std::to_string(r.cases) +
+                         " cases per (property, variant, scalar).\n\n" +
+                         dm::markdown(rows, property_ids());
+  write_atomically(kTableDir / (stem + ".md"), md);
+  std::cout << "\n"
+            << stem << " (complete, " << (kTableDir / (stem + ".md")).string() << "):\n"
+            << md;
+}
+
+dm::Row run_and_record(const dv::Entry& e) {
+  const dm::Row row = dm::judge_variant(e, dm::mutant_settings());
+  write_atomically(rows_dir() / (row.variant + ".tsv"), dm::serialize(row));
+  std::cout << dm::markdown({row}, property_ids());
+  return row;
+}
+
+std::vector<std::string> names(std::span<const dv::Entry> entries) {
+  std::vector<std::string> out;
+  for (const dv::Entry& e : entries) out.emplace_back(e.name);
+  return out;
+}
+
+}  // namespace
+
+class MutantCaught : public testing::TestWithParam<std::string> {};
+
+TEST_P(MutantCaught, ByAtLeastOneProperty) {
+  const dv::Entry* e = dm::registry().find(GetParam());
+  ASSERT_NE(e, nullptr);
+  const dm::Row row = run_and_record(*e);
+  EXPECT_TRUE(row.caught()) << e->name << " (" << e->summary << ") passes every property of "
+                            << e->role;
+  write_table_if_complete(dm::registry().entries(), "mutant-table");
+}
+
+INSTANTIATE_TEST_SUITE_P(Mutants, MutantCaught, testing::ValuesIn(names(dm::registry().entries())),
+                         [](const auto& info) { return info.param; });
+
+class ProductionNotCaught : public testing::TestWithParam<std::string> {};
+
+TEST_P(ProductionNotCaught, ByAnyProperty) {
+  const dv::Entry* e = dv::registry().find(GetParam());
+  ASSERT_NE(e, nullptr);
+  const dm::Row row = run_and_record(*e);
+  for (const dm::Cell& c : row.cells) {
+    EXPECT_TRUE(c.caught_in.empty())
+        << c.property_id << " flags production " << e->name << ": " << c.detail;
+    EXPECT_TRUE(c.inconclusive_in.empty()) << c.property_id << ": " << c.detail;
+  }
+  write_table_if_complete(dv::registry().entries(), "production-table");
+}
+
+INSTANTIATE_TEST_SUITE_P(Production, ProductionNotCaught,
+                         testing::ValuesIn(names(dv::registry().entries())),
+                         [](const auto& info) { return info.param; });
