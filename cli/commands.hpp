@@ -7,7 +7,8 @@
 #define DPCHECK_CLI_COMMANDS(X) \
   X(variants)                   \
   X(oracle)                     \
-  X(eval)
+  X(eval)                       \
+  X(verify)
 
 namespace dpcheck::cli {
 

@@ -7,7 +7,9 @@ function(dpcheck_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE dpcheck::options GTest::gtest_main ${ARG_LIBS})
+  # gtest_discover_tests flattens PROPERTIES, so a list of labels must keep its ';' escaped.
+  string(REPLACE ";" "\\;" _labels "${ARG_LABELS}")
   # Discovery at test time keeps configure fast and lets ctest -j spread the cases.
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${ARG_LABELS}"
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${_labels}"
                        ENVIRONMENT "DPCHECK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()

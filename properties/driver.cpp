@@ -4,6 +4,7 @@
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 #include <vector>
 
 #include "properties/hexfloat.hpp"
@@ -29,7 +30,9 @@ std::uint64_t splitmix64(std::uint64_t x) {
 
 std::uint64_t parse_u64(const char* what, std::string_view text) {
   std::uint64_t v = 0;
-  if (text.empty() || text.size() > 19) throw std::invalid_argument(std::string(what) + ": '" + std::string(text) + "' is not an unsigned integer below 1e19");
+  if (text.empty() || text.size() > 19)
+    throw std::invalid_argument(std::string(what) + ": '" + std::string(text) +
+                                "' is not an unsigned integer below 1e19");
   for (char c : text) {
     if (c < '0' || c > '9')
       throw std::invalid_argument(std::string(what) + ": '" + std::string(text) +
@@ -123,8 +126,7 @@ std::uint64_t derived_seed(std::uint64_t run_seed, const std::string& property_i
   return splitmix64(run_seed ^ h);
 }
 
-Verdict check_case(const PropertyDef& def, const variants::Entry& e, Scalar s,
-                   const PassCase& c) {
+Verdict check_case(const PropertyDef& def, const variants::Entry& e, Scalar s, const PassCase& c) {
   return def.check(e, s, rounded(s, c));
 }
 
@@ -156,7 +158,11 @@ Outcome run_property(const PropertyDef& def, const variants::Entry& e, Scalar s,
   meta.id = def.id + "/" + out.variant + "/" + std::string(name(s));
   meta.description = def.title;
   CoverageListener listener;
-  const rc::detail::TestResult result = rc::detail::checkProperty(property, meta, params, listener);
+  // The overload with an explicit (empty) reproduce map: the shorter ones read rapidcheck's
+  // global configuration, which prints "Using configuration: seed=..." to stderr.
+  const std::unordered_map<std::string, rc::detail::Reproduce> no_reproduce;
+  const rc::detail::TestResult result =
+      rc::detail::checkProperty(property, meta, params, listener, no_reproduce);
   out.discards = listener.discards;
   out.distribution = listener.distribution;
 
@@ -176,7 +182,8 @@ Outcome run_property(const PropertyDef& def, const variants::Entry& e, Scalar s,
       // showValue prints "<fields> [region]"; split the region tag off.
       const auto bracket = value.rfind(" [");
       cx.fields = bracket == std::string::npos ? value : value.substr(0, bracket);
-      if (bracket != std::string::npos) cx.region = value.substr(bracket + 2, value.size() - bracket - 3);
+      if (bracket != std::string::npos)
+        cx.region = value.substr(bracket + 2, value.size() - bracket - 3);
     }
     std::vector<std::uint8_t> bytes;
     rc::detail::serialize(failure.reproduce, std::back_inserter(bytes));

@@ -20,11 +20,14 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_req_json}")
 file(READ "${_req_json}" DPCHECK_REQUIREMENTS_JSON)
 configure_file(requirements_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp" @ONLY)
 
-add_library(dpcheck_verify json_text.cpp config.cpp sha256.cpp provenance.cpp requirements.cpp
+add_library(dpcheck_verify json_text.cpp config.cpp sha256.cpp provenance.cpp requirements.cpp progress.cpp
+                           check_memo.cpp check_lambda.cpp check_properties.cpp analyses.cpp findings.cpp
+                           baseline.cpp run_verify.cpp check_mutants.cpp
                            "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp" ${_git_info})
 add_library(dpcheck::verify ALIAS dpcheck_verify)
 add_dependencies(dpcheck_verify dpcheck_git_info)
-target_link_libraries(dpcheck_verify PUBLIC dpcheck::options dpcheck::oracle nlohmann_json::nlohmann_json
+target_link_libraries(dpcheck_verify PUBLIC dpcheck::options dpcheck::oracle dpcheck::properties dpcheck::variants
+                                            nlohmann_json::nlohmann_json
                                             fmt::fmt CLI11::CLI11 Eigen3::Eigen)
 target_compile_definitions(dpcheck_verify PRIVATE
   DPCHECK_VERSION="${PROJECT_VERSION}"
@@ -35,3 +38,4 @@ target_compile_definitions(dpcheck_verify PRIVATE
 # The analyses behind the figures and the variant comparison.
 target_sources(dpcheck_verify PRIVATE figures.cpp accuracy.cpp simulation.cpp)
 target_link_libraries(dpcheck_verify PUBLIC dpcheck::variants dpcheck::properties dpcheck::reports)
+target_link_libraries(dpcheck_verify PUBLIC dpcheck::mutants)

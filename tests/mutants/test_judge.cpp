@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "tests/mutants/judge.hpp"
+#include "mutants/judge.hpp"
 
 namespace dm = dpcheck::mutants;
 namespace dp = dpcheck::properties;

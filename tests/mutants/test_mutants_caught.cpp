@@ -13,8 +13,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "tests/mutants/judge.hpp"
-#include "tests/mutants/registry.hpp"
+#include "mutants/judge.hpp"
+#include "mutants/registry.hpp"
 
 namespace dv = dpcheck::variants;
 namespace dm = dpcheck::mutants;

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "tests/mutants/probes.hpp"
-#include "tests/mutants/registry.hpp"
+#include "mutants/registry.hpp"
 #include "variants/thresholds.hpp"
 
 namespace dv = dpcheck::variants;

@@ -1,2 +1,3 @@
 dpcheck_add_test(test_verify_config SOURCES test_config.cpp test_provenance.cpp test_requirements.cpp LIBS dpcheck::verify LABELS verify)
 dpcheck_add_test(test_verify_analyses SOURCES test_figures.cpp test_accuracy.cpp test_simulation.cpp LIBS dpcheck::verify LABELS verify)
+dpcheck_add_test(test_verify_run SOURCES test_verify_run.cpp LIBS dpcheck::cli dpcheck::reports LABELS verify)

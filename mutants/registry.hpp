@@ -1,7 +1,8 @@
 #pragma once
-// The test-only registry of mutants: deliberately broken copies of the production
+// The registry of mutants: deliberately broken copies of the production
 // variants, each naming (Entry::role) the variant whose requirements it must fail.
-// Nothing outside tests/ links this, so no mutant can reach the CLI or a report.
+// Only the self-check of `dpcheck verify` and tests/mutants iterate it: no mutant is ever
+// in variants::registry(), so none can be a candidate, an eval row or a figure series.
 #include "variants/registry.hpp"
 
 namespace dpcheck::mutants {

@@ -4,7 +4,7 @@
 #include <boost/math/constants/constants.hpp>
 #include <cmath>
 
-#include "tests/mutants/registry.hpp"
+#include "mutants/registry.hpp"
 #include "variants/building_blocks.hpp"
 
 namespace dpcheck::mutants {

@@ -1,6 +1,6 @@
-#include "tests/mutants/registry.hpp"
+#include "mutants/registry.hpp"
 
-#include "tests/mutants/all.hpp"  // instantiates and registers every mutant
+#include "mutants/all.hpp"  // instantiates and registers every mutant
 
 namespace dpcheck::mutants {
 

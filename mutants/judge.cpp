@@ -1,4 +1,4 @@
-#include "tests/mutants/judge.hpp"
+#include "mutants/judge.hpp"
 
 #include <cstdlib>
 #include <sstream>

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "tests/mutants/registry.hpp"
+#include "mutants/registry.hpp"
 #include "variants/building_blocks.hpp"
 
 namespace dpcheck::mutants {

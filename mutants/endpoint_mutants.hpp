@@ -3,7 +3,7 @@
 // wrongly or only half done, and the wrong samples chosen as end points.
 #include <cmath>
 
-#include "tests/mutants/registry.hpp"
+#include "mutants/registry.hpp"
 #include "variants/building_blocks.hpp"
 
 namespace dpcheck::mutants {

@@ -1,0 +1,137 @@
+// `dpcheck verify` end to end, driven in-process: the gate's exit codes, the report
+// directory, byte-identical reruns, bad input writing nothing, and baseline regression.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli/run_cli.hpp"
+#include "reports/json_writer.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+// Few cases keep the suite fast; the gate logic does not depend on the count.
+const char* kCases = "40";
+
+Run verify(std::vector<std::string> extra) {
+  std::vector<std::string> args{"verify", "-q", "--cases", kCases};
+  args.insert(args.end(), extra.begin(), extra.end());
+  std::istringstream in;
+  std::ostringstream out, err;
+  const int status = dpcheck::cli::run_cli(args, in, out, err);
+  return {status, out.str(), err.str()};
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+class VerifyRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    ::setenv("SOURCE_DATE_EPOCH", "307584000", 1);
+    dir_ = new fs::path(fs::temp_directory_path() /
+                        ("dpcheck-verify-test-" + std::to_string(::getpid())));
+    fs::remove_all(*dir_);
+    fs::create_directories(*dir_);
+    first_ = new Run(verify({"--out", (*dir_ / "out").string()}));
+    results_ = new std::string(slurp(*dir_ / "out" / "results.json"));
+    report_ = new std::string(slurp(*dir_ / "out" / "report.md"));
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+    delete first_;
+    delete results_;
+    delete report_;
+  }
+  static fs::path* dir_;
+  static Run* first_;
+  static std::string* results_;
+  static std::string* report_;
+};
+
+fs::path* VerifyRun::dir_ = nullptr;
+Run* VerifyRun::first_ = nullptr;
+std::string* VerifyRun::results_ = nullptr;
+std::string* VerifyRun::report_ = nullptr;
+
+}  // namespace
+
+TEST_F(VerifyRun, RecommendedFixPassesEveryGate) {
+  EXPECT_EQ(first_->status, 0) << first_->out << first_->err;
+  EXPECT_NE(first_->out.find("PASS   self-check"), std::string::npos) << first_->out;
+  EXPECT_NE(first_->out.find("PASS   candidate: exact_dp"), std::string::npos) << first_->out;
+  for (const char* f : {"report.md", "report.html", "results.json", "junit.xml",
+                        "figures/figure-1.svg", "figures/figure-2.svg", "figures/figure-3.svg"})
+    EXPECT_TRUE(fs::exists(*dir_ / "out" / f)) << f;
+  const auto record = dpcheck::reports::from_results_json(*results_);
+  EXPECT_TRUE(record.passed);
+  EXPECT_EQ(record.candidate, "exact_dp");
+  EXPECT_EQ(record.provenance.date_utc, "1979-10-01T00:00:00");
+  EXPECT_FALSE(record.mutants.empty());
+}
+
+TEST_F(VerifyRun, SameInputsAndSeedGiveByteIdenticalReports) {
+  const Run again = verify({"--out", (*dir_ / "out").string()});
+  ASSERT_EQ(again.status, first_->status);
+  EXPECT_EQ(slurp(*dir_ / "out" / "results.json"), *results_);
+  EXPECT_EQ(slurp(*dir_ / "out" / "report.md"), *report_);
+}
+
+TEST_F(VerifyRun, FlightSoftwareAsBuiltFailsTheSensitivityRequirement) {
+  const Run r = verify({"--candidate", "approx_dp", "--out", (*dir_ / "approx").string()});
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("FAIL   candidate: approx_dp"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("R-LOS-SENS"), std::string::npos) << r.out;
+  // The harness itself stays trustworthy whatever the candidate.
+  EXPECT_NE(r.out.find("PASS   self-check"), std::string::npos) << r.out;
+}
+
+TEST_F(VerifyRun, BaselineRegressionFailsTheGate) {
+  // A baseline whose measured lambda differs from this run's by far more than 1e-9.
+  auto base = dpcheck::reports::from_results_json(*results_);
+  base.metrics["lambda.exact_dp.double"] *= 1.001;
+  const fs::path b = *dir_ / "baseline.json";
+  std::ofstream(b) << dpcheck::reports::to_results_json(base);
+  const Run r = verify({"--baseline", b.string(), "--out", (*dir_ / "regressed").string()});
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("lambda.exact_dp.double"), std::string::npos) << r.out;
+  // Its own results as a baseline: no regression.
+  const Run same = verify({"--baseline", (*dir_ / "out" / "results.json").string(), "--out",
+                           (*dir_ / "same").string()});
+  EXPECT_EQ(same.status, 0) << same.out << same.err;
+}
+
+TEST_F(VerifyRun, BadInputExitsTwoAndWritesNothing) {
+  const fs::path cfg = *dir_ / "bad.json";
+  std::ofstream(cfg) << "{\n  \"cases\": 10,\n  \"colour\": \"red\"\n}\n";
+  const fs::path out = *dir_ / "never";
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"--config", cfg.string(), "--out", out.string()},
+           {"--config", (*dir_ / "missing.json").string(), "--out", out.string()},
+           {"--candidate", "nonexistent", "--out", out.string()},
+           {"--seed", "-1", "--out", out.string()},
+           {"--baseline", cfg.string(), "--out", out.string()}}) {
+    const Run r = verify(args);
+    EXPECT_EQ(r.status, 2) << args[1] << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << args[1];
+  }
+  const Run r = verify({"--config", cfg.string(), "--out", out.string()});
+  EXPECT_NE(r.err.find("bad.json:3: colour: unknown key"), std::string::npos) << r.err;
+}

@@ -1,0 +1,147 @@
+// Step 5 of a verify run: the figures and the variant comparison, recorded with the
+// agreement between what the variants did and what the oracle says they should.
+#include <fmt/format.h>
+
+#include <limits>
+
+#include "variants/registry.hpp"
+#include "verify/accuracy.hpp"
+#include "verify/evidence.hpp"
+#include "verify/figures.hpp"
+
+namespace dpcheck::verify {
+
+namespace {
+
+// Agreement bounds for the figure checks, from the rounding of the arithmetic that made
+// each measured series (derivations in verify/figures.cpp and properties/lambda_window.hpp):
+//  - Figure 1, approx_dp in mp50 against eq. (1) at 80 digits: the mp50 alignment vector
+//    carries ~1e-49 relative error, and eq. (1) is a difference of two quantities ~1/δ² times
+//    larger than itself, so the measured direction error is good to ~1e-49/δ² < 1e-35 for
+//    δ >= 2e-6 (the grid's low end); 1e-30 leaves margin and still catches any real error.
+//  - Figure 2, the memo's eq. (3) construction run on approx_dp in mp50: the bisection
+//    resolves the angle to Mp's resolution, so 1e-30 again.
+//  - Figure 3, λ from approx_dp's decisions in double against eq. (5): the double
+//    window of properties/lambda_window.hpp is ~2e-11 relative at δ = 0.002 and widens as
+//    θ* shrinks toward λ_ideal's ~1e-10; 1e-9 bounds every grid point.
+constexpr double kFigure1Bound = 1e-30;
+constexpr double kFigure2Bound = 1e-30;
+constexpr double kFigure3Bound = 1e-9;
+
+CheckResult bound_check(const std::string& id, double measured, double bound,
+                        const std::string& what) {
+  CheckResult c;
+  c.check = id;
+  c.variant = "harness";
+  c.passed = measured <= bound;
+  c.expected = fmt::format("{} agrees with the oracle to relative {:.0e}", what, bound);
+  c.measured = fmt::format("largest relative deviation {:.3g}", measured);
+  c.margin = fmt::format("{:.3g}", bound - measured);
+  c.tolerance =
+      fmt::format("{:.0e} relative (rounding of the measured series; verify/analyses.cpp)", bound);
+  if (!c.passed)
+    c.detail = fmt::format("{} deviates from the oracle by {:.3g} relative", what, measured);
+  return c;
+}
+
+/// Unit roundoff of a scalar by its report name.
+double unit_roundoff(const std::string& scalar) {
+  if (scalar == "float") return std::numeric_limits<float>::epsilon() / 2;
+  if (scalar == "double") return std::numeric_limits<double>::epsilon() / 2;
+  if (scalar == "long-double")
+    return static_cast<double>(std::numeric_limits<long double>::epsilon() / 2);
+  return std::numeric_limits<variants::Mp>::epsilon().convert_to<double>() / 2;
+}
+
+// The end points an inner-product test dots must have length 1 to the rounding of their
+// computation: P-NORM-UNIT derives at most 6.1u for exact_dp's rotation (4 ulp assumed for
+// libm's cos and sin of delta) and 3.5u for unitizing; the sampled inputs, unit vectors
+// rounded into the scalar, add at most 1.5u. 10u bounds both; the small-angle matrix's
+// stretch (delta^2/2 = 2e-6 at 0.002 rad) exceeds it in every scalar, float's 6e-7 included.
+constexpr double kEndpointNormUlps = 10;
+
+std::vector<CheckResult> endpoint_norm_checks(const VariantComparison& cmp) {
+  std::vector<CheckResult> out;
+  for (const variants::Entry& e : variants::registry().entries()) {
+    if (e.kind != variants::LosKind::cosine) continue;  // the sine test does not assume unit length
+    CheckResult c{"ENDPOINT-NORM",
+                  std::string(e.name),
+                  true,
+                  fmt::format("| |U'| - 1 | <= {:.0f} u of the scalar for every sampled end point",
+                              kEndpointNormUlps),
+                  "",
+                  "",
+                  "10 u: rotation or unitizing budget plus input rounding (verify/analyses.cpp)",
+                  ""};
+    for (const auto& s : cmp.stats) {
+      if (s.variant != e.name) continue;
+      const double bound = kEndpointNormUlps * unit_roundoff(s.scalar);
+      const bool ok = s.max_norm_deviation <= bound;
+      c.passed = c.passed && ok;
+      c.measured +=
+          fmt::format("{}{}: {:.3g} ({:.3g} u)", c.measured.empty() ? "" : "; ", s.scalar,
+                      s.max_norm_deviation, s.max_norm_deviation / unit_roundoff(s.scalar));
+      c.margin += fmt::format("{}{}: {:+.3g}", c.margin.empty() ? "" : "; ", s.scalar,
+                              bound - s.max_norm_deviation);
+      if (!ok)
+        c.detail += fmt::format("{}: end points stretched by up to {:.3g} (bound {:.3g}); ",
+                                s.scalar, s.max_norm_deviation, bound);
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<CheckResult> run_analyses(const Config& config, Progress& progress,
+                                      reports::RunRecord& record) {
+  auto ticker = [&](std::string_view step, int done, int total) {
+    (void)done;
+    (void)total;
+    progress.tick(std::string(step));
+  };
+  progress.begin("figures", 3 * config.delta_points);
+  FigureExtras extras;
+  record.figures = make_figures(config, &extras, ticker);
+  progress.end();
+  progress.begin("variant comparison", 16);
+  const VariantComparison cmp = compare_variants(config, ticker);
+  progress.end();
+  record.accuracy = cmp.stats;
+
+  auto& m = record.metrics;
+  m["figure1.max_rel_dev_v3_zero"] = extras.figure1.max_abs_rel_dev_v3_zero;
+  m["figure1.max_rel_dev_sphere"] = extras.figure1.max_abs_rel_dev_sphere;
+  m["figure2.max_rel_dev"] = extras.figure2.max_abs_rel_dev;
+  m["figure3.max_rel_dev_eq5"] = extras.figure3.max_abs_rel_dev_eq5;
+  m["figure3.max_rel_dev_ideal"] = extras.figure3.max_abs_rel_dev_ideal;
+  m["figure3.max_rel_dev_cross"] = extras.figure3.max_abs_rel_dev_cross;
+  m["simulation.mean_error_rad"] = extras.simulation_at_delta.mean_error_rad;
+  m["simulation.max_error_rad"] = extras.simulation_at_delta.max_error_rad;
+  m["simulation.fraction_cos_above_1"] = extras.simulation_at_delta.fraction_above_one;
+  m["eq3_construction.plane_rad"] = extras.eps_los_plane_at_delta_rad;
+  m["eq3_construction.straddle_rad"] = extras.eps_los_straddle_at_delta_rad;
+  m["eq3_construction.straddle_excess_rel"] = extras.eps_los_straddle_excess_rel;
+  for (const auto& s : cmp.stats) {
+    const std::string k = "accuracy." + s.variant + "." + s.scalar + ".";
+    m[k + "max_err_ulps"] = s.max_err_ulps;
+    m[k + "rms_err_ulps"] = s.rms_err_ulps;
+    m[k + "max_err_arcsec"] = s.max_err_arcsec;
+    m[k + "max_norm_deviation"] = s.max_norm_deviation;
+    m[k + "cosines_above_one"] = s.cosines_above_one;
+  }
+
+  std::vector<CheckResult> out = endpoint_norm_checks(cmp);
+  out.push_back(bound_check("FIGURE-1-FROM-VARIANT", extras.figure1.max_abs_rel_dev_v3_zero,
+                            kFigure1Bound,
+                            "approx_dp's measured direction error at V3 = 0 (Figure 1)"));
+  out.push_back(bound_check("FIGURE-2-FROM-VARIANT", extras.figure2.max_abs_rel_dev, kFigure2Bound,
+                            "approx_dp's eq. (3) construction (Figure 2)"));
+  out.push_back(bound_check("FIGURE-3-FROM-VARIANT", extras.figure3.max_abs_rel_dev_eq5,
+                            kFigure3Bound,
+                            "approx_dp's measured lambda against eq. (5) (Figure 3)"));
+  return out;
+}
+
+}  // namespace dpcheck::verify

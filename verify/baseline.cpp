@@ -1,0 +1,58 @@
+#include "verify/baseline.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "reports/json_writer.hpp"
+
+namespace dpcheck::verify {
+
+double relative_tolerance_for(const std::string& metric, double configured) {
+  auto starts = [&](const char* p) { return metric.rfind(p, 0) == 0; };
+  if (starts("property.") || starts("mutants.") || starts("oracle.")) return 0.0;
+  if (starts("memo.")) return 1e-12;
+  return configured;
+}
+
+std::vector<reports::BaselineComparison> compare_with_baseline(const reports::RunRecord& baseline,
+                                                               const reports::RunRecord& current,
+                                                               double configured_rel_tolerance) {
+  std::vector<reports::BaselineComparison> out;
+  for (const auto& [name, base] : baseline.metrics) {
+    reports::BaselineComparison c;
+    c.metric = name;
+    c.baseline = base;
+    c.tolerance =
+        relative_tolerance_for(name, configured_rel_tolerance) * std::max(std::abs(base), 1e-300);
+    const auto it = current.metrics.find(name);
+    if (it == current.metrics.end()) {
+      c.current = std::numeric_limits<double>::quiet_NaN();
+      c.regressed = true;
+    } else {
+      c.current = it->second;
+      // NaN on either side never compares within tolerance: a metric that became NaN regressed.
+      c.regressed = !(std::abs(c.current - c.baseline) <= c.tolerance);
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+reports::RunRecord read_baseline(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw std::runtime_error(path.string() +
+                             ": cannot be read; give a results.json from a previous run");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  try {
+    return reports::from_results_json(ss.str());
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path.string() + ": not a dpcheck results.json: " + e.what());
+  }
+}
+
+}  // namespace dpcheck::verify

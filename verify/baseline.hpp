@@ -1,0 +1,27 @@
+#pragma once
+// Regression against a previous run: every metric of the baseline's results.json is
+// compared with this run's under a relative tolerance.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "reports/run_record.hpp"
+
+namespace dpcheck::verify {
+
+/// The relative tolerance for one metric: pass/fail counts (property.*, mutants.*) must
+/// match exactly, certified oracle values (memo.*, oracle.*) to 1e-12, everything
+/// measured from the variants (λ, accuracy, figures) to the configured tolerance.
+double relative_tolerance_for(const std::string& metric, double configured);
+
+/// Compares current metrics with those of the baseline record. A metric regresses when it
+/// moved by more than its relative tolerance times max(|baseline|, 1e-300), or is missing
+/// now. Metrics new in this run are not regressions.
+std::vector<reports::BaselineComparison> compare_with_baseline(const reports::RunRecord& baseline,
+                                                               const reports::RunRecord& current,
+                                                               double configured_rel_tolerance);
+
+/// Reads a results.json; throws std::runtime_error naming the file on any problem.
+reports::RunRecord read_baseline(const std::filesystem::path& path);
+
+}  // namespace dpcheck::verify

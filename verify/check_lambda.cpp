@@ -1,0 +1,129 @@
+#include <fmt/format.h>
+
+#include "properties/lambda_window.hpp"
+#include "properties/scalar.hpp"
+#include "properties/sensitivity.hpp"
+#include "variants/registry.hpp"
+#include "verify/evidence.hpp"
+
+namespace dpcheck::verify {
+
+namespace {
+
+using properties::Mp;
+using properties::Scalar;
+
+/// The role whose rounding budget bounds an ideal implementation of e's test: a variant
+/// of unknown role gets the largest budget derived for its kind of test.
+std::string_view budget_role(const variants::Entry& e) {
+  if (properties::cosine_budget(e.role) >= 0 || e.role == "cross_product") return e.role;
+  return e.kind == variants::LosKind::cosine ? "unitized_endpoints" : "cross_product";
+}
+
+struct Measured {
+  properties::LambdaMeasurement m;
+  std::optional<properties::Window> window;
+};
+
+template <class T>
+Measured measure(const variants::Entry& e, std::string_view role, const std::string& delta,
+                 const oracle::MemoAnswer& a, const std::string& interval) {
+  return {properties::measure_lambda<T>(e, delta, a.tol12.decimal, interval),
+          properties::window_for<T>(role, delta, a, interval)};
+}
+
+Measured measure_in(Scalar s, const variants::Entry& e, std::string_view role,
+                    const std::string& delta, const oracle::MemoAnswer& a,
+                    const std::string& interval) {
+  return properties::dispatch(
+      s, [&](auto t) { return measure<decltype(t)>(e, role, delta, a, interval); });
+}
+
+}  // namespace
+
+std::vector<CheckResult> check_lambda(const Config& config, reports::RunRecord& record) {
+  std::vector<CheckResult> out;
+  const variants::Entry* approx = variants::registry().find("approx_dp");
+
+  // ANOMALY-LAMBDA: at the memo's point, the flight-software variant's own decisions must
+  // land on eq. (5) in every scalar: the harness sees the bug it was built for.
+  {
+    const TolCaseConfig sts1{"STS-1", kMemoLambdaIdeal, std::nullopt, false, "", "inner_product"};
+    const oracle::MemoAnswer a = memo_at(kMemoDelta, sts1, kMemoInterval);
+    CheckResult c{
+        "ANOMALY-LAMBDA",
+        "harness",
+        approx != nullptr,
+        fmt::format("approx_dp's measured boundary inside the derived window around eq. (5) = "
+                    "{:.9g} deg/s",
+                    a.lambda_approx_deg_s.value),
+        "",
+        "",
+        "rounding window of the accept decision (properties/lambda_window.hpp)",
+        ""};
+    if (approx == nullptr) c.detail = "approx_dp is not registered";
+    for (Scalar s : properties::kAllScalars) {
+      if (approx == nullptr) break;
+      const Measured m = measure_in(s, *approx, "approx_dp", kMemoDelta, a, kMemoInterval);
+      const bool inside = m.m.ok && m.window && m.window->contains(m.m.theta_star);
+      c.passed = c.passed && inside;
+      c.measured += fmt::format("{}{}: {:.9g} deg/s", c.measured.empty() ? "" : "; ",
+                                properties::name(s), m.m.lambda_deg_s_value);
+      if (!inside)
+        c.detail += std::string(properties::name(s)) + ": outside its window " + m.m.note + "; ";
+    }
+    out.push_back(c);
+  }
+
+  // LAMBDA-MEASURED: at the configured δ and reference TOL12, no variant may accept faster
+  // motion than λ_ideal beyond what its rounding allows an exact implementation.
+  const TolCaseConfig& ref = config.tol_cases.front();
+  const oracle::MemoAnswer a = memo_at(config.delta_rad, ref, config.interval_s);
+  const Mp ideal(a.lambda_ideal_deg_s.decimal);
+  for (const variants::Entry& e : variants::registry().entries()) {
+    CheckResult c{"LAMBDA-MEASURED",
+                  std::string(e.name),
+                  true,
+                  fmt::format("lambda <= lambda_ideal = {:.9g} deg/s ({}, delta = {} rad)",
+                              a.lambda_ideal_deg_s.value, ref.name, config.delta_rad),
+                  "",
+                  "",
+                  "",
+                  ""};
+    const std::string_view role = budget_role(e);
+    for (Scalar s : properties::kAllScalars) {
+      // The allowance is the rounding half-width an exact implementation of this kind of
+      // test has in s, not the variant's own window (approx_dp's window sits around eq. (5)).
+      const std::string_view ideal_role =
+          e.kind == variants::LosKind::cosine ? "unitized_endpoints" : "cross_product";
+      const Measured m = measure_in(s, e, role, config.delta_rad, a, config.interval_s);
+      const auto ideal_window = properties::dispatch(s, [&](auto t) {
+        return properties::window_for<decltype(t)>(ideal_role, config.delta_rad, a,
+                                                   config.interval_s);
+      });
+      const Mp allowance = ideal_window ? ideal_window->rel_halfwidth() : Mp(0);
+      const Mp excess = m.m.lambda_deg_s / ideal - 1;
+      const bool ok = m.m.ok && excess <= allowance;
+      c.passed = c.passed && ok;
+      const std::string sn(properties::name(s));
+      record.metrics["lambda." + std::string(e.name) + "." + sn] = m.m.lambda_deg_s_value;
+      record.metrics["lambda_excess." + std::string(e.name) + "." + sn] =
+          excess.convert_to<double>();
+      c.measured += fmt::format("{}{}: {:.9g} deg/s ({:+.4g}%)", c.measured.empty() ? "" : "; ", sn,
+                                m.m.lambda_deg_s_value, (excess * 100).convert_to<double>());
+      c.tolerance += fmt::format("{}{}: {:.2g}", c.tolerance.empty() ? "" : "; ", sn,
+                                 allowance.convert_to<double>());
+      c.margin += fmt::format("{}{}: {:+.3g}", c.margin.empty() ? "" : "; ", sn,
+                              (allowance - excess).convert_to<double>());
+      if (!ok)
+        c.detail += fmt::format(
+            "{}: lambda {:.9g} deg/s exceeds lambda_ideal by {:.4g}% (allowed {:.2g}%){}; ", sn,
+            m.m.lambda_deg_s_value, (excess * 100).convert_to<double>(),
+            (allowance * 100).convert_to<double>(), m.m.ok ? "" : " " + m.m.note);
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace dpcheck::verify

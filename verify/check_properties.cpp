@@ -1,0 +1,95 @@
+#include <fmt/format.h>
+
+#include "properties/property.hpp"
+#include "variants/registry.hpp"
+#include "verify/evidence.hpp"
+
+namespace dpcheck::verify {
+
+namespace {
+
+reports::PropertyRun flatten(const properties::PropertyDef& def, const properties::Outcome& o) {
+  reports::PropertyRun r;
+  r.property_id = o.property_id;
+  r.title = def.title;
+  r.variant = o.variant;
+  r.scalar = std::string(properties::name(o.scalar));
+  r.expectation = std::string(properties::name(o.expectation));
+  r.status = std::string(properties::name(o.status));
+  r.as_expected = o.as_expected;
+  r.seed = o.seed;
+  r.cases_run = o.cases_run;
+  r.discards = o.discards;
+  r.distribution = o.distribution;
+  if (o.counterexample) {
+    r.counterexample = o.counterexample->fields;
+    r.message = o.counterexample->message;
+    r.replay = o.counterexample->replay;
+  } else {
+    r.message = o.error;
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<CheckResult> check_properties(const properties::RunSettings& settings,
+                                          Progress& progress, reports::RunRecord& record) {
+  const auto& defs = properties::catalogue();
+  const auto entries = variants::registry().entries();
+  int total = 0;
+  for (const auto& def : defs)
+    for (const auto& e : entries)
+      if (def.applies(e)) total += static_cast<int>(def.scalars.size());
+  progress.begin("properties", total);
+
+  std::vector<CheckResult> out;
+  bool all_ran = true;
+  std::string not_ran;
+  bool anomaly_found = false;
+  std::string anomaly_text = "P-COS-LE-1 did not run for approx_dp";
+  for (const auto& def : defs) {
+    for (const auto& e : entries) {
+      if (!def.applies(e)) continue;
+      CheckResult c{def.id, std::string(e.name), true, "", "", "", def.tolerance, ""};
+      c.expected = "holds on every generated case";
+      for (properties::Scalar s : def.scalars) {
+        const properties::Outcome o = properties::run_property(def, e, s, settings);
+        progress.tick(def.id + " " + std::string(e.name) + " " + std::string(properties::name(s)));
+        record.properties.push_back(flatten(def, o));
+        const bool passed = o.status == properties::Outcome::Status::passed;
+        if (o.status == properties::Outcome::Status::gave_up ||
+            o.status == properties::Outcome::Status::error) {
+          all_ran = false;
+          not_ran += fmt::format("{} {} {}: {}; ", def.id, e.name, properties::name(s), o.error);
+        }
+        c.passed = c.passed && passed;
+        c.measured += fmt::format("{}{}: {} ({} cases)", c.measured.empty() ? "" : "; ",
+                                  properties::name(s), properties::name(o.status), o.cases_run);
+        if (o.counterexample) {
+          c.detail += fmt::format("{}: {} | counterexample {} | replay: {}; ", properties::name(s),
+                                  o.counterexample->message, o.counterexample->fields,
+                                  o.counterexample->replay);
+          if (def.id == "P-COS-LE-1" && e.name == "approx_dp" && !anomaly_found) {
+            anomaly_found = true;
+            anomaly_text = fmt::format("cosine above 1 found in {}: {}", properties::name(s),
+                                       o.counterexample->fields);
+          }
+        }
+        record
+            .metrics[fmt::format("property.{}.{}.{}.failed", def.id, e.name, properties::name(s))] =
+            o.status == properties::Outcome::Status::failed ? 1 : 0;
+      }
+      out.push_back(std::move(c));
+    }
+  }
+  progress.end();
+  out.push_back(CheckResult{"PROPERTIES-RAN", "harness", all_ran, "no property errored or gave up",
+                            all_ran ? "all ran" : "some did not complete", "", "", not_ran});
+  out.push_back(CheckResult{"ANOMALY-COSINE", "harness", anomaly_found,
+                            "P-COS-LE-1 finds and shrinks a cosine above 1 for approx_dp",
+                            anomaly_text, "", "", ""});
+  return out;
+}
+
+}  // namespace dpcheck::verify

@@ -1,0 +1,136 @@
+#include "verify/findings.hpp"
+
+#include <fmt/format.h>
+
+#include <optional>
+
+namespace dpcheck::verify {
+
+namespace {
+
+std::optional<double> metric(const reports::RunRecord& r, const std::string& k) {
+  const auto it = r.metrics.find(k);
+  if (it == r.metrics.end()) return std::nullopt;
+  return it->second;
+}
+
+const reports::PropertyRun* first_failure(const reports::RunRecord& r, const std::string& property,
+                                          const std::string& variant) {
+  for (const auto& p : r.properties)
+    if (p.property_id == property && p.variant == variant && p.status == "failed") return &p;
+  return nullptr;
+}
+
+}  // namespace
+
+std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
+  std::vector<reports::Finding> out;
+  const auto ideal = metric(r, "memo.lambda_ideal_deg_s");
+
+  // Memo conclusion: the approximation makes the LOS rate test less sensitive.
+  if (const auto lam = metric(r, "lambda.approx_dp.double"); lam && ideal) {
+    const double excess = *metric(r, "lambda_excess.approx_dp.double");
+    out.push_back(
+        {"M-1", "The small-angle DP matrix degrades the LOS rate test",
+         fmt::format(
+             "Measured from approx_dp's own accept decisions (worst case U3 = V3 = 0, double), the "
+             "test accepts LOS rates up to {:.6g} deg/s against lambda_ideal = {:.6g} deg/s: "
+             "{:.3f}% "
+             "greater. The memo reports 0.065 deg/s and 59%; the oracle's eq. (5) gives {:.6g} "
+             "deg/s.",
+             *lam, *ideal, excess * 100, metric(r, "memo.lambda_approx_deg_s").value_or(0)),
+         true});
+  }
+  if (const auto* p = first_failure(r, "P-COS-LE-1", "approx_dp")) {
+    out.push_back({"M-2", "approx_dp computes LOS cosines greater than one",
+                   fmt::format("The property suite found and shrank an end-point pair whose "
+                               "computed cosine exceeds 1 "
+                               "({}): {}. This is the anomaly that started the memo (section 1.0).",
+                               p->scalar, p->counterexample),
+                   true});
+  }
+  // Memo recommendation: the three fixes restore the sensitivity.
+  {
+    std::string text;
+    bool all = true;
+    for (const char* v : {"exact_dp", "unitized_endpoints", "cross_product"}) {
+      const auto ex = metric(r, std::string("lambda_excess.") + v + ".double");
+      if (!ex) continue;
+      text +=
+          fmt::format("{}{}: lambda/lambda_ideal - 1 = {:+.3g}", text.empty() ? "" : "; ", v, *ex);
+      for (const auto& q : r.requirements)
+        if (q.requirement_id == "R-LOS-SENS" && q.variant == v &&
+            q.verdict != reports::RequirementResult::Verdict::pass)
+          all = false;
+    }
+    if (!text.empty())
+      out.push_back({"M-3", "The three proposed fixes keep the ideal sensitivity",
+                     "Measured in double at the configured delta: " + text + ". " +
+                         (all ? "Each meets R-LOS-SENS in every scalar type."
+                              : "At least one does not meet R-LOS-SENS in every scalar type: see "
+                                "the traceability matrix."),
+                     all});
+  }
+  // Finding F-1: eq. (1) is not the worst case.
+  if (const auto eq1 = metric(r, "memo.eps_direction_max_arcsec"),
+      sphere = metric(r, "memo.eps_direction_sphere_max_arcsec");
+      eq1 && sphere) {
+    const auto* p = first_failure(r, "P-DIR-EQ1", "approx_dp");
+    out.push_back(
+        {"F-1", "The direction error is not greatest for V3 = 0",
+         fmt::format("The memo (section 2.1) bounds the direction error by eq. (1), its value for "
+                     "V3 = 0: {:.4g} "
+                     "arcsec at delta = 0.002 rad. Out of that plane the small-angle matrix also "
+                     "tilts the vector "
+                     "(x-y stretched by sqrt(1 + delta^2), z not): the true maximum, near 45 deg "
+                     "elevation, is "
+                     "{:.4g} arcsec, {:.0f} times eq. (1){}. It remains far below the STS-1 "
+                     "alignment accuracy "
+                     "of 68 arcsec (1 sigma per axis), so the memo's conclusion that alignment is "
+                     "not degraded "
+                     "stands; its bound does not.",
+                     *eq1, *sphere, *sphere / *eq1,
+                     p ? "; property P-DIR-EQ1 counterexample: " + p->counterexample : ""),
+         false});
+  }
+  // Not in the memo: the cross-product test with the small-angle matrix.
+  if (const auto ex = metric(r, "lambda_excess.cross_product.double"); ex) {
+    out.push_back({"F-2",
+                   "The cross-product test is slightly stricter than ideal, not exactly ideal",
+                   fmt::format("With the small-angle matrix |U x V| is stretched by (1 + delta^2), "
+                               "so the cross-product "
+                               "test accepts up to asin(sin(acos TOL12)/(1 + delta^2)): measured "
+                               "lambda/lambda_ideal - 1 = "
+                               "{:.3g} in double (oracle: {:.6g} deg/s). The memo's 'not degraded' "
+                               "holds on the safe side.",
+                               *ex, metric(r, "memo.lambda_cross_deg_s").value_or(0)),
+                   true});
+  }
+  // The memo's "inherently inaccurate" inner product, seen in single precision.
+  if (const auto fe = metric(r, "lambda_excess.exact_dp.float"),
+      fc = metric(r, "lambda_excess.cross_product.float");
+      fe && fc) {
+    out.push_back({"F-3",
+                   "In single precision the inner-product test is coarse; the cross product is not",
+                   fmt::format("In float (standing in for the AP-101's 24-bit short format), "
+                               "exact_dp's measured lambda "
+                               "deviates from lambda_ideal by {:+.3g}% while cross_product's "
+                               "deviates by {:+.3g}%: the "
+                               "cosine near 1 resolves angles only to about sqrt(2^-23) rad, as "
+                               "the memo says of the inner "
+                               "product algorithm.",
+                               *fe * 100, *fc * 100),
+                   true});
+  }
+  // Any property a production variant failed that it was expected to pass.
+  for (const auto& p : r.properties)
+    if (!p.as_expected && p.expectation == "holds")
+      out.push_back(
+          {"U-" + p.property_id + "-" + p.variant + "-" + p.scalar, "Unexpected property failure",
+           fmt::format("{} failed for {} in {}: {} (counterexample {}; replay: {})", p.property_id,
+                       p.variant, p.scalar, p.message, p.counterexample, p.replay),
+           false});
+  return out;
+}
+
+}  // namespace dpcheck::verify

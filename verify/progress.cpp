@@ -1,0 +1,55 @@
+#include "verify/progress.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <ostream>
+
+namespace dpcheck::verify {
+
+Progress::Mode Progress::detect(bool quiet) {
+  if (quiet) return Mode::quiet;
+  return ::isatty(STDERR_FILENO) ? Mode::bar : Mode::lines;
+}
+
+Progress::Progress(std::ostream& err, Mode mode) : err_(err), mode_(mode) {}
+
+Progress::~Progress() {
+  if (open_) end();
+}
+
+void Progress::begin(const std::string& step, int total) {
+  if (open_) end();
+  step_ = step;
+  total_ = total;
+  done_ = 0;
+  start_ = std::chrono::steady_clock::now();
+  open_ = true;
+  if (mode_ == Mode::lines)
+    err_ << "dpcheck verify: " << step_ << " (" << total_ << ")\n" << std::flush;
+  if (mode_ == Mode::bar) draw("");
+}
+
+void Progress::tick(const std::string& what) {
+  ++done_;
+  if (mode_ == Mode::bar) draw(what);
+}
+
+void Progress::end() {
+  if (!open_) return;
+  open_ = false;
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  if (mode_ == Mode::bar) err_ << "\r\033[K";
+  if (mode_ != Mode::quiet)
+    err_ << fmt::format("dpcheck verify: {} done in {:.1f} s\n", step_, s) << std::flush;
+}
+
+void Progress::draw(const std::string& what) {
+  constexpr int width = 30;
+  const int filled = total_ > 0 ? done_ * width / total_ : width;
+  err_ << "\r\033[K" << step_ << " [" << std::string(filled, '#')
+       << std::string(width - filled, ' ') << "] " << done_ << "/" << total_ << " "
+       << what.substr(0, 40) << std::flush;
+}
+
+}  // namespace dpcheck::verify
