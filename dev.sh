@@ -39,7 +39,7 @@ cmd="${1:-}"
 case "$cmd" in
   deps) deps "${PACKAGES[@]}" "${TEST_PACKAGES[@]}" ;;
   build) deps "${PACKAGES[@]}"; build "${1:-default}" ;;
-  verify) deps "${PACKAGES[@]}"; build default --target dpcheck >&2; exec ./build/default/cli/dpcheck oracle --delta 0.002 --lambda-ideal 0.041 "$@" ;;
+  verify) deps "${PACKAGES[@]}"; build default --target dpcheck >&2; exec ./build/default/cli/dpcheck verify --out dpcheck-out "$@" ;;
   test) deps "${PACKAGES[@]}" "${TEST_PACKAGES[@]}"; build ci; ctest --preset ci ;;
   bench) deps "${PACKAGES[@]}"; build default --target dpcheck_bench; exec ./build/default/bench/dpcheck_bench "$@" ;;
   *) echo "usage: ./dev.sh verify|test|deps|build [preset]|bench" >&2; exit 2 ;;
