@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
+struct VerifyOutput {
   int status;
   std::string out;
   std::string err;
@@ -23,7 +23,7 @@ struct Run {
 // Few cases keep the suite fast; the gate logic does not depend on the count.
 const char* kCases = "40";
 
-Run verify(std::vector<std::string> extra) {
+VerifyOutput verify(std::vector<std::string> extra) {
   std::vector<std::string> args{"verify", "-q", "--cases", kCases};
   args.insert(args.end(), extra.begin(), extra.end());
   std::istringstream in;
@@ -47,7 +47,7 @@ class VerifyRun : public ::testing::Test {
                         ("dpcheck-verify-test-" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
     fs::create_directories(*dir_);
-    first_ = new Run(verify({"--out", (*dir_ / "out").string()}));
+    first_ = new VerifyOutput(verify({"--out", (*dir_ / "out").string()}));
     results_ = new std::string(slurp(*dir_ / "out" / "results.json"));
     report_ = new std::string(slurp(*dir_ / "out" / "report.md"));
   }
@@ -59,13 +59,13 @@ class VerifyRun : public ::testing::Test {
     delete report_;
   }
   static fs::path* dir_;
-  static Run* first_;
+  static VerifyOutput* first_;
   static std::string* results_;
   static std::string* report_;
 };
 
 fs::path* VerifyRun::dir_ = nullptr;
-Run* VerifyRun::first_ = nullptr;
+VerifyOutput* VerifyRun::first_ = nullptr;
 std::string* VerifyRun::results_ = nullptr;
 std::string* VerifyRun::report_ = nullptr;
 
@@ -86,14 +86,14 @@ TEST_F(VerifyRun, RecommendedFixPassesEveryGate) {
 }
 
 TEST_F(VerifyRun, SameInputsAndSeedGiveByteIdenticalReports) {
-  const Run again = verify({"--out", (*dir_ / "out").string()});
+  const VerifyOutput again = verify({"--out", (*dir_ / "out").string()});
   ASSERT_EQ(again.status, first_->status);
   EXPECT_EQ(slurp(*dir_ / "out" / "results.json"), *results_);
   EXPECT_EQ(slurp(*dir_ / "out" / "report.md"), *report_);
 }
 
 TEST_F(VerifyRun, FlightSoftwareAsBuiltFailsTheSensitivityRequirement) {
-  const Run r = verify({"--candidate", "approx_dp", "--out", (*dir_ / "approx").string()});
+  const VerifyOutput r = verify({"--candidate", "approx_dp", "--out", (*dir_ / "approx").string()});
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("FAIL   candidate: approx_dp"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("R-LOS-SENS"), std::string::npos) << r.out;
@@ -107,11 +107,11 @@ TEST_F(VerifyRun, BaselineRegressionFailsTheGate) {
   base.metrics["lambda.exact_dp.double"] *= 1.001;
   const fs::path b = *dir_ / "baseline.json";
   std::ofstream(b) << dpcheck::reports::to_results_json(base);
-  const Run r = verify({"--baseline", b.string(), "--out", (*dir_ / "regressed").string()});
+  const VerifyOutput r = verify({"--baseline", b.string(), "--out", (*dir_ / "regressed").string()});
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("lambda.exact_dp.double"), std::string::npos) << r.out;
   // Its own results as a baseline: no regression.
-  const Run same = verify({"--baseline", (*dir_ / "out" / "results.json").string(), "--out",
+  const VerifyOutput same = verify({"--baseline", (*dir_ / "out" / "results.json").string(), "--out",
                            (*dir_ / "same").string()});
   EXPECT_EQ(same.status, 0) << same.out << same.err;
 }
@@ -126,12 +126,12 @@ TEST_F(VerifyRun, BadInputExitsTwoAndWritesNothing) {
            {"--candidate", "nonexistent", "--out", out.string()},
            {"--seed", "-1", "--out", out.string()},
            {"--baseline", cfg.string(), "--out", out.string()}}) {
-    const Run r = verify(args);
+    const VerifyOutput r = verify(args);
     EXPECT_EQ(r.status, 2) << args[1] << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(out)) << args[1];
   }
-  const Run r = verify({"--config", cfg.string(), "--out", out.string()});
+  const VerifyOutput r = verify({"--config", cfg.string(), "--out", out.string()});
   EXPECT_NE(r.err.find("bad.json:3: colour: unknown key"), std::string::npos) << r.err;
 }
