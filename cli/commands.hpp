@@ -8,7 +8,8 @@
   X(variants)                   \
   X(oracle)                     \
   X(eval)                       \
-  X(verify)
+  X(verify)                     \
+  X(replay)
 
 namespace dpcheck::cli {
 

@@ -1,0 +1,33 @@
+// dpcheck replay: a printed counterexample line re-checks exactly.
+#include <gtest/gtest.h>
+
+#include "tests/cli/cli_run.hpp"
+
+using dpcheck::cli::testing::run;
+using dpcheck::cli::testing::usage_error;
+
+namespace {
+// The memo's anomaly as the property suite shrank it: u = v = (1, 0, 0) at delta = 0.002,
+// STS-1 TOL12. approx_dp's computed cosine is 1 + delta^2 > 1.
+const std::string kFields =
+    "delta=0x1.0624dd2f1a9fcp-9 tol12=0x1.ffffa8074a426p-1 u=0x1p+0,0x0p+0,0x0p+0 "
+    "v=0x1p+0,0x0p+0,0x0p+0";
+}  // namespace
+
+TEST(CmdReplay, TheAnomalyStillFailsForTheFlightSoftware) {
+  const auto r = run({"replay", "P-COS-LE-1 approx_dp double " + kFields});
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_EQ(r.out.rfind("fails: ", 0), 0u) << r.out;
+}
+
+TEST(CmdReplay, TheFixHoldsOnTheSameInput) {
+  const auto r = run({"replay", "P-COS-LE-1 exact_dp double " + kFields});
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_EQ(r.out, "holds\n");
+}
+
+TEST(CmdReplay, MalformedLinesAreUsageErrors) {
+  EXPECT_TRUE(usage_error(run({"replay", "P-COS-LE-1 approx_dp double delta=zz"}), "line"));
+  EXPECT_TRUE(usage_error(run({"replay", "P-NOPE approx_dp double " + kFields}), "line"));
+  EXPECT_TRUE(usage_error(run({"replay", "P-COS-LE-1 no_such_variant double " + kFields}), "line"));
+}
