@@ -93,9 +93,29 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
                      p ? "; property P-DIR-EQ1 counterexample: " + p->counterexample : ""),
          false});
   }
+  // Finding F-2: U3 = V3 = 0 is not the worst case of the LOS rate test either.
+  if (const auto excess = metric(r, "eq3_construction.straddle_excess_rel"); excess) {
+    const auto* p = first_failure(r, "P-LOS-ERR-EQ3", "approx_dp");
+    const auto* q = first_failure(r, "P-DECIDE-EQ5", "approx_dp");
+    out.push_back(
+        {"F-2", "The LOS rate test error is not greatest for U3 = V3 = 0",
+         fmt::format(
+             "The memo (section 2.2) takes U3 = V3 = 0 as the worst case of P - P_ideal = delta^2 "
+             "(U1 V1 + U2 V2). End points mirrored across the x-y plane (V3 = -U3) make U1 V1 + U2 "
+             "V2 "
+             "larger than U.V: run on approx_dp, the memo's own construction of eq. (3) reads "
+             "angles "
+             "up to {:.4g} relative beyond eq. (3) as zero{}{}. The excess is of order delta^2/4 "
+             "relative, far too small to change the 59% degradation.",
+             *excess, p ? "; P-LOS-ERR-EQ3 counterexample: " + p->counterexample : "",
+             q ? "; approx_dp also accepts a mirrored pair beyond eq. (5) (P-DECIDE-EQ5: " +
+                     q->counterexample + ")"
+               : ""),
+         false});
+  }
   // Not in the memo: the cross-product test with the small-angle matrix.
   if (const auto ex = metric(r, "lambda_excess.cross_product.double"); ex) {
-    out.push_back({"F-2",
+    out.push_back({"F-3",
                    "The cross-product test is slightly stricter than ideal, not exactly ideal",
                    fmt::format("With the small-angle matrix |U x V| is stretched by (1 + delta^2), "
                                "so the cross-product "
@@ -110,7 +130,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
   if (const auto fe = metric(r, "lambda_excess.exact_dp.float"),
       fc = metric(r, "lambda_excess.cross_product.float");
       fe && fc) {
-    out.push_back({"F-3",
+    out.push_back({"F-4",
                    "In single precision the inner-product test is coarse; the cross product is not",
                    fmt::format("In float (standing in for the AP-101's 24-bit short format), "
                                "exact_dp's measured lambda "
@@ -121,6 +141,22 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
                                "product algorithm.",
                                *fe * 100, *fc * 100),
                    true});
+  }
+  // Unitizing restores lengths, not directions.
+  if (const auto ue = metric(r, "accuracy.unitized_endpoints.double.max_err_arcsec"),
+      ee = metric(r, "accuracy.exact_dp.double.max_err_arcsec");
+      ue && ee) {
+    out.push_back(
+        {"F-5", "Unitized end points still carry the small-angle matrix's direction distortion",
+         fmt::format(
+             "In double, unitized_endpoints' inferred LOS angle is off by up to {:.3g} arcsec "
+             "against "
+             "the oracle, exact_dp's by {:.3g} arcsec: the small-angle matrix is not a rotation, "
+             "and "
+             "unitizing corrects only the lengths. The distortion is of order delta^2 relative and "
+             "vanishes in the memo's U3 = V3 = 0 geometry, where lambda is measured.",
+             *ue, *ee),
+         true});
   }
   // Any property a production variant failed that it was expected to pass.
   for (const auto& p : r.properties)
