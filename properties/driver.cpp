@@ -8,25 +8,11 @@
 #include <vector>
 
 #include "properties/hexfloat.hpp"
+#include "properties/seed_hash.hpp"
 
 namespace dpcheck::properties {
 
 namespace {
-
-std::uint64_t fnv1a(std::uint64_t h, std::string_view s) {
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 std::uint64_t parse_u64(const char* what, std::string_view text) {
   std::uint64_t v = 0;
@@ -117,13 +103,7 @@ RunSettings settings_from_environment() {
 
 std::uint64_t derived_seed(std::uint64_t run_seed, const std::string& property_id,
                            const std::string& variant, Scalar scalar) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  h = fnv1a(h, property_id);
-  h = fnv1a(h, "|");
-  h = fnv1a(h, variant);
-  h = fnv1a(h, "|");
-  h = fnv1a(h, name(scalar));
-  return splitmix64(run_seed ^ h);
+  return mix_seed(run_seed, {property_id, variant, name(scalar)});
 }
 
 Verdict check_case(const PropertyDef& def, const variants::Entry& e, Scalar s, const PassCase& c) {

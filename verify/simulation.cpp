@@ -1,5 +1,7 @@
 #include "verify/simulation.hpp"
 
+#include "properties/seed_hash.hpp"
+
 #include <boost/math/constants/constants.hpp>
 #include <cmath>
 #include <limits>
@@ -38,21 +40,6 @@ std::string decimal_text(const Mp& x) {
     if (mant.back() == '.') mant.pop_back();
   }
   return mant + s.substr(e);
-}
-
-std::uint64_t fnv1a(std::uint64_t h, std::string_view s) {
-  for (const unsigned char ch : s) {
-    h ^= ch;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
 }
 
 double dot3(const std::array<double, 3>& a, const std::array<double, 3>& b) {
@@ -139,7 +126,7 @@ std::array<double, 3> to_double(const MpVec& v) {
 }
 
 std::uint64_t analysis_seed(std::uint64_t run_seed, std::string_view analysis) {
-  return splitmix64(run_seed ^ fnv1a(0xcbf29ce484222325ULL, analysis));
+  return properties::mix_seed(run_seed, {analysis});
 }
 
 TruthReal to_truth(const Mp& x) {
