@@ -157,7 +157,10 @@ Outcome run_property(const PropertyDef& def, const variants::Entry& e, Scalar s,
     out.status = Outcome::Status::failed;
     out.cases_run = failure.numSuccess + 1;
     Counterexample cx;
-    cx.message = failure.description;
+    // rapidcheck prefixes the message with "<source file>:<line>:\nRC_FAIL(...)\n\n"; a
+    // report must not depend on where dpcheck was built, so keep only the check's words.
+    const auto body = failure.description.find("\n\n");
+    cx.message = body == std::string::npos ? failure.description : failure.description.substr(body + 2);
     for (const auto& [type, value] : failure.counterExample) {
       // showValue prints "<fields> [region]"; split the region tag off.
       const auto bracket = value.rfind(" [");
