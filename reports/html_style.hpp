@@ -38,9 +38,12 @@ figcaption { font-size: 0.9rem; margin-top: 0.4rem; max-width: 720px; }
   nav { display: none; }
   section + section { break-before: page; }  /* the summary stays with the title */
   .table-wrap { overflow: visible; }
-  /* Paper cannot scroll: any word may break, so no table is wider than the page. */
+  /* Paper cannot scroll. Words break only when a word alone is wider than its column, so
+     short ids and verdicts keep their columns; long unbroken tokens (hex-float cases,
+     decimals in code) may break anywhere, so no table is wider than the page. */
   table { font-size: 7.5pt; }
-  th, td, td.pass, td.fail, td.finding, td.muted { overflow-wrap: anywhere; white-space: normal; }
+  th, td, td.pass, td.fail, td.finding, td.muted { overflow-wrap: break-word; white-space: normal; }
+  td code { overflow-wrap: anywhere; word-break: break-all; }
   thead { display: table-header-group; }
   tr, figure, pre { break-inside: avoid; }
   h2, h3 { break-after: avoid; }
