@@ -22,8 +22,8 @@ using R = TruthReal;
 
 /// Inferred angles span 1e-6 to 1e-1 rad: from well below the float cosine's resolution
 /// (~3.5e-4 rad, FACTS.md) to far above every TOL12 limit.
-constexpr int kLowDecade = -6;
-constexpr int kDecades = 5;
+constexpr int kLowDecade = kComparisonLowDecade;
+constexpr int kDecades = kComparisonDecades;
 
 template <class T>
 R truth_of(const T& x) {

@@ -11,6 +11,11 @@
 
 namespace dpcheck::verify {
 
+/// The comparison's true angles are log-uniform over 10^kComparisonLowDecade to
+/// 10^(kComparisonLowDecade + kComparisonDecades) rad.
+inline constexpr int kComparisonLowDecade = -6;
+inline constexpr int kComparisonDecades = 5;
+
 /// What reports::AccuracyStats has no field for, per (variant, scalar), same order.
 struct AccuracyDetail {
   std::string variant;

@@ -2,8 +2,11 @@
 // agreement between what the variants did and what the oracle says they should.
 #include <fmt/format.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <limits>
 
+#include "properties/lambda_window.hpp"
 #include "variants/registry.hpp"
 #include "verify/accuracy.hpp"
 #include "verify/evidence.hpp"
@@ -92,6 +95,59 @@ std::vector<CheckResult> endpoint_norm_checks(const VariantComparison& cmp) {
   return out;
 }
 
+// The inferred LOS angle of an exact inner-product test against the oracle. The computed
+// cosine is within e = (k + 3)u of cos(true angle): k the role's dot budget
+// (properties/lambda_window.hpp: 5.05 exact_dp, 5.8 unitized), 3u for the sampled unit
+// inputs' rounded lengths. acos is steepest at 1, so the angle moves by at most
+// acos(1 - e) = 2 asin(sqrt(e/2)), plus acos's own 4 ulp of the result. Unitized end points
+// keep the small-angle matrix's direction distortion (finding F-5): the angle between them
+// differs from the true one by at most d = (delta^2/2)(1 + delta^2/2) rho_bar
+// (P-DECIDE-ORACLE's Lipschitz bound), largest at the comparison's largest angle.
+std::vector<CheckResult> los_angle_checks(const Config& config, const VariantComparison& cmp) {
+  std::vector<CheckResult> out;
+  const double delta = std::abs(std::strtod(config.delta_rad.c_str(), nullptr));
+  const double rho_max = std::pow(10.0, kComparisonLowDecade + kComparisonDecades);
+  constexpr double kArcsecPerRad = 206264.80624709636;
+  for (const variants::Entry& e : variants::registry().entries()) {
+    if (e.kind != variants::LosKind::cosine || e.role == "approx_dp")
+      continue;  // P-LOS-ERR-MAX covers it
+    const bool unitized = e.role != "exact_dp";
+    const double k = properties::cosine_budget(unitized ? "unitized_endpoints" : "exact_dp");
+    const double distortion =
+        unitized ? (delta * delta / 2) * (1 + delta * delta / 2) * rho_max : 0.0;
+    CheckResult c{"LOS-ANGLE-ERR",
+                  std::string(e.name),
+                  true,
+                  "|inferred angle - oracle angle| <= acos(1 - e) + 4 ulp" +
+                      std::string(unitized ? " + the unitized distortion bound" : ""),
+                  "",
+                  "",
+                  fmt::format("e = ({:.2f} + 3) u (verify/analyses.cpp)", k),
+                  ""};
+    for (const auto& s : cmp.stats) {
+      if (s.variant != e.name) continue;
+      const double u = unit_roundoff(s.scalar);
+      // Boost's mp50 acos is accurate only backward near 1: 1024 ulp of its argument, as
+      // properties/budgets.hpp assumes.
+      const double eps = (k + 3 + (s.scalar == "mp50" ? 1024 : 0)) * u;
+      const double bound_rad = 2 * std::asin(std::sqrt(eps / 2)) + 4 * u * rho_max + distortion;
+      const double bound = bound_rad * kArcsecPerRad;
+      const bool ok = s.max_err_arcsec <= bound;
+      c.passed = c.passed && ok;
+      c.measured += fmt::format("{}{}: {:.3g} arcsec", c.measured.empty() ? "" : "; ", s.scalar,
+                                s.max_err_arcsec);
+      c.margin += fmt::format("{}{}: {:+.3g} arcsec", c.margin.empty() ? "" : "; ", s.scalar,
+                              bound - s.max_err_arcsec);
+      c.tolerance += fmt::format("; {}: {:.3g} arcsec", s.scalar, bound);
+      if (!ok)
+        c.detail += fmt::format("{}: error {:.3g} arcsec exceeds {:.3g} (worst input {}); ",
+                                s.scalar, s.max_err_arcsec, bound, s.worst_input);
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<CheckResult> run_analyses(const Config& config, Progress& progress,
@@ -133,6 +189,7 @@ std::vector<CheckResult> run_analyses(const Config& config, Progress& progress,
   }
 
   std::vector<CheckResult> out = endpoint_norm_checks(cmp);
+  for (auto& c : los_angle_checks(config, cmp)) out.push_back(std::move(c));
   out.push_back(bound_check("FIGURE-1-FROM-VARIANT", extras.figure1.max_abs_rel_dev_v3_zero,
                             kFigure1Bound,
                             "approx_dp's measured direction error at V3 = 0 (Figure 1)"));
