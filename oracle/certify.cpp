@@ -1,6 +1,8 @@
 #include "oracle/certify.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 namespace dpcheck::oracle::detail {
 
@@ -8,9 +10,16 @@ int agreeing_digits(const CompareReal& a, const CompareReal& b, int cap) {
   if (a == b) return cap;
   if (b == 0) return 0;
   const CompareReal rel = abs(a - b) / abs(b);
-  const CompareReal d = -log10(rel);
-  if (d <= 0) return 0;
-  return std::min(cap, static_cast<int>(floor(d).convert_to<long>()));
+  // floor(-log10 rel) is the largest d with rel <= 10^-d. A 700-digit log10 cost ~90% of a
+  // certification (bench: BM_Certify), so a double estimate is settled by exact
+  // comparisons with powers of ten instead.
+  const auto pow10 = [](int k) { return CompareReal("1e-" + std::to_string(k)); };
+  const double r = rel.convert_to<double>();
+  int d = r > 0 ? static_cast<int>(std::floor(-std::log10(r))) : cap;
+  d = std::clamp(d, 0, cap);
+  while (d > 0 && rel > pow10(d)) --d;
+  while (d < cap && rel <= pow10(d + 1)) ++d;
+  return d;
 }
 
 void describe(Certified& c, const CompareReal& best, int digits, int bits) {

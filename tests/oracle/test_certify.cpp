@@ -18,6 +18,30 @@ TEST(Certify, AgreeingDigitsCountsSignificantDigits) {
   EXPECT_EQ(do_::detail::agreeing_digits(a, -a, 30), 0);
 }
 
+TEST(Certify, AgreeingDigitsEqualsFloorOfMinusLog10) {
+  // The fast count must equal the definition, floor(-log10(|a - b|/|b|)) clamped to
+  // [0, cap], computed here directly at 700 digits, including at exact powers of ten.
+  auto reference = [](const do_::CompareReal& a, const do_::CompareReal& b, int cap) {
+    if (a == b) return cap;
+    const do_::CompareReal d = -log10(abs(a - b) / abs(b));
+    if (d <= 0) return 0;
+    return std::min(cap, static_cast<int>(floor(d).convert_to<long>()));
+  };
+  const do_::CompareReal one(1);
+  for (int k = 0; k <= 60; ++k) {
+    const do_::CompareReal p("1e-" + std::to_string(k));
+    for (const do_::CompareReal& a :
+         {one + p, one - p, one + p * 3, one + p / 7, one + p * 0.999999, one + p * 1.000001}) {
+      EXPECT_EQ(do_::detail::agreeing_digits(a, one, 40), reference(a, one, 40)) << k;
+      EXPECT_EQ(do_::detail::agreeing_digits(a * 1e-300, one * 1e-300, 40),
+                reference(a * 1e-300, one * 1e-300, 40))
+          << k;
+    }
+  }
+  EXPECT_EQ(do_::detail::agreeing_digits(do_::CompareReal(5), one, 30), 0);
+  EXPECT_EQ(do_::detail::agreeing_digits(one + do_::CompareReal("1e-500"), one, 30), 30);
+}
+
 TEST(Certify, ExactQuantityIsCertifiedToRequestedDigits) {
   const auto c = do_::certify([](auto r) { return decltype(r)(1) / decltype(r)(3); }, 30);
   EXPECT_TRUE(c.certified) << c.note;
