@@ -33,9 +33,6 @@ reports::Quantity in_arcsec(const oracle::Certified& c, const std::string& label
 
 }  // namespace
 
-std::string round_trip(double x) { return fmt::format("{:.17g}", x); }
-std::string sci(double x, int digits) { return fmt::format("{:.{}e}", x, digits - 1); }
-
 std::vector<CheckResult> check_memo(const std::vector<Requirement>& reqs,
                                     reports::RunRecord& record) {
   const TolCaseConfig sts1{"STS-1", kMemoLambdaIdeal, std::nullopt, false, "", "inner_product"};

@@ -44,9 +44,4 @@ std::vector<CheckResult> check_mutants(const properties::RunSettings& settings, 
 std::vector<CheckResult> run_analyses(const Config& config, Progress& progress,
                                       reports::RunRecord& record);
 
-/// Formats x with 17 significant digits (round-trip for a double).
-std::string round_trip(double x);
-/// Formats x in scientific notation with digits significant digits.
-std::string sci(double x, int digits);
-
 }  // namespace dpcheck::verify
