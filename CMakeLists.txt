@@ -46,6 +46,7 @@ if(DPCHECK_SANITIZE)
 endif()
 target_include_directories(dpcheck_options INTERFACE "${PROJECT_SOURCE_DIR}")
 
+add_subdirectory(distribute)
 add_subdirectory(flight)
 add_subdirectory(variants)
 add_subdirectory(oracle)

@@ -12,12 +12,14 @@ add_library(dpcheck_cli
   cmd_oracle.cpp
   cmd_eval.cpp
   cmd_verify.cpp
+  cmd_merge.cpp
+  run_output.cpp
   cmd_replay.cpp)
 add_library(dpcheck::cli ALIAS dpcheck_cli)
 target_include_directories(dpcheck_cli PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(dpcheck_cli
   PUBLIC dpcheck::options dpcheck::oracle nlohmann_json::nlohmann_json
-  PRIVATE dpcheck::variants dpcheck::verify dpcheck::reports dpcheck::properties dpcheck::mutants CLI11::CLI11 fmt::fmt Boost::headers)
+  PRIVATE dpcheck::distribute dpcheck::variants dpcheck::verify dpcheck::reports dpcheck::properties dpcheck::mutants CLI11::CLI11 fmt::fmt Boost::headers)
 
 add_executable(dpcheck main.cpp)
 target_link_libraries(dpcheck PRIVATE dpcheck::options dpcheck::cli)

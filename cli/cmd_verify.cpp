@@ -9,7 +9,9 @@
 #include <ostream>
 
 #include "cli/command.hpp"
-#include "reports/report_dir.hpp"
+#include "cli/run_output.hpp"
+#include "distribute/process_pool.hpp"
+#include "distribute/shard.hpp"
 #include "verify/baseline.hpp"
 #include "verify/run_verify.hpp"
 
@@ -24,6 +26,8 @@ struct VerifyFlags {
   std::string baseline;
   std::string seed;
   std::string cases;
+  std::string jobs;
+  std::string shard;
   bool quiet = false;
 };
 
@@ -43,6 +47,15 @@ int parse_cases(const std::string& s) {
   return static_cast<int>(std::stoll(s));
 }
 
+int parse_jobs(const std::string& s) {
+  if (s.empty() || s.size() > 3 || s.find_first_not_of("0123456789") != std::string::npos ||
+      std::stoi(s) < 1 || std::stoi(s) > 256)
+    throw UsageError("--jobs: '" + s + "' is not accepted; accepted: an integer from 1 to 256");
+  return std::stoi(s);
+}
+
+// What determines the results, not where they go (--out) or how the work is split (--jobs,
+// --shard): a sharded run merged and an unsharded run record the same line.
 std::string command_line(const VerifyFlags& f) {
   std::string c = "dpcheck verify";
   auto add = [&](const char* flag, const std::string& v) {
@@ -50,7 +63,6 @@ std::string command_line(const VerifyFlags& f) {
   };
   add("--config", f.config);
   add("--candidate", f.candidate);
-  add("--out", f.out);
   add("--baseline", f.baseline);
   add("--seed", f.seed);
   add("--cases", f.cases);
@@ -78,6 +90,12 @@ Command make_verify_command() {
         sub.add_option("--seed", f->seed, "run seed (default from the configuration, 19791001)");
         sub.add_option("--cases", f->cases,
                        "cases per property, variant and scalar (default 1000)");
+        sub.add_option("--jobs", f->jobs,
+                       "worker processes for properties and the mutant self-check (default: "
+                       "the cores available); the results are identical for every count");
+        sub.add_option("--shard", f->shard,
+                       "I/N: compute only this machine's share of the units and write "
+                       "DIR/shard-I-of-N.json for `dpcheck merge` (0 <= I < N)");
         sub.add_flag("-q,--quiet", f->quiet, "no progress on stderr");
         return [f](Io& io) {
           verify::VerifyOptions o;
@@ -101,24 +119,27 @@ Command make_verify_command() {
             }
             o.baseline = f->baseline;
           }
+          o.jobs = f->jobs.empty() ? distribute::available_cores() : parse_jobs(f->jobs);
+          verify::Progress progress(std::cerr, verify::Progress::detect(f->quiet));
+          if (!f->shard.empty()) {
+            distribute::Shard shard;
+            try {
+              shard = distribute::parse_shard(f->shard);
+            } catch (const std::invalid_argument& e) {
+              throw UsageError(e.what());
+            }
+            if (o.baseline_record)
+              throw UsageError(
+                  "--baseline: not accepted with --shard; accepted: give it to dpcheck merge");
+            return write_shard(config, o, shard, f->out, progress, io);
+          }
           reports::RunRecord record;
           try {
-            verify::Progress progress(std::cerr, verify::Progress::detect(f->quiet));
             record = verify::run_verify(config, o, progress);
           } catch (const std::exception& e) {
             throw UsageError(std::string("internal error: ") + e.what());
           }
-          try {
-            reports::write_report_dir(record, f->out);
-          } catch (const std::exception& e) {
-            throw UsageError("--out: " + f->out + ": " + e.what());
-          }
-          for (const auto& g : record.gates)
-            io.out << fmt::format("{:<6} {}: {}\n", g.passed ? "PASS" : "FAIL", g.id, g.detail);
-          io.out << fmt::format(
-              "{} report in {}/ (report.md, report.html, results.json, junit.xml)\n",
-              record.passed ? "PASSED:" : "FAILED:", f->out);
-          return record.passed ? 0 : 1;
+          return write_run(record, f->out, io);
         };
       }};
 }

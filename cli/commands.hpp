@@ -9,6 +9,7 @@
   X(oracle)                     \
   X(eval)                       \
   X(verify)                     \
+  X(merge)                      \
   X(replay)
 
 namespace dpcheck::cli {

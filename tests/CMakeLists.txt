@@ -1,4 +1,5 @@
 # One folder per area; each registers its executables with dpcheck_add_test().
+add_subdirectory(distribute)
 add_subdirectory(flight)
 add_subdirectory(variants)
 add_subdirectory(oracle)

@@ -7,6 +7,7 @@
 #include "mutants/judge.hpp"
 #include "mutants/registry.hpp"
 #include "verify/evidence.hpp"
+#include "verify/run_units.hpp"
 
 namespace dpcheck::verify {
 
@@ -18,7 +19,7 @@ std::string percent(int k, int n) { return n == 0 ? "n/a" : fmt::format("{:.1f}%
 
 std::vector<CheckResult> check_mutants(const properties::RunSettings& settings,
                                        const std::vector<Requirement>& reqs, Progress& progress,
-                                       reports::RunRecord& record) {
+                                       reports::RunRecord& record, const UnitResults* units) {
   const auto harmful = mutants::registry().entries();
   const auto benign = mutants::benign_registry().entries();
   const mutants::DomainOf domain_of = [&reqs](const std::string& id) -> const properties::Domain& {
@@ -28,7 +29,9 @@ std::vector<CheckResult> check_mutants(const properties::RunSettings& settings,
   int not_caught = 0, false_positives = 0;
   std::string missed, flagged;
   auto run = [&](const variants::Entry& e, bool is_benign) {
-    const mutants::Row row = mutants::judge_variant(e, settings, domain_of);
+    const mutants::Row row =
+        units != nullptr ? mutants::deserialize(unit_result(*units, mutant_unit_key(e.name))).at(0)
+                         : mutants::judge_variant(e, settings, domain_of);
     progress.tick(std::string(e.name));
     reports::MutantRun m{row.variant, row.role, row.summary, {}, is_benign};
     for (const auto& cell : row.cells)

@@ -1,8 +1,10 @@
 #include <fmt/format.h>
 
+#include "properties/outcome_codec.hpp"
 #include "properties/property.hpp"
 #include "variants/registry.hpp"
 #include "verify/evidence.hpp"
+#include "verify/run_units.hpp"
 
 namespace dpcheck::verify {
 
@@ -50,7 +52,8 @@ std::vector<CheckResult> check_properties(const properties::RunSettings& setting
                                           const std::vector<Requirement>& reqs,
                                           const variants::Registry& reg, Progress& progress,
                                           reports::RunRecord& record,
-                                          const std::set<std::string>* only) {
+                                          const std::set<std::string>* only,
+                                          const UnitResults* units) {
   const auto& defs = properties::catalogue();
   const auto entries = reg.entries();
   auto selected = [&](const properties::PropertyDef& def) {
@@ -76,7 +79,10 @@ std::vector<CheckResult> check_properties(const properties::RunSettings& setting
       CheckResult c{def.id, std::string(e.name), true, "", "", "", def.tolerance, ""};
       c.expected = "holds on every generated case inside the domain";
       for (properties::Scalar s : def.scalars) {
-        const properties::Outcome o = properties::run_property(def, e, s, settings, domain);
+        const properties::Outcome o =
+            units != nullptr ? properties::decode_outcome(unit_result(
+                                   *units, property_unit_key(def.id, e.name, properties::name(s))))
+                             : properties::run_property(def, e, s, settings, domain);
         progress.tick(def.id + " " + std::string(e.name) + " " + std::string(properties::name(s)));
         record.properties.push_back(flatten(def, o));
         const bool passed = o.status == properties::Outcome::Status::passed;

@@ -12,6 +12,7 @@
 #include "verify/config.hpp"
 #include "verify/progress.hpp"
 #include "verify/requirements.hpp"
+#include "verify/run_units.hpp"
 #include "verify/simulation.hpp"  // memo_at, kOracleDigits
 
 namespace dpcheck::verify {
@@ -39,6 +40,9 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
 /// Fills record.flight and the lambda.<variant>.<hfp>.<policy> metrics.
 std::vector<CheckResult> check_flight(reports::RunRecord& record);
 
+/// Steps 3 and 4 read each unit's result from units when given (computed by run_units in
+/// worker processes or merged from shards), else compute it here.
+///
 /// Step 3: every property for every variant of reg and applicable scalar, each judged on
 /// the domain of the requirement naming it (domain_of_check). With only, just those
 /// property ids, and no harness checks.
@@ -46,7 +50,8 @@ std::vector<CheckResult> check_properties(const properties::RunSettings& setting
                                           const std::vector<Requirement>& reqs,
                                           const variants::Registry& reg, Progress& progress,
                                           reports::RunRecord& record,
-                                          const std::set<std::string>* only = nullptr);
+                                          const std::set<std::string>* only = nullptr,
+                                          const UnitResults* units = nullptr);
 
 /// Cases per property for the mutant self-check (at most the run's own count).
 inline constexpr int kMutantCases = 200;
@@ -55,7 +60,8 @@ inline constexpr int kMutantCases = 200;
 /// requirement's domain (must be caught), and the benign candidates (must not be).
 std::vector<CheckResult> check_mutants(const properties::RunSettings& settings,
                                        const std::vector<Requirement>& reqs, Progress& progress,
-                                       reports::RunRecord& record);
+                                       reports::RunRecord& record,
+                                       const UnitResults* units = nullptr);
 
 /// Step 5: the figures (harness checks) and the variant comparison of every variant of reg
 /// (verify/analyses.cpp); check_accuracy is the comparison alone.

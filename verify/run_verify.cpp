@@ -122,12 +122,16 @@ reports::RunRecord run_verify(const Config& config, const VerifyOptions& options
   add(check_lambda(config, reg, r));
   add(check_flight(r));
   progress.end();
+  UnitResults computed;
+  const UnitResults* units = options.units;
+  if (units == nullptr) {
+    computed = compute_units(plan_units(config, reqs, reg), options.jobs, nullptr, progress);
+    units = &computed;
+  }
   const properties::RunSettings settings{config.seed, config.cases};
-  add(check_properties(settings, reqs, reg, progress, r));
-  // Every catch in the mutant table needs at most 8 cases (tests/mutants): 200 per
-  // property finds each with a wide margin and keeps the self-check a few seconds.
+  add(check_properties(settings, reqs, reg, progress, r, nullptr, units));
   const properties::RunSettings mutant_settings{config.seed, std::min(config.cases, kMutantCases)};
-  add(check_mutants(mutant_settings, reqs, progress, r));
+  add(check_mutants(mutant_settings, reqs, progress, r, units));
   add(run_analyses(config, reg, progress, r));
 
   std::vector<std::string> names;

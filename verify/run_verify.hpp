@@ -11,6 +11,7 @@
 #include "variants/registry.hpp"
 #include "verify/config.hpp"
 #include "verify/progress.hpp"
+#include "verify/run_units.hpp"
 
 namespace dpcheck::verify {
 
@@ -23,6 +24,10 @@ struct VerifyOptions {
   std::optional<reports::RunRecord>
       baseline_record;       ///< read before the run: a bad one is bad usage
   std::string command_line;  ///< recorded in provenance
+  /// Worker processes for the run's units (properties, mutant self-check): --jobs.
+  int jobs = 1;
+  /// The units already computed (dpcheck merge of shard records): none is computed again.
+  const UnitResults* units = nullptr;
 };
 
 /// Bad usage or input found before any work: one line, exit 2.

@@ -4,7 +4,7 @@ dpcheck_add_test(test_properties SOURCES test_properties.cpp
                  LIBS dpcheck::properties LABELS properties)
 dpcheck_add_test(test_property_generators SOURCES test_generators.cpp
                  LIBS dpcheck::properties LABELS properties)
-dpcheck_add_test(test_property_domain SOURCES test_domain.cpp
+dpcheck_add_test(test_property_domain SOURCES test_domain.cpp test_outcome_codec.cpp
                  LIBS dpcheck::properties LABELS properties)
 dpcheck_add_test(test_property_corpus SOURCES test_corpus.cpp
                  LIBS dpcheck::properties LABELS properties)

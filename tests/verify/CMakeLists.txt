@@ -3,3 +3,4 @@ dpcheck_add_test(test_verify_analyses SOURCES test_figures.cpp test_accuracy.cpp
 dpcheck_add_test(test_verify_run SOURCES test_verify_run.cpp LIBS dpcheck::cli dpcheck::reports LABELS verify)
 # The candidate gate on mutants/' two lists: benign candidates pass, mutants fail.
 dpcheck_add_test(test_candidate_gate SOURCES test_candidate_gate.cpp LIBS dpcheck::cli dpcheck::verify LABELS verify)
+dpcheck_add_test(test_shard_merge SOURCES test_shard_merge.cpp LIBS dpcheck::cli LABELS verify)

@@ -1,0 +1,76 @@
+// dpcheck merge: puts the shard records of one `dpcheck verify --shard I/N` run back
+// together and writes the same report directory, and decides the same gates, as the
+// unsharded run.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+
+#include "cli/command.hpp"
+#include "cli/run_output.hpp"
+#include "verify/baseline.hpp"
+#include "verify/run_verify.hpp"
+#include "verify/shard_record.hpp"
+
+namespace dpcheck::cli {
+
+namespace {
+
+struct MergeFlags {
+  std::vector<std::string> shards;
+  std::string out = "dpcheck-out";
+  std::string baseline;
+  bool quiet = false;
+};
+
+}  // namespace
+
+Command make_merge_command() {
+  return Command{
+      "merge",
+      "Merge the shard records of one `dpcheck verify --shard I/N` run (every I once) into the "
+      "report directory the unsharded run writes. Exit 0: every gate passed; 1: a gate failed; "
+      "2: bad usage or shards that do not form one run",
+      [](CLI::App& sub) -> Action {
+        auto f = std::make_shared<MergeFlags>();
+        sub.add_option("shards", f->shards, "shard directories (or shard-I-of-N.json files)")
+            ->required();
+        sub.add_option("--out", f->out,
+                       "report directory, replaced atomically (default dpcheck-out)");
+        sub.add_option("--baseline", f->baseline,
+                       "results.json of a previous run: metric regressions fail the gate");
+        sub.add_flag("-q,--quiet", f->quiet, "no progress on stderr");
+        return [f](Io& io) {
+          if (f->out.empty()) throw UsageError("--out: empty; accepted: a directory path");
+          std::vector<verify::ShardRecord> records;
+          verify::MergedShards merged;
+          try {
+            for (const auto& s : f->shards) records.push_back(verify::read_shard(s));
+            merged = verify::merge_shards(records);
+          } catch (const std::exception& e) {
+            throw UsageError(e.what());
+          }
+          verify::VerifyOptions o;
+          if (merged.config_source != "built-in default") o.config_path = merged.config_source;
+          o.command_line = merged.command_line;
+          o.units = &merged.units;
+          if (!f->baseline.empty()) {
+            try {
+              o.baseline_record = verify::read_baseline(f->baseline);
+            } catch (const std::exception& e) {
+              throw UsageError(std::string("--baseline: ") + e.what());
+            }
+            o.baseline = f->baseline;
+          }
+          reports::RunRecord record;
+          try {
+            verify::Progress progress(std::cerr, verify::Progress::detect(f->quiet));
+            record = verify::run_verify(merged.config, o, progress);
+          } catch (const std::exception& e) {
+            throw UsageError(std::string("internal error: ") + e.what());
+          }
+          return write_run(record, f->out, io);
+        };
+      }};
+}
+
+}  // namespace dpcheck::cli

@@ -1,0 +1,98 @@
+#include "verify/run_units.hpp"
+
+#include <stdexcept>
+
+#include "distribute/process_pool.hpp"
+#include "mutants/judge.hpp"
+#include "mutants/registry.hpp"
+#include "properties/driver.hpp"
+#include "properties/outcome_codec.hpp"
+#include "properties/property.hpp"
+#include "verify/evidence.hpp"
+
+namespace dpcheck::verify {
+
+std::string property_unit_key(const std::string& property_id, std::string_view variant,
+                              std::string_view scalar) {
+  return "property/" + property_id + "/" + std::string(variant) + "/" + std::string(scalar);
+}
+
+std::string mutant_unit_key(std::string_view candidate) {
+  return "mutant/" + std::string(candidate);
+}
+
+UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
+                    const variants::Registry& reg) {
+  // Copies of what each unit needs, so the plan outlives nothing it points into but the
+  // static catalogues and registries.
+  struct PropertyUnit {
+    const properties::PropertyDef* def;
+    variants::Entry entry;
+    properties::Scalar scalar;
+  };
+  struct Units {
+    std::vector<variants::Entry> candidates;  // mutant self-check
+    std::vector<PropertyUnit> runs;
+    std::vector<Requirement> reqs;
+    properties::RunSettings settings;
+    properties::RunSettings mutant_settings;
+  };
+  auto u = std::make_shared<Units>();
+  u->reqs = reqs;
+  u->settings = properties::RunSettings{config.seed, config.cases};
+  // Every catch in the mutant table needs at most 8 cases (tests/mutants): 200 per
+  // property finds each with a wide margin and keeps the self-check a few seconds.
+  u->mutant_settings = properties::RunSettings{config.seed, std::min(config.cases, kMutantCases)};
+
+  UnitPlan plan;
+  // The self-check's candidates first: they are the largest units, and handing them out
+  // first keeps the workers evenly loaded at the end.
+  for (const auto& e : mutants::registry().entries()) u->candidates.push_back(e);
+  for (const auto& e : mutants::benign_registry().entries()) u->candidates.push_back(e);
+  for (const auto& e : u->candidates) plan.keys.push_back(mutant_unit_key(e.name));
+  for (const auto& def : properties::catalogue())
+    for (const auto& e : reg.entries())
+      if (def.applies(e))
+        for (properties::Scalar s : def.scalars) {
+          u->runs.push_back(PropertyUnit{&def, e, s});
+          plan.keys.push_back(property_unit_key(def.id, e.name, properties::name(s)));
+        }
+  plan.compute = [u](std::size_t i) -> std::string {
+    if (i < u->candidates.size()) {
+      const mutants::DomainOf domain_of = [&](const std::string& id) -> const properties::Domain& {
+        return domain_of_check(u->reqs, id);
+      };
+      return mutants::serialize(
+          mutants::judge_variant(u->candidates[i], u->mutant_settings, domain_of));
+    }
+    const PropertyUnit& r = u->runs.at(i - u->candidates.size());
+    return properties::encode(properties::run_property(*r.def, r.entry, r.scalar, u->settings,
+                                                       domain_of_check(u->reqs, r.def->id)));
+  };
+  return plan;
+}
+
+UnitResults compute_units(const UnitPlan& plan, int jobs, const distribute::Shard* shard,
+                          Progress& progress) {
+  std::vector<std::size_t> mine;
+  for (std::size_t i = 0; i < plan.keys.size(); ++i)
+    if (shard == nullptr || shard->owns(i)) mine.push_back(i);
+  progress.begin(jobs > 1
+                     ? "properties and mutant self-check (" + std::to_string(jobs) + " processes)"
+                     : std::string("properties and mutant self-check"),
+                 static_cast<int>(mine.size()));
+  const std::vector<std::string> results = distribute::map_in_processes(
+      mine, jobs, plan.compute, [&](std::size_t i) { progress.tick(plan.keys[i]); });
+  progress.end();
+  UnitResults out;
+  for (std::size_t k = 0; k < mine.size(); ++k) out.emplace(plan.keys[mine[k]], results[k]);
+  return out;
+}
+
+const std::string& unit_result(const UnitResults& units, const std::string& key) {
+  const auto it = units.find(key);
+  if (it == units.end()) throw std::runtime_error("no result for unit " + key);
+  return it->second;
+}
+
+}  // namespace dpcheck::verify

@@ -1,0 +1,48 @@
+#pragma once
+// The expensive, independent units of a verify run, computed apart from the checks that
+// read them: every (property, variant, scalar) run and every candidate of the mutant
+// self-check. Each unit has a stable key and a text result that depends on the run's
+// configuration, seed and the unit alone, so the units can be computed in worker
+// processes (--jobs) or on other machines (--shard) and give the same run record.
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "distribute/shard.hpp"
+#include "variants/registry.hpp"
+#include "verify/config.hpp"
+#include "verify/progress.hpp"
+#include "verify/requirements.hpp"
+
+namespace dpcheck::verify {
+
+/// Unit key → its encoded result.
+using UnitResults = std::map<std::string, std::string>;
+
+/// Every unit of a run, in a fixed order (the shard split deals them out by position).
+struct UnitPlan {
+  std::vector<std::string> keys;
+  /// Computes unit i of keys; the result is what check_properties/check_mutants decode.
+  std::function<std::string(std::size_t)> compute;
+};
+
+std::string property_unit_key(const std::string& property_id, std::string_view variant,
+                              std::string_view scalar);
+std::string mutant_unit_key(std::string_view candidate);
+
+/// The units of a full run of config over reg (run_registry(config.candidate)).
+UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
+                    const variants::Registry& reg);
+
+/// Computes the plan's units in `jobs` processes: all of them, or with shard only the
+/// shard's own. Progress counts units as they finish.
+UnitResults compute_units(const UnitPlan& plan, int jobs, const distribute::Shard* shard,
+                          Progress& progress);
+
+/// The result of unit key; throws std::runtime_error naming the key when it is missing
+/// (a merge whose shards lack a unit).
+const std::string& unit_result(const UnitResults& units, const std::string& key);
+
+}  // namespace dpcheck::verify
