@@ -27,10 +27,14 @@ deps() {
   $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 }
 
+# Both Quick start commands build the one `ci` tree (Release, warnings as errors), so the
+# second reuses everything the first compiled. ccache is used when installed, never required.
 build() {
-  local preset="${1:-default}"
+  local preset="${1:-ci}"
   shift || true
-  cmake --preset "$preset" -G Ninja >/dev/null
+  local launcher=()
+  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  cmake --preset "$preset" -G Ninja "${launcher[@]}" >/dev/null
   cmake --build --preset "$preset" -j "$(nproc)" "$@"
 }
 
@@ -38,9 +42,9 @@ cmd="${1:-}"
 [ $# -gt 0 ] && shift
 case "$cmd" in
   deps) deps "${PACKAGES[@]}" "${TEST_PACKAGES[@]}" ;;
-  build) deps "${PACKAGES[@]}"; build "${1:-default}" ;;
-  verify) deps "${PACKAGES[@]}"; build default --target dpcheck >&2; exec ./build/default/cli/dpcheck verify --out dpcheck-out "$@" ;;
+  build) deps "${PACKAGES[@]}"; build "${1:-ci}" ;;
+  verify) deps "${PACKAGES[@]}"; build ci --target dpcheck >&2; exec ./build/ci/cli/dpcheck verify --out dpcheck-out "$@" ;;
   test) deps "${PACKAGES[@]}" "${TEST_PACKAGES[@]}"; build ci; ctest --preset ci ;;
-  bench) deps "${PACKAGES[@]}"; build default --target dpcheck_bench; exec ./build/default/bench/dpcheck_bench "$@" ;;
+  bench) deps "${PACKAGES[@]}"; build ci --target dpcheck_bench; exec ./build/ci/bench/dpcheck_bench "$@" ;;
   *) echo "usage: ./dev.sh verify|test|deps|build [preset]|bench" >&2; exit 2 ;;
 esac
