@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "cli/command.hpp"
+#include "flight/hfp.hpp"
 
 namespace dpcheck::cli {
 namespace {
@@ -136,10 +137,36 @@ void reject(Where where, std::string_view value, std::string_view problem,
   throw UsageError(m);
 }
 
-Number parse_number(Where where, std::string_view text, std::string_view accepted) {
+namespace {
+
+// An AP-101 value as printed in reports, replay lines and the corpus: X'hhhhhhhh' (short)
+// or X'hhhhhhhhhhhhhhhh' (long). It stands for its exact decimal value.
+std::optional<std::string> hex_word_decimal(Where where, std::string_view text,
+                                            std::string_view accepted) {
+  if (text.size() < 3 || (text[0] != 'X' && text[0] != 'x') || text[1] != '\'') return std::nullopt;
+  std::string error;
+  if (text.size() == 11) {
+    flight::hfp32 h;
+    if (flight::parse_hex_word(text, h, error)) return flight::exact_decimal(h);
+  } else if (text.size() == 19) {
+    flight::hfp64 h;
+    if (flight::parse_hex_word(text, h, error)) return flight::exact_decimal(h);
+  } else {
+    error = "a hex word has 8 (short) or 16 (long) hex digits";
+  }
+  reject(where, text, error, accepted);
+}
+
+}  // namespace
+
+Number parse_number(Where where, std::string_view given, std::string_view accepted) {
+  const std::optional<std::string> word = hex_word_decimal(where, given, accepted);
+  const std::string_view text = word ? std::string_view(*word) : given;
   const std::optional<oracle::Exact> exact = oracle::Exact::parse_decimal(text);
   if (!exact)
-    reject(where, text, "not a plain decimal number (no nan, inf, hex, spaces or trailing text)",
+    reject(where, text,
+           "not a plain decimal number or hex word X'hhhhhhhh' (no nan, inf, C hex floats, "
+           "spaces or trailing text)",
            accepted);
   Number n{std::string(text), *exact, DecimalValue::from_validated(text)};
   if (!n.value.is_zero()) {

@@ -35,7 +35,8 @@ class DecimalValue {
   std::int64_t point_ = 0;  ///< decimal exponent of the position before d1
 };
 
-/// A user's number: the text exactly as typed, the oracle's exact form and its value.
+/// A user's number: the text exactly as typed (a hex word: its exact decimal), the oracle's
+/// exact form and its value.
 struct Number {
   std::string text;
   oracle::Exact exact;

@@ -116,3 +116,35 @@ TEST(JsonNumbers, InputShapeCarriesTheTextAndNearestDouble) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string rejection(const char* text) {
+  try {
+    cli::parse_tol12("--tol12", text);
+  } catch (const cli::UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(InputValidation, HexWordsStandForTheirExactDecimal) {
+  // TOL12 of STS-1 as the AP-101 holds it, and its long-format extension.
+  EXPECT_EQ(cli::parse_tol12("--tol12", "X'40FFFFD4'").value, dec("0.9999973773956298828125"));
+  EXPECT_EQ(cli::parse_tol12("--tol12", "x'40ffffd400000000'").value,
+            dec("0.9999973773956298828125"));
+  EXPECT_EQ(cli::parse_component("--u", "X'C1100000'").value, dec("-1"));
+  EXPECT_EQ(cli::parse_component("--u", "X'40199999'").value, dec("0.0999999642372131347656250"));
+}
+
+TEST(InputValidation, MalformedHexWordsAreRejectedNamingTheWord) {
+  for (const char* bad : {"X'4110000'", "X'41100000", "X'4110000G'", "X'40012345'", "X''"}) {
+    const std::string m = rejection(bad);
+    EXPECT_NE(m.find(std::string("'") + bad + "'"), std::string::npos) << bad << ": " << m;
+    EXPECT_NE(m.find("accepted:"), std::string::npos) << m;
+  }
+  // A hex word is still range-checked: 1.0 is not a TOL12.
+  EXPECT_NE(rejection("X'41100000'").find("not strictly between -1 and 1"), std::string::npos);
+}
