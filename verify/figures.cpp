@@ -1,5 +1,6 @@
 #include "verify/figures.hpp"
 
+#include <algorithm>
 #include <boost/math/constants/constants.hpp>
 #include <cmath>
 #include <stdexcept>
@@ -122,16 +123,25 @@ ElevationMax max_alignment_error(const variants::Entry& e, const std::string& de
   return best;
 }
 
-Mp largest_angle_read_as_zero(const variants::Entry& e, const std::string& delta_decimal,
-                              LosGeometry g) {
+namespace {
+
+/// largest_angle_read_as_zero with the variant run in T: the true end points are built in
+/// mp50 and rounded once into T, as measured vectors reach the flight computer.
+template <class T>
+Mp largest_angle_read_as_zero_in(const variants::Entry& e, const std::string& delta_decimal,
+                                 LosGeometry g) {
   if (e.kind != variants::LosKind::cosine)
     throw std::invalid_argument("largest_angle_read_as_zero: " + std::string(e.name) +
                                 " does not compute a cosine");
-  const variants::Ops<Mp>& o = e.ops<Mp>();
+  const variants::Ops<T>& o = e.ops<T>();
   const Mp delta = variants::from_decimal<Mp>(delta_decimal);
   // Without a stretch only rounding reads an angle as zero: nothing of the DP matrix to see.
   if (delta == 0) return Mp(0);
-  const variants::Mat3<Mp> m = o.dp(delta);
+  const variants::Mat3<T> m = o.dp(variants::from_decimal<T>(delta_decimal));
+  auto in_t = [](const variants::Vec3<Mp>& x) {
+    return variants::Vec3<T>{variants::from_mp<T>(x[0]), variants::from_mp<T>(x[1]),
+                             variants::from_mp<T>(x[2])};
+  };
   auto reads_zero = [&](const Mp& rho) {
     variants::Vec3<Mp> u, v;
     if (g == LosGeometry::memo_plane) {
@@ -142,7 +152,7 @@ Mp largest_angle_read_as_zero(const variants::Entry& e, const std::string& delta
       u = {c, Mp(0), s};
       v = {c, Mp(0), -s};
     }
-    return o.los_value(o.endpoint(m, u), o.endpoint(m, v)) >= 1;
+    return o.los_value(o.endpoint(m, in_t(u)), o.endpoint(m, in_t(v))) >= T(1);
   };
   Mp lo = 0, hi = boost::math::constants::half_pi<Mp>();
   if (!reads_zero(lo)) return Mp(0);  // not even parallel end points read above 1
@@ -156,6 +166,18 @@ Mp largest_angle_read_as_zero(const variants::Entry& e, const std::string& delta
     (reads_zero(mid) ? lo : hi) = mid;
   }
   return lo;
+}
+
+}  // namespace
+
+Mp largest_angle_read_as_zero(const variants::Entry& e, const std::string& delta_decimal,
+                              LosGeometry g) {
+  return largest_angle_read_as_zero_in<Mp>(e, delta_decimal, g);
+}
+
+Mp largest_angle_read_as_zero_hfp32(const variants::Entry& e, const std::string& delta_decimal,
+                                    LosGeometry g) {
+  return largest_angle_read_as_zero_in<variants::hfp32>(e, delta_decimal, g);
 }
 
 Figure1Result figure1(const Config& c, const AnalysisProgress& progress) {
@@ -225,6 +247,30 @@ Figure1Result figure1(const Config& c, const AnalysisProgress& progress) {
   return r;
 }
 
+namespace {
+
+std::string flight_caption(const std::vector<LosErrorPoint>& points,
+                           std::vector<LosErrorPoint>::const_iterator first) {
+  const LosErrorPoint& last = points.back();
+  std::string s =
+      "AP-101 hfp32: the same construction with approx_dp run in the flight computer's "
+      "hexadecimal short format (truncating, guard digit), end points truncated into it. ";
+  if (first == points.end())
+    return s +
+           "At no δ of the grid did it read any angle as zero: truncation shortens the "
+           "end points by more than the stretch lengthens them.";
+  s += "At δ = " + last.delta_decimal + " rad it reads angles up to " +
+       format_number(arcsec(last.measured_hfp32_rad), 4) +
+       " arcsec as zero (eq. (3): " + format_number(arcsec(last.eq3_rad), 4) + " arcsec)";
+  if (first != points.begin())
+    s += "; below δ = " + first->delta_decimal +
+         " rad truncation shortens the end points by more than the stretch lengthens them, and "
+         "no angle reads as zero (no point is drawn)";
+  return s + ".";
+}
+
+}  // namespace
+
 Figure2Result figure2(const Config& c, const AnalysisProgress& progress) {
   const auto grid = log_delta_grid(c.delta_max_rad, c.delta_points);
   const variants::Entry& approx = entry(kAsBuiltVariant);
@@ -235,6 +281,7 @@ Figure2Result figure2(const Config& c, const AnalysisProgress& progress) {
   reports::Series eq3{"eq. (3) ε_max (oracle)", false, {}};
   reports::Series meas{"approx_dp measured ε_max, U3 = V3 = 0 (mp50)", true, {}};
   reports::Series mean{"simulated ε_mean, approx_dp in double", false, {}};
+  reports::Series flight{"approx_dp measured ε_max, U3 = V3 = 0 (AP-101 hfp32)", true, {}};
   double max_excess = 0;
   for (std::size_t k = 0; k < grid.size(); ++k) {
     const std::string& d = grid[k];
@@ -255,6 +302,11 @@ Figure2Result figure2(const Config& c, const AnalysisProgress& progress) {
     eq3.points.emplace_back(p.delta_rad, arcsec(p.eq3_rad));
     meas.points.emplace_back(p.delta_rad, arcsec(p.measured_rad));
     mean.points.emplace_back(p.delta_rad, arcsec(r.simulation[k].mean_error_rad));
+    p.measured_hfp32_rad =
+        static_cast<double>(largest_angle_read_as_zero_hfp32(approx, d, LosGeometry::memo_plane));
+    // A log axis has no zero: where truncation outweighs the stretch nothing reads as zero.
+    if (p.measured_hfp32_rad > 0)
+      flight.points.emplace_back(p.delta_rad, arcsec(p.measured_hfp32_rad));
     r.points.push_back(p);
     if (progress)
       progress("figure 2: LOS rate test error", static_cast<int>(k) + 1,
@@ -269,7 +321,11 @@ Figure2Result figure2(const Config& c, const AnalysisProgress& progress) {
   r.figure.x_label = "δ, outer roll to pitch gimbal nonorthogonality (rad)";
   r.figure.y_label = "ε, LOS rate test error (seconds of arc)";
   r.figure.log_x = r.figure.log_y = true;
+  const auto first_flight =
+      std::find_if(r.points.begin(), r.points.end(),
+                   [](const LosErrorPoint& p) { return p.measured_hfp32_rad > 0; });
   r.figure.series = {eq3, meas, mean};
+  if (!flight.points.empty()) r.figure.series.push_back(flight);
   r.figure.caption =
       "Error ε = |ρ − ρ̄| of the LOS angle implied by the computed cosine, log-log, " +
       std::to_string(grid.size()) + " values of δ from " + grid.front() + " to " + grid.back() +
@@ -285,7 +341,8 @@ Figure2Result figure2(const Config& c, const AnalysisProgress& progress) {
       " % of the pairs had a computed cosine above 1. Finding F-2 (not in the memo): eq. (3) "
       "assumes U3 = V3 = 0, but end points mirrored across the x-y plane (V3 = −U3) stretch the "
       "cosine more; approx_dp, measured in that geometry, reads angles up to " +
-      format_number(max_excess, 3) + " (relative) larger than eq. (3) as zero.";
+      format_number(max_excess, 3) + " (relative) larger than eq. (3) as zero. " +
+      flight_caption(r.points, first_flight);
   return r;
 }
 

@@ -44,6 +44,10 @@ enum class LosGeometry {
 /// below 1. e must be an inner-product variant (else std::invalid_argument).
 Mp largest_angle_read_as_zero(const variants::Entry& e, const std::string& delta_decimal,
                               LosGeometry g);
+/// The same with e run in the AP-101's short format (hfp32), the end points truncated into
+/// it from mp50; 0 when truncation keeps even parallel end points below 1.
+Mp largest_angle_read_as_zero_hfp32(const variants::Entry& e, const std::string& delta_decimal,
+                                    LosGeometry g);
 
 // ---- Figure 1: direction error ---------------------------------------------------------
 
@@ -79,6 +83,7 @@ struct LosErrorPoint {
   double rel_dev = 0;                ///< measured / eq. (3) − 1, at 80 digits
   double measured_straddle_rad = 0;  ///< approx_dp, straddle geometry
   double straddle_excess_rel = 0;    ///< straddle / eq. (3) − 1: by how much eq. (3) is exceeded
+  double measured_hfp32_rad = 0;     ///< approx_dp in hfp32, memo_plane geometry (0: none)
 };
 
 struct Figure2Result {

@@ -115,14 +115,39 @@ TEST(Figure2, HasEquationThreeMeasuredAndSimulatedSeries) {
   const auto& f = extras().figure2().figure;
   EXPECT_EQ(f.id, "figure-2");
   EXPECT_TRUE(f.log_x && f.log_y);
-  ASSERT_EQ(f.series.size(), 3u);
-  for (const auto& s : f.series) {
+  ASSERT_EQ(f.series.size(), 4u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& s = f.series[i];
     ASSERT_EQ(s.points.size(), 5u) << s.label;
     for (const auto& [x, y] : s.points) EXPECT_GT(y, 0) << s.label;
     expect_increasing(s);
   }
   EXPECT_NE(f.caption.find("uniform on the unit sphere"), std::string::npos);
   EXPECT_NE(f.caption.find("200 star pairs"), std::string::npos);
+}
+
+TEST(Figure2, InTheFlightFormatTheBoundaryLiesWithinTheTruncationBudgetOfEquationThree) {
+  const auto& f = extras().figure2().figure;
+  EXPECT_NE(f.series.back().label.find("(AP-101 hfp32)"), std::string::npos);
+  // approx_dp's computed cosine at the boundary is (1 + δ²) cos ρ̄ with at most
+  // k = hfp_cosine_budget("approx_dp") units U = 16^-6 of truncation (its derivation counts
+  // the dot, c, s and the guard-digit subtraction, plus TOL12's unit, which only widens
+  // it). The boundary, where the computed value reaches 1, therefore lies between
+  // acos((1 + kU)/(1 + δ²)) and acos((1 − kU)/(1 + δ²)); where the lower end is not real
+  // (kU > δ²) a boundary of 0, no point drawn, is allowed.
+  const double kU = dpcheck::properties::hfp_cosine_budget("approx_dp") * std::pow(16.0, -6);
+  int drawn = 0;
+  for (const auto& p : extras().figure2().points) {
+    SCOPED_TRACE("delta " + p.delta_decimal);
+    const long double d2 = static_cast<long double>(p.delta_rad) * p.delta_rad;
+    const long double hi = std::acos((1 - kU) / (1 + d2));
+    const long double lo = (1 + kU) / (1 + d2) < 1 ? std::acos((1 + kU) / (1 + d2)) : 0.0L;
+    EXPECT_LE(p.measured_hfp32_rad, hi);
+    EXPECT_GE(p.measured_hfp32_rad, lo);
+    drawn += p.measured_hfp32_rad > 0;
+  }
+  EXPECT_EQ(f.series.back().points.size(), static_cast<std::size_t>(drawn));
+  EXPECT_GT(drawn, 0);
 }
 
 TEST(Figure2, MeasuredLargestAngleReadAsZeroIsEquationThree) {
