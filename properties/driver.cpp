@@ -245,7 +245,11 @@ Outcome run_property(const PropertyDef& def, const variants::Entry& e, Scalar s,
       cx.fields = s == Scalar::h32 ? to_fields(rounded_to<variants::hfp32>(*raw), &word<6>)
                                    : to_fields(rounded_to<variants::hfp64>(*raw), &word<14>);
     cx.corpus_line = def.id + " " + out.variant + " " + std::string(name(s)) + " " + cx.fields;
-    cx.replay = "dpcheck replay '" + cx.corpus_line + "'";
+    // The hexadecimal formats' words are written X'...': inside single quotes the shell would
+    // strip theirs, so such a line is double-quoted (it holds no $, ` or \).
+    cx.replay = cx.corpus_line.find('\'') == std::string::npos
+                    ? "dpcheck replay '" + cx.corpus_line + "'"
+                    : "dpcheck replay \"" + cx.corpus_line + "\"";
     out.counterexample = cx;
   } else if (result.match(gave_up)) {
     out.status = Outcome::Status::gave_up;

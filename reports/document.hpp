@@ -13,9 +13,10 @@ namespace dpcheck::reports::doc {
 enum class Tone { none, pass, fail, finding, muted };
 
 struct Span {
-  enum class Kind { text, strong, code } kind = Kind::text;
+  enum class Kind { text, strong, code, link } kind = Kind::text;
   std::string text;
   Tone tone = Tone::none;
+  std::string href{};  ///< link only: "#anchor" or a relative path ("report.md#anchor")
 };
 using Rich = std::vector<Span>;
 
@@ -37,6 +38,9 @@ struct List {
 struct Table {
   std::vector<std::string> header;
   std::vector<std::vector<Cell>> rows;
+  /// Column widths in percent of the table (HTML only; empty: the browser decides). Fixed
+  /// widths keep a wide table inside a 1200-px window and an A4 page.
+  std::vector<int> widths{};
 };
 struct Code {
   std::string text;
@@ -60,6 +64,7 @@ struct Section {
 struct Document {
   std::string title;
   Rich subtitle;
+  bool contents = true;  ///< a table of contents after the subtitle
   std::vector<Section> sections;
 };
 

@@ -16,6 +16,10 @@ nav ol { columns: 2; margin: 0.4rem 0; }
 a { color: #0969da; }
 .table-wrap { overflow-x: auto; }
 table { border-collapse: collapse; width: 100%; font-size: 0.84rem; margin: 0.5rem 0 1rem; }
+/* Column widths from the document: a long cell wraps inside its column instead of pushing the
+   last columns off a 1200-px window or an A4 page. */
+table.fixed { table-layout: fixed; }
+td.code code { overflow-wrap: anywhere; }
 th, td { border: 1px solid #d0d7de; padding: 0.28rem 0.45rem; text-align: left;
   vertical-align: top; overflow-wrap: break-word; }
 td.pass, td.fail, td.finding { white-space: nowrap; }
@@ -32,18 +36,23 @@ pre { background: #f6f8fa; border: 1px solid #d0d7de; padding: 0.5rem 0.7rem;
 figure { margin: 1.2rem 0; }
 figure svg { display: block; max-width: 100%; height: auto; border: 1px solid #eaeef2; }
 figcaption { font-size: 0.9rem; margin-top: 0.4rem; max-width: 720px; }
-@page { size: A4; margin: 14mm; }
+@page { size: A4; margin: 12mm 11mm; }
 @media print {
-  body { max-width: none; padding: 0; font-size: 10pt; }
+  body { max-width: none; padding: 0; font-size: 9.5pt; line-height: 1.3; }
+  h2 { margin-top: 1.2rem; }
   nav { display: none; }
-  section + section { break-before: page; }  /* the summary stays with the title */
+  /* The appendix, which a reader looks things up in, starts on a page of its own; the other
+     sections follow on, so a short one does not leave most of a page blank. */
+  #appendix-property-runs { break-before: page; }
   .table-wrap { overflow: visible; }
   /* Paper cannot scroll. Words break only when a word alone is wider than its column, so
      short ids and verdicts keep their columns; long unbroken tokens (hex-float cases,
      decimals in code) may break anywhere, so no table is wider than the page. */
-  table { font-size: 7.5pt; }
+  table { font-size: 7pt; line-height: 1.25; margin: 0.3rem 0 0.6rem; }
+  th, td { padding: 1px 3px; }
   th, td, td.pass, td.fail, td.finding, td.muted { overflow-wrap: break-word; white-space: normal; }
-  td code { overflow-wrap: anywhere; word-break: break-all; }
+  td code { overflow-wrap: anywhere; }
+  table code, td.code { font-size: 6.5pt; }
   thead { display: table-header-group; }
   tr, figure, pre { break-inside: avoid; }
   h2, h3 { break-after: avoid; }

@@ -48,6 +48,9 @@ std::string rich(const doc::Rich& r) {
       case doc::Span::Kind::code:
         out += "<code>" + xml_escape(s.text) + "</code>";
         break;
+      case doc::Span::Kind::link:
+        out += "<a href=\"" + xml_escape(s.href) + "\">" + text_html(s.text) + "</a>";
+        break;
     }
   }
   return out;
@@ -63,7 +66,10 @@ struct Render {
     out += "</ul>\n";
   }
   void operator()(const doc::Table& t) const {
-    out += "<div class=\"table-wrap\"><table>\n<thead><tr>";
+    out += t.widths.empty() ? "<div class=\"table-wrap\"><table>\n"
+                            : "<div class=\"table-wrap\"><table class=\"fixed\">\n<colgroup>";
+    for (int w : t.widths) out += "<col style=\"width:" + std::to_string(w) + "%\">";
+    out += t.widths.empty() ? "<thead><tr>" : "</colgroup>\n<thead><tr>";
     for (const auto& h : t.header) out += "<th>" + text_html(h) + "</th>";
     out += "</tr></thead>\n<tbody>\n";
     for (const auto& r : t.rows) {

@@ -20,6 +20,10 @@ std::string rich(const doc::Rich& r) {
       case doc::Span::Kind::code:
         out += md_code_span(s.text, false);
         break;
+      case doc::Span::Kind::link:
+        // The target is built by the document from anchors and fixed file names.
+        out += "[" + md_escape(s.text, false) + "](" + s.href + ")";
+        break;
     }
   }
   return out;
@@ -73,12 +77,15 @@ struct Render {
 
 std::string render_markdown(const doc::Document& d) {
   std::string out = "# " + md_escape(d.title, false) + "\n\n" + rich(d.subtitle) + "\n\n";
-  out += "**Contents:** ";
-  for (std::size_t i = 0; i < d.sections.size(); ++i) {
-    const auto& s = d.sections[i];
-    out += (i ? " · " : "") + std::string("[") + md_escape(s.title, false) + "](#" + s.anchor + ")";
+  if (d.contents) {
+    out += "**Contents:** ";
+    for (std::size_t i = 0; i < d.sections.size(); ++i) {
+      const auto& s = d.sections[i];
+      out += (i ? " · " : "") + std::string("[") + md_escape(s.title, false) + "](#" + s.anchor +
+             ")";
+    }
+    out += "\n\n";
   }
-  out += "\n\n";
   for (const auto& s : d.sections) {
     out += "## " + md_escape(s.title, false) + "\n\n";
     for (const auto& b : s.blocks) std::visit(Render{out}, b);

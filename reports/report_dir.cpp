@@ -13,6 +13,7 @@
 #include "reports/json_writer.hpp"
 #include "reports/junit_writer.hpp"
 #include "reports/markdown_writer.hpp"
+#include "reports/summary_document.hpp"
 #include "reports/svg_writer.hpp"
 
 namespace dpcheck::reports {
@@ -20,7 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::set<std::string> kTopLevel = {"report.md", "report.html", "results.json", "junit.xml",
+const std::set<std::string> kTopLevel = {"summary.md",   "report.md", "report.html",
+                                         "results.json", "junit.xml", "report.pdf",
                                          "figures"};
 
 [[noreturn]] void sys_fail(const std::string& what, const fs::path& p, int err = errno) {
@@ -132,6 +134,7 @@ void publish(const fs::path& tmp, const fs::path& target) {
 
 std::map<std::string, std::string> render_report_files(const RunRecord& r) {
   std::map<std::string, std::string> files;
+  files["summary.md"] = to_summary_markdown(r);
   files["report.md"] = to_markdown(r);
   files["report.html"] = to_html(r);
   files["results.json"] = to_results_json(r);

@@ -3,42 +3,20 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
+#include <map>
 #include <set>
 
+#include "reports/doc_helpers.hpp"
 #include "reports/number_format.hpp"
+#include "reports/summary_document.hpp"
 #include "reports/svg_writer.hpp"
 
 namespace dpcheck::reports {
 namespace {
 
-using doc::Cell;
-using doc::Span;
-using doc::Tone;
+using namespace doc;
 using Verdict = RequirementResult::Verdict;
-
-Span text(std::string s) { return {Span::Kind::text, std::move(s), Tone::none}; }
-Span strong(std::string s, Tone t = Tone::none) { return {Span::Kind::strong, std::move(s), t}; }
-Span code(std::string s) { return {Span::Kind::code, std::move(s), Tone::none}; }
-Cell cell(std::string s, Tone t = Tone::none) { return {std::move(s), t, false}; }
-Cell code_cell(std::string s) { return {std::move(s), Tone::none, true}; }
-Cell num_cell(double v, int sig = 6) { return cell(format_number(v, sig)); }
-
-Cell verdict_cell(Verdict v) {
-  switch (v) {
-    case Verdict::pass:
-      return cell("PASS", Tone::pass);
-    case Verdict::fail:
-      return cell("FAIL", Tone::fail);
-    case Verdict::finding:
-      return cell("FINDING", Tone::finding);
-    case Verdict::not_evaluated:
-      return cell("NOT EVALUATED", Tone::muted);
-  }
-  return cell("?");
-}
-Cell pass_fail_cell(bool passed) {
-  return passed ? cell("PASS", Tone::pass) : cell("FAIL", Tone::fail);
-}
 
 doc::Section section(std::string title) {
   doc::Section s;
@@ -64,73 +42,52 @@ void list_or(doc::Section& s, const std::vector<std::string>& items, std::string
   s.blocks.push_back(std::move(l));
 }
 
-// Variants in order of first appearance: the order the lead's run evaluated them.
-std::vector<std::string> variants_in(const RunRecord& r) {
-  std::vector<std::string> out;
-  for (const auto& q : r.requirements) {
-    if (std::find(out.begin(), out.end(), q.variant) == out.end()) out.push_back(q.variant);
-  }
-  return out;
-}
-
-doc::Section summary(const RunRecord& r) {
-  auto s = section("Summary");
-  const auto failed =
-      std::count_if(r.gates.begin(), r.gates.end(), [](const Gate& g) { return !g.passed; });
-  doc::Rich verdict = {
-      text("Overall verdict: "),
-      strong(r.passed ? "PASS" : "FAIL", r.passed ? Tone::pass : Tone::fail),
-      text(fmt::format(" ({} of {} gates passed). Candidate variant: ",
-                       r.gates.size() - static_cast<std::size_t>(failed), r.gates.size())),
-      code(r.candidate), text(".")};
-  s.blocks.push_back(doc::Paragraph{verdict});
-
-  doc::Table gates{{"Gate", "Verdict", "Detail"}, {}};
-  for (const auto& g : r.gates)
-    gates.rows.push_back({cell(g.id), pass_fail_cell(g.passed), cell(g.detail)});
-  table_or(s, gates, "No gates were evaluated.");
-
-  s.blocks.push_back(doc::Heading{"Verdict per variant"});
-  doc::Table vt{{"Variant", "Role", "Pass", "Fail", "Finding", "Not evaluated", "Verdict"}, {}};
-  for (const auto& v : variants_in(r)) {
-    int counts[4] = {0, 0, 0, 0};
-    bool gating = false;
-    for (const auto& q : r.requirements) {
-      if (q.variant != v) continue;
-      ++counts[static_cast<int>(q.verdict)];
-      gating = gating || q.gating;
-    }
-    const std::string role = v == r.candidate ? "candidate (gated)"
-                             : gating         ? "self-check (gated)"
-                                              : "evaluated, not gated";
-    const bool ok = counts[static_cast<int>(Verdict::fail)] == 0;
-    vt.rows.push_back({code_cell(v), cell(role), cell(std::to_string(counts[0])),
-                       cell(std::to_string(counts[1])), cell(std::to_string(counts[2])),
-                       cell(std::to_string(counts[3])), pass_fail_cell(ok)});
-  }
-  table_or(s, vt, "No requirement was evaluated.");
-
-  s.blocks.push_back(doc::Heading{"Findings"});
-  doc::List findings;
-  for (const auto& f : r.findings) {
-    findings.items.push_back(
-        {strong(f.id + " " + f.title),
-         text(f.memo_agrees ? " (agrees with the memo): " : " (contradicts the memo): "),
-         text(f.text)});
-  }
-  if (findings.items.empty()) {
-    s.blocks.push_back(doc::Paragraph{{text("No findings.")}});
-  } else {
-    s.blocks.push_back(std::move(findings));
-  }
-  return s;
-}
-
 /// How the oracle's digits are established, from the Arb library the run recorded.
 std::string oracle_proof(const Provenance& p) {
   const auto arb = p.libraries.find("Arb");
   return arb == p.libraries.end() ? "not recorded"
                                   : "proven by ball arithmetic (Arb " + arb->second + ")";
+}
+
+// Past this many bytes a requirement's detail (every scalar's message, counterexample and
+// replay command) is cut at a message boundary in the report; results.json keeps it whole,
+// and the counterexamples are in the appendix.
+constexpr std::size_t kDetailMax = 600;
+
+const std::string kAppendixTitle = "Appendix: property runs";
+
+// A detail as text, its replay commands as code spans: they must copy from the raw
+// Markdown as typed (text escaping would turn approx_dp into approx\_dp there).
+Rich detail_spans(const std::string& detail) {
+  std::string d = detail;
+  bool cut = false;
+  if (d.size() > kDetailMax) {
+    const auto at = d.rfind("; ", kDetailMax);
+    d = clip(d, at == std::string::npos || at < kDetailMax / 4 ? kDetailMax : at, "");
+    cut = true;
+  }
+  Rich out;
+  std::size_t pos = 0;
+  while (true) {
+    // properties/driver.cpp quotes a line with ' unless it holds one (hexadecimal words).
+    const auto single = d.find("dpcheck replay '", pos), dbl = d.find("dpcheck replay \"", pos);
+    const auto start = std::min(single, dbl);
+    if (start == std::string::npos) break;
+    const char quote = start == single ? '\'' : '"';
+    const auto end = d.find(quote, start + 16);
+    if (end == std::string::npos) break;
+    out.push_back(text(d.substr(pos, start - pos)));
+    out.push_back(code(d.substr(start, end + 1 - start)));
+    pos = end + 1;
+  }
+  out.push_back(text(d.substr(pos)));
+  if (cut) {
+    out.push_back(text("; … (cut here; the whole text is in results.json, every counterexample "
+                       "with its replay command in the "));
+    out.push_back(link(kAppendixTitle, "#" + heading_anchor(kAppendixTitle)));
+    out.push_back(text(")"));
+  }
+  return out;
 }
 
 doc::Section memo_reproduction(const RunRecord& r) {
@@ -161,7 +118,7 @@ doc::Section traceability(const RunRecord& r) {
             "(−) the acceptance criterion the measured value lies.")}});
 
   s.blocks.push_back(doc::Heading{"Requirements"});
-  doc::Table req{{"Requirement", "Statement", "Source", "Method"}, {}};
+  doc::Table req{{"Requirement", "Statement", "Source", "Method"}, {}, {14, 58, 16, 12}};
   std::set<std::string> seen;
   for (const auto& q : r.requirements) {
     if (!seen.insert(q.requirement_id).second) continue;
@@ -174,24 +131,34 @@ doc::Section traceability(const RunRecord& r) {
   // would not fit a printed page.
   doc::Table m{{"Requirement", "Variant", "Check", "Expected (tolerance)", "Measured", "Margin",
                 "Verdict", "Gates"},
-               {}};
+               {},
+               {10, 10, 10, 24, 24, 12, 6, 4}};
+  const RequirementResult* above = nullptr;
   for (const auto& q : r.requirements) {
-    const std::string expected =
-        q.expected + (q.tolerance.empty() ? "" : "\ntolerance: " + q.tolerance);
-    m.rows.push_back({cell(q.requirement_id), code_cell(q.variant), cell(q.check), cell(expected),
+    // The criterion is the requirement's; repeated for each variant it would double the
+    // table's length.
+    const bool same = above && above->requirement_id == q.requirement_id &&
+                      above->expected == q.expected && above->tolerance == q.tolerance;
+    above = &q;
+    const Cell expected =
+        same ? cell("as in the row above", Tone::muted)
+             : cell(q.expected + (q.tolerance.empty() ? "" : "\ntolerance: " + q.tolerance));
+    m.rows.push_back({cell(q.requirement_id), code_cell(q.variant), cell(q.check), expected,
                       cell(q.measured), cell(q.margin), verdict_cell(q.verdict),
                       cell(q.gating ? "yes" : "no")});
   }
   table_or(s, m, "No requirement was evaluated.");
 
-  std::vector<std::string> details;
+  List details;
   for (const auto& q : r.requirements) {
     if (q.detail.empty() || q.verdict == Verdict::pass) continue;
-    details.push_back(q.requirement_id + " / " + q.variant + ": " + q.detail);
+    Rich item{strong(q.requirement_id), text(" / "), code(q.variant), text(": ")};
+    for (auto& span : detail_spans(q.detail)) item.push_back(std::move(span));
+    details.items.push_back(std::move(item));
   }
-  if (!details.empty()) {
+  if (!details.items.empty()) {
     s.blocks.push_back(doc::Heading{"Details of failures and findings"});
-    list_or(s, details, "");
+    s.blocks.push_back(std::move(details));
   }
   s.blocks.push_back(doc::Heading{"Requirements with no check"});
   list_or(s, r.requirements_without_check, "None: every requirement has a check.");
@@ -233,7 +200,8 @@ doc::Section variant_comparison(const RunRecord& r) {
     doc::Table t{
         {"Variant", "Samples", "Max error (ulps)", "RMS error (ulps)", "Max error (arcsec)",
          "RMS error (arcsec)", "Worst input", "Max norm deviation", "λ (deg/s)", "Cosines above 1"},
-        {}};
+        {},
+        {12, 7, 8, 8, 8, 8, 25, 8, 8, 8}};
     for (const auto& a : r.accuracy) {
       if (a.scalar != sc) continue;
       t.rows.push_back({code_cell(a.variant), cell(std::to_string(a.samples)),
@@ -289,53 +257,250 @@ doc::Section flight_arithmetic(const RunRecord& r) {
   return s;
 }
 
-std::string distribution_text(const std::map<std::string, int>& d) {
-  std::string out;
-  for (const auto& [k, n] : d) out += (out.empty() ? "" : ", ") + k + ": " + std::to_string(n);
+struct Outcome {
+  std::string word;
+  Tone tone;
+};
+
+Outcome outcome(const PropertyRun& p) {
+  if (!p.as_expected) return {"UNEXPECTED: " + p.status, Tone::fail};
+  if (p.status == "passed") return {"passed", Tone::pass};
+  if (p.expectation == "finding") return {"finding", Tone::finding};
+  return {"counterexample expected", Tone::none};
+}
+
+template <class F>
+std::vector<std::string> distinct(const std::vector<PropertyRun>& runs, F key) {
+  std::vector<std::string> out;
+  for (const auto& p : runs) {
+    const std::string k = key(p);
+    if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
+  }
   return out;
+}
+
+// One matrix cell: the scalars grouped by outcome, then the cases run.
+Cell matrix_cell(const std::vector<const PropertyRun*>& runs,
+                 const std::vector<std::string>& all_scalars) {
+  if (runs.empty()) return cell("not applicable", Tone::muted);
+  std::vector<std::pair<std::string, std::string>> groups;  // outcome → scalars
+  Tone tone = Tone::none;
+  for (const auto* p : runs) {
+    const Outcome o = outcome(*p);
+    if (o.tone == Tone::fail || (o.tone == Tone::finding && tone != Tone::fail)) tone = o.tone;
+    auto g = std::find_if(groups.begin(), groups.end(), [&](auto& x) { return x.first == o.word; });
+    if (g == groups.end()) {
+      groups.emplace_back(o.word, p->scalar);
+    } else {
+      g->second += ", " + p->scalar;
+    }
+  }
+  std::string t;
+  for (const auto& [word, scalars] : groups) t += (t.empty() ? "" : "\n") + word + ": " + scalars;
+  std::string na;
+  for (const auto& sc : all_scalars) {
+    const bool ran =
+        std::any_of(runs.begin(), runs.end(), [&](const PropertyRun* p) { return p->scalar == sc; });
+    if (!ran) na += (na.empty() ? "" : ", ") + sc;
+  }
+  if (!na.empty()) t += "\nnot applicable: " + na;
+  const bool same = std::all_of(runs.begin(), runs.end(),
+                                [&](const PropertyRun* p) { return p->cases_run == runs[0]->cases_run; });
+  if (same) {
+    t += "\n" + std::to_string(runs[0]->cases_run) + (runs.size() > 1 ? " cases each" : " cases");
+  } else {
+    std::string cases;
+    for (const auto* p : runs) cases += (cases.empty() ? "" : ", ") + p->scalar + " " + std::to_string(p->cases_run);
+    t += "\ncases: " + cases;
+  }
+  return cell(t, tone);
+}
+
+// rapidcheck records a tag as the printed value, quotes included.
+std::string tag_name(const std::string& raw) {
+  if (raw.size() >= 2 && raw.front() == '"' && raw.back() == '"') return raw.substr(1, raw.size() - 2);
+  return raw;
 }
 
 doc::Section property_results(const RunRecord& r) {
   auto s = section("Property results");
-  doc::Table t{{"Property", "Variant", "Scalar", "Expectation", "Status", "As expected", "Cases",
-                "Discards", "Distribution", "Seed"},
-               {}};
+  if (r.properties.empty()) {
+    s.blocks.push_back(Paragraph{{text("No properties were run.")}});
+    return s;
+  }
+  const auto props = distinct(r.properties, [](const PropertyRun& p) { return p.property_id; });
+  const auto variants = distinct(r.properties, [](const PropertyRun& p) { return p.variant; });
+  const auto scalars = distinct(r.properties, [](const PropertyRun& p) { return p.scalar; });
+  s.blocks.push_back(Paragraph{
+      {text("One row per property, one column per variant; each cell gives the outcome per "
+            "scalar type: passed; counterexample expected (the property is known not to hold "
+            "for this variant, and the run found one); finding (a claim of the memo that does "
+            "not hold, reported as a finding); UNEXPECTED (a failed gate); not applicable "
+            "(not run). Every run with its seed, its counterexample and its replay command is "
+            "in the "),
+       link(kAppendixTitle, "#" + heading_anchor(kAppendixTitle)),
+       text(", and in results.json.")}});
+  Table t{{"Property"}, {}, {}};
+  const int first = variants.size() > 4 ? 20 : 28;
+  t.widths.push_back(first);
+  for (const auto& v : variants) {
+    t.header.push_back(v);
+    t.widths.push_back((100 - first) / static_cast<int>(variants.size()));
+  }
+  for (const auto& id : props) {
+    std::string title;
+    std::vector<Cell> row;
+    for (const auto& v : variants) {
+      std::vector<const PropertyRun*> runs;
+      for (const auto& p : r.properties)
+        if (p.property_id == id && p.variant == v) runs.push_back(&p), title = p.title;
+      row.push_back(matrix_cell(runs, scalars));
+    }
+    row.insert(row.begin(), cell(id + "\n" + title));
+    t.rows.push_back(std::move(row));
+  }
+  s.blocks.push_back(std::move(t));
+
+  // The generators tag each case "<separation>/<orientation>[:<vector region>]/<delta class>"
+  // (the λ properties "<λ point>/<sign of δ>"); each part is counted over every run.
+  s.blocks.push_back(Heading{"Region coverage"});
+  s.blocks.push_back(Paragraph{
+      {text("Cases per generator region, summed over every variant and scalar type of the "
+            "property. A case's tag is <separation>/<orientation>[:<vector region>]/<δ class> "
+            "(the λ properties: <λ point>/<sign of δ>); each part of the tag is counted on its "
+            "own.")}});
+  Table cov{{"Property", "Separation (tag part 1)", "Orientation (part 2)", "δ class (part 3)"},
+            {},
+            {16, 36, 30, 18}};
+  for (const auto& id : props) {
+    std::map<std::string, long> parts[3];
+    for (const auto& p : r.properties) {
+      if (p.property_id != id) continue;
+      for (const auto& [raw, n] : p.distribution) {
+        const std::string tag = tag_name(raw);
+        std::size_t start = 0;
+        for (int level = 0; level < 3; ++level) {
+          const auto slash = level < 2 ? tag.find('/', start) : std::string::npos;
+          parts[level][tag.substr(start, slash == std::string::npos ? slash : slash - start)] += n;
+          if (slash == std::string::npos) break;
+          start = slash + 1;
+        }
+      }
+    }
+    std::vector<Cell> row{cell(id)};
+    for (const auto& part : parts) {
+      std::string c;
+      for (const auto& [k, n] : part) c += (c.empty() ? "" : ", ") + k + " " + std::to_string(n);
+      row.push_back(c.empty() ? cell("—", Tone::muted) : cell(c));
+    }
+    cov.rows.push_back(std::move(row));
+  }
+  s.blocks.push_back(std::move(cov));
+  return s;
+}
+
+// "0x1.8p+1" → "3": 17 significant digits, which round-trip a double; an IBM hexadecimal
+// word (X'41300000' short, X'4130000000000000' long: sign, excess-64 exponent of 16, and a
+// 6- or 14-digit fraction) → its exact value, as a variant in hfp32 or hfp64 computed with.
+std::string case_value_decimal(std::string_view v) {
+  if (v.size() >= 3 && v.substr(0, 2) == "X'" && v.back() == '\'') {
+    const std::string_view hex = v.substr(2, v.size() - 3);
+    std::uint64_t word = 0;
+    const auto [end, ec] = std::from_chars(hex.data(), hex.data() + hex.size(), word, 16);
+    if (ec != std::errc() || end != hex.data() + hex.size() || (hex.size() != 8 && hex.size() != 16))
+      return std::string(v);
+    const int bits = static_cast<int>(hex.size()) * 4, digits = (bits - 8) / 4;
+    const bool negative = (word >> (bits - 1)) & 1;
+    const int exponent = static_cast<int>((word >> (bits - 8)) & 0x7F) - 64;
+    const std::uint64_t fraction = word & ((std::uint64_t{1} << (bits - 8)) - 1);
+    return exact_decimal(fraction, 4 * (exponent - digits), negative);
+  }
+  const bool neg = !v.empty() && v.front() == '-';
+  std::string_view h = neg ? v.substr(1) : v;
+  if (h.substr(0, 2) != "0x" && h.substr(0, 2) != "0X") return std::string(v);
+  h.remove_prefix(2);
+  double x = 0;
+  const auto [end, ec] = std::from_chars(h.data(), h.data() + h.size(), x, std::chars_format::hex);
+  if (ec != std::errc() || end != h.data() + h.size()) return std::string(v);
+  return format_number(neg ? -x : x, 17);
+}
+
+// The case text "delta=<hex> tol12=<hex> u=<hex>,<hex>,<hex> v=..." with each value in decimal.
+std::string case_decimal(const std::string& c) {
+  std::string out;
+  std::size_t pos = 0;
+  while (pos < c.size()) {
+    auto sp = c.find(' ', pos);
+    if (sp == std::string::npos) sp = c.size();
+    const std::string field = c.substr(pos, sp - pos);
+    const auto eq = field.find('=');
+    std::string d = eq == std::string::npos ? field : field.substr(0, eq + 1);
+    if (eq != std::string::npos) {
+      std::size_t v = eq + 1;
+      while (v <= field.size()) {
+        auto comma = field.find(',', v);
+        if (comma == std::string::npos) comma = field.size();
+        d += (v == eq + 1 ? "" : ",") + case_value_decimal(std::string_view(field).substr(v, comma - v));
+        v = comma + 1;
+      }
+    }
+    out += (out.empty() ? "" : " ") + d;
+    pos = sp + 1;
+  }
+  return out;
+}
+
+doc::Section property_appendix(const RunRecord& r) {
+  auto s = section(kAppendixTitle);
+  s.blocks.push_back(Paragraph{
+      {text("Every property run: its outcome, the cases judged (and how many of them lay outside "
+            "the requirement's operating domain), the discarded cases and the seed that replays "
+            "the run. results.json holds the same and the distribution over generator regions "
+            "of each run.")}});
+  Table t{{"Property", "Variant", "Scalar", "Outcome", "Cases", "Outside", "Discards", "Seed"},
+          {},
+          {17, 15, 10, 20, 7, 8, 8, 15}};
   for (const auto& p : r.properties) {
-    t.rows.push_back(
-        {cell(p.property_id), code_cell(p.variant), cell(p.scalar), cell(p.expectation),
-         cell(p.status), p.as_expected ? cell("yes", Tone::pass) : cell("no", Tone::fail),
-         cell(std::to_string(p.cases_run) +
-              (p.outside > 0 ? " (" + std::to_string(p.outside) + " outside the domain)" : "")),
-         cell(std::to_string(p.discards)), cell(distribution_text(p.distribution)),
-         code_cell(std::to_string(p.seed))});
+    const Outcome o = outcome(p);
+    t.rows.push_back({cell(p.property_id), code_cell(p.variant), cell(p.scalar), cell(o.word, o.tone),
+                      cell(std::to_string(p.cases_run)), cell(std::to_string(p.outside)),
+                      cell(std::to_string(p.discards)), code_cell(std::to_string(p.seed))});
   }
   table_or(s, t, "No properties were run.");
 
   bool any = false;
   for (const auto& p : r.properties) {
     if (p.counterexample.empty()) continue;
-    if (!any) s.blocks.push_back(doc::Heading{"Shrunk counterexamples"});
-    any = true;
-    s.blocks.push_back(doc::Paragraph{{strong(p.property_id), text(" · "), code(p.variant),
-                                       text(" · " + p.scalar + ": " + p.message)}});
-    s.blocks.push_back(doc::Code{p.counterexample});
-    if (!p.replay.empty()) {
-      s.blocks.push_back(doc::Paragraph{{text("Replay:")}});
-      s.blocks.push_back(doc::Code{p.replay});
+    if (!any) {
+      s.blocks.push_back(Heading{"Shrunk counterexamples"});
+      s.blocks.push_back(Paragraph{
+          {text("Each case as the command that re-checks it bit for bit (the values as "
+                "round-trip hex floats, which replay reads), and in decimal: to 17 significant "
+                "digits for a double (they round-trip it), exactly for the words of the "
+                "hexadecimal formats (hfp32, hfp64).")}});
     }
+    any = true;
+    List l;
+    // The replay command holds the case as hex floats; without one the case stands alone.
+    if (p.replay.empty()) l.items.push_back({text("case: "), code(p.counterexample)});
+    if (!p.replay.empty()) l.items.push_back({text("replay: "), code(p.replay)});
+    l.items.push_back({text("decimal: "), code(case_decimal(p.counterexample))});
+    s.blocks.push_back(Paragraph{{strong(p.property_id), text(" · "), code(p.variant),
+                                  text(" · " + p.scalar + " · " + outcome(p).word + ": " + p.message)}});
+    s.blocks.push_back(std::move(l));
   }
   // What failed outside the domain is information for the reviewer, never a gate.
   bool outside = false;
   for (const auto& p : r.properties) {
     if (p.outside_failed == 0) continue;
     if (!outside)
-      s.blocks.push_back(doc::Heading{"Outside the operating domain (information, not gated)"});
+      s.blocks.push_back(Heading{"Outside the operating domain (information, not gated)"});
     outside = true;
     s.blocks.push_back(
-        doc::Paragraph{{strong(p.property_id), text(" · "), code(p.variant),
-                        text(" · " + p.scalar + ": " + std::to_string(p.outside_failed) + " of " +
-                             std::to_string(p.outside) + " cases outside " + p.domain +
-                             " fail there; the first: " + p.outside_example)}});
+        Paragraph{{strong(p.property_id), text(" · "), code(p.variant),
+                   text(" · " + p.scalar + ": " + std::to_string(p.outside_failed) + " of " +
+                        std::to_string(p.outside) + " cases outside " + p.domain +
+                        " fail there; the first: " + p.outside_example)}});
   }
   return s;
 }
@@ -453,6 +618,14 @@ std::string heading_anchor(std::string_view title) {
   return out;
 }
 
+const std::vector<std::string>& report_section_titles() {
+  static const std::vector<std::string> titles = {
+      "Summary",        "Memo reproduction",    "Traceability matrix", "Figures",
+      "Variant comparison", "Flight arithmetic (AP-101)", "Property results", "Mutant self-check",
+      "Baseline comparison", "Provenance", "Assumptions", kAppendixTitle};
+  return titles;
+}
+
 doc::Document build_document(const RunRecord& r) {
   doc::Document d;
   d.title = "dpcheck verification report" + (r.case_name.empty() ? "" : ": " + r.case_name);
@@ -462,7 +635,7 @@ doc::Document build_document(const RunRecord& r) {
                 code(r.candidate),
                 text(" · " + r.provenance.date_utc + " · "),
                 strong(r.passed ? "PASS" : "FAIL", r.passed ? Tone::pass : Tone::fail)};
-  d.sections = {summary(r),
+  d.sections = {build_summary_section(r, ""),
                 memo_reproduction(r),
                 traceability(r),
                 figures(r),
@@ -472,7 +645,8 @@ doc::Document build_document(const RunRecord& r) {
                 mutants(r),
                 baseline(r),
                 provenance(r),
-                assumptions(r)};
+                assumptions(r),
+                property_appendix(r)};
   return d;
 }
 
