@@ -12,7 +12,8 @@ add_library(dpcheck_cli
   cmd_oracle.cpp
   cmd_eval.cpp
   cmd_verify.cpp
-  cmd_replay.cpp)
+  cmd_replay.cpp
+  pdf_print.cpp)
 add_library(dpcheck::cli ALIAS dpcheck_cli)
 target_include_directories(dpcheck_cli PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(dpcheck_cli

@@ -65,6 +65,7 @@ struct Document {
   std::string title;
   Rich subtitle;
   bool contents = true;  ///< a table of contents after the subtitle
+  std::string print_header{};  ///< printed at the top of every page (HTML only)
   std::vector<Section> sections;
 };
 

@@ -31,6 +31,8 @@ tbody tr:nth-child(even) { background: #fafbfc; }
 .muted { color: #6e7781; }
 strong.pass, strong.fail, strong.finding { padding: 0 0.3rem; border-radius: 3px; }
 code, pre, td.code { font-family: "DejaVu Sans Mono", Consolas, monospace; font-size: 0.8rem; }
+/* A long case or exact decimal wraps rather than widening the page. */
+code { overflow-wrap: anywhere; }
 pre { background: #f6f8fa; border: 1px solid #d0d7de; padding: 0.5rem 0.7rem;
   white-space: pre-wrap; overflow-wrap: anywhere; }
 figure { margin: 1.2rem 0; }
@@ -54,7 +56,9 @@ figcaption { font-size: 0.9rem; margin-top: 0.4rem; max-width: 720px; }
   td code { overflow-wrap: anywhere; }
   table code, td.code { font-size: 6.5pt; }
   thead { display: table-header-group; }
-  tr, figure, pre { break-inside: avoid; }
+  /* A tall row may continue on the next page (under the repeated header): kept whole, the
+     traceability matrix's rows left a fifth of each page blank. */
+  figure, pre { break-inside: avoid; }
   h2, h3 { break-after: avoid; }
   .pass, .fail, .finding, th { -webkit-print-color-adjust: exact; print-color-adjust: exact; }
 }

@@ -1,5 +1,8 @@
 #include "reports/html_writer.hpp"
 
+#include <cstdint>
+#include <cstdio>
+
 #include "reports/html_style.hpp"
 #include "reports/report_document.hpp"
 #include "reports/text_escape.hpp"
@@ -96,6 +99,39 @@ struct Render {
   }
 };
 
+// A CSS string literal: every character but letters and digits as a six-digit escape, so
+// nothing in it can close the string or the <style> element. (Spaces too: CSS swallows one
+// whitespace after an escape, which would eat the space after "·".)
+std::string css_string(const std::string& raw) {
+  const std::string s = sanitize_text(raw);  // valid UTF-8 from here on
+  std::string out = "\"";
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9')) {
+      out += s[i++];
+      continue;
+    }
+    const int len = c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
+    std::uint32_t cp = len == 1 ? c : c & (0x7F >> len);
+    for (int k = 1; k < len && i + static_cast<std::size_t>(k) < s.size(); ++k)
+      cp = (cp << 6) | (static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]) & 0x3F);
+    i += static_cast<std::size_t>(len);
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "\\%06X", static_cast<unsigned>(cp));
+    out += buf;
+  }
+  return out + "\"";
+}
+
+// The running header and the page numbers of the printed report (CSS page-margin boxes).
+std::string print_style(const doc::Document& d) {
+  if (d.print_header.empty()) return "";
+  return "<style>@page { @top-left { content: " + css_string(d.print_header) +
+         "; font: 8pt sans-serif; color: #57606a; } @bottom-right { content: \"page \" "
+         "counter(page) \" of \" counter(pages); font: 8pt sans-serif; color: #57606a; } }"
+         "</style>\n";
+}
+
 }  // namespace
 
 std::string render_html(const doc::Document& d) {
@@ -105,7 +141,7 @@ std::string render_html(const doc::Document& d) {
       "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "
       "style-src 'unsafe-inline'\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
-      xml_escape(d.title) + "</title>\n<style>" + kReportCss + "</style>\n</head>\n<body>\n";
+      xml_escape(d.title) + "</title>\n<style>" + kReportCss + "</style>\n" + print_style(d) + "</head>\n<body>\n";
   out += "<header>\n<h1>" + text_html(d.title) + "</h1>\n<p class=\"subtitle\">" +
          rich(d.subtitle) + "</p>\n<nav><ol>\n";
   for (const auto& s : d.sections) {

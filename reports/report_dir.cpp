@@ -53,6 +53,15 @@ void write_synced(const fs::path& p, const std::string& content) {
   if (::close(fd) != 0) sys_fail("cannot close", p);
 }
 
+void fsync_file(const fs::path& p) {
+  const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) sys_fail("cannot open", p);
+  const int rc = ::fsync(fd);
+  const int err = errno;
+  ::close(fd);
+  if (rc != 0) sys_fail("cannot fsync", p, err);
+}
+
 void fsync_dir(const fs::path& p) {
   const int fd = ::open(p.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) sys_fail("cannot open directory", p);
@@ -143,7 +152,8 @@ std::map<std::string, std::string> render_report_files(const RunRecord& r) {
   return files;
 }
 
-void write_report_dir(const RunRecord& r, const fs::path& out_dir) {
+void write_report_dir(const RunRecord& r, const fs::path& out_dir,
+                      const std::function<void(const fs::path&)>& finish) {
   // Render before touching the disk: a record the writers reject writes nothing.
   const auto files = render_report_files(r);
 
@@ -163,6 +173,13 @@ void write_report_dir(const RunRecord& r, const fs::path& out_dir) {
     fs::permissions(tmp, fs::perms(0755));  // mkdtemp makes it private (0700)
     fs::create_directory(tmp / "figures");
     for (const auto& [name, content] : files) write_synced(tmp / name, content);
+    if (finish) {
+      finish(tmp);
+      // What finish added (report.pdf) is as durable as the rest before the rename.
+      for (const auto& e : fs::directory_iterator(tmp)) {
+        if (e.is_regular_file() && !files.contains(e.path().filename().string())) fsync_file(e.path());
+      }
+    }
     fsync_dir(tmp / "figures");
     fsync_dir(tmp);
     publish(tmp, target);

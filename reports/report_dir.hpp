@@ -2,6 +2,7 @@
 // The report directory, written atomically: a pipeline that finds DIR/results.json finds a
 // whole report, never one cut short by a crash, a kill or a full disk.
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -9,7 +10,7 @@
 
 namespace dpcheck::reports {
 
-/// Every file of the report, relative path → content: report.md, report.html,
+/// Every file of the report, relative path → content: summary.md, report.md, report.html,
 /// results.json, junit.xml, figures/<id>.svg. Pure; throws std::invalid_argument on a
 /// record the writers reject (bad figure, bad date).
 std::map<std::string, std::string> render_report_files(const RunRecord& r);
@@ -27,6 +28,10 @@ std::map<std::string, std::string> render_report_files(const RunRecord& r);
 /// On any failure the temporary directory is removed, an existing out_dir is left as it
 /// was, and std::runtime_error (or std::invalid_argument, std::filesystem::filesystem_error)
 /// is thrown. A process killed mid-write leaves only a stale ".tmp-" sibling.
-void write_report_dir(const RunRecord& r, const std::filesystem::path& out_dir);
+///
+/// `finish`, when given, runs on the temporary directory after the files are written and
+/// before it is published (report.pdf is printed there); what it throws aborts the write.
+void write_report_dir(const RunRecord& r, const std::filesystem::path& out_dir,
+                      const std::function<void(const std::filesystem::path&)>& finish = {});
 
 }  // namespace dpcheck::reports

@@ -52,7 +52,7 @@ std::string oracle_proof(const Provenance& p) {
 // Past this many bytes a requirement's detail (every scalar's message, counterexample and
 // replay command) is cut at a message boundary in the report; results.json keeps it whole,
 // and the counterexamples are in the appendix.
-constexpr std::size_t kDetailMax = 600;
+constexpr std::size_t kDetailMax = 400;
 
 const std::string kAppendixTitle = "Appendix: property runs";
 
@@ -132,7 +132,7 @@ doc::Section traceability(const RunRecord& r) {
   doc::Table m{{"Requirement", "Variant", "Check", "Expected (tolerance)", "Measured", "Margin",
                 "Verdict", "Gates"},
                {},
-               {10, 10, 10, 24, 24, 12, 6, 4}};
+               {9, 9, 9, 26, 28, 8, 6, 5}};
   const RequirementResult* above = nullptr;
   for (const auto& q : r.requirements) {
     // The criterion is the requirement's; repeated for each variant it would double the
@@ -440,7 +440,7 @@ std::string case_decimal(const std::string& c) {
       while (v <= field.size()) {
         auto comma = field.find(',', v);
         if (comma == std::string::npos) comma = field.size();
-        d += (v == eq + 1 ? "" : ",") + case_value_decimal(std::string_view(field).substr(v, comma - v));
+        d += (v == eq + 1 ? "" : ", ") + case_value_decimal(std::string_view(field).substr(v, comma - v));
         v = comma + 1;
       }
     }
@@ -453,18 +453,20 @@ std::string case_decimal(const std::string& c) {
 doc::Section property_appendix(const RunRecord& r) {
   auto s = section(kAppendixTitle);
   s.blocks.push_back(Paragraph{
-      {text("Every property run: its outcome, the cases judged (and how many of them lay outside "
-            "the requirement's operating domain), the discarded cases and the seed that replays "
-            "the run. results.json holds the same and the distribution over generator regions "
+      {text("Every property run: its outcome, the cases judged (with how many of them lay outside "
+            "the requirement's operating domain and how many were discarded, when any) and the "
+            "seed that replays the run. results.json holds the same and the distribution over generator regions "
             "of each run.")}});
-  Table t{{"Property", "Variant", "Scalar", "Outcome", "Cases", "Outside", "Discards", "Seed"},
+  Table t{{"Property", "Variant", "Scalar", "Outcome", "Cases", "Seed"},
           {},
-          {17, 15, 10, 20, 7, 8, 8, 15}};
+          {18, 17, 10, 20, 18, 17}};
   for (const auto& p : r.properties) {
     const Outcome o = outcome(p);
-    t.rows.push_back({cell(p.property_id), code_cell(p.variant), cell(p.scalar), cell(o.word, o.tone),
-                      cell(std::to_string(p.cases_run)), cell(std::to_string(p.outside)),
-                      cell(std::to_string(p.discards)), code_cell(std::to_string(p.seed))});
+    std::string cases = std::to_string(p.cases_run);
+    if (p.outside > 0 || p.discards > 0)
+      cases += fmt::format(" ({} outside, {} discarded)", p.outside, p.discards);
+    t.rows.push_back({cell(p.property_id), code_cell(p.variant), cell(p.scalar),
+                      cell(o.word, o.tone), cell(cases), code_cell(std::to_string(p.seed))});
   }
   table_or(s, t, "No properties were run.");
 
@@ -635,6 +637,10 @@ doc::Document build_document(const RunRecord& r) {
                 code(r.candidate),
                 text(" · " + r.provenance.date_utc + " · "),
                 strong(r.passed ? "PASS" : "FAIL", r.passed ? Tone::pass : Tone::fail)};
+  d.print_header = "dpcheck · change request " +
+                   (r.change_request.empty() ? std::string("(none)") : clip(r.change_request, 80, "…")) +
+                   " · candidate " + clip(r.candidate, 60, "…") + " · " +
+                   (r.passed ? "PASS" : "FAIL");
   d.sections = {build_summary_section(r, ""),
                 memo_reproduction(r),
                 traceability(r),

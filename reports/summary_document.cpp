@@ -173,10 +173,14 @@ void headline_lambda(Section& s, const RunRecord& r, const Caps& c) {
     }
     t.rows.push_back(std::move(row));
   }
-  s.blocks.push_back(Paragraph{{text(fmt::format(
-      "λ (deg/s) measured from each variant's own accept decisions at the memo's point "
-      "(reference TOL12 case, λ_ideal = {} deg/s), and its excess over λ_ideal:",
-      format_number(lambda_ideal, 6)))}});
+  s.blocks.push_back(Paragraph{{text(
+      lambda_ideal > 0
+          ? fmt::format("λ (deg/s) measured from each variant's own accept decisions at the "
+                        "memo's point (reference TOL12 case, λ_ideal = {} deg/s), and its excess "
+                        "over λ_ideal:",
+                        format_number(lambda_ideal, 6))
+          : std::string("λ (deg/s) measured from each variant's own accept decisions at the "
+                        "memo's point (reference TOL12 case):"))}});
   s.blocks.push_back(std::move(t));
 }
 
@@ -213,8 +217,7 @@ void headline(Section& s, const RunRecord& r, const Caps& c, const std::string& 
   Rich figs{text("Figures: ")};
   for (std::size_t i = 0; i < r.figures.size() && i < c.rows; ++i) {
     if (i) figs.push_back(text(" · "));
-    figs.push_back(link(clip(fmt::format("Figure {}: {}", i + 1, r.figures[i].title), c.field, kCut),
-                        report + "#figures"));
+    figs.push_back(link(clip(r.figures[i].title, c.field, kCut), report + "#figures"));
   }
   if (r.figures.empty()) figs.push_back(text("none in this run."));
   l.items.push_back(std::move(figs));

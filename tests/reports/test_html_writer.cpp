@@ -57,8 +57,8 @@ TEST(Html, FiguresInlinedVerbatimAndSectionsPresent) {
   const auto r = testing::fixture_record();
   const std::string html = to_html(r);
   for (const auto& f : r.figures) EXPECT_NE(html.find(to_svg(f)), std::string::npos) << f.id;
-  EXPECT_EQ(count(html, "<section id="), 11u);
-  EXPECT_GE(count(html, "<table>"), 10u);
+  EXPECT_EQ(count(html, "<section id="), 12u);  // the summary, ten sections, the appendix
+  EXPECT_GE(count(html, "<table"), 10u);
   EXPECT_NE(html.find("<figcaption><strong>Figure 2.</strong>"), std::string::npos);
 }
 
@@ -68,6 +68,9 @@ TEST(Html, ReadablePrinted) {
   EXPECT_NE(html.find("break-before: page"), std::string::npos);
   EXPECT_NE(html.find("overflow-wrap: anywhere", html.find("@media print")), std::string::npos);
   EXPECT_NE(html.find("max-width: 100%"), std::string::npos);  // figures shrink to the page
+  // Every page names the change request and numbers itself.
+  EXPECT_NE(html.find("@top-left { content: "), std::string::npos);
+  EXPECT_NE(html.find("counter(page) \" of \" counter(pages)"), std::string::npos);
 }
 
 }  // namespace
