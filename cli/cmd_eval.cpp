@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <memory>
 #include <ostream>
@@ -299,6 +300,45 @@ std::string pair_text(const PairInput& p, std::size_t index, Scalar s,
   return out;
 }
 
+/// The largest |‖v‖ − 1| an end point may have before eval warns. The variants use the
+/// vectors as given (the flight code does: the star tracker delivers unit vectors) while the
+/// oracle normalizes them, so a stretch e of one end point scales U·V by 1 + e and moves an
+/// inner-product variant's accept limit: cos ρ_lim = TOL12 / (1 + e), i.e. ρ_lim² ≈
+/// 2 (1 − TOL12) + 2e, a relative change of λ by about e / (2 (1 − TOL12)). The warning fires
+/// when that exceeds 1 %: e > 0.02 (1 − TOL12), 5.2e-8 at STS-1 (a unit vector typed to 8
+/// significant digits is within it). Below 1e-15 the long-double norm cannot resolve e, so
+/// the tolerance never goes below that.
+long double norm_tolerance(const std::string& tol12) {
+  const long double t = variants::from_decimal<long double>(tol12);
+  return std::max(0.02L * (1 - t), 1e-15L);
+}
+
+/// |‖v‖ − 1|, from the decimal text in long double.
+long double norm_deviation(const std::array<Number, 3>& v) {
+  long double sq = 0;
+  for (const Number& c : v) {
+    const long double x = variants::from_decimal<long double>(c.text);
+    sq += x * x;
+  }
+  return std::abs(sq - 1) / (std::sqrt(sq) + 1);  // |‖v‖ − 1| without cancellation
+}
+
+/// One line on stderr per pair whose end points are not unit vectors.
+void warn_if_not_unit(std::ostream& err, const PairInput& p, std::size_t index,
+                      const std::string& tol12) {
+  const long double tol = norm_tolerance(tol12), du = norm_deviation(p.u), dv = norm_deviation(p.v);
+  if (du <= tol && dv <= tol) return;
+  std::string which;
+  if (du > tol) which += fmt::format("| |u| - 1 | = {:.3g}", static_cast<double>(du));
+  if (dv > tol)
+    which += (which.empty() ? "" : ", ") + fmt::format("| |v| - 1 | = {:.3g}", static_cast<double>(dv));
+  err << "dpcheck eval: warning: pair " << index + 1
+      << (p.line > 0 ? " (line " + std::to_string(p.line) + ")" : std::string()) << ": " << which
+      << fmt::format(" exceeds {:.3g} = 0.02 (1 - TOL12)", static_cast<double>(tol))
+      << "; measurement vectors are unit vectors: the variants use them as given, the oracle "
+         "normalizes them\n";
+}
+
 }  // namespace
 
 Command make_eval_command() {
@@ -340,13 +380,15 @@ Command make_eval_command() {
           const ToleranceFlags::Parsed t = f->tolerance.parse();
           const std::vector<PairInput> pairs = read_pairs(*f, io.in);
           const std::string tol12 = variant_tol12(t);
+          for (std::size_t i = 0; i < pairs.size(); ++i) warn_if_not_unit(io.err, pairs[i], i, tol12);
           bool certified = true;
           if (!f->json)
             io.out << "variants in " << scalar_name(scalar) << " with TOL12 = " << tol12
                    << (t.tolerance.tol12 ? std::string(" (as given)")
                                          : " (oracle cos(" + t.tolerance.lambda_ideal->text +
                                                " deg/s * " + t.interval.text + " s))")
-                   << "\n";
+                   << "\n"
+                   << "the variants use u and v as given; the oracle normalizes them\n";
           for (std::size_t i = 0; i < pairs.size(); ++i) {
             const std::vector<VariantResult> vr = run_variants(scalar, pairs[i], tol12);
             const oracle::PairAnswer o = run_oracle(pairs[i], t);

@@ -17,6 +17,7 @@ namespace dpcheck::cli {
 struct Io {
   std::istream& in;
   std::ostream& out;
+  std::ostream& err;  ///< warnings, written as they arise (the action may still fail)
 };
 
 /// Runs a parsed subcommand; returns the exit status (0 on success).

@@ -17,12 +17,21 @@ std::vector<Command> all_commands() {
 #undef DPCHECK_CLI_MAKE_COMMAND
 }
 
-/// CLI11 messages may quote what the user typed; keep the report on one line.
+/// Messages may quote what the user typed or a file held; keep the report on one line, and
+/// show a control character (a NUL, a newline, an escape sequence) as \xNN rather than
+/// sending it to the terminal.
 std::string one_line(std::string_view s) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
   std::string out;
   for (char c : s) {
     const auto u = static_cast<unsigned char>(c);
-    out += (u < 0x20 || u == 0x7f) ? ' ' : c;
+    if (u < 0x20 || u == 0x7f) {
+      out += "\\x";
+      out += kHex[u >> 4];
+      out += kHex[u & 0xF];
+    } else {
+      out += c;
+    }
   }
   return out;
 }
@@ -66,7 +75,7 @@ int run_cli(const std::vector<std::string>& args, std::istream& in, std::ostream
     if (!sub->parsed()) continue;
     const std::string prefix = "dpcheck " + sub->get_name() + ": ";
     std::ostringstream buffer;
-    Io io{in, buffer};
+    Io io{in, buffer, err};
     try {
       const int status = action(io);
       out << buffer.str() << std::flush;

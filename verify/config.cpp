@@ -1,5 +1,7 @@
 #include "verify/config.hpp"
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -21,7 +23,30 @@ class Checker {
   explicit Checker(std::string file) : file_(std::move(file)) {}
 
   [[noreturn]] void fail(int line, const std::string& key, const std::string& what) const {
-    throw ConfigError(file_ + ":" + std::to_string(line) + ": " + key + ": " + what);
+    // The key, the value quoted in `what` and the file name may hold any byte of the file.
+    throw ConfigError(printable_text(file_ + ":" + std::to_string(line) + ": " + key + ": " + what));
+  }
+
+  /// Every string and key of the document is UTF-8 (the run record, its JSON and its
+  /// reports carry them); the first that is not is reported where it is.
+  void check_utf8(const JsonValue& v, const std::string& key) const {
+    const auto bad = [&](const std::string& s, int line, const std::string& where) {
+      const std::size_t at = first_invalid_utf8(s);
+      if (at == std::string::npos) return;
+      fail(line, where,
+           fmt::format("invalid UTF-8 (byte 0x{:02X} at byte {} of the {}); accepted: text in "
+                       "UTF-8",
+                       static_cast<unsigned char>(s[at]), at + 1,
+                       where == key ? "string" : "key"));
+    };
+    if (v.type == JsonValue::Type::string) bad(v.text, v.line, key);
+    for (std::size_t i = 0; i < v.items.size(); ++i)
+      check_utf8(v.items[i], key + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < v.members.size(); ++i) {
+      const std::string member = (key.empty() ? "" : key + ".") + v.members[i].first;
+      bad(v.members[i].first, v.member_lines[i], member);
+      check_utf8(v.members[i].second, member);
+    }
   }
 
   const JsonValue& require_type(const JsonValue& v, JsonValue::Type t, const std::string& key,
@@ -150,10 +175,13 @@ Config parse_config(std::string_view text, const std::string& file) {
   const Checker ck(file);
   JsonValue root;
   try {
-    root = parse_json_text(text);
+    // Editors on some systems start a UTF-8 file with a byte-order mark; it is no content.
+    const std::string_view bom = "\xEF\xBB\xBF";
+    root = parse_json_text(text.substr(0, 3) == bom ? text.substr(3) : text);
   } catch (const JsonSyntaxError& e) {
     ck.fail(e.line, "(syntax)", std::string(e.what()) + "; the file must be one JSON object");
   }
+  ck.check_utf8(root, "");
   ck.require_type(root, JsonValue::Type::object, "(top level)", "an object");
   ck.check_keys(root, "",
                 {"case_name", "change_request", "candidate", "interval_s", "delta_rad",
@@ -166,8 +194,16 @@ Config parse_config(std::string_view text, const std::string& file) {
       c.case_name = ck.string(m, k);
     else if (k == "change_request")
       c.change_request = ck.string(m, k);
-    else if (k == "candidate")
+    else if (k == "candidate") {
       c.candidate = ck.string(m, k);
+      // Whether it names a variant is decided with the registry (resolve_config); here only
+      // that it can be one, so that no control character reaches that message.
+      if (c.candidate.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                        "0123456789_") != std::string::npos)
+        ck.fail(m.line, k,
+                "'" + c.candidate + "' is not a variant name; accepted: letters, digits and _ "
+                "(dpcheck variants lists the names)");
+    }
     else if (k == "interval_s") {
       c.interval_s = ck.decimal(m, k, "seconds, > 0");
       if (real(c.interval_s) <= 0)
