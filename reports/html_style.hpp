@@ -38,6 +38,13 @@ pre { background: #f6f8fa; border: 1px solid #d0d7de; padding: 0.5rem 0.7rem;
 figure { margin: 1.2rem 0; }
 figure svg { display: block; max-width: 100%; height: auto; border: 1px solid #eaeef2; }
 figcaption { font-size: 0.9rem; margin-top: 0.4rem; max-width: 720px; }
+/* An A4-wide window (794 px) or narrower: tighter cells, so that a verdict ("FINDING")
+   keeps to its column. */
+@media screen and (max-width: 900px) {
+  body { padding: 0.8rem; }
+  table { font-size: 0.76rem; }
+  th, td { padding: 0.2rem 0.25rem; }
+}
 @page { size: A4; margin: 12mm 11mm; }
 @media print {
   body { max-width: none; padding: 0; font-size: 9.5pt; line-height: 1.3; }

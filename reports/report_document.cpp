@@ -132,7 +132,7 @@ doc::Section traceability(const RunRecord& r) {
   doc::Table m{{"Requirement", "Variant", "Check", "Expected (tolerance)", "Measured", "Margin",
                 "Verdict", "Gates"},
                {},
-               {9, 9, 9, 26, 28, 8, 6, 5}};
+               {9, 9, 9, 24, 26, 8, 10, 5}};
   const RequirementResult* above = nullptr;
   for (const auto& q : r.requirements) {
     // The criterion is the requirement's; repeated for each variant it would double the

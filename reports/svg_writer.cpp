@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <string_view>
 #include <stdexcept>
 
 #include "reports/number_format.hpp"
@@ -21,7 +23,35 @@ constexpr double kLegendLine = 18;
 constexpr std::array<const char*, 8> kPalette = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
                                                  "#ff7f0e", "#8c564b", "#17becf", "#7f7f7f"};
 
+constexpr double kTitleSize = 15, kTitleLine = 19, kTitleMargin = 16;
+constexpr double kLegendText = kLeft + 40;  // x of a legend label, after its line sample
+
 std::string px(double v) { return format_fixed(v, 2); }
+
+// Advance width in em of one character, rounded up from DejaVu Sans Bold (the regular face
+// is about 8 % narrower); anything not listed (Greek, symbols) as a wide lower-case letter.
+double char_em(std::uint32_t c) {
+  if (c == ' ' || c == 'i' || c == 'j' || c == 'l' || c == '.' || c == ',' || c == ':' ||
+      c == ';' || c == '\'' || c == '!' || c == '|')
+    return 0.36;
+  if (c == 'f' || c == 'r' || c == 't' || c == '(' || c == ')' || c == '[' || c == ']' ||
+      c == '-' || c == '/')
+    return 0.52;
+  if (c == 'm' || c == 'w' || c == 'M' || c == 'W') return 1.06;
+  if (c >= 'A' && c <= 'Z') return 0.84;
+  return 0.72;
+}
+
+double text_width(std::string_view s, double font_size, bool bold) {
+  double em = 0;
+  for (std::size_t i = 0; i < s.size();) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    const std::size_t n = b < 0x80 ? 1 : b < 0xE0 ? 2 : b < 0xF0 ? 3 : 4;
+    em += char_em(n == 1 ? b : 0x100);
+    i += n;
+  }
+  return em * font_size * (bold ? 1.0 : 0.92);
+}
 
 // As many digits as the step needs, so neighbouring ticks never share a label.
 std::string linear_label(double v, double step, double max_abs) {
@@ -143,22 +173,57 @@ std::string draw_series(const Series& s, std::size_t index, const Axis& xa, cons
          "\n";
 }
 
+// A legend label's lines: wrapped to the figure's width, so a long one stays inside it.
+std::vector<std::string> legend_lines(const Series& s) {
+  return wrap_text(s.label + (s.points.empty() ? " (no data)" : ""), 12, false,
+                   kWidth - kLegendText - kTitleMargin);
+}
+
 std::string draw_legend(const Figure& f, double top) {
   std::string out = "<g class=\"legend\">\n";
+  double y = top;
   for (std::size_t i = 0; i < f.series.size(); ++i) {
     const auto& s = f.series[i];
-    const double y = top + static_cast<double>(i) * kLegendLine;
     out += fmt::format(R"(<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{}" stroke-width="2"{}/>)",
                        px(kLeft), px(y - 4), px(kLeft + 32), px(y - 4),
                        kPalette[i % kPalette.size()], s.dashed ? R"( stroke-dasharray="7 4")" : "");
-    out += fmt::format(R"(<text x="{}" y="{}">{}{}</text>)", px(kLeft + 40), px(y),
-                       xml_escape(s.label), s.points.empty() ? " (no data)" : "") +
-           "\n";
+    const auto lines = legend_lines(s);
+    out += fmt::format(R"(<text x="{}" y="{}">)", px(kLegendText), px(y));
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      out += k == 0 ? xml_escape(lines[k])
+                    : fmt::format(R"(<tspan x="{}" dy="{}">{}</tspan>)", px(kLegendText),
+                                  px(kLegendLine), xml_escape(lines[k]));
+    }
+    out += "</text>\n";
+    y += static_cast<double>(lines.size()) * kLegendLine;
   }
   return out + "</g>\n";
 }
 
 }  // namespace
+
+std::vector<std::string> wrap_text(const std::string& text, double font_size, bool bold,
+                                   double max_width) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    auto sp = text.find(' ', pos);
+    if (sp == std::string::npos) sp = text.size();
+    const std::string word = text.substr(pos, sp - pos);
+    pos = sp + 1;
+    if (word.empty()) continue;
+    const std::string joined = line.empty() ? word : line + " " + word;
+    if (!line.empty() && text_width(joined, font_size, bold) > max_width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = joined;
+    }
+  }
+  if (!line.empty() || lines.empty()) lines.push_back(line);
+  return lines;
+}
 
 Axis linear_axis(double min, double max) {
   if (!std::isfinite(min) || !std::isfinite(max) || min > max) {
@@ -220,9 +285,14 @@ std::string to_svg(const Figure& f) {
   figure_file_name(f);
   check_points(f);
   const Axis xa = make_axis(f, true), ya = make_axis(f, false);
+  // A title wider than the figure wraps; the plot below moves down by the extra lines.
+  const auto title = wrap_text(f.title, kTitleSize, true, kWidth - 2 * kTitleMargin);
+  const double shift = static_cast<double>(title.size() - 1) * kTitleLine;
   const double legend_top = kTop + kPlotHeight + 62;
-  const double height =
-      legend_top + static_cast<double>(f.series.size()) * kLegendLine + (f.series.empty() ? 0 : 4);
+  std::size_t legend_rows = 0;
+  for (const auto& s : f.series) legend_rows += legend_lines(s).size();
+  const double height = shift + legend_top + static_cast<double>(legend_rows) * kLegendLine +
+                        (f.series.empty() ? 0 : 4);
 
   std::string out = fmt::format(
       R"(<svg xmlns="http://www.w3.org/2000/svg" class="figure" viewBox="0 0 {0} {1}" width="{0}" height="{1}" font-family="sans-serif" font-size="12" role="img" aria-labelledby="{2}-title">)",
@@ -231,11 +301,16 @@ std::string to_svg(const Figure& f) {
   out += fmt::format(R"(<rect x="0" y="0" width="{}" height="{}" fill="#ffffff"/>)", px(kWidth),
                      px(height)) +
          "\n";
-  out +=
-      fmt::format(
-          R"(<text class="title" x="{}" y="26" text-anchor="middle" font-size="15" font-weight="bold">{}</text>)",
-          px(kWidth / 2), xml_escape(f.title)) +
-      "\n";
+  out += fmt::format(
+      R"(<text class="title" x="{}" y="26" text-anchor="middle" font-size="{}" font-weight="bold">)",
+      px(kWidth / 2), px(kTitleSize));
+  for (std::size_t k = 0; k < title.size(); ++k) {
+    out += k == 0 ? xml_escape(title[k])
+                  : fmt::format(R"(<tspan x="{}" dy="{}">{}</tspan>)", px(kWidth / 2),
+                                px(kTitleLine), xml_escape(title[k]));
+  }
+  out += "</text>\n";
+  if (shift > 0) out += fmt::format(R"svg(<g transform="translate(0 {})">)svg", px(shift)) + "\n";
   out += draw_axes(xa, ya);
   out +=
       fmt::format(R"(<text class="x-label" x="{}" y="{}" text-anchor="middle">{}</text>)",
@@ -259,6 +334,7 @@ std::string to_svg(const Figure& f) {
         "\n";
   }
   out += draw_legend(f, legend_top);
+  if (shift > 0) out += "</g>\n";
   return out + "</svg>\n";
 }
 

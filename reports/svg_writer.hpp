@@ -38,6 +38,12 @@ Axis log_axis(double min, double max);
 /// non-empty run of [a-z0-9-]: it becomes a file name and an HTML id.
 std::string figure_file_name(const Figure& f);
 
+/// Splits text at spaces into lines no wider than max_width user units at font_size, by a
+/// conservative estimate of DejaVu Sans's advance widths (bold when `bold`); a word wider
+/// than a line gets a line of its own. The Chromium test measures the real boxes.
+std::vector<std::string> wrap_text(const std::string& text, double font_size, bool bold,
+                                   double max_width);
+
 /// The figure as a standalone SVG document (no XML declaration, so the same text can be
 /// inlined in HTML). Throws std::invalid_argument on a bad id, a non-finite point or a
 /// non-positive value on a log axis, naming the figure, series and point.

@@ -1,13 +1,20 @@
 // Opens report.html in headless Chromium (Debian's `chromium`): the figures and tables must
 // reach the rendered DOM, the page must paint, and the console must stay silent (a blocked
-// resource, a CSP violation or a script error would log there). Skipped, not passed,
-// without chromium.
+// resource, a CSP violation or a script error would log there). Then measures the text boxes
+// in the DOM: every text of a figure inside the figure, its legend and title off the plot;
+// the summary and the traceability matrix inside a 1200-px window and an A4 page's width.
+// Skipped, not passed, without chromium.
 //
-// DPCHECK_REPORT_SCREENSHOT=<file.png> keeps a copy of the screenshot for review.
+// DPCHECK_REPORT_SCREENSHOT=<file.png> keeps a copy of the screenshot for review, and
+// DPCHECK_REPORT_SCREENSHOT_DIR=<dir> the screenshots of each figure and of the summary.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
+
+#include "reports/svg_writer.hpp"
+#include "reports/text_escape.hpp"
 
 #include "fixture_record.hpp"
 #include "golden.hpp"
@@ -71,12 +78,96 @@ class Chromium : public ::testing::Test {
   testing::TempDir dir;
 };
 
+// Measures the laid-out boxes and appends "MEASURED <n> figures, <m> cells" and one
+// "OVERFLOW <what>" line per problem to the page (read back with --dump-dom). The report
+// itself runs no script (its CSP forbids it), so the test pages are copies with this added.
+const char* kMeasureScript = R"js(
+(function () {
+  const problems = [];
+  const slack = 0.5;
+  const name = (e) => e.tagName.toLowerCase() + (e.getAttribute('class') ? '.' + e.getAttribute('class') : '') +
+      ' "' + (e.textContent || '').trim().slice(0, 60) + '"';
+  const inside = (r, box) => r.left >= box.left - slack && r.right <= box.right + slack &&
+      r.top >= box.top - slack && r.bottom <= box.bottom + slack;
+  const meets = (a, b) => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+  document.querySelectorAll('svg.figure').forEach((svg) => {
+    const box = svg.getBoundingClientRect();
+    const id = svg.getAttribute('aria-labelledby') || 'svg';
+    svg.querySelectorAll('text').forEach((t) => {
+      if (!inside(t.getBoundingClientRect(), box)) problems.push(id + ': ' + name(t) + ' outside the figure');
+    });
+    const frame = svg.querySelector('rect.frame');
+    const legend = svg.querySelector('g.legend');
+    const title = svg.querySelector('text.title');
+    if (frame && legend && legend.childElementCount > 0 && meets(legend.getBoundingClientRect(), frame.getBoundingClientRect()))
+      problems.push(id + ': the legend overlaps the plot');
+    if (frame && title && meets(title.getBoundingClientRect(), frame.getBoundingClientRect()))
+      problems.push(id + ': the title overlaps the plot');
+  });
+  const scope = document.querySelectorAll('[data-measure]');
+  const roots = scope.length ? scope : [];
+  roots.forEach((root) => {
+    root.querySelectorAll('.table-wrap').forEach((w) => {
+      if (w.scrollWidth > w.clientWidth + 1) problems.push(root.id + ': a table is wider than its box (' + w.scrollWidth + ' > ' + w.clientWidth + ')');
+    });
+    root.querySelectorAll('td, th, p, li, h1, h2, h3').forEach((e) => {
+      if (e.scrollWidth > e.clientWidth + 1) problems.push(root.id + ': ' + name(e) + ' overflows its box (' + e.scrollWidth + ' > ' + e.clientWidth + ')');
+    });
+  });
+  if (document.documentElement.scrollWidth > window.innerWidth + 1)
+    problems.push('page: wider than the window (' + document.documentElement.scrollWidth + ' > ' + window.innerWidth + ')');
+  const pre = document.createElement('pre');
+  pre.id = 'measured';
+  pre.textContent = 'MEASURED ' + document.querySelectorAll('svg.figure').length + ' figures, ' +
+      document.querySelectorAll('[data-measure] td').length + ' cells\n' + problems.map((p) => 'OVERFLOW ' + p).join('\n') + '\nEND';
+  document.body.appendChild(pre);
+})();
+)js";
+
+struct Measured {
+  std::string summary;                // "MEASURED ..." line
+  std::vector<std::string> overflow;  // one per problem
+};
+
+Measured parse_measured(const std::string& dom) {
+  Measured m;
+  const auto start = dom.find("<pre id=\"measured\">MEASURED");
+  if (start == std::string::npos) return m;
+  std::istringstream in(dom.substr(start + 19, dom.find("END", start) - start - 19));
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("MEASURED", 0) == 0) m.summary = line;
+    if (line.rfind("OVERFLOW", 0) == 0) m.overflow.push_back(line);
+  }
+  return m;
+}
+
+std::string join(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const auto& l : lines) out += l + "\n";
+  return out;
+}
+
+// The default run's own figure titles and labels: long enough to need wrapping at 720 units.
+RunRecord record_with_real_titles() {
+  RunRecord r = testing::fixture_record();
+  const char* subject = " versus the outer roll to pitch gimbal nonorthogonality angle";
+  r.figures[0].title = std::string("Figure 1. Star measurement vector directional error") + subject;
+  r.figures[1].title = std::string("Figure 2. Star LOS rate test error") + subject;
+  r.figures[2].title = std::string("Figure 3. LOS rate test sensitivity") + subject;
+  for (auto& f : r.figures) f.x_label = "δ, outer roll to pitch gimbal nonorthogonality (rad)";
+  r.figures[0].y_label = "ε, directional error (seconds of arc)";
+  r.figures[2].series[3].label =
+      "minimum recommended TOL12 (Ref. 3) (assumption): unitized_endpoints, measured in the "
+      "AP-101's own short hexadecimal format with the wide add";
+  return r;
+}
+
 TEST_F(Chromium, FiguresAndTablesReachTheDomWithoutConsoleErrors) {
   const Run r = chromium("dom", "--dump-dom", report());
   ASSERT_EQ(r.rc, 0) << r.log;
   EXPECT_EQ(count(r.out, "<svg "), testing::fixture_record().figures.size());
   EXPECT_GE(count(r.out, "<polyline "), 6u);  // the curves, not just empty frames
-  EXPECT_GE(count(r.out, "<table>"), 10u);
+  EXPECT_GE(count(r.out, "<table"), 10u);
   EXPECT_GE(count(r.out, "<td"), 100u);
   EXPECT_EQ(count(r.out, "<script"), 0u);
   EXPECT_FALSE(console_output(r.log)) << r.log;
@@ -108,6 +199,94 @@ TEST_F(Chromium, PaintsANonEmptyScreenshot) {
   if (const char* keep = std::getenv("DPCHECK_REPORT_SCREENSHOT")) {
     fs::copy_file(png, keep, fs::copy_options::overwrite_existing);
   }
+}
+
+class ChromiumMeasure : public Chromium {
+ protected:
+  Measured measure(const std::string& name, const std::string& html, int width) {
+    const auto page = dir.path() / (name + ".html");
+    std::ofstream(page, std::ios::binary) << html;
+    const Run r = chromium(name, "--window-size=" + std::to_string(width) + ",1000 --dump-dom", page);
+    EXPECT_EQ(r.rc, 0) << r.log;
+    return parse_measured(r.out);
+  }
+  static std::string figure_page(const std::string& svg) {
+    return "<!DOCTYPE html><html><head><meta charset=\"utf-8\"></head><body style=\"margin:0\">" +
+           svg + "<script>" + kMeasureScript + "</script></body></html>";
+  }
+  // report.html without its CSP (which would block the measuring script), with the summary
+  // and the traceability matrix marked for measuring.
+  static std::string report_page(std::string html) {
+    const auto csp = html.find("<meta http-equiv=\"Content-Security-Policy\"");
+    html.erase(csp, html.find('>', csp) + 1 - csp);
+    for (const char* id : {"summary", "traceability-matrix"}) {
+      const std::string tag = std::string("<section id=\"") + id + "\"";
+      html.replace(html.find(tag), tag.size(), tag + " data-measure");
+    }
+    return html.replace(html.rfind("</body>"), 7,
+                        std::string("<script>") + kMeasureScript + "</script></body>");
+  }
+  void keep_screenshot(const std::string& name, const std::string& args, const fs::path& page) {
+    const auto png = dir.path() / (name + ".png");
+    const Run r = chromium(name, "--hide-scrollbars " + args + " --screenshot=" +
+                                     testing::shell_quote(png.string()), page);
+    ASSERT_EQ(r.rc, 0) << r.log;
+    EXPECT_GT(testing::read_file(png).size(), 10000u) << name << " screenshot looks blank";
+    if (const char* keep = std::getenv("DPCHECK_REPORT_SCREENSHOT_DIR"))
+      fs::copy_file(png, fs::path(keep) / (name + ".png"), fs::copy_options::overwrite_existing);
+  }
+};
+
+TEST_F(ChromiumMeasure, FigureTextStaysInsideTheFigureAndOffThePlot) {
+  const RunRecord r = record_with_real_titles();
+  for (const auto& f : r.figures) {
+    const Measured m = measure(f.id, figure_page(to_svg(f)), 1200);
+    EXPECT_EQ(m.summary, "MEASURED 1 figures, 0 cells") << f.id;
+    EXPECT_TRUE(m.overflow.empty()) << f.id << ":\n" << join(m.overflow);
+    const auto svg = dir.path() / (f.id + ".svg");
+    std::ofstream(svg) << to_svg(f);
+    keep_screenshot(f.id, "--window-size=720,700", svg);
+  }
+}
+
+TEST_F(ChromiumMeasure, TheMeasurementSeesATitleOffTheFigureAndALegendOnThePlot) {
+  // The negative control: the writer's former layout (one unwrapped title line) and a legend
+  // moved onto the plot must both be reported.
+  Figure f = record_with_real_titles().figures[0];
+  std::string svg = to_svg(f);
+  const auto t = svg.find("<text class=\"title\"");
+  svg.replace(t, svg.find("</text>", t) + 7 - t,
+              "<text class=\"title\" x=\"360\" y=\"26\" text-anchor=\"middle\" font-size=\"15\" "
+              "font-weight=\"bold\">" + xml_escape(f.title) + "</text>");
+  const std::string legend = "<g class=\"legend\">";
+  svg.replace(svg.find(legend), legend.size(), "<g class=\"legend\" transform=\"translate(0 -200)\">");
+  const Measured m = measure("broken-figure", figure_page(svg), 1200);
+  const std::string all = join(m.overflow);
+  EXPECT_NE(all.find("text.title"), std::string::npos) << all;
+  EXPECT_NE(all.find("the legend overlaps the plot"), std::string::npos) << all;
+}
+
+TEST_F(ChromiumMeasure, SummaryAndTraceabilityFitA1200PxWindowAndAnA4Page) {
+  write_report_dir(record_with_real_titles(), dir.path() / "real");
+  const std::string html = report_page(testing::read_file(dir.path() / "real" / "report.html"));
+  // 794 px: an A4 page's width at 96 px per inch.
+  for (int width : {1200, 794}) {
+    const Measured m = measure("report-" + std::to_string(width), html, width);
+    EXPECT_NE(m.summary.find("MEASURED 3 figures"), std::string::npos) << m.summary;
+    EXPECT_TRUE(m.overflow.empty()) << width << " px:\n" << join(m.overflow);
+  }
+  keep_screenshot("summary", "--window-size=1200,1800", dir.path() / "real" / "report.html");
+}
+
+TEST_F(ChromiumMeasure, TheMeasurementSeesACellWiderThanItsTable) {
+  const std::string page =
+      "<!DOCTYPE html><html><body><section id=\"summary\" data-measure style=\"width:300px\">"
+      "<div class=\"table-wrap\" style=\"overflow-x:auto\"><table><tr><td>" +
+      std::string(200, 'x') + "</td></tr></table></div></section><script>" + kMeasureScript +
+      "</script></body></html>";
+  const Measured m = measure("broken-table", page, 1200);
+  EXPECT_NE(join(m.overflow).find("a table is wider than its box"), std::string::npos)
+      << join(m.overflow);
 }
 
 }  // namespace
