@@ -1,7 +1,7 @@
 # tests for cli/: run_cli driven in-process, plus ctests of the real binary.
 dpcheck_add_test(test_cli
   SOURCES test_input_validation.cpp test_cmd_variants.cpp test_cmd_oracle.cpp test_cmd_eval.cpp
-          test_bad_input.cpp test_cmd_replay.cpp
+          test_bad_input.cpp test_cmd_replay.cpp test_input_edges.cpp
   LIBS dpcheck::cli dpcheck::oracle dpcheck::variants fmt::fmt
   LABELS cli)
 

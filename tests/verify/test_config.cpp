@@ -46,6 +46,25 @@ TEST(JsonText, RejectsMalformedDocuments) {
     EXPECT_THROW(dv::parse_json_text(bad), dv::JsonSyntaxError) << bad;
 }
 
+TEST(Config, AByteOrderMarkReadsAsNothing) {
+  const std::string text = "{\n  \"cases\": 12,\n  \"case_name\": \"x\"\n}\n";
+  const auto plain = dv::parse_config(text, "a.json");
+  const auto marked = dv::parse_config("\xEF\xBB\xBF" + text, "b.json");
+  EXPECT_EQ(dv::canonical_json(plain), dv::canonical_json(marked));
+  EXPECT_EQ(error_of("\xEF\xBB\xBF{\n  \"cases\": 0\n}"),
+            "cfg.json:2: cases: '0' is out of range; accepted: an integer from 1 to 10000000");
+}
+
+TEST(Config, InvalidUtf8IsNamedWhereItIs) {
+  EXPECT_EQ(error_of("{\n\"note\": 1,\n\"case_name\": \"a\xe2\x82\"\n}"),
+            "cfg.json:3: case_name: invalid UTF-8 (byte 0xE2 at byte 2 of the string); "
+            "accepted: text in UTF-8");
+  EXPECT_EQ(dv::first_invalid_utf8("δ ε \xF0\x9F\x98\x80"), std::string::npos);
+  EXPECT_EQ(dv::first_invalid_utf8("a\xC1\x81"), 1u);      // overlong
+  EXPECT_EQ(dv::first_invalid_utf8("ab\xF4\x90\x80\x80"), 2u);  // above U+10FFFF
+  EXPECT_EQ(dv::printable_text(std::string("a\0b\n\xff", 5)), "a\\x00b\\x0A\\xFF");
+}
+
 TEST(JsonText, DecodesEscapes) {
   const auto v = dv::parse_json_text("\"\\u03b4 \\\"q\\\" \\ud83d\\ude80\"");
   EXPECT_EQ(v.text, "\xce\xb4 \"q\" \xf0\x9f\x9a\x80");

@@ -75,7 +75,7 @@ TEST_F(VerifyRun, RecommendedFixPassesEveryGate) {
   EXPECT_EQ(first_->status, 0) << first_->out << first_->err;
   EXPECT_NE(first_->out.find("PASS   self-check"), std::string::npos) << first_->out;
   EXPECT_NE(first_->out.find("PASS   candidate: exact_dp"), std::string::npos) << first_->out;
-  for (const char* f : {"report.md", "report.html", "results.json", "junit.xml",
+  for (const char* f : {"summary.md", "report.md", "report.html", "results.json", "junit.xml",
                         "figures/figure-1.svg", "figures/figure-2.svg", "figures/figure-3.svg"})
     EXPECT_TRUE(fs::exists(*dir_ / "out" / f)) << f;
   const auto record = dpcheck::reports::from_results_json(*results_);
@@ -135,4 +135,55 @@ TEST_F(VerifyRun, BadInputExitsTwoAndWritesNothing) {
   }
   const VerifyOutput r = verify({"--config", cfg.string(), "--out", out.string()});
   EXPECT_NE(r.err.find("bad.json:3: colour: unknown key"), std::string::npos) << r.err;
+}
+
+TEST_F(VerifyRun, SummaryAndReportKeepTheirSizes) {
+  // GitHub takes 65,536 characters in a comment; a reader takes a report that is not a
+  // megabyte of tables. (The default run, 1000 cases: summary.md 9.5 kB, report.md 146 kB.)
+  const std::string summary = slurp(*dir_ / "out" / "summary.md");
+  EXPECT_LE(summary.size(), 60000u);
+  EXPECT_EQ(summary.rfind("# dpcheck summary: ", 0), 0u) << summary.substr(0, 80);
+  EXPECT_LT(report_->size(), 150000u);
+  // The full per-run detail is still in results.json: every run, with its distribution.
+  const auto record = dpcheck::reports::from_results_json(*results_);
+  ASSERT_FALSE(record.properties.empty());
+  for (const auto& p : record.properties) EXPECT_FALSE(p.distribution.empty()) << p.property_id;
+}
+
+TEST_F(VerifyRun, SummaryToAppendsAndPdfPrintsThePages) {
+  const fs::path step = *dir_ / "step-summary.md";
+  std::ofstream(step) << "# earlier step\n";
+  std::vector<std::string> args{"--summary-to", step.string(), "--out", (*dir_ / "pdf").string()};
+  const bool chromium = std::system("command -v chromium >/dev/null 2>&1") == 0;
+  if (chromium) args.push_back("--pdf");
+  const VerifyOutput r = verify(args);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_EQ(slurp(step), "# earlier step\n\n" + slurp(*dir_ / "pdf" / "summary.md"));
+  EXPECT_NE(r.out.find("summary appended to " + step.string()), std::string::npos) << r.out;
+  if (!chromium) GTEST_SKIP() << "chromium not installed: --pdf NOT checked";
+  const std::string pdf = slurp(*dir_ / "pdf" / "report.pdf");
+  EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
+  const auto at = r.out.find("report.pdf: ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const int pages = std::stoi(r.out.substr(at + 12));
+  EXPECT_GT(pages, 5);
+  EXPECT_LT(pages, 40);  // the target for the default run
+}
+
+TEST_F(VerifyRun, PdfWithoutChromiumAndAnUnwritableSummaryExitTwoBeforeAnyWork) {
+  const fs::path out = *dir_ / "never-pdf";
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  ::setenv("PATH", (*dir_ / "no-such-bin").c_str(), 1);
+  const VerifyOutput r = verify({"--pdf", "--out", out.string()});
+  ::setenv("PATH", path.c_str(), 1);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err, "dpcheck verify: --pdf: chromium not found on PATH; accepted: --pdf with "
+                   "headless Chromium installed (Debian: apt-get install chromium), or no --pdf\n");
+  EXPECT_FALSE(fs::exists(out));
+  const VerifyOutput s = verify({"--summary-to", (*dir_ / "no-dir" / "s.md").string(), "--out",
+                                 out.string()});
+  EXPECT_EQ(s.status, 2) << s.err;
+  EXPECT_NE(s.err.find("--summary-to: "), std::string::npos) << s.err;
+  EXPECT_EQ(std::count(s.err.begin(), s.err.end(), '\n'), 1) << s.err;
+  EXPECT_FALSE(fs::exists(out));
 }
