@@ -26,6 +26,7 @@ find_package(Arb 2.19 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(fmt 9 REQUIRED)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of the configuration
 # rapidcheck drives the property library, which `dpcheck verify` runs: not test-only.
 find_package(rapidcheck REQUIRED)
 

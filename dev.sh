@@ -9,10 +9,12 @@ cd "$(dirname "$0")"
 # Debian 12 packages the build and tests need; see README "Dependencies".
 PACKAGES=(build-essential cmake ninja-build pkg-config git
   libeigen3-dev libboost-dev libmpfr-dev libgmp-dev libgtest-dev librapidcheck-dev
-  libcli11-dev nlohmann-json3-dev libbenchmark-dev libfmt-dev libflint-arb-dev libflint-dev)
+  libcli11-dev nlohmann-json3-dev libbenchmark-dev libfmt-dev libflint-arb-dev libflint-dev
+  libssl-dev)
 # Only the test suite needs these: xmllint validates junit.xml against the Ant schema,
-# headless Chromium renders report.html.
-TEST_PACKAGES=(libxml2-utils chromium)
+# headless Chromium renders report.html (and prints it for verify --pdf), cmark-gfm
+# renders summary.md as GitHub would.
+TEST_PACKAGES=(libxml2-utils chromium cmark-gfm)
 
 deps() {
   local missing=()

@@ -26,6 +26,7 @@ add_library(dpcheck_verify json_text.cpp config.cpp sha256.cpp provenance.cpp re
                            "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp" ${_git_info})
 add_library(dpcheck::verify ALIAS dpcheck_verify)
 add_dependencies(dpcheck_verify dpcheck_git_info)
+target_link_libraries(dpcheck_verify PRIVATE OpenSSL::Crypto)
 target_link_libraries(dpcheck_verify PUBLIC dpcheck::options dpcheck::oracle dpcheck::properties dpcheck::variants
                                             nlohmann_json::nlohmann_json
                                             fmt::fmt CLI11::CLI11 Eigen3::Eigen)

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <gmp.h>
 #include <mpfr.h>
+#include <openssl/crypto.h>
 
 #include <CLI/Version.hpp>
 #include <Eigen/Core>
@@ -40,6 +41,7 @@ BuildInfo build_info() {
                                  std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
                                  std::to_string(NLOHMANN_JSON_VERSION_PATCH);
   b.libraries["CLI11"] = CLI11_VERSION;
+  b.libraries["OpenSSL"] = OpenSSL_version(OPENSSL_VERSION_STRING);
   b.libraries["fmt"] = std::to_string(FMT_VERSION / 10000) + "." +
                        std::to_string(FMT_VERSION / 100 % 100) + "." +
                        std::to_string(FMT_VERSION % 100);
