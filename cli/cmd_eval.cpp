@@ -331,7 +331,8 @@ void warn_if_not_unit(std::ostream& err, const PairInput& p, std::size_t index,
   std::string which;
   if (du > tol) which += fmt::format("| |u| - 1 | = {:.3g}", static_cast<double>(du));
   if (dv > tol)
-    which += (which.empty() ? "" : ", ") + fmt::format("| |v| - 1 | = {:.3g}", static_cast<double>(dv));
+    which +=
+        (which.empty() ? "" : ", ") + fmt::format("| |v| - 1 | = {:.3g}", static_cast<double>(dv));
   err << "dpcheck eval: warning: pair " << index + 1
       << (p.line > 0 ? " (line " + std::to_string(p.line) + ")" : std::string()) << ": " << which
       << fmt::format(" exceeds {:.3g} = 0.02 (1 - TOL12)", static_cast<double>(tol))
@@ -380,7 +381,8 @@ Command make_eval_command() {
           const ToleranceFlags::Parsed t = f->tolerance.parse();
           const std::vector<PairInput> pairs = read_pairs(*f, io.in);
           const std::string tol12 = variant_tol12(t);
-          for (std::size_t i = 0; i < pairs.size(); ++i) warn_if_not_unit(io.err, pairs[i], i, tol12);
+          for (std::size_t i = 0; i < pairs.size(); ++i)
+            warn_if_not_unit(io.err, pairs[i], i, tol12);
           bool certified = true;
           if (!f->json)
             io.out << "variants in " << scalar_name(scalar) << " with TOL12 = " << tol12

@@ -2,21 +2,20 @@
 // and exits 0 when every gate passes, 1 when one fails, 2 on bad usage, bad config or an
 // internal error.
 #include <fmt/format.h>
-
-#include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <ostream>
 
 #include "cli/command.hpp"
 #include "cli/pdf_print.hpp"
-#include "reports/summary_document.hpp"
 #include "reports/report_dir.hpp"
+#include "reports/summary_document.hpp"
 #include "verify/baseline.hpp"
 #include "verify/run_verify.hpp"
 
@@ -108,7 +107,8 @@ Command make_verify_command() {
   return Command{
       "verify",
       "Run the whole verification and write DIR/summary.md, report.md, report.html, results.json, "
-      "junit.xml, figures/*.svg (and report.pdf with --pdf). Exit 0: every gate passed; 1: a gate failed; 2: bad usage, bad config or "
+      "junit.xml, figures/*.svg (and report.pdf with --pdf). Exit 0: every gate passed; 1: a gate "
+      "failed; 2: bad usage, bad config or "
       "internal error",
       [](CLI::App& sub) -> Action {
         auto f = std::make_shared<VerifyFlags>();
@@ -123,9 +123,10 @@ Command make_verify_command() {
         sub.add_option("--seed", f->seed, "run seed (default from the configuration, 19791001)");
         sub.add_option("--cases", f->cases,
                        "cases per property, variant and scalar (default 1000)");
-        f->summary_opt = sub.add_option("--summary-to", f->summary_to,
-                       "also append summary.md to FILE (e.g. $GITHUB_STEP_SUMMARY)")
-            ->type_name("FILE");
+        f->summary_opt =
+            sub.add_option("--summary-to", f->summary_to,
+                           "also append summary.md to FILE (e.g. $GITHUB_STEP_SUMMARY)")
+                ->type_name("FILE");
         sub.add_flag("--pdf", f->pdf,
                      "also print report.html to DIR/report.pdf with headless Chromium (must be "
                      "installed)");

@@ -57,7 +57,8 @@ int print_pdf(const fs::path& chromium, const fs::path& html, const fs::path& pd
   // A private profile per run: a shared one would carry state, and chromium refuses two
   // instances on one profile.
   std::string tmpl = (fs::temp_directory_path() / "dpcheck-chromium-XXXXXX").string();
-  if (::mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("cannot create a temporary profile");
+  if (::mkdtemp(tmpl.data()) == nullptr)
+    throw std::runtime_error("cannot create a temporary profile");
   const fs::path profile = tmpl, log = profile / "chromium.log";
   std::vector<std::string> args = {chromium.string(),
                                    "--headless",

@@ -64,7 +64,7 @@ struct Section {
 struct Document {
   std::string title;
   Rich subtitle;
-  bool contents = true;  ///< a table of contents after the subtitle
+  bool contents = true;        ///< a table of contents after the subtitle
   std::string print_header{};  ///< printed at the top of every page (HTML only)
   std::vector<Section> sections;
 };

@@ -141,7 +141,8 @@ std::string render_html(const doc::Document& d) {
       "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "
       "style-src 'unsafe-inline'\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
-      xml_escape(d.title) + "</title>\n<style>" + kReportCss + "</style>\n" + print_style(d) + "</head>\n<body>\n";
+      xml_escape(d.title) + "</title>\n<style>" + kReportCss + "</style>\n" + print_style(d) +
+      "</head>\n<body>\n";
   out += "<header>\n<h1>" + text_html(d.title) + "</h1>\n<p class=\"subtitle\">" +
          rich(d.subtitle) + "</p>\n<nav><ol>\n";
   for (const auto& s : d.sections) {

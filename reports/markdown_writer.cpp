@@ -81,8 +81,8 @@ std::string render_markdown(const doc::Document& d) {
     out += "**Contents:** ";
     for (std::size_t i = 0; i < d.sections.size(); ++i) {
       const auto& s = d.sections[i];
-      out += (i ? " · " : "") + std::string("[") + md_escape(s.title, false) + "](#" + s.anchor +
-             ")";
+      out +=
+          (i ? " · " : "") + std::string("[") + md_escape(s.title, false) + "](#" + s.anchor + ")";
     }
     out += "\n\n";
   }

@@ -21,9 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::set<std::string> kTopLevel = {"summary.md",   "report.md", "report.html",
-                                         "results.json", "junit.xml", "report.pdf",
-                                         "figures"};
+const std::set<std::string> kTopLevel = {"summary.md", "report.md",  "report.html", "results.json",
+                                         "junit.xml",  "report.pdf", "figures"};
 
 [[noreturn]] void sys_fail(const std::string& what, const fs::path& p, int err = errno) {
   throw std::runtime_error("report: " + what + " '" + p.string() + "': " + std::strerror(err));
@@ -177,7 +176,8 @@ void write_report_dir(const RunRecord& r, const fs::path& out_dir,
       finish(tmp);
       // What finish added (report.pdf) is as durable as the rest before the rename.
       for (const auto& e : fs::directory_iterator(tmp)) {
-        if (e.is_regular_file() && !files.contains(e.path().filename().string())) fsync_file(e.path());
+        if (e.is_regular_file() && !files.contains(e.path().filename().string()))
+          fsync_file(e.path());
       }
     }
     fsync_dir(tmp / "figures");

@@ -82,8 +82,9 @@ Rich detail_spans(const std::string& detail) {
   }
   out.push_back(text(d.substr(pos)));
   if (cut) {
-    out.push_back(text("; … (cut here; the whole text is in results.json, every counterexample "
-                       "with its replay command in the "));
+    out.push_back(
+        text("; … (cut here; the whole text is in results.json, every counterexample "
+             "with its replay command in the "));
     out.push_back(link(kAppendixTitle, "#" + heading_anchor(kAppendixTitle)));
     out.push_back(text(")"));
   }
@@ -299,18 +300,20 @@ Cell matrix_cell(const std::vector<const PropertyRun*>& runs,
   for (const auto& [word, scalars] : groups) t += (t.empty() ? "" : "\n") + word + ": " + scalars;
   std::string na;
   for (const auto& sc : all_scalars) {
-    const bool ran =
-        std::any_of(runs.begin(), runs.end(), [&](const PropertyRun* p) { return p->scalar == sc; });
+    const bool ran = std::any_of(runs.begin(), runs.end(),
+                                 [&](const PropertyRun* p) { return p->scalar == sc; });
     if (!ran) na += (na.empty() ? "" : ", ") + sc;
   }
   if (!na.empty()) t += "\nnot applicable: " + na;
-  const bool same = std::all_of(runs.begin(), runs.end(),
-                                [&](const PropertyRun* p) { return p->cases_run == runs[0]->cases_run; });
+  const bool same = std::all_of(runs.begin(), runs.end(), [&](const PropertyRun* p) {
+    return p->cases_run == runs[0]->cases_run;
+  });
   if (same) {
     t += "\n" + std::to_string(runs[0]->cases_run) + (runs.size() > 1 ? " cases each" : " cases");
   } else {
     std::string cases;
-    for (const auto* p : runs) cases += (cases.empty() ? "" : ", ") + p->scalar + " " + std::to_string(p->cases_run);
+    for (const auto* p : runs)
+      cases += (cases.empty() ? "" : ", ") + p->scalar + " " + std::to_string(p->cases_run);
     t += "\ncases: " + cases;
   }
   return cell(t, tone);
@@ -318,7 +321,8 @@ Cell matrix_cell(const std::vector<const PropertyRun*>& runs,
 
 // rapidcheck records a tag as the printed value, quotes included.
 std::string tag_name(const std::string& raw) {
-  if (raw.size() >= 2 && raw.front() == '"' && raw.back() == '"') return raw.substr(1, raw.size() - 2);
+  if (raw.size() >= 2 && raw.front() == '"' && raw.back() == '"')
+    return raw.substr(1, raw.size() - 2);
   return raw;
 }
 
@@ -407,7 +411,8 @@ std::string case_value_decimal(std::string_view v) {
     const std::string_view hex = v.substr(2, v.size() - 3);
     std::uint64_t word = 0;
     const auto [end, ec] = std::from_chars(hex.data(), hex.data() + hex.size(), word, 16);
-    if (ec != std::errc() || end != hex.data() + hex.size() || (hex.size() != 8 && hex.size() != 16))
+    if (ec != std::errc() || end != hex.data() + hex.size() ||
+        (hex.size() != 8 && hex.size() != 16))
       return std::string(v);
     const int bits = static_cast<int>(hex.size()) * 4, digits = (bits - 8) / 4;
     const bool negative = (word >> (bits - 1)) & 1;
@@ -440,7 +445,8 @@ std::string case_decimal(const std::string& c) {
       while (v <= field.size()) {
         auto comma = field.find(',', v);
         if (comma == std::string::npos) comma = field.size();
-        d += (v == eq + 1 ? "" : ", ") + case_value_decimal(std::string_view(field).substr(v, comma - v));
+        d += (v == eq + 1 ? "" : ", ") +
+             case_value_decimal(std::string_view(field).substr(v, comma - v));
         v = comma + 1;
       }
     }
@@ -455,11 +461,11 @@ doc::Section property_appendix(const RunRecord& r) {
   s.blocks.push_back(Paragraph{
       {text("Every property run: its outcome, the cases judged (with how many of them lay outside "
             "the requirement's operating domain and how many were discarded, when any) and the "
-            "seed that replays the run. results.json holds the same and the distribution over generator regions "
+            "seed that replays the run. results.json holds the same and the distribution over "
+            "generator regions "
             "of each run.")}});
-  Table t{{"Property", "Variant", "Scalar", "Outcome", "Cases", "Seed"},
-          {},
-          {18, 17, 10, 20, 18, 17}};
+  Table t{
+      {"Property", "Variant", "Scalar", "Outcome", "Cases", "Seed"}, {}, {18, 17, 10, 20, 18, 17}};
   for (const auto& p : r.properties) {
     const Outcome o = outcome(p);
     std::string cases = std::to_string(p.cases_run);
@@ -487,8 +493,9 @@ doc::Section property_appendix(const RunRecord& r) {
     if (p.replay.empty()) l.items.push_back({text("case: "), code(p.counterexample)});
     if (!p.replay.empty()) l.items.push_back({text("replay: "), code(p.replay)});
     l.items.push_back({text("decimal: "), code(case_decimal(p.counterexample))});
-    s.blocks.push_back(Paragraph{{strong(p.property_id), text(" · "), code(p.variant),
-                                  text(" · " + p.scalar + " · " + outcome(p).word + ": " + p.message)}});
+    s.blocks.push_back(
+        Paragraph{{strong(p.property_id), text(" · "), code(p.variant),
+                   text(" · " + p.scalar + " · " + outcome(p).word + ": " + p.message)}});
     s.blocks.push_back(std::move(l));
   }
   // What failed outside the domain is information for the reviewer, never a gate.
@@ -622,9 +629,10 @@ std::string heading_anchor(std::string_view title) {
 
 const std::vector<std::string>& report_section_titles() {
   static const std::vector<std::string> titles = {
-      "Summary",        "Memo reproduction",    "Traceability matrix", "Figures",
-      "Variant comparison", "Flight arithmetic (AP-101)", "Property results", "Mutant self-check",
-      "Baseline comparison", "Provenance", "Assumptions", kAppendixTitle};
+      "Summary",          "Memo reproduction",  "Traceability matrix",
+      "Figures",          "Variant comparison", "Flight arithmetic (AP-101)",
+      "Property results", "Mutant self-check",  "Baseline comparison",
+      "Provenance",       "Assumptions",        kAppendixTitle};
   return titles;
 }
 
@@ -637,10 +645,10 @@ doc::Document build_document(const RunRecord& r) {
                 code(r.candidate),
                 text(" · " + r.provenance.date_utc + " · "),
                 strong(r.passed ? "PASS" : "FAIL", r.passed ? Tone::pass : Tone::fail)};
-  d.print_header = "dpcheck · change request " +
-                   (r.change_request.empty() ? std::string("(none)") : clip(r.change_request, 80, "…")) +
-                   " · candidate " + clip(r.candidate, 60, "…") + " · " +
-                   (r.passed ? "PASS" : "FAIL");
+  d.print_header =
+      "dpcheck · change request " +
+      (r.change_request.empty() ? std::string("(none)") : clip(r.change_request, 80, "…")) +
+      " · candidate " + clip(r.candidate, 60, "…") + " · " + (r.passed ? "PASS" : "FAIL");
   d.sections = {build_summary_section(r, ""),
                 memo_reproduction(r),
                 traceability(r),

@@ -86,7 +86,8 @@ void variant_verdicts(Section& s, const RunRecord& r, const Caps& c, const std::
   if (t.rows.empty()) return s.blocks.push_back(Paragraph{{text("No requirement was evaluated.")}});
   s.blocks.push_back(std::move(t));
   Rich after;
-  if (variants.size() > c.rows) after.push_back(text(more_rows(c.rows, variants.size(), "variants") + " "));
+  if (variants.size() > c.rows)
+    after.push_back(text(more_rows(c.rows, variants.size(), "variants") + " "));
   after.push_back(text("Every row with its measured value, margin and tolerance: "));
   after.push_back(link("Traceability matrix", report + "#traceability-matrix"));
   after.push_back(text("."));
@@ -98,10 +99,10 @@ void findings(Section& s, const RunRecord& r, const Caps& c) {
   if (r.findings.empty()) return s.blocks.push_back(Paragraph{{text("No findings.")}});
   for (std::size_t i = 0; i < r.findings.size() && i < c.rows; ++i) {
     const Finding& f = r.findings[i];
-    s.blocks.push_back(Paragraph{
-        {strong(clip(f.id + " " + f.title, c.field, kCut)),
-         text(f.memo_agrees ? " (agrees with the memo): " : " (contradicts the memo): "),
-         text(clip(f.text, c.finding, kCut))}});
+    s.blocks.push_back(
+        Paragraph{{strong(clip(f.id + " " + f.title, c.field, kCut)),
+                   text(f.memo_agrees ? " (agrees with the memo): " : " (contradicts the memo): "),
+                   text(clip(f.text, c.finding, kCut))}});
   }
   if (r.findings.size() > c.rows)
     s.blocks.push_back(Paragraph{{text(more_rows(c.rows, r.findings.size(), "findings"))}});
@@ -117,17 +118,17 @@ void memo_figures(Section& s, const RunRecord& r, const Caps& c, const std::stri
     if (q.memo_figure.empty()) continue;  // the summary shows what the memo printed
     if (++n > c.rows) break;
     t.rows.push_back({cell(clip(q.label.empty() ? key : q.label, c.field, kCut)),
-                      cell(clip(q.memo_figure, c.field, kCut)), code_cell(format_number(q.value, 12)),
-                      cell(clip(q.unit, c.field, kCut)),
+                      cell(clip(q.memo_figure, c.field, kCut)),
+                      code_cell(format_number(q.value, 12)), cell(clip(q.unit, c.field, kCut)),
                       q.certified_digits > 0 ? cell(std::to_string(q.certified_digits))
                                              : cell("measured", Tone::muted)});
   }
   if (t.rows.empty()) return s.blocks.push_back(Paragraph{{text("No memo values in this run.")}});
   s.blocks.push_back(std::move(t));
-  s.blocks.push_back(Paragraph{{text("Every value to its certified digits, and those the memo "
-                                     "does not print: "),
-                                link("Memo reproduction", report + "#memo-reproduction"),
-                                text(".")}});
+  s.blocks.push_back(
+      Paragraph{{text("Every value to its certified digits, and those the memo "
+                      "does not print: "),
+                 link("Memo reproduction", report + "#memo-reproduction"), text(".")}});
 }
 
 // λ at the memo's point from each variant's own decisions, per scalar, beside λ_ideal.
@@ -148,9 +149,9 @@ void headline_lambda(Section& s, const RunRecord& r, const Caps& c) {
     if (lambda_ideal <= 0) return format_number(lambda, 6);
     const double excess = lambda / lambda_ideal - 1;
     // Within 1e-6 of λ_ideal the difference is rounding of the measurement, not a result.
-    return std::abs(excess) < 1e-6 ? format_number(lambda, 6)
-                                   : fmt::format("{} ({:+.3g} %)", format_number(lambda, 6),
-                                                 excess * 100);
+    return std::abs(excess) < 1e-6
+               ? format_number(lambda, 6)
+               : fmt::format("{} ({:+.3g} %)", format_number(lambda, 6), excess * 100);
   };
   Table t{{"Variant"}, {}};
   for (const auto& sc : scalars) t.header.push_back(sc);
@@ -158,14 +159,14 @@ void headline_lambda(Section& s, const RunRecord& r, const Caps& c) {
   for (std::size_t i = 0; i < variants.size() && i < c.rows; ++i) {
     std::vector<Cell> row{code_cell(clip(variants[i], c.field, kCut))};
     for (const auto& sc : scalars) {
-      const auto a = std::find_if(r.accuracy.begin(), r.accuracy.end(), [&](const AccuracyStats& x) {
-        return x.variant == variants[i] && x.scalar == sc;
-      });
+      const auto a = std::find_if(
+          r.accuracy.begin(), r.accuracy.end(),
+          [&](const AccuracyStats& x) { return x.variant == variants[i] && x.scalar == sc; });
       row.push_back(a == r.accuracy.end() ? cell("—", Tone::muted) : cell(value(a->lambda_deg_s)));
     }
     if (wide) {
-      const auto l =
-          std::find_if(r.flight.lambdas.begin(), r.flight.lambdas.end(), [&](const FlightLambda& x) {
+      const auto l = std::find_if(
+          r.flight.lambdas.begin(), r.flight.lambdas.end(), [&](const FlightLambda& x) {
             return x.variant == variants[i] && x.scalar == "hfp32" && x.add_policy == "wide";
           });
       row.push_back(l == r.flight.lambdas.end() ? cell("—", Tone::muted)
@@ -272,14 +273,15 @@ std::string to_summary_markdown(const RunRecord& r) {
   for (double scale = 1.0;; scale /= 2) {
     const Caps c(scale);
     Document d;
-    d.title = clip("dpcheck summary" + (r.case_name.empty() ? "" : ": " + r.case_name), c.field,
-                   kCut);
-    d.subtitle = {text("Change request "),
-                  strong(r.change_request.empty() ? "(none)" : clip(r.change_request, c.field, kCut)),
-                  text(" · candidate "),
-                  code(clip(r.candidate, c.field, kCut)),
-                  text(" · " + clip(r.provenance.date_utc, c.field, kCut) + " · "),
-                  strong(r.passed ? "PASS" : "FAIL", r.passed ? Tone::pass : Tone::fail)};
+    d.title =
+        clip("dpcheck summary" + (r.case_name.empty() ? "" : ": " + r.case_name), c.field, kCut);
+    d.subtitle = {
+        text("Change request "),
+        strong(r.change_request.empty() ? "(none)" : clip(r.change_request, c.field, kCut)),
+        text(" · candidate "),
+        code(clip(r.candidate, c.field, kCut)),
+        text(" · " + clip(r.provenance.date_utc, c.field, kCut) + " · "),
+        strong(r.passed ? "PASS" : "FAIL", r.passed ? Tone::pass : Tone::fail)};
     d.contents = false;
     d.sections.push_back(build_summary_section(r, "report.md", scale));
     if (scale < 1)

@@ -6,8 +6,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <string_view>
 #include <stdexcept>
+#include <string_view>
 
 #include "reports/number_format.hpp"
 #include "reports/text_escape.hpp"

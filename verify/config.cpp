@@ -24,7 +24,8 @@ class Checker {
 
   [[noreturn]] void fail(int line, const std::string& key, const std::string& what) const {
     // The key, the value quoted in `what` and the file name may hold any byte of the file.
-    throw ConfigError(printable_text(file_ + ":" + std::to_string(line) + ": " + key + ": " + what));
+    throw ConfigError(
+        printable_text(file_ + ":" + std::to_string(line) + ": " + key + ": " + what));
   }
 
   /// Every string and key of the document is UTF-8 (the run record, its JSON and its
@@ -36,8 +37,7 @@ class Checker {
       fail(line, where,
            fmt::format("invalid UTF-8 (byte 0x{:02X} at byte {} of the {}); accepted: text in "
                        "UTF-8",
-                       static_cast<unsigned char>(s[at]), at + 1,
-                       where == key ? "string" : "key"));
+                       static_cast<unsigned char>(s[at]), at + 1, where == key ? "string" : "key"));
     };
     if (v.type == JsonValue::Type::string) bad(v.text, v.line, key);
     for (std::size_t i = 0; i < v.items.size(); ++i)
@@ -201,10 +201,10 @@ Config parse_config(std::string_view text, const std::string& file) {
       if (c.candidate.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
                                         "0123456789_") != std::string::npos)
         ck.fail(m.line, k,
-                "'" + c.candidate + "' is not a variant name; accepted: letters, digits and _ "
-                "(dpcheck variants lists the names)");
-    }
-    else if (k == "interval_s") {
+                "'" + c.candidate +
+                    "' is not a variant name; accepted: letters, digits and _ "
+                    "(dpcheck variants lists the names)");
+    } else if (k == "interval_s") {
       c.interval_s = ck.decimal(m, k, "seconds, > 0");
       if (real(c.interval_s) <= 0)
         ck.fail(m.line, k, "'" + m.text + "' is out of range; accepted: > 0 s");

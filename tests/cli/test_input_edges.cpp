@@ -33,7 +33,8 @@ class ConfigEdges : public ::testing::Test {
 };
 
 TEST_F(ConfigEdges, InvalidUtf8InAStringNamesTheFileLineAndKey) {
-  const auto r = verify_with("bad.json", "{\n  \"cases\": 10,\n  \"case_name\": \"STS\xff\xfe-1\"\n}\n");
+  const auto r =
+      verify_with("bad.json", "{\n  \"cases\": 10,\n  \"case_name\": \"STS\xff\xfe-1\"\n}\n");
   EXPECT_TRUE(usage_error(r, "bad.json:3: case_name: invalid UTF-8 (byte 0xFF")) << r.err;
   EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
 }
@@ -58,15 +59,18 @@ TEST_F(ConfigEdges, AByteOrderMarkIsAccepted) {
 }
 
 TEST_F(ConfigEdges, ControlCharactersAreEscapedInTheErrorLine) {
-  for (const auto& [file, text, shown] : std::vector<std::tuple<std::string, std::string, std::string>>{
+  for (const auto& [file, text, shown] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
            {"nul.json", "{\n  \"interval_s\": \"1\\u0000\"\n}\n", "'1\\x00' is not a decimal"},
-           {"esc.json", "{\n  \"candidate\": \"x\\u001b[31my\"\n}\n", "'x\\x1B[31my' is not a variant name"},
+           {"esc.json", "{\n  \"candidate\": \"x\\u001b[31my\"\n}\n",
+            "'x\\x1B[31my' is not a variant name"},
            {"nl.json", "{\n  \"colour\\nred\": 1\n}\n", "colour\\x0Ared: unknown key"}}) {
     const auto r = verify_with(file, text);
     EXPECT_TRUE(usage_error(r, file + ":2: ")) << r.err;
     EXPECT_NE(r.err.find(shown), std::string::npos) << r.err;
     for (char c : r.err.substr(0, r.err.size() - 1))
-      EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20 || c == 0x7f) << file << ": raw control byte";
+      EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+          << file << ": raw control byte";
   }
 }
 
@@ -80,7 +84,9 @@ std::vector<std::string> eval(std::string u, std::string v) {
   return {"eval", "--delta", "0.002", "--lambda-ideal", "0.041", "--u", u, "--v", v};
 }
 
-std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+std::size_t lines(const std::string& s) {
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
 
 TEST(EvalUnitVectors, ANonUnitEndPointIsWarnedAboutOnceOnStderr) {
   const auto r = run(eval("1,0,0", "2,0,0"));
@@ -104,13 +110,14 @@ TEST(EvalUnitVectors, UnitVectorsWithinTheToleranceAreNotWarnedAbout) {
 
 TEST(EvalUnitVectors, OneLinePerPairWhateverIsWrongWithIt) {
   const std::string csv =
-      "0.002,1,0,0,1,0,0\n"   // fine
-      "0.002,2,0,0,0,3,0\n"   // both end points: one line
+      "0.002,1,0,0,1,0,0\n"  // fine
+      "0.002,2,0,0,0,3,0\n"  // both end points: one line
       "0.002,1,0,0,0,0,0.5\n";
   const auto r = run({"eval", "--lambda-ideal", "0.041", "--input", "-"}, csv);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(lines(r.err), 2u) << r.err;
-  EXPECT_NE(r.err.find("pair 2 (line 2): | |u| - 1 | = 1, | |v| - 1 | = 2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("pair 2 (line 2): | |u| - 1 | = 1, | |v| - 1 | = 2"), std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("pair 3 (line 3): | |v| - 1 | = 0.5"), std::string::npos) << r.err;
 }
 

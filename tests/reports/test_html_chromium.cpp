@@ -13,12 +13,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "reports/svg_writer.hpp"
-#include "reports/text_escape.hpp"
-
 #include "fixture_record.hpp"
 #include "golden.hpp"
 #include "reports/report_dir.hpp"
+#include "reports/svg_writer.hpp"
+#include "reports/text_escape.hpp"
 #include "xml_check.hpp"
 
 namespace dpcheck::reports {
@@ -206,7 +205,8 @@ class ChromiumMeasure : public Chromium {
   Measured measure(const std::string& name, const std::string& html, int width) {
     const auto page = dir.path() / (name + ".html");
     std::ofstream(page, std::ios::binary) << html;
-    const Run r = chromium(name, "--window-size=" + std::to_string(width) + ",1000 --dump-dom", page);
+    const Run r =
+        chromium(name, "--window-size=" + std::to_string(width) + ",1000 --dump-dom", page);
     EXPECT_EQ(r.rc, 0) << r.log;
     return parse_measured(r.out);
   }
@@ -228,8 +228,9 @@ class ChromiumMeasure : public Chromium {
   }
   void keep_screenshot(const std::string& name, const std::string& args, const fs::path& page) {
     const auto png = dir.path() / (name + ".png");
-    const Run r = chromium(name, "--hide-scrollbars " + args + " --screenshot=" +
-                                     testing::shell_quote(png.string()), page);
+    const Run r = chromium(
+        name, "--hide-scrollbars " + args + " --screenshot=" + testing::shell_quote(png.string()),
+        page);
     ASSERT_EQ(r.rc, 0) << r.log;
     EXPECT_GT(testing::read_file(png).size(), 10000u) << name << " screenshot looks blank";
     if (const char* keep = std::getenv("DPCHECK_REPORT_SCREENSHOT_DIR"))
@@ -257,9 +258,11 @@ TEST_F(ChromiumMeasure, TheMeasurementSeesATitleOffTheFigureAndALegendOnThePlot)
   const auto t = svg.find("<text class=\"title\"");
   svg.replace(t, svg.find("</text>", t) + 7 - t,
               "<text class=\"title\" x=\"360\" y=\"26\" text-anchor=\"middle\" font-size=\"15\" "
-              "font-weight=\"bold\">" + xml_escape(f.title) + "</text>");
+              "font-weight=\"bold\">" +
+                  xml_escape(f.title) + "</text>");
   const std::string legend = "<g class=\"legend\">";
-  svg.replace(svg.find(legend), legend.size(), "<g class=\"legend\" transform=\"translate(0 -200)\">");
+  svg.replace(svg.find(legend), legend.size(),
+              "<g class=\"legend\" transform=\"translate(0 -200)\">");
   const Measured m = measure("broken-figure", figure_page(svg), 1200);
   const std::string all = join(m.overflow);
   EXPECT_NE(all.find("text.title"), std::string::npos) << all;

@@ -51,7 +51,8 @@ RunRecord worst_case(std::size_t variants, std::size_t requirements) {
     }
   }
   r.candidate = "variant_with_a_long_name_0";
-  r.gates = {{"self-check", false, failed}, {"candidate: " + r.candidate, false, failed},
+  r.gates = {{"self-check", false, failed},
+             {"candidate: " + r.candidate, false, failed},
              {"baseline", false, failed}};
   r.findings.clear();
   const int findings = variants > 100 ? 60 : 12;
@@ -69,7 +70,9 @@ std::size_t count(const std::string& s, const std::string& what) {
   return n;
 }
 
-TEST(Summary, Golden) { EXPECT_GOLDEN("summary.md", to_summary_markdown(testing::fixture_record())); }
+TEST(Summary, Golden) {
+  EXPECT_GOLDEN("summary.md", to_summary_markdown(testing::fixture_record()));
+}
 
 TEST(Summary, WorstCaseOfTodaysCatalogueFitsWithoutCuttingARow) {
   const RunRecord r = worst_case(6, 30);
@@ -196,7 +199,8 @@ TEST_F(SummaryCmark, EveryTableRendersWithItsCellsIntact) {
     }
     std::vector<std::string> names;
     for (const auto& q : r.requirements)
-      if (std::find(names.begin(), names.end(), q.variant) == names.end()) names.push_back(q.variant);
+      if (std::find(names.begin(), names.end(), q.variant) == names.end())
+        names.push_back(q.variant);
     const auto& variants = tables[1];
     ASSERT_GE(variants.size(), 2u);
     for (std::size_t i = 1; i < variants.size(); ++i) {
@@ -210,7 +214,8 @@ TEST_F(SummaryCmark, EveryTableRendersWithItsCellsIntact) {
 
 TEST_F(SummaryCmark, TheCellCheckSeesASplitCell) {
   // The negative control: an unescaped pipe in a cell cuts its text.
-  const auto tables = rendered_tables(render("| a | b |\n|---|---|\n| x \\| y | z |\n| x | y | z |\n"));
+  const auto tables =
+      rendered_tables(render("| a | b |\n|---|---|\n| x \\| y | z |\n| x | y | z |\n"));
   ASSERT_EQ(tables.size(), 1u);
   EXPECT_EQ(tables[0][1][0], "x | y");
   EXPECT_EQ(tables[0][2][0], "x");

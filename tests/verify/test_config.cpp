@@ -60,7 +60,7 @@ TEST(Config, InvalidUtf8IsNamedWhereItIs) {
             "cfg.json:3: case_name: invalid UTF-8 (byte 0xE2 at byte 2 of the string); "
             "accepted: text in UTF-8");
   EXPECT_EQ(dv::first_invalid_utf8("δ ε \xF0\x9F\x98\x80"), std::string::npos);
-  EXPECT_EQ(dv::first_invalid_utf8("a\xC1\x81"), 1u);      // overlong
+  EXPECT_EQ(dv::first_invalid_utf8("a\xC1\x81"), 1u);           // overlong
   EXPECT_EQ(dv::first_invalid_utf8("ab\xF4\x90\x80\x80"), 2u);  // above U+10FFFF
   EXPECT_EQ(dv::printable_text(std::string("a\0b\n\xff", 5)), "a\\x00b\\x0A\\xFF");
 }

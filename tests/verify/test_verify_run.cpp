@@ -177,11 +177,12 @@ TEST_F(VerifyRun, PdfWithoutChromiumAndAnUnwritableSummaryExitTwoBeforeAnyWork) 
   const VerifyOutput r = verify({"--pdf", "--out", out.string()});
   ::setenv("PATH", path.c_str(), 1);
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(r.err, "dpcheck verify: --pdf: chromium not found on PATH; accepted: --pdf with "
-                   "headless Chromium installed (Debian: apt-get install chromium), or no --pdf\n");
+  EXPECT_EQ(r.err,
+            "dpcheck verify: --pdf: chromium not found on PATH; accepted: --pdf with "
+            "headless Chromium installed (Debian: apt-get install chromium), or no --pdf\n");
   EXPECT_FALSE(fs::exists(out));
-  const VerifyOutput s = verify({"--summary-to", (*dir_ / "no-dir" / "s.md").string(), "--out",
-                                 out.string()});
+  const VerifyOutput s =
+      verify({"--summary-to", (*dir_ / "no-dir" / "s.md").string(), "--out", out.string()});
   EXPECT_EQ(s.status, 2) << s.err;
   EXPECT_NE(s.err.find("--summary-to: "), std::string::npos) << s.err;
   EXPECT_EQ(std::count(s.err.begin(), s.err.end(), '\n'), 1) << s.err;
