@@ -7,6 +7,7 @@ add_library(dpcheck_reports
   json_writer.cpp
   report_document.cpp
   summary_document.cpp
+  case_text.cpp
   markdown_writer.cpp
   html_writer.cpp
   junit_writer.cpp

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "reports/case_text.hpp"
 #include "reports/doc_helpers.hpp"
 #include "reports/markdown_writer.hpp"
 #include "reports/report_document.hpp"
@@ -99,10 +100,11 @@ void findings(Section& s, const RunRecord& r, const Caps& c) {
   if (r.findings.empty()) return s.blocks.push_back(Paragraph{{text("No findings.")}});
   for (std::size_t i = 0; i < r.findings.size() && i < c.rows; ++i) {
     const Finding& f = r.findings[i];
-    s.blocks.push_back(
-        Paragraph{{strong(clip(f.id + " " + f.title, c.field, kCut)),
-                   text(f.memo_agrees ? " (agrees with the memo): " : " (contradicts the memo): "),
-                   text(clip(f.text, c.finding, kCut))}});
+    Rich p{strong(clip(f.id + " " + f.title, c.field, kCut)),
+           text(f.memo_agrees ? " (agrees with the memo): " : " (contradicts the memo): ")};
+    for (auto& span : with_case_decimals(clip(f.text, c.finding, kCut)))
+      p.push_back(std::move(span));
+    s.blocks.push_back(Paragraph{std::move(p)});
   }
   if (r.findings.size() > c.rows)
     s.blocks.push_back(Paragraph{{text(more_rows(c.rows, r.findings.size(), "findings"))}});

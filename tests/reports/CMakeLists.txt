@@ -8,6 +8,7 @@ target_compile_definitions(dpcheck_reports_testing
 dpcheck_add_test(test_reports
   SOURCES test_svg_writer.cpp test_json_writer.cpp test_markdown_writer.cpp
           test_html_writer.cpp test_junit_writer.cpp test_report_dir.cpp test_summary.cpp
+          test_case_text.cpp
   LIBS dpcheck_reports_testing LABELS reports)
 
 # A browser start takes seconds: its own executable, so it can be run or skipped on its own
