@@ -137,43 +137,57 @@ TEST_F(VerifyRun, BadInputExitsTwoAndWritesNothing) {
   EXPECT_NE(r.err.find("bad.json:3: colour: unknown key"), std::string::npos) << r.err;
 }
 
-TEST_F(VerifyRun, SummaryAndReportKeepTheirSizes) {
-  // GitHub takes 65,536 characters in a comment; a reader takes a report that is not a
-  // megabyte of tables. (The default run, 1000 cases: summary.md 9.5 kB, report.md 146 kB.)
-  const std::string summary = slurp(*dir_ / "out" / "summary.md");
-  EXPECT_LE(summary.size(), 60000u);
-  EXPECT_EQ(summary.rfind("# dpcheck summary: ", 0), 0u) << summary.substr(0, 80);
-  EXPECT_LT(report_->size(), 150000u);
-  // The full per-run detail is still in results.json: every run, with its distribution.
-  const auto record = dpcheck::reports::from_results_json(*results_);
-  ASSERT_FALSE(record.properties.empty());
-  for (const auto& p : record.properties) EXPECT_FALSE(p.distribution.empty()) << p.property_id;
-}
+// Each TEST_F runs as its own ctest process with its own SetUpTestSuite run: the checks on
+// the suite's run go into the tests above, and what needs a run of its own or none is a TEST.
 
-TEST_F(VerifyRun, SummaryToAppendsAndPdfPrintsThePages) {
-  const fs::path step = *dir_ / "step-summary.md";
+// A fresh directory per test, removed afterwards.
+struct Scratch {
+  fs::path dir =
+      fs::temp_directory_path() / ("dpcheck-verify-scratch-" + std::to_string(::getpid()));
+  Scratch() {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Scratch() { fs::remove_all(dir); }
+};
+
+TEST(VerifyOutputs, SummaryToAppendsAndPdfPrintsThePages) {
+  ::setenv("SOURCE_DATE_EPOCH", "307584000", 1);
+  const Scratch s;
+  const fs::path step = s.dir / "step-summary.md";
   std::ofstream(step) << "# earlier step\n";
-  std::vector<std::string> args{"--summary-to", step.string(), "--out", (*dir_ / "pdf").string()};
+  std::vector<std::string> args{"--summary-to", step.string(), "--out", (s.dir / "pdf").string()};
   const bool chromium = std::system("command -v chromium >/dev/null 2>&1") == 0;
   if (chromium) args.push_back("--pdf");
   const VerifyOutput r = verify(args);
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_EQ(slurp(step), "# earlier step\n\n" + slurp(*dir_ / "pdf" / "summary.md"));
+  const std::string summary = slurp(s.dir / "pdf" / "summary.md");
+  EXPECT_EQ(slurp(step), "# earlier step\n\n" + summary);
   EXPECT_NE(r.out.find("summary appended to " + step.string()), std::string::npos) << r.out;
+  // GitHub takes 65,536 characters in a comment; a reader takes a report that is not a
+  // megabyte of tables. (The default run, 1000 cases: summary.md 10 kB, report.md 147 kB.)
+  EXPECT_LE(summary.size(), 60000u);
+  EXPECT_EQ(summary.rfind("# dpcheck summary: ", 0), 0u) << summary.substr(0, 80);
+  EXPECT_LT(slurp(s.dir / "pdf" / "report.md").size(), 150000u);
+  // The full per-run detail is still in results.json: every run, with its distribution.
+  const auto record = dpcheck::reports::from_results_json(slurp(s.dir / "pdf" / "results.json"));
+  ASSERT_FALSE(record.properties.empty());
+  for (const auto& p : record.properties) EXPECT_FALSE(p.distribution.empty()) << p.property_id;
   if (!chromium) GTEST_SKIP() << "chromium not installed: --pdf NOT checked";
-  const std::string pdf = slurp(*dir_ / "pdf" / "report.pdf");
+  const std::string pdf = slurp(s.dir / "pdf" / "report.pdf");
   EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
   const auto at = r.out.find("report.pdf: ");
   ASSERT_NE(at, std::string::npos) << r.out;
   const int pages = std::stoi(r.out.substr(at + 12));
   EXPECT_GT(pages, 5);
-  EXPECT_LT(pages, 40);  // the target for the default run
+  EXPECT_LT(pages, 40);  // the target for the default run (measured there: 37)
 }
 
-TEST_F(VerifyRun, PdfWithoutChromiumAndAnUnwritableSummaryExitTwoBeforeAnyWork) {
-  const fs::path out = *dir_ / "never-pdf";
+TEST(VerifyOutputs, PdfWithoutChromiumAndAnUnwritableSummaryExitTwoBeforeAnyWork) {
+  const Scratch s;
+  const fs::path out = s.dir / "never";
   const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
-  ::setenv("PATH", (*dir_ / "no-such-bin").c_str(), 1);
+  ::setenv("PATH", (s.dir / "no-such-bin").c_str(), 1);
   const VerifyOutput r = verify({"--pdf", "--out", out.string()});
   ::setenv("PATH", path.c_str(), 1);
   EXPECT_EQ(r.status, 2) << r.err;
@@ -181,10 +195,10 @@ TEST_F(VerifyRun, PdfWithoutChromiumAndAnUnwritableSummaryExitTwoBeforeAnyWork) 
             "dpcheck verify: --pdf: chromium not found on PATH; accepted: --pdf with "
             "headless Chromium installed (Debian: apt-get install chromium), or no --pdf\n");
   EXPECT_FALSE(fs::exists(out));
-  const VerifyOutput s =
-      verify({"--summary-to", (*dir_ / "no-dir" / "s.md").string(), "--out", out.string()});
-  EXPECT_EQ(s.status, 2) << s.err;
-  EXPECT_NE(s.err.find("--summary-to: "), std::string::npos) << s.err;
-  EXPECT_EQ(std::count(s.err.begin(), s.err.end(), '\n'), 1) << s.err;
+  const VerifyOutput u =
+      verify({"--summary-to", (s.dir / "no-dir" / "s.md").string(), "--out", out.string()});
+  EXPECT_EQ(u.status, 2) << u.err;
+  EXPECT_NE(u.err.find("--summary-to: "), std::string::npos) << u.err;
+  EXPECT_EQ(std::count(u.err.begin(), u.err.end(), '\n'), 1) << u.err;
   EXPECT_FALSE(fs::exists(out));
 }
