@@ -171,6 +171,23 @@ TEST(Svg, EscapesLabels) {
   EXPECT_EQ(testing::xml_wellformed_error(svg), "");
 }
 
+TEST(Svg, ALongTitleWrapsAndMovesThePlotDown) {
+  Figure f = testing::fixture_record().figures[0];
+  const std::string short_svg = to_svg(f);
+  f.title = "Figure 1. Star measurement vector directional error versus the outer roll to pitch "
+            "gimbal nonorthogonality angle";
+  const std::string svg = to_svg(f);
+  const auto title = svg.substr(svg.find("<text class=\"title\""));
+  const std::string text = title.substr(0, title.find("</text>"));
+  EXPECT_NE(text.find("<tspan x=\"360.00\" dy=\"19.00\">"), std::string::npos) << text;
+  EXPECT_NE(svg.find("<g transform=\"translate(0 19.00)\">"), std::string::npos);
+  EXPECT_EQ(short_svg.find("<g transform="), std::string::npos);  // a short title: as before
+  // Every line fits the estimate's width; the Chromium test measures the real boxes.
+  for (const auto& line : wrap_text(f.title, 15, true, 720 - 32)) EXPECT_LT(line.size(), 80u) << line;
+  EXPECT_EQ(wrap_text("one", 15, true, 10), std::vector<std::string>{"one"});  // a long word stays
+  EXPECT_EQ(wrap_text("", 15, true, 100), std::vector<std::string>{""});
+}
+
 TEST(Svg, Deterministic) {
   const auto r = testing::fixture_record();
   for (const auto& f : r.figures) EXPECT_EQ(to_svg(f), to_svg(f));
