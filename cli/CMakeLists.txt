@@ -14,7 +14,8 @@ add_library(dpcheck_cli
   cmd_verify.cpp
   cmd_merge.cpp
   run_output.cpp
-  cmd_replay.cpp)
+  cmd_replay.cpp
+  pdf_print.cpp)
 add_library(dpcheck::cli ALIAS dpcheck_cli)
 target_include_directories(dpcheck_cli PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(dpcheck_cli

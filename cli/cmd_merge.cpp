@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/command.hpp"
 #include "cli/run_output.hpp"
@@ -19,6 +20,9 @@ struct MergeFlags {
   std::vector<std::string> shards;
   std::string out = "dpcheck-out";
   std::string baseline;
+  std::string summary_to;
+  CLI::Option* summary_opt = nullptr;
+  bool pdf = false;
   bool quiet = false;
 };
 
@@ -38,9 +42,18 @@ Command make_merge_command() {
                        "report directory, replaced atomically (default dpcheck-out)");
         sub.add_option("--baseline", f->baseline,
                        "results.json of a previous run: metric regressions fail the gate");
+        f->summary_opt =
+            sub.add_option("--summary-to", f->summary_to,
+                           "also append summary.md to FILE (e.g. $GITHUB_STEP_SUMMARY)")
+                ->type_name("FILE");
+        sub.add_flag("--pdf", f->pdf,
+                     "also print report.html to DIR/report.pdf with headless Chromium");
         sub.add_flag("-q,--quiet", f->quiet, "no progress on stderr");
         return [f](Io& io) {
-          if (f->out.empty()) throw UsageError("--out: empty; accepted: a directory path");
+          const RunOutput output =
+              check_output(f->out, f->pdf,
+                           f->summary_opt->count() > 0 ? std::optional<std::string>(f->summary_to)
+                                                       : std::nullopt);
           std::vector<verify::ShardRecord> records;
           verify::MergedShards merged;
           try {
@@ -68,7 +81,7 @@ Command make_merge_command() {
           } catch (const std::exception& e) {
             throw UsageError(std::string("internal error: ") + e.what());
           }
-          return write_run(record, f->out, io);
+          return write_run(record, output, io);
         };
       }};
 }

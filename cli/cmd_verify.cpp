@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <ostream>
 
 #include "cli/command.hpp"
@@ -28,6 +29,9 @@ struct VerifyFlags {
   std::string cases;
   std::string jobs;
   std::string shard;
+  std::string summary_to;
+  CLI::Option* summary_opt = nullptr;
+  bool pdf = false;
   bool quiet = false;
 };
 
@@ -54,8 +58,9 @@ int parse_jobs(const std::string& s) {
   return std::stoi(s);
 }
 
-// What determines the results, not where they go (--out) or how the work is split (--jobs,
-// --shard): a sharded run merged and an unsharded run record the same line.
+// What determines the results, not where they go (--out, --summary-to, --pdf) or how the
+// work is split (--jobs, --shard): a sharded run merged and an unsharded run record the
+// same line.
 std::string command_line(const VerifyFlags& f) {
   std::string c = "dpcheck verify";
   auto add = [&](const char* flag, const std::string& v) {
@@ -74,9 +79,9 @@ std::string command_line(const VerifyFlags& f) {
 Command make_verify_command() {
   return Command{
       "verify",
-      "Run the whole verification and write DIR/report.md, report.html, results.json, junit.xml, "
-      "figures/*.svg. Exit 0: every gate passed; 1: a gate failed; 2: bad usage, bad config or "
-      "internal error",
+      "Run the whole verification and write DIR/summary.md, report.md, report.html, results.json, "
+      "junit.xml, figures/*.svg (and report.pdf with --pdf). Exit 0: every gate passed; 1: a gate "
+      "failed; 2: bad usage, bad config or internal error",
       [](CLI::App& sub) -> Action {
         auto f = std::make_shared<VerifyFlags>();
         sub.add_option("--config", f->config,
@@ -96,14 +101,24 @@ Command make_verify_command() {
         sub.add_option("--shard", f->shard,
                        "I/N: compute only this machine's share of the units and write "
                        "DIR/shard-I-of-N.json for `dpcheck merge` (0 <= I < N)");
+        f->summary_opt =
+            sub.add_option("--summary-to", f->summary_to,
+                           "also append summary.md to FILE (e.g. $GITHUB_STEP_SUMMARY)")
+                ->type_name("FILE");
+        sub.add_flag("--pdf", f->pdf,
+                     "also print report.html to DIR/report.pdf with headless Chromium (must be "
+                     "installed)");
         sub.add_flag("-q,--quiet", f->quiet, "no progress on stderr");
         return [f](Io& io) {
+          const RunOutput output =
+              check_output(f->out, f->pdf,
+                           f->summary_opt->count() > 0 ? std::optional<std::string>(f->summary_to)
+                                                       : std::nullopt);
           verify::VerifyOptions o;
           if (!f->config.empty()) o.config_path = f->config;
           if (!f->candidate.empty()) o.candidate = f->candidate;
           if (!f->seed.empty()) o.seed = parse_seed(f->seed);
           if (!f->cases.empty()) o.cases = parse_cases(f->cases);
-          if (f->out.empty()) throw UsageError("--out: empty; accepted: a directory path");
           o.command_line = command_line(*f);
           verify::Config config;
           try {
@@ -128,9 +143,10 @@ Command make_verify_command() {
             } catch (const std::invalid_argument& e) {
               throw UsageError(e.what());
             }
-            if (o.baseline_record)
+            if (o.baseline_record || output.chromium || output.summary_to)
               throw UsageError(
-                  "--baseline: not accepted with --shard; accepted: give it to dpcheck merge");
+                  "--shard: not accepted with --baseline, --pdf or --summary-to; accepted: give "
+                  "them to dpcheck merge");
             return write_shard(config, o, shard, f->out, progress, io);
           }
           reports::RunRecord record;
@@ -139,7 +155,7 @@ Command make_verify_command() {
           } catch (const std::exception& e) {
             throw UsageError(std::string("internal error: ") + e.what());
           }
-          return write_run(record, f->out, io);
+          return write_run(record, output, io);
         };
       }};
 }

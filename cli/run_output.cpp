@@ -1,12 +1,15 @@
 #include "cli/run_output.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <ostream>
 
+#include "cli/pdf_print.hpp"
 #include "reports/report_dir.hpp"
+#include "reports/summary_document.hpp"
 #include "verify/provenance.hpp"
 #include "verify/requirements.hpp"
 #include "verify/run_units.hpp"
@@ -14,16 +17,83 @@
 
 namespace dpcheck::cli {
 
-int write_run(const reports::RunRecord& record, const std::string& out, Io& io) {
-  try {
-    reports::write_report_dir(record, out);
-  } catch (const std::exception& e) {
-    throw UsageError("--out: " + out + ": " + e.what());
+namespace {
+
+// --summary-to must be appendable before the run starts: a CI step that finds out after a
+// minute of work that $GITHUB_STEP_SUMMARY is unwritable has wasted the minute.
+void check_summary_target(const std::string& file) {
+  namespace fs = std::filesystem;
+  const char* accepted = "a writable file to append summary.md to (created if missing)";
+  if (file.empty()) throw UsageError(std::string("--summary-to: empty; accepted: ") + accepted);
+  std::error_code ec;
+  const auto st = fs::status(file, ec);
+  if (fs::exists(st)) {
+    if (fs::is_directory(st) || ::access(file.c_str(), W_OK) != 0)
+      throw UsageError("--summary-to: '" + file + "' is " +
+                       (fs::is_directory(st) ? "a directory" : "not writable") +
+                       "; accepted: " + accepted);
+    return;
   }
+  fs::path parent = fs::path(file).parent_path();
+  if (parent.empty()) parent = ".";
+  if (!fs::is_directory(parent, ec) || ::access(parent.c_str(), W_OK) != 0)
+    throw UsageError("--summary-to: '" + file + "': directory '" + parent.string() +
+                     "' does not exist or is not writable; accepted: " + accepted);
+}
+
+void append_summary(const std::string& file, const std::string& summary) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const bool had_text = fs::exists(file, ec) && fs::file_size(file, ec) > 0;
+  std::ofstream out(file, std::ios::binary | std::ios::app);
+  // A blank line first, so the summary does not continue a paragraph already there.
+  out << (had_text ? "\n" : "") << summary;
+  out.flush();
+  if (!out) throw UsageError("--summary-to: '" + file + "': write failed");
+}
+
+}  // namespace
+
+RunOutput check_output(const std::string& out, bool pdf,
+                       const std::optional<std::string>& summary_to) {
+  if (out.empty()) throw UsageError("--out: empty; accepted: a directory path");
+  RunOutput o;
+  o.out = out;
+  if (pdf && !(o.chromium = find_chromium()))
+    throw UsageError(
+        "--pdf: chromium not found on PATH; accepted: --pdf with headless Chromium "
+        "installed (Debian: apt-get install chromium), or no --pdf");
+  if (summary_to) check_summary_target(*summary_to);
+  o.summary_to = summary_to;
+  return o;
+}
+
+int write_run(const reports::RunRecord& record, const RunOutput& output, Io& io) {
+  namespace fs = std::filesystem;
+  int pages = 0;
+  std::string pdf_error;
+  try {
+    reports::write_report_dir(record, output.out, [&](const fs::path& tmp) {
+      if (!output.chromium) return;
+      try {
+        pages = print_pdf(*output.chromium, tmp / "report.html", tmp / "report.pdf");
+      } catch (const std::exception& e) {
+        pdf_error = e.what();
+        throw;
+      }
+    });
+  } catch (const std::exception& e) {
+    if (!pdf_error.empty()) throw UsageError("--pdf: " + pdf_error + "; nothing written");
+    throw UsageError("--out: " + output.out + ": " + e.what());
+  }
+  if (output.summary_to) append_summary(*output.summary_to, reports::to_summary_markdown(record));
   for (const auto& g : record.gates)
     io.out << fmt::format("{:<6} {}: {}\n", g.passed ? "PASS" : "FAIL", g.id, g.detail);
-  io.out << fmt::format("{} report in {}/ (report.md, report.html, results.json, junit.xml)\n",
-                        record.passed ? "PASSED:" : "FAILED:", out);
+  io.out << fmt::format(
+      "{} report in {}/ (summary.md, report.md, report.html{}, results.json, junit.xml)\n",
+      record.passed ? "PASSED:" : "FAILED:", output.out, output.chromium ? ", report.pdf" : "");
+  if (output.chromium) io.out << fmt::format("report.pdf: {} pages\n", pages);
+  if (output.summary_to) io.out << "summary appended to " << *output.summary_to << "\n";
   return record.passed ? 0 : 1;
 }
 

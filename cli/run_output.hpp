@@ -1,6 +1,9 @@
 #pragma once
-// The end of a verify or merge run: the report directory written atomically and the gate
-// lines on stdout; and a shard's record written for dpcheck merge.
+// The end of a verify or merge run: the report directory written atomically (with the PDF
+// when asked), the summary appended where asked, and the gate lines on stdout; and a
+// shard's record written for dpcheck merge.
+#include <filesystem>
+#include <optional>
 #include <string>
 
 #include "cli/command.hpp"
@@ -11,10 +14,21 @@
 
 namespace dpcheck::cli {
 
-/// Writes record's report directory to out and the gate lines to io.out; returns the exit
-/// status (0 every gate passed, 1 one failed). A directory that cannot be written is a
-/// UsageError naming --out.
-int write_run(const reports::RunRecord& record, const std::string& out, Io& io);
+/// Where a run's results go: --out, --pdf (the chromium found), --summary-to.
+struct RunOutput {
+  std::string out = "dpcheck-out";
+  std::optional<std::filesystem::path> chromium;  ///< set: also print report.pdf
+  std::optional<std::string> summary_to;          ///< set: append summary.md there
+};
+
+/// Checks the output flags before any work: --out not empty, chromium on PATH for --pdf, a
+/// writable --summary-to. Throws UsageError.
+RunOutput check_output(const std::string& out, bool pdf,
+                       const std::optional<std::string>& summary_to);
+
+/// Writes record's report directory (and PDF), appends the summary, and prints the gate
+/// lines; returns the exit status (0 every gate passed, 1 one failed).
+int write_run(const reports::RunRecord& record, const RunOutput& output, Io& io);
 
 /// Computes the shard's units of the run and writes out/shard-I-of-N.json atomically.
 int write_shard(const verify::Config& config, const verify::VerifyOptions& options,

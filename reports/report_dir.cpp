@@ -13,6 +13,7 @@
 #include "reports/json_writer.hpp"
 #include "reports/junit_writer.hpp"
 #include "reports/markdown_writer.hpp"
+#include "reports/summary_document.hpp"
 #include "reports/svg_writer.hpp"
 
 namespace dpcheck::reports {
@@ -20,8 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::set<std::string> kTopLevel = {"report.md", "report.html", "results.json", "junit.xml",
-                                         "figures"};
+const std::set<std::string> kTopLevel = {"summary.md", "report.md",  "report.html", "results.json",
+                                         "junit.xml",  "report.pdf", "figures"};
 
 [[noreturn]] void sys_fail(const std::string& what, const fs::path& p, int err = errno) {
   throw std::runtime_error("report: " + what + " '" + p.string() + "': " + std::strerror(err));
@@ -49,6 +50,15 @@ void write_synced(const fs::path& p, const std::string& content) {
     sys_fail("cannot fsync", p, err);
   }
   if (::close(fd) != 0) sys_fail("cannot close", p);
+}
+
+void fsync_file(const fs::path& p) {
+  const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) sys_fail("cannot open", p);
+  const int rc = ::fsync(fd);
+  const int err = errno;
+  ::close(fd);
+  if (rc != 0) sys_fail("cannot fsync", p, err);
 }
 
 void fsync_dir(const fs::path& p) {
@@ -132,6 +142,7 @@ void publish(const fs::path& tmp, const fs::path& target) {
 
 std::map<std::string, std::string> render_report_files(const RunRecord& r) {
   std::map<std::string, std::string> files;
+  files["summary.md"] = to_summary_markdown(r);
   files["report.md"] = to_markdown(r);
   files["report.html"] = to_html(r);
   files["results.json"] = to_results_json(r);
@@ -140,7 +151,8 @@ std::map<std::string, std::string> render_report_files(const RunRecord& r) {
   return files;
 }
 
-void write_report_dir(const RunRecord& r, const fs::path& out_dir) {
+void write_report_dir(const RunRecord& r, const fs::path& out_dir,
+                      const std::function<void(const fs::path&)>& finish) {
   // Render before touching the disk: a record the writers reject writes nothing.
   const auto files = render_report_files(r);
 
@@ -160,6 +172,14 @@ void write_report_dir(const RunRecord& r, const fs::path& out_dir) {
     fs::permissions(tmp, fs::perms(0755));  // mkdtemp makes it private (0700)
     fs::create_directory(tmp / "figures");
     for (const auto& [name, content] : files) write_synced(tmp / name, content);
+    if (finish) {
+      finish(tmp);
+      // What finish added (report.pdf) is as durable as the rest before the rename.
+      for (const auto& e : fs::directory_iterator(tmp)) {
+        if (e.is_regular_file() && !files.contains(e.path().filename().string()))
+          fsync_file(e.path());
+      }
+    }
     fsync_dir(tmp / "figures");
     fsync_dir(tmp);
     publish(tmp, target);
