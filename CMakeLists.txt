@@ -48,6 +48,7 @@ target_include_directories(dpcheck_options INTERFACE "${PROJECT_SOURCE_DIR}")
 
 add_subdirectory(flight)
 add_subdirectory(variants)
+add_subdirectory(geometry)
 add_subdirectory(oracle)
 add_subdirectory(properties)
 add_subdirectory(mutants)

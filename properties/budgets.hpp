@@ -135,4 +135,50 @@ Hi cross_rel(const Hi&) {
   return (Hi("2.5") * u<T>() + sq<T>()) * second_order<T>();
 }
 
+// The flight geometry (issue 10): TNB_CL = Rz Rx Ry · dp · Rx formed in T
+// (geometry/chain.hpp), then applied to a vector. Entrywise absolute errors e:
+//   an elementary rotation from T's sin and cos: e = lib (its 0 and 1 entries are exact);
+//   the DP matrix: lib (exact form, fl(cos δ), fl(sin δ)) or 0 (small angle: 1 and δ exact);
+//   a product X·Y of matrices whose rows and columns have length ≤ 1 + |δ|: the exact
+//   product of the computed factors errs by ≤ √3(e_X + e_Y)(1 + |δ|) per entry (a column
+//   of length ≤ 1 + |δ| has 1-norm ≤ √3(1 + |δ|)), and its rounding adds γ3·(|X||Y|)_ij ≤
+//   3u(1 + |δ|) (Cauchy-Schwarz on unit rows and columns).
+// Ry·Rx·Rz... in the chain's order: Rx·Ry: √3·2lib + 3u; Rz·(Rx·Ry): √3(lib + 2√3 lib +
+// 3u) + 3u ≈ 7.8 lib + 8.2u; dp·Rx: √3·2lib + 3u ≈ 3.5 lib + 3u; the last product:
+// √3(11.3 lib + 11.2u) + 3u ≤ 20 lib + 23u, all × (1 + |δ|)².
+template <class T>
+Hi chain_entry(const Hi& abs_delta) {
+  const Hi k = (1 + abs_delta) * (1 + abs_delta);
+  return (20 * lib<T>() + 23 * u<T>()) * k * second_order<T>();
+}
+
+/// ‖fl(M̂ v) − M v‖ / |v| for the chain: the entry errors (‖E‖_2 ≤ ‖E‖_F ≤ 3 e) and the
+/// rounding of M̂ v (γ3 ‖|M|‖_2 ≤ 3u·√3(1 + |δ|)).
+template <class T>
+Hi chain_vector(const Hi& abs_delta) {
+  return (3 * chain_entry<T>(abs_delta) + Hi("5.2") * u<T>() * (1 + abs_delta)) * second_order<T>();
+}
+
+/// |fl(Û·V̂) − ΔU·ΔV| / (|ΔU||ΔV|) for raw end points through the chain: both vector
+/// errors (relative to |v| ≤ |Δv|) and γ3 for the dot.
+template <class T>
+Hi chain_dot(const Hi& abs_delta) {
+  return (2 * chain_vector<T>(abs_delta) + 3 * u<T>()) * second_order<T>();
+}
+
+/// |fl(â·b̂) − cos ψ| for unitized end points through the chain: lengths (unitized_norm),
+/// turns (the chain's vector error plus u for the division), and the dot.
+template <class T>
+Hi chain_unitized_dot(const Hi& abs_delta) {
+  return (2 * unitized_norm<T>() + 2 * (chain_vector<T>(abs_delta) + u<T>()) + 3 * u<T>()) *
+         second_order<T>();
+}
+
+/// |fl(|Û×V̂|) − |ΔU×ΔV|| for raw end points through the chain, as cross_abs/cross_rel
+/// with the chain's vector error in place of the bare matrix's.
+template <class T>
+Hi chain_cross_abs(const Hi& abs_delta) {
+  return (2 * chain_vector<T>(abs_delta) + Hi("1.4143") * u<T>()) * second_order<T>();
+}
+
 }  // namespace dpcheck::properties::budget

@@ -15,6 +15,7 @@ const std::vector<PropertyDef>& catalogue() {
     detail::add_alignment_properties(v);
     detail::add_decision_properties(v);
     detail::add_degradation_properties(v);
+    detail::add_geometry_properties(v);
     return v;
   }();
   return all;

@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include "geometry/trackers.hpp"
+
 namespace dpcheck::properties::gen {
 
 namespace {
@@ -300,6 +302,98 @@ rc::Gen<PassCase> pass_case(const Weights& w, const Domain& domain) {
     // V = U exactly for a zero separation, whatever rounding did to the formula.
     if (sep == Separation::zero) c.v = c.u;
     c.region = std::string(name(sep)) + "/" + where + "/" + std::string(name(dclass));
+    return c;
+  });
+}
+
+std::string_view name(GimbalClass g) {
+  switch (g) {
+    case GimbalClass::null:
+      return "gimbals-null";
+    case GimbalClass::uniform:
+      return "gimbals-uniform";
+    case GimbalClass::lock_pitch:
+      return "lock-pitch";
+    case GimbalClass::lock_inner:
+      return "lock-inner-roll";
+    case GimbalClass::quadrant:
+      return "outer-roll-quadrant";
+    case GimbalClass::wrapped:
+      return "wrapped";
+  }
+  return "?";
+}
+
+namespace {
+
+L uniform_angle() { return kPi * (2 * fraction() - 1); }
+
+/// Near null as flight holds it: exactly 0 or +- log-uniform [1e-9, 1e-2] rad.
+L inner_roll_near_null() { return coin() ? sign() * log_uniform(1e-9L, 1e-2L) : L(0); }
+
+/// +-pi/2 +- a log-uniform offset: a gimbal-lock neighbourhood.
+L near_lock() { return sign() * (kPi / 2 + sign() * log_uniform(1e-9L, 1e-1L)); }
+
+std::array<double, 4> gimbals_in(GimbalClass g) {
+  std::array<L, 4> a{0, 0, 0, 0};
+  switch (g) {
+    case GimbalClass::null:
+      break;
+    case GimbalClass::uniform:
+      a = {uniform_angle(), uniform_angle(), inner_roll_near_null(), uniform_angle()};
+      break;
+    case GimbalClass::lock_pitch:
+      a = {uniform_angle(), near_lock(), inner_roll_near_null(), uniform_angle()};
+      break;
+    case GimbalClass::lock_inner:
+      a = {uniform_angle(), uniform_angle(), near_lock(), uniform_angle()};
+      break;
+    case GimbalClass::quadrant:
+      a = {kPi / 2 * static_cast<L>(*uniform_index(4)), uniform_angle(), inner_roll_near_null(),
+           uniform_angle()};
+      break;
+    case GimbalClass::wrapped: {
+      auto wrap = [] { return 2 * kPi * (static_cast<L>(*uniform_index(2001)) - 1000); };
+      a = {uniform_angle() + wrap(), uniform_angle() + wrap(), inner_roll_near_null() + wrap(),
+           uniform_angle() + wrap()};
+      break;
+    }
+  }
+  return {static_cast<double>(a[0]), static_cast<double>(a[1]), static_cast<double>(a[2]),
+          static_cast<double>(a[3])};
+}
+
+}  // namespace
+
+rc::Gen<PassCase> flight_case(const FlightWeights& w, const Domain& domain) {
+  return rc::gen::exec([w, domain] {
+    // δ and TOL12 exactly as pass_case draws them (same classes, same weights).
+    PassCase c = *pass_case(w.pass, domain);
+    const auto gclass = static_cast<GimbalClass>(pick(w.gimbals));
+    c.gimbals = gimbals_in(gclass);
+    const geometry::Tracker tracker =
+        coin() ? geometry::Tracker::minus_z : geometry::Tracker::minus_y;
+    const geometry::TrackerFrame f = geometry::frame(tracker);
+    const V3 b{f.boresight[0], f.boresight[1], f.boresight[2]};
+    const V3 h{f.h[0], f.h[1], f.h[2]}, v{f.v[0], f.v[1], f.v[2]};
+    // U anywhere in the field (tangent-plane coordinates), or on the boresight.
+    const bool centre = *uniform_index(4) == 0;
+    const L fh = centre ? 0 : geometry::kHalfFieldRad * (2 * fraction() - 1);
+    const L fv = centre ? 0 : geometry::kHalfFieldRad * (2 * fraction() - 1);
+    const V3 u = unit(add(b, add(scale(h, std::tan(fh)), scale(v, std::tan(fv)))));
+    const auto sep = static_cast<Separation>(pick(w.pass.separation));
+    const L alpha = separation_angle(sep, c.delta, c.tol12, domain);
+    // V at angle alpha from U along a random direction of the tangent plane at U.
+    const V3 e1 = unit(cross(v, u));
+    const V3 e2 = cross(u, e1);
+    const L psi = azimuth();
+    const V3 t = add(scale(e1, std::cos(psi)), scale(e2, std::sin(psi)));
+    c.u = rounded(u);
+    c.v = rounded(add(scale(u, std::cos(alpha)), scale(t, std::sin(alpha))));
+    if (sep == Separation::zero) c.v = c.u;
+    const std::string dclass = c.region.substr(c.region.rfind('/') + 1);
+    c.region = std::string(name(sep)) + "/" + std::string(geometry::name(tracker)) + ":" +
+               std::string(name(gclass)) + "/" + dclass;
     return c;
   });
 }

@@ -97,6 +97,33 @@ rc::Gen<PassCase> pass_case(const Weights& w = {}, const Domain& domain = Domain
 /// A unit vector uniform on the sphere (Archimedes: z uniform in [−1, 1], azimuth uniform).
 rc::Gen<std::array<double, 3>> uniform_unit_vector();
 
+/// The gimbal angles of a flight-geometry case (issue 10, geometry/conventions.hpp). Every
+/// class but `lock_inner` holds the inner roll near null, as flight software does.
+enum class GimbalClass {
+  null,        ///< all four angles 0: CL = NB
+  uniform,     ///< outer roll, pitch, azimuth uniform in [-pi, pi); inner roll near null
+  lock_pitch,  ///< pitch at +-pi/2 +- log-uniform [1e-9, 1e-1] rad: outer roll and azimuth align
+  lock_inner,  ///< inner roll at +-pi/2 +- log-uniform [1e-9, 1e-1] rad: pitch and azimuth align
+  quadrant,    ///< outer roll a multiple of pi/2 (the trackers' extremes of the stretch)
+  wrapped,     ///< uniform angles plus 2 pi k, |k| <= 1000: out-of-range angles wrap
+};
+inline constexpr int kGimbalClasses = 6;
+std::string_view name(GimbalClass g);
+
+/// Class weights of a flight-geometry case; the separation, δ and TOL12 classes are those
+/// of Weights (orientation and vector region do not apply: the tracker sets where U lies).
+struct FlightWeights {
+  Weights pass{};
+  std::array<int, kGimbalClasses> gimbals{1, 6, 2, 2, 3, 1};
+};
+
+/// A flight-geometry case: gimbal angles, a tracker (-Y or -Z, equal odds), U at a
+/// position uniform in its 10 deg x 10 deg field (or the boresight), V at the class's
+/// separation from U in a uniformly random direction. u and v are the tracker's
+/// measurement vectors in the navigation base (geometry/trackers.hpp conventions).
+rc::Gen<PassCase> flight_case(const FlightWeights& w = {},
+                              const Domain& domain = Domain::unrestricted());
+
 /// A vector from one region (for the generator test and vector-only properties).
 rc::Gen<std::array<double, 3>> unit_vector(VectorRegion r);
 

@@ -13,6 +13,10 @@ std::string to_fields(const PassCase& c, std::string (*number)(double)) {
   for (int i = 0; i < 3; ++i) s += (i ? "," : "") + number(c.u[i]);
   s += " v=";
   for (int i = 0; i < 3; ++i) s += (i ? "," : "") + number(c.v[i]);
+  if (c.gimbals) {
+    s += " gimbals=";
+    for (int i = 0; i < 4; ++i) s += (i ? "," : "") + number((*c.gimbals)[i]);
+  }
   return s;
 }
 
@@ -51,6 +55,12 @@ std::optional<PassCase> parse_fields(std::string_view text) {
       !read_numbers(text, pos, "u", c.u.data(), 3) || !read_numbers(text, pos, "v", c.v.data(), 3))
     return std::nullopt;
   while (pos < text.size() && text[pos] == ' ') ++pos;
+  if (pos != text.size()) {
+    std::array<double, 4> g{};
+    if (!read_numbers(text, pos, "gimbals", g.data(), 4)) return std::nullopt;
+    c.gimbals = g;
+    while (pos < text.size() && text[pos] == ' ') ++pos;
+  }
   if (pos != text.size()) return std::nullopt;
   return c;
 }

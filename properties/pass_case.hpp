@@ -15,11 +15,17 @@ struct PassCase {
   double tol12 = 0;           ///< LOS rate test limit TOL12 (premission constant)
   std::array<double, 3> u{};  ///< end point U as measured (nav base, before the DP matrix)
   std::array<double, 3> v{};  ///< end point V as measured
-  std::string region;         ///< the generator region it came from (a tag, not identity)
+  /// For a case in the flight geometry (issue 10): the gimbal angles, rad, outermost first
+  /// (outer roll, pitch, inner roll, azimuth; geometry/conventions.hpp). u and v are then a
+  /// tracker's measurement vectors in the navigation base, and the LOS test sees them
+  /// through TNB_CL. Absent: u and v enter the DP matrix directly, as in the memo.
+  std::optional<std::array<double, 4>> gimbals{};
+  std::string region;  ///< the generator region it came from (a tag, not identity)
 };
 
-/// "delta=<hex> tol12=<hex> u=<hex>,<hex>,<hex> v=<hex>,<hex>,<hex>": hex floats, so the
-/// text is the exact input. This is the counterexample line and the corpus record.
+/// "delta=<hex> tol12=<hex> u=<hex>,<hex>,<hex> v=<hex>,<hex>,<hex>", then
+/// " gimbals=<hex>,<hex>,<hex>,<hex>" for a flight-geometry case: hex floats, so the text is
+/// the exact input. This is the counterexample line and the corpus record.
 std::string to_fields(const PassCase& c);
 /// The same layout with each number written by `number` (e.g. as an AP-101 hex word).
 std::string to_fields(const PassCase& c, std::string (*number)(double));
@@ -40,6 +46,8 @@ PassCase rounded_to(const PassCase& c) {
     r.u[i] = round(c.u[i]);
     r.v[i] = round(c.v[i]);
   }
+  if (c.gimbals)
+    for (double& a : *r.gimbals) a = round(a);
   return r;
 }
 

@@ -86,5 +86,6 @@ void add_los_error_properties(std::vector<PropertyDef>& out);
 void add_alignment_properties(std::vector<PropertyDef>& out);
 void add_decision_properties(std::vector<PropertyDef>& out);
 void add_degradation_properties(std::vector<PropertyDef>& out);
+void add_geometry_properties(std::vector<PropertyDef>& out);
 
 }  // namespace dpcheck::properties::detail
