@@ -24,6 +24,7 @@ struct VerifyFlags {
   std::string baseline;
   std::string seed;
   std::string cases;
+  std::string mc_trials;
   bool quiet = false;
 };
 
@@ -43,6 +44,14 @@ int parse_cases(const std::string& s) {
   return static_cast<int>(std::stoll(s));
 }
 
+long long parse_mc_trials(const std::string& s) {
+  if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos ||
+      std::stoll(s) < 1 || std::stoll(s) > 100000000)
+    throw UsageError("--mc-trials: '" + s +
+                     "' is not accepted; accepted: an integer from 1 to 100000000");
+  return std::stoll(s);
+}
+
 std::string command_line(const VerifyFlags& f) {
   std::string c = "dpcheck verify";
   auto add = [&](const char* flag, const std::string& v) {
@@ -54,6 +63,7 @@ std::string command_line(const VerifyFlags& f) {
   add("--baseline", f.baseline);
   add("--seed", f.seed);
   add("--cases", f.cases);
+  add("--mc-trials", f.mc_trials);
   return c;
 }
 
@@ -78,6 +88,9 @@ Command make_verify_command() {
         sub.add_option("--seed", f->seed, "run seed (default from the configuration, 19791001)");
         sub.add_option("--cases", f->cases,
                        "cases per property, variant and scalar (default 1000)");
+        sub.add_option("--mc-trials", f->mc_trials,
+                       "debris Monte Carlo trials (default from the configuration's "
+                       "system.trials, 40000; 1000000 for an evidence run)");
         sub.add_flag("-q,--quiet", f->quiet, "no progress on stderr");
         return [f](Io& io) {
           verify::VerifyOptions o;
@@ -85,6 +98,7 @@ Command make_verify_command() {
           if (!f->candidate.empty()) o.candidate = f->candidate;
           if (!f->seed.empty()) o.seed = parse_seed(f->seed);
           if (!f->cases.empty()) o.cases = parse_cases(f->cases);
+          if (!f->mc_trials.empty()) o.mc_trials = parse_mc_trials(f->mc_trials);
           if (f->out.empty()) throw UsageError("--out: empty; accepted: a directory path");
           o.command_line = command_line(*f);
           verify::Config config;

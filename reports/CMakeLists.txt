@@ -6,6 +6,7 @@ add_library(dpcheck_reports
   svg_writer.cpp
   json_writer.cpp
   report_document.cpp
+  system_section.cpp
   markdown_writer.cpp
   html_writer.cpp
   junit_writer.cpp

@@ -158,6 +158,49 @@ void fields(is<FlightArithmetic> auto& a, auto&& f) {
   f("underflows", a.underflows);
   f("significance", a.significance);
 }
+void fields(is<SystemLambda> auto& l, auto&& f) {
+  f("variant", l.variant);
+  f("tracker", l.tracker);
+  f("at0_deg_s", l.at0_deg_s);
+  f("at90_deg_s", l.at90_deg_s);
+  f("worst_deg_s", l.worst_deg_s);
+  f("worst_outer_roll_deg", l.worst_outer_roll_deg);
+  f("mean_deg_s", l.mean_deg_s);
+  f("derived_worst_deg_s", l.derived_worst_deg_s);
+  f("derived_mean_deg_s", l.derived_mean_deg_s);
+  f("max_rel_dev", l.max_rel_dev);
+  f("checked", l.checked);
+  f("within_window", l.within_window);
+}
+void fields(is<SystemAcceptance> auto& a, auto&& f) {
+  f("variant", a.variant);
+  f("arithmetic", a.arithmetic);
+  f("rate_deg_s", a.rate_deg_s);
+  f("p", a.p);
+  f("lo", a.lo);
+  f("hi", a.hi);
+  f("rate50_deg_s", a.rate50_deg_s);
+  f("ratio_to_ideal", a.ratio_to_ideal);
+  f("debris_fraction", a.debris_fraction);
+  f("debris_lo", a.debris_lo);
+  f("debris_hi", a.debris_hi);
+  f("excess_fraction", a.excess_fraction);
+  f("excess_lo", a.excess_lo);
+  f("excess_hi", a.excess_hi);
+}
+void fields(is<SystemAnalysis> auto& a, auto&& f) {
+  f("ran", a.ran);
+  f("assumptions", a.assumptions);
+  f("lambdas", a.lambdas);
+  f("trials", a.trials);
+  f("near_limit", a.near_limit);
+  f("seed", a.seed);
+  f("sigma_arcsec", a.sigma_arcsec);
+  f("rate_min_deg_s", a.rate_min_deg_s);
+  f("rate_max_deg_s", a.rate_max_deg_s);
+  f("rate_bins", a.rate_bins);
+  f("acceptance", a.acceptance);
+}
 void fields(is<RunRecord> auto& r, auto&& f) {
   f("schema", r.schema);
   f("case_name", r.case_name);
@@ -173,6 +216,7 @@ void fields(is<RunRecord> auto& r, auto&& f) {
   f("checks_without_requirement", r.checks_without_requirement);
   f("accuracy", r.accuracy);
   f("flight_arithmetic", r.flight);
+  f("system", r.system);
   f("properties", r.properties);
   f("mutants", r.mutants);
   f("figures", r.figures);
@@ -314,8 +358,8 @@ void from_json(const Json& j, const std::string& path, T& out) {
     const auto it = j.find(key);
     // Keys added after dpcheck-run/1 was first written (the operating domain, benign
     // candidates) may be absent from an older baseline: they keep their defaults.
-    static const std::set<std::string> added{"domain",         "gating",          "outside",
-                                             "outside_failed", "outside_example", "benign"};
+    static const std::set<std::string> added{
+        "domain", "gating", "outside", "outside_failed", "outside_example", "benign", "system"};
     if (it == j.end() && added.count(key)) return;
     if (it == j.end()) fail(path, std::string("missing key \"") + key + "\"");
     from_json(*it, path + "." + key, member);

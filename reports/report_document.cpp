@@ -7,6 +7,7 @@
 
 #include "reports/number_format.hpp"
 #include "reports/svg_writer.hpp"
+#include "reports/system_section.hpp"
 
 namespace dpcheck::reports {
 namespace {
@@ -123,6 +124,7 @@ doc::Section summary(const RunRecord& r) {
   } else {
     s.blocks.push_back(std::move(findings));
   }
+  for (auto& b : system_summary(r)) s.blocks.push_back(std::move(b));  // issue 10
   return s;
 }
 
@@ -462,17 +464,10 @@ doc::Document build_document(const RunRecord& r) {
                 code(r.candidate),
                 text(" · " + r.provenance.date_utc + " · "),
                 strong(r.passed ? "PASS" : "FAIL", r.passed ? Tone::pass : Tone::fail)};
-  d.sections = {summary(r),
-                memo_reproduction(r),
-                traceability(r),
-                figures(r),
-                variant_comparison(r),
-                flight_arithmetic(r),
-                property_results(r),
-                mutants(r),
-                baseline(r),
-                provenance(r),
-                assumptions(r)};
+  d.sections = {summary(r),        memo_reproduction(r),  traceability(r),
+                figures(r),        variant_comparison(r), flight_arithmetic(r),
+                system_section(r), property_results(r),   mutants(r),
+                baseline(r),       provenance(r),         assumptions(r)};
   return d;
 }
 

@@ -180,6 +180,45 @@ struct BaselineComparison {
   bool regressed = false;
 };
 
+/// λ versus outer roll for one variant and tracker (issue 10), from its decisions through
+/// TNB_CL in double; the curve itself is a figure.
+struct SystemLambda {
+  std::string variant;
+  std::string tracker;  ///< "-Y" | "-Z"
+  double at0_deg_s = 0, at90_deg_s = 0;
+  double worst_deg_s = 0, worst_outer_roll_deg = 0, mean_deg_s = 0;
+  double derived_worst_deg_s = 0, derived_mean_deg_s = 0;
+  double max_rel_dev = 0;  ///< against the derived curve (approx_dp, exact_dp)
+  bool checked = false;
+  bool within_window = true;
+};
+
+/// P(accept | rate) of one variant in one arithmetic (or the ideal test), with 95 % Wilson
+/// intervals per rate bin, its 50 % rate and the accepted debris fraction.
+struct SystemAcceptance {
+  std::string variant;     ///< "ideal" for the oracle's test on the same noisy samples
+  std::string arithmetic;  ///< double | hfp32 | ... | oracle
+  std::vector<double> rate_deg_s, p, lo, hi;
+  double rate50_deg_s = 0;  ///< 0: the curve never crosses 50 %
+  double ratio_to_ideal = 0;
+  double debris_fraction = 0, debris_lo = 0, debris_hi = 0;
+  double excess_fraction = 0, excess_lo = 0, excess_hi = 0;  ///< accepted, ideal rejected
+};
+
+/// The flight-geometry analyses: the chain, the trackers, λ per attitude, the debris Monte
+/// Carlo. `assumptions` states every convention and distribution the numbers rest on.
+struct SystemAnalysis {
+  bool ran = false;
+  std::vector<std::string> assumptions;
+  std::vector<SystemLambda> lambdas;
+  std::uint64_t trials = 0;      ///< Monte Carlo trials (each through every variant and arithmetic)
+  std::uint64_t near_limit = 0;  ///< trials the ideal test decided at 40 digits (filter)
+  std::uint64_t seed = 0;
+  double sigma_arcsec = 0, rate_min_deg_s = 0, rate_max_deg_s = 0;
+  int rate_bins = 0;
+  std::vector<SystemAcceptance> acceptance;  ///< the ideal first
+};
+
 struct RunRecord {
   std::string schema = "dpcheck-run/1";
   std::string case_name;       ///< from the configuration
@@ -196,6 +235,7 @@ struct RunRecord {
   std::vector<std::string> checks_without_requirement;
   std::vector<AccuracyStats> accuracy;
   FlightArithmetic flight;
+  SystemAnalysis system;  ///< issue 10: the four-gimbal chain, trackers, debris acceptance
   std::vector<PropertyRun> properties;
   std::vector<MutantRun> mutants;
   std::vector<Figure> figures;

@@ -39,3 +39,6 @@ target_compile_definitions(dpcheck_verify PRIVATE
 target_sources(dpcheck_verify PRIVATE figures.cpp accuracy.cpp simulation.cpp)
 target_link_libraries(dpcheck_verify PUBLIC dpcheck::variants dpcheck::properties dpcheck::reports)
 target_link_libraries(dpcheck_verify PUBLIC dpcheck::mutants)
+# The flight geometry (issue 10).
+target_sources(dpcheck_verify PRIVATE check_system.cpp)
+target_link_libraries(dpcheck_verify PUBLIC dpcheck::analysis)

@@ -126,6 +126,45 @@ void read_tol_case(const Checker& ck, const JsonValue& v, const std::string& key
     ck.fail(v.line, key, "give exactly one of lambda_ideal_deg_s and tol12");
 }
 
+void read_system(const Checker& ck, const JsonValue& v, SystemConfig& s) {
+  ck.require_type(v, JsonValue::Type::object, "system", "an object");
+  ck.check_keys(v, "system.",
+                {"trials", "noise_arcsec", "debris_rate_min_deg_s", "debris_rate_max_deg_s",
+                 "rate_bins", "inner_roll_max_deg", "outer_roll_steps"});
+  for (const auto& [k, m] : v.members) {
+    const std::string mk = "system." + k;
+    if (k == "trials")
+      s.trials = ck.integer(m, mk, 1, 100000000);
+    else if (k == "noise_arcsec") {
+      s.noise_arcsec = ck.decimal(m, mk, "arcsec, >= 0 and <= 3600");
+      if (real(s.noise_arcsec) < 0 || real(s.noise_arcsec) > 3600)
+        ck.fail(m.line, mk, "'" + m.text + "' is out of range; accepted: 0 to 3600 arcsec");
+    } else if (k == "debris_rate_min_deg_s" || k == "debris_rate_max_deg_s") {
+      const std::string d = ck.decimal(m, mk, "deg/s, > 0 and <= 10");
+      if (real(d) <= 0 || real(d) > 10)
+        ck.fail(m.line, mk, "'" + m.text + "' is out of range; accepted: > 0 and <= 10 deg/s");
+      (k == "debris_rate_min_deg_s" ? s.debris_rate_min_deg_s : s.debris_rate_max_deg_s) = d;
+    } else if (k == "rate_bins")
+      s.rate_bins = static_cast<int>(ck.integer(m, mk, 2, 400));
+    else if (k == "inner_roll_max_deg") {
+      s.inner_roll_max_deg = ck.decimal(m, mk, "deg, 0 to 90");
+      if (real(s.inner_roll_max_deg) < 0 || real(s.inner_roll_max_deg) > 90)
+        ck.fail(m.line, mk, "'" + m.text + "' is out of range; accepted: 0 to 90 deg");
+    } else if (k == "outer_roll_steps") {
+      s.outer_roll_steps = static_cast<int>(ck.integer(m, mk, 4, 720));
+      if (s.outer_roll_steps % 4 != 0)
+        ck.fail(m.line, mk,
+                "'" + m.text +
+                    "' is not accepted; accepted: a multiple of 4 from 4 to 720 "
+                    "(the grid must hold 0 and 90 deg)");
+    }
+  }
+  if (real(s.debris_rate_min_deg_s) >= real(s.debris_rate_max_deg_s))
+    ck.fail(v.line, "system.debris_rate_min_deg_s",
+            "must be below system.debris_rate_max_deg_s (" + s.debris_rate_min_deg_s +
+                " >= " + s.debris_rate_max_deg_s + ")");
+}
+
 }  // namespace
 
 Config default_config() {
@@ -158,7 +197,7 @@ Config parse_config(std::string_view text, const std::string& file) {
   ck.check_keys(root, "",
                 {"case_name", "change_request", "candidate", "interval_s", "delta_rad",
                  "delta_max_rad", "delta_points", "tol12_cases", "cases", "seed",
-                 "simulation_pairs", "baseline_rel_tolerance"});
+                 "simulation_pairs", "baseline_rel_tolerance", "system"});
   Config c = default_config();
   const JsonValue* tol_cases = nullptr;
   for (const auto& [k, m] : root.members) {
@@ -200,6 +239,8 @@ Config parse_config(std::string_view text, const std::string& file) {
         ck.fail(m.line, k, "'" + m.text + "' is out of range; accepted: >= 0");
     } else if (k == "tol12_cases")
       tol_cases = &m;
+    else if (k == "system")
+      read_system(ck, m, c.system);
   }
   if (tol_cases) {
     ck.require_type(*tol_cases, JsonValue::Type::array, "tol12_cases", "an array of objects");
@@ -253,6 +294,15 @@ std::string canonical_json(const Config& c) {
   j["seed"] = c.seed;
   j["simulation_pairs"] = c.simulation_pairs;
   j["baseline_rel_tolerance"] = c.baseline_rel_tolerance;
+  nlohmann::ordered_json sys;
+  sys["trials"] = c.system.trials;
+  sys["noise_arcsec"] = c.system.noise_arcsec;
+  sys["debris_rate_min_deg_s"] = c.system.debris_rate_min_deg_s;
+  sys["debris_rate_max_deg_s"] = c.system.debris_rate_max_deg_s;
+  sys["rate_bins"] = c.system.rate_bins;
+  sys["inner_roll_max_deg"] = c.system.inner_roll_max_deg;
+  sys["outer_roll_steps"] = c.system.outer_roll_steps;
+  j["system"] = sys;
   return j.dump();
 }
 

@@ -20,6 +20,18 @@ struct TolCaseConfig {
       "inner_product";  ///< which Figure 3 curve family: inner_product | cross_product
 };
 
+/// The flight-geometry analyses (issue 10): the debris Monte Carlo and λ versus outer roll.
+/// Every value here is an assumption of the run (labelled in the report), not the memo's.
+struct SystemConfig {
+  long long trials = 40000;                    ///< Monte Carlo trials per variant and arithmetic
+  std::string noise_arcsec = "20";             ///< per-sample noise σ per field axis, >= 0
+  std::string debris_rate_min_deg_s = "0.01";  ///< log-uniform debris rates, > 0
+  std::string debris_rate_max_deg_s = "1";
+  int rate_bins = 40;                    ///< acceptance-curve bins of equal log width
+  std::string inner_roll_max_deg = "1";  ///< inner roll uniform in ±this (held near null)
+  int outer_roll_steps = 72;             ///< λ-versus-outer-roll grid: 360°/steps
+};
+
 struct Config {
   std::string case_name = "STS-1 star tracker LOS rate test, roll/pitch DP matrix";
   std::string change_request = "unassigned";
@@ -33,6 +45,7 @@ struct Config {
   std::uint64_t seed = 19791001;
   int simulation_pairs = 2000;  ///< Figure 2's simulated mean: pairs per δ
   std::string baseline_rel_tolerance = "1e-9";
+  SystemConfig system;
 };
 
 /// The built-in configuration (memo values; the two extra TOL12 cases are assumptions).

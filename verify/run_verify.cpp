@@ -13,6 +13,7 @@
 #include "verify/provenance.hpp"
 #include "verify/requirements.hpp"
 #include "verify/sha256.hpp"
+#include "verify/system.hpp"
 
 namespace dpcheck::verify {
 
@@ -21,6 +22,7 @@ Config resolve_config(const VerifyOptions& options) {
   if (options.candidate) c.candidate = *options.candidate;
   if (options.seed) c.seed = *options.seed;
   if (options.cases) c.cases = *options.cases;
+  if (options.mc_trials) c.system.trials = *options.mc_trials;
   if (!find_candidate(c.candidate))
     throw VerifyUsageError(
         "--candidate: '" + c.candidate +
@@ -129,6 +131,7 @@ reports::RunRecord run_verify(const Config& config, const VerifyOptions& options
   const properties::RunSettings mutant_settings{config.seed, std::min(config.cases, kMutantCases)};
   add(check_mutants(mutant_settings, reqs, progress, r));
   add(run_analyses(config, reg, progress, r));
+  add(check_system(config, reg, progress, r));
 
   std::vector<std::string> names;
   for (const auto& e : reg.entries()) names.emplace_back(e.name);

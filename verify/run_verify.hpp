@@ -19,6 +19,7 @@ struct VerifyOptions {
   std::optional<std::string> candidate;           ///< overrides the configuration's
   std::optional<std::uint64_t> seed;              ///< overrides the configuration's
   std::optional<int> cases;                       ///< overrides the configuration's
+  std::optional<long long> mc_trials;             ///< overrides system.trials
   std::optional<std::filesystem::path> baseline;  ///< where the baseline came from
   std::optional<reports::RunRecord>
       baseline_record;       ///< read before the run: a bad one is bad usage

@@ -1,0 +1,143 @@
+#include "reports/system_section.hpp"
+
+#include <fmt/format.h>
+
+#include "reports/number_format.hpp"
+#include "reports/report_document.hpp"
+
+namespace dpcheck::reports {
+
+namespace {
+
+using doc::Cell;
+using doc::Span;
+using doc::Tone;
+
+Span text(std::string s) { return {Span::Kind::text, std::move(s), Tone::none}; }
+Cell cell(std::string s, Tone t = Tone::none) { return {std::move(s), t, false}; }
+Cell num(double v, int sig = 6) { return cell(format_number(v, sig)); }
+std::string pct(double x) { return fmt::format("{:+.2f} %", x * 100); }
+
+const SystemAcceptance* ideal_of(const SystemAnalysis& s) {
+  for (const auto& a : s.acceptance)
+    if (a.variant == "ideal") return &a;
+  return nullptr;
+}
+
+/// λ_ideal: the fixed variants' worst case (exact_dp), else the ideal test's limit.
+double lambda_ideal(const SystemAnalysis& s) {
+  for (const auto& l : s.lambdas)
+    if (l.variant == "exact_dp") return l.derived_worst_deg_s;
+  return 0;
+}
+
+std::string interval(double p, double lo, double hi) {
+  return fmt::format("{} [{}, {}]", format_number(p, 4), format_number(lo, 4),
+                     format_number(hi, 4));
+}
+
+}  // namespace
+
+std::vector<doc::Block> system_summary(const RunRecord& r) {
+  const SystemAnalysis& s = r.system;
+  if (!s.ran) return {};
+  std::vector<doc::Block> out;
+  out.push_back(doc::Heading{"Flight geometry (TNB_CL, trackers, debris)"});
+  const double ideal = lambda_ideal(s);
+  doc::Rich p{
+      text("Through the four-gimbal chain the stretch acts only where the boresight lies "
+           "in the DP matrix's plane after the outer roll. approx_dp: ")};
+  for (const auto& l : s.lambdas) {
+    if (l.variant != "approx_dp") continue;
+    p.push_back(text(fmt::format(
+        "{} tracker λ = {} deg/s at outer roll 0°, {} deg/s at 90°, worst {} ({} over "
+        "λ_ideal), mean over attitudes {} ({}); ",
+        l.tracker, format_number(l.at0_deg_s, 6), format_number(l.at90_deg_s, 6),
+        format_number(l.worst_deg_s, 6), ideal > 0 ? pct(l.worst_deg_s / ideal - 1) : "?",
+        format_number(l.mean_deg_s, 6), ideal > 0 ? pct(l.mean_deg_s / ideal - 1) : "?")));
+  }
+  p.push_back(text("the worst case over attitudes equals eq. (5) (SYSTEM-LAMBDA)."));
+  out.push_back(doc::Paragraph{p});
+  if (const SystemAcceptance* id = ideal_of(s)) {
+    doc::Rich q{text(
+        fmt::format("Debris Monte Carlo ({} trials, σ = {} arcsec, rates "
+                    "log-uniform {}–{} deg/s; assumptions): the ideal test accepts "
+                    "50 % at {} deg/s and {} of the debris; ",
+                    s.trials, format_number(s.sigma_arcsec, 4), format_number(s.rate_min_deg_s, 4),
+                    format_number(s.rate_max_deg_s, 4), format_number(id->rate50_deg_s, 4),
+                    interval(id->debris_fraction, id->debris_lo, id->debris_hi)))};
+    for (const auto& a : s.acceptance) {
+      if (a.variant == "ideal") continue;
+      q.push_back(text(fmt::format("{} in {}: 50 % at {} deg/s ({}× ideal), debris {}; ", a.variant,
+                                   a.arithmetic, format_number(a.rate50_deg_s, 4),
+                                   format_number(a.ratio_to_ideal, 4),
+                                   interval(a.debris_fraction, a.debris_lo, a.debris_hi))));
+    }
+    q.push_back(text("95 % Wilson intervals in brackets."));
+    out.push_back(doc::Paragraph{q});
+  }
+  return out;
+}
+
+doc::Section system_section(const RunRecord& r) {
+  doc::Section s;
+  s.title = "Flight geometry";
+  s.anchor = heading_anchor(s.title);
+  const SystemAnalysis& sys = r.system;
+  if (!sys.ran) {
+    s.blocks.push_back(doc::Paragraph{{text("The flight-geometry analyses did not run.")}});
+    return s;
+  }
+  s.blocks.push_back(doc::Paragraph{
+      {text("Every variant is used through TNB_CL, navigation base to cluster, composed from "
+            "its own DP matrix; measurement vectors come from the two star trackers. The "
+            "conventions are assumptions (the memo states none):")}});
+  doc::List conv;
+  for (const auto& a : sys.assumptions) conv.items.push_back({text(a)});
+  s.blocks.push_back(std::move(conv));
+
+  s.blocks.push_back(doc::Heading{"λ versus outer roll (Figure 4)"});
+  s.blocks.push_back(doc::Paragraph{
+      {text("Measured from each variant's accept decisions in double; the derivation (oracle) "
+            "for approx_dp is acos((TOL12 − δ²(g − 1)/2)/(1 + δ²(g + 1)/2))/interval with g the "
+            "squared length of the boresight's first two components after the outer roll: cos² "
+            "for −Y, sin² for −Z. At g = 1 it is eq. (5), so the worst case over attitudes is "
+            "the memo's; at g = 0 the test is δ²/4 stricter than λ_ideal.")}});
+  doc::Table t{
+      {"Variant", "Tracker", "λ at 0° (deg/s)", "λ at 90° (deg/s)", "Worst (deg/s)",
+       "at outer roll", "Mean (deg/s)", "Derived worst", "Derived mean", "Max deviation", "Check"},
+      {}};
+  for (const auto& l : sys.lambdas)
+    t.rows.push_back({cell(l.variant), cell(l.tracker), num(l.at0_deg_s, 9), num(l.at90_deg_s, 9),
+                      num(l.worst_deg_s, 9), cell(format_number(l.worst_outer_roll_deg, 4) + "°"),
+                      num(l.mean_deg_s, 9), num(l.derived_worst_deg_s, 9),
+                      num(l.derived_mean_deg_s, 9), num(l.max_rel_dev, 3),
+                      !l.checked        ? cell("reported", Tone::muted)
+                      : l.within_window ? cell("PASS", Tone::pass)
+                                        : cell("FAIL", Tone::fail)});
+  s.blocks.push_back(std::move(t));
+
+  s.blocks.push_back(doc::Heading{"Debris acceptance (Figure 5)"});
+  s.blocks.push_back(doc::Paragraph{{text(fmt::format(
+      "{} trials, seed {}, each run through every variant in every listed arithmetic and "
+      "through the ideal test on the same noisy samples; σ = {} arcsec per sample and field "
+      "axis, debris rates log-uniform on [{}, {}] deg/s in {} bins (assumptions). {} trials lay "
+      "so close to the limit that the ideal test was decided at 40 digits.",
+      sys.trials, sys.seed, format_number(sys.sigma_arcsec, 4),
+      format_number(sys.rate_min_deg_s, 4), format_number(sys.rate_max_deg_s, 4), sys.rate_bins,
+      sys.near_limit))}});
+  doc::Table a{{"Variant", "Arithmetic", "50 % rate (deg/s)", "Ratio to ideal",
+                "Debris accepted [95 % Wilson]", "Accepted, ideal rejects [95 % Wilson]"},
+               {}};
+  for (const auto& c : sys.acceptance)
+    a.rows.push_back(
+        {cell(c.variant), cell(c.arithmetic),
+         c.rate50_deg_s > 0 ? num(c.rate50_deg_s, 5) : cell("no crossing", Tone::muted),
+         num(c.ratio_to_ideal, 5), cell(interval(c.debris_fraction, c.debris_lo, c.debris_hi)),
+         c.variant == "ideal" ? cell("—", Tone::muted)
+                              : cell(interval(c.excess_fraction, c.excess_lo, c.excess_hi))});
+  s.blocks.push_back(std::move(a));
+  return s;
+}
+
+}  // namespace dpcheck::reports

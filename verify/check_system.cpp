@@ -1,0 +1,222 @@
+// Step 6 of a verify run (issue 10): the flight geometry. λ versus outer roll for every
+// variant and both trackers, checked against the derivation (SYSTEM-LAMBDA), and the debris
+// Monte Carlo (SYSTEM-MONTE-CARLO), both recorded in record.system with two figures.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "analysis/lambda_attitude.hpp"
+#include "analysis/monte_carlo.hpp"
+#include "geometry/conventions.hpp"
+#include "oracle/backends.hpp"
+#include "verify/evidence.hpp"
+#include "verify/system.hpp"
+
+namespace dpcheck::verify {
+
+namespace {
+
+double decimal(const std::string& text) {
+  return oracle::Exact::parse_decimal(text)->to<oracle::MpfrRung<0>>().convert_to<double>();
+}
+
+reports::Figure lambda_figure(const std::vector<analysis::LambdaAttitude>& curves,
+                              const std::string& ref_name) {
+  reports::Figure f;
+  f.id = "figure-4";
+  f.title = "LOS rate sensitivity versus outer roll angle, both star trackers";
+  f.x_label = "outer roll angle (deg)";
+  f.y_label = "lambda (deg/s)";
+  for (const auto& c : curves) {
+    reports::Series s{c.variant + " " + c.tracker, false, {}};
+    for (const auto& p : c.points) s.points.emplace_back(p.outer_roll_deg, p.lambda_deg_s);
+    f.series.push_back(std::move(s));
+  }
+  for (const auto& c : curves) {
+    if (c.variant != "approx_dp") continue;
+    reports::Series s{"derived " + c.tracker + " (approx_dp)", true, {}};
+    for (const auto& p : c.points) s.points.emplace_back(p.outer_roll_deg, p.derived_deg_s);
+    f.series.push_back(std::move(s));
+  }
+  f.caption =
+      "lambda measured from each variant's accept decisions through TNB_CL in double "
+      "(bisection on a pair symmetric about the tracker's boresight, moving along the field's "
+      "h axis, NB x), TOL12 of the reference case (" +
+      ref_name +
+      "); pitch 0.4, inner roll 0.003, azimuth -1.1 rad (any values give the same lambda: "
+      "only the outer roll acts before the DP matrix). Dashed: the derivation acos((TOL12 - "
+      "delta^2 (g - 1)/2)/(1 + delta^2 (g + 1)/2))/interval with g = cos^2 (outer roll) for "
+      "-Y and sin^2 for -Z; at g = 1 it is eq. (5).";
+  return f;
+}
+
+reports::Figure acceptance_figure(const analysis::McSummary& s, const SystemConfig& sc) {
+  reports::Figure f;
+  f.id = "figure-5";
+  f.title = "Debris acceptance P(accept | rate) through TNB_CL";
+  f.x_label = "angular rate (deg/s)";
+  f.y_label = "P(accept)";
+  f.log_x = true;
+  for (const auto& c : s.curves) {
+    reports::Series ser{
+        c.variant == "ideal" ? "ideal test (oracle's true angle)" : c.variant + " " + c.arithmetic,
+        c.variant == "ideal",
+        {}};
+    for (const auto& p : c.points) ser.points.emplace_back(p.rate_deg_s, p.p);
+    f.series.push_back(std::move(ser));
+  }
+  f.caption = fmt::format(
+      "{} trials per variant and arithmetic (the same trials for all), {} rate bins of equal "
+      "log width over [{}, {}] deg/s; per trial: a random tracker, outer roll, pitch and "
+      "azimuth uniform, inner roll uniform within +-{} deg, a straight track at the rate over "
+      "the interval in a random direction wholly inside the 10 x 10 deg field, per-sample "
+      "Gaussian noise sigma = {} arcsec per field axis (assumption). The ideal test decides on "
+      "the oracle's true angle between the same noisy end points. 95 % Wilson intervals are "
+      "in results.json.",
+      s.trials, sc.rate_bins, sc.debris_rate_min_deg_s, sc.debris_rate_max_deg_s,
+      sc.inner_roll_max_deg, sc.noise_arcsec);
+  return f;
+}
+
+reports::SystemAcceptance acceptance_of(const analysis::AcceptanceCurve& c) {
+  reports::SystemAcceptance a;
+  a.variant = c.variant;
+  a.arithmetic = c.arithmetic;
+  for (const auto& p : c.points) {
+    a.rate_deg_s.push_back(p.rate_deg_s);
+    a.p.push_back(p.p);
+    a.lo.push_back(p.lo);
+    a.hi.push_back(p.hi);
+  }
+  a.rate50_deg_s = c.rate50_deg_s;
+  a.ratio_to_ideal = c.ratio_to_ideal;
+  a.debris_fraction = c.debris_fraction;
+  a.debris_lo = c.debris_lo;
+  a.debris_hi = c.debris_hi;
+  a.excess_fraction = c.excess_fraction;
+  a.excess_lo = c.excess_lo;
+  a.excess_hi = c.excess_hi;
+  return a;
+}
+
+}  // namespace
+
+analysis::McConfig monte_carlo_config(const Config& config, const variants::Registry& reg) {
+  const oracle::MemoAnswer a =
+      memo_at(config.delta_rad, config.tol_cases.front(), config.interval_s);
+  analysis::McConfig mc;
+  mc.seed = config.seed;
+  mc.trials = config.system.trials;
+  mc.sigma_arcsec = decimal(config.system.noise_arcsec);
+  mc.rate_min_deg_s = decimal(config.system.debris_rate_min_deg_s);
+  mc.rate_max_deg_s = decimal(config.system.debris_rate_max_deg_s);
+  mc.rate_bins = config.system.rate_bins;
+  mc.inner_roll_max_deg = decimal(config.system.inner_roll_max_deg);
+  mc.delta_rad = decimal(config.delta_rad);
+  mc.tol12_decimal = a.tol12.decimal;
+  mc.interval_s = decimal(config.interval_s);
+  for (const auto& e : reg.entries()) mc.variants.push_back(&e);
+  return mc;
+}
+
+std::vector<CheckResult> check_system(const Config& config, const variants::Registry& reg,
+                                      Progress& progress, reports::RunRecord& record) {
+  std::vector<CheckResult> out;
+  const oracle::MemoAnswer a =
+      memo_at(config.delta_rad, config.tol_cases.front(), config.interval_s);
+  reports::SystemAnalysis& sys = record.system;
+  sys.ran = true;
+  sys.assumptions = {std::string(geometry::kConventions),
+                     std::string(geometry::kTrackerAssumption)};
+
+  progress.begin("flight geometry: lambda versus outer roll", 1);
+  analysis::AttitudeConfig ac;
+  ac.delta_rad = decimal(config.delta_rad);
+  ac.tol12_decimal = a.tol12.decimal;
+  ac.interval_s = decimal(config.interval_s);
+  ac.outer_roll_steps = config.system.outer_roll_steps;
+  std::vector<const variants::Entry*> vs;
+  for (const auto& e : reg.entries()) vs.push_back(&e);
+  const auto curves = analysis::lambda_vs_outer_roll(ac, vs);
+  CheckResult lam{"SYSTEM-LAMBDA",
+                  "harness",
+                  true,
+                  "lambda versus outer roll from approx_dp's and exact_dp's decisions through "
+                  "TNB_CL agrees with the derivation at every grid point, and approx_dp's worst "
+                  "case over attitudes is eq. (5)",
+                  "",
+                  "",
+                  "",
+                  ""};
+  double worst_dev = 0;
+  for (const auto& c : curves) {
+    sys.lambdas.push_back({c.variant, c.tracker, c.at0_deg_s, c.at90_deg_s, c.worst_deg_s,
+                           c.worst_outer_roll_deg, c.mean_deg_s, c.derived_worst_deg_s,
+                           c.derived_mean_deg_s, c.max_rel_dev, c.checked, c.within_window});
+    const std::string key = "system.lambda." + c.variant + "." + c.tracker;
+    record.metrics[key + ".outer_roll_0_deg_s"] = c.at0_deg_s;
+    record.metrics[key + ".outer_roll_90_deg_s"] = c.at90_deg_s;
+    record.metrics[key + ".worst_deg_s"] = c.worst_deg_s;
+    record.metrics[key + ".mean_deg_s"] = c.mean_deg_s;
+    if (!c.checked) continue;
+    worst_dev = std::max(worst_dev, c.max_rel_dev);
+    if (!c.within_window) {
+      lam.passed = false;
+      lam.detail += fmt::format("{} {}: {:.3g} relative off the derivation; ", c.variant, c.tracker,
+                                c.max_rel_dev);
+    }
+    if (c.variant == "approx_dp") {
+      // The worst case over attitudes against eq. (5), certified by the oracle.
+      const double eq5 = a.lambda_approx_deg_s.value;
+      const double dev = std::abs(c.derived_worst_deg_s / eq5 - 1);
+      if (dev > 1e-12) {
+        lam.passed = false;
+        lam.detail += fmt::format("{}: derived worst {:.12g} deg/s is not eq. (5) {:.12g}; ",
+                                  c.tracker, c.derived_worst_deg_s, eq5);
+      }
+    }
+  }
+  lam.measured = fmt::format("largest deviation from the derivation {:.3g} relative", worst_dev);
+  lam.tolerance =
+      "per point: (chain_dot (1 + delta^2) + 2.3e-16)/theta^2 relative (the cosine's rounding "
+      "through the chain moves the limiting angle theta by e/theta^2 relative); the derived worst "
+      "case against eq. (5): 1e-12 relative (two double roundings of the same formula)";
+  out.push_back(lam);
+  record.figures.push_back(lambda_figure(curves, config.tol_cases.front().name));
+  progress.end();
+
+  progress.begin("flight geometry: debris Monte Carlo", 1);
+  const analysis::McConfig mc = monte_carlo_config(config, reg);
+  // The lead's sharding and thread pool split exactly this call: any partition of [0, N)
+  // summed with McCounts::operator+= gives these counts.
+  const analysis::McCounts counts = analysis::run_trials(mc, 0, mc.trials);
+  const analysis::McSummary s = analysis::summarise(mc, counts);
+  sys.trials = static_cast<std::uint64_t>(s.trials);
+  sys.near_limit = static_cast<std::uint64_t>(s.near_limit);
+  sys.seed = mc.seed;
+  sys.sigma_arcsec = mc.sigma_arcsec;
+  sys.rate_min_deg_s = mc.rate_min_deg_s;
+  sys.rate_max_deg_s = mc.rate_max_deg_s;
+  sys.rate_bins = mc.rate_bins;
+  for (const auto& c : s.curves) {
+    sys.acceptance.push_back(acceptance_of(c));
+    const std::string key = "system.debris." + c.variant + "." + c.arithmetic;
+    record.metrics[key + ".rate50_deg_s"] = c.rate50_deg_s;
+    record.metrics[key + ".debris_fraction"] = c.debris_fraction;
+  }
+  record.figures.push_back(acceptance_figure(s, config.system));
+  CheckResult ran{"SYSTEM-MONTE-CARLO",
+                  "harness",
+                  s.trials == mc.trials,
+                  fmt::format("{} trials run through every variant in double and hfp32", mc.trials),
+                  fmt::format("{} trials; ideal test's 50 % rate {:.5g} deg/s", s.trials,
+                              s.curves.front().rate50_deg_s),
+                  "",
+                  "",
+                  ""};
+  out.push_back(ran);
+  progress.end();
+  return out;
+}
+
+}  // namespace dpcheck::verify

@@ -1,0 +1,23 @@
+#pragma once
+// Step 6 of a verify run: the flight-geometry analyses (issue 10, analysis/).
+#include <vector>
+
+#include "analysis/monte_carlo.hpp"
+#include "reports/run_record.hpp"
+#include "variants/registry.hpp"
+#include "verify/config.hpp"
+#include "verify/progress.hpp"
+#include "verify/requirements.hpp"
+
+namespace dpcheck::verify {
+
+/// The Monte Carlo configuration a verify run uses: run_trials(this, begin, end) over any
+/// partition of [0, trials) sums to the run's counts (the shard and thread boundary).
+analysis::McConfig monte_carlo_config(const Config& config, const variants::Registry& reg);
+
+/// λ versus outer roll (SYSTEM-LAMBDA) and the debris Monte Carlo (SYSTEM-MONTE-CARLO);
+/// fills record.system, two figures (figure-4, figure-5) and the system.* metrics.
+std::vector<CheckResult> check_system(const Config& config, const variants::Registry& reg,
+                                      Progress& progress, reports::RunRecord& record);
+
+}  // namespace dpcheck::verify
