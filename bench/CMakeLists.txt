@@ -1,7 +1,7 @@
 # Google Benchmark target: figures next to their references, not part of the tests.
 add_executable(dpcheck_bench main.cpp ratio_reporter.cpp los_inputs.cpp los_bench.cpp
-                             angle_bench.cpp mpfr_c.cpp certify_bench.cpp hfp_bench.cpp)
-target_link_libraries(dpcheck_bench PRIVATE dpcheck::variants dpcheck::oracle MPFR::MPFR
+                             angle_bench.cpp mpfr_c.cpp certify_bench.cpp hfp_bench.cpp mc_bench.cpp)
+target_link_libraries(dpcheck_bench PRIVATE dpcheck::variants dpcheck::oracle dpcheck::analysis MPFR::MPFR
                                             benchmark::benchmark)
 # Logged in the benchmark context so a figure always says how it was built.
 target_compile_definitions(dpcheck_bench PRIVATE DPCHECK_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -19,6 +19,7 @@
 #include "bench/certify_bench.hpp"
 #include "bench/hfp_bench.hpp"
 #include "bench/los_bench.hpp"
+#include "bench/mc_bench.hpp"
 #include "bench/ratio_reporter.hpp"
 
 #ifndef DPCHECK_BENCH_BUILD_TYPE
@@ -74,7 +75,8 @@ int main(int user_argc, char** user_argv) {
   std::vector<dpcheck::bench::Comparison> comparisons;
   for (auto* family :
        {&dpcheck::bench::register_los_benchmarks, &dpcheck::bench::register_angle_benchmarks,
-        &dpcheck::bench::register_certify_benchmarks, &dpcheck::bench::register_hfp_benchmarks}) {
+        &dpcheck::bench::register_certify_benchmarks, &dpcheck::bench::register_hfp_benchmarks,
+        &dpcheck::bench::register_mc_benchmarks}) {
     const auto c = family(kSeed);
     comparisons.insert(comparisons.end(), c.begin(), c.end());
   }

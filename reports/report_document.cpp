@@ -464,10 +464,19 @@ doc::Document build_document(const RunRecord& r) {
                 code(r.candidate),
                 text(" · " + r.provenance.date_utc + " · "),
                 strong(r.passed ? "PASS" : "FAIL", r.passed ? Tone::pass : Tone::fail)};
-  d.sections = {summary(r),        memo_reproduction(r),  traceability(r),
-                figures(r),        variant_comparison(r), flight_arithmetic(r),
-                system_section(r), property_results(r),   mutants(r),
-                baseline(r),       provenance(r),         assumptions(r)};
+  d.sections = {summary(r),
+                memo_reproduction(r),
+                traceability(r),
+                figures(r),
+                variant_comparison(r),
+                flight_arithmetic(r),
+                property_results(r),
+                mutants(r),
+                baseline(r),
+                provenance(r),
+                assumptions(r)};
+  // Issue 10's flight geometry, after the flight arithmetic, when the analyses ran.
+  if (r.system.ran) d.sections.insert(d.sections.begin() + 6, system_section(r));
   return d;
 }
 

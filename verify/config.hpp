@@ -27,7 +27,7 @@ struct SystemConfig {
   std::string noise_arcsec = "20";             ///< per-sample noise σ per field axis, >= 0
   std::string debris_rate_min_deg_s = "0.01";  ///< log-uniform debris rates, > 0
   std::string debris_rate_max_deg_s = "1";
-  int rate_bins = 40;                    ///< acceptance-curve bins of equal log width
+  int rate_bins = 80;                    ///< acceptance-curve bins of equal log width
   std::string inner_roll_max_deg = "1";  ///< inner roll uniform in ±this (held near null)
   int outer_roll_steps = 72;             ///< λ-versus-outer-roll grid: 360°/steps
 };

@@ -83,7 +83,7 @@ TEST(Config, ErrorsNameFileLineKeyAndWhatIsAccepted) {
   EXPECT_EQ(error_of("{\n \"cases\": 10,\n \"colour\": 1}"),
             "cfg.json:3: colour: unknown key; accepted keys: case_name, change_request, candidate, "
             "interval_s, delta_rad, delta_max_rad, delta_points, tol12_cases, cases, seed, "
-            "simulation_pairs, baseline_rel_tolerance");
+            "simulation_pairs, baseline_rel_tolerance, system");
   EXPECT_EQ(error_of("{\"cases\": \"many\"}"),
             "cfg.json:1: cases: expected an integer from 1 to 10000000, got string");
   EXPECT_EQ(error_of("{\"delta_rad\": 0.0100000000000000000000001}"),

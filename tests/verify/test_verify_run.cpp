@@ -76,7 +76,8 @@ TEST_F(VerifyRun, RecommendedFixPassesEveryGate) {
   EXPECT_NE(first_->out.find("PASS   self-check"), std::string::npos) << first_->out;
   EXPECT_NE(first_->out.find("PASS   candidate: exact_dp"), std::string::npos) << first_->out;
   for (const char* f : {"report.md", "report.html", "results.json", "junit.xml",
-                        "figures/figure-1.svg", "figures/figure-2.svg", "figures/figure-3.svg"})
+                        "figures/figure-1.svg", "figures/figure-2.svg", "figures/figure-3.svg",
+                        "figures/figure-4.svg", "figures/figure-5.svg"})
     EXPECT_TRUE(fs::exists(*dir_ / "out" / f)) << f;
   const auto record = dpcheck::reports::from_results_json(*results_);
   EXPECT_TRUE(record.passed);
@@ -135,4 +136,60 @@ TEST_F(VerifyRun, BadInputExitsTwoAndWritesNothing) {
   }
   const VerifyOutput r = verify({"--config", cfg.string(), "--out", out.string()});
   EXPECT_NE(r.err.find("bad.json:3: colour: unknown key"), std::string::npos) << r.err;
+}
+
+// Issue 10's bad input for the flight-geometry analyses: NaN or infinite values, σ < 0, a
+// rate <= 0 or an empty rate range, a grid without 90°, and a malformed --mc-trials.
+TEST_F(VerifyRun, SystemBadInputExitsTwoAndWritesNothing) {
+  const fs::path out = *dir_ / "never-system";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {R"({"system": {"noise_arcsec": "-1"}})", "system.noise_arcsec"},
+      {R"({"system": {"noise_arcsec": "nan"}})", "system.noise_arcsec"},
+      {R"({"system": {"noise_arcsec": "inf"}})", "system.noise_arcsec"},
+      {R"({"system": {"debris_rate_min_deg_s": 0}})", "system.debris_rate_min_deg_s"},
+      {R"({"system": {"debris_rate_max_deg_s": "-0.5"}})", "system.debris_rate_max_deg_s"},
+      {R"({"system": {"debris_rate_min_deg_s": 1, "debris_rate_max_deg_s": 0.5}})",
+       "must be below"},
+      {R"({"system": {"inner_roll_max_deg": "Infinity"}})", "system.inner_roll_max_deg"},
+      {R"({"system": {"outer_roll_steps": 90}})", "multiple of 4"},
+      {R"({"system": {"trials": 0}})", "system.trials"},
+      {R"({"system": {"colour": 1}})", "unknown key"},
+  };
+  int i = 0;
+  for (const auto& [text, mentions] : cases) {
+    const fs::path cfg = *dir_ / ("system-" + std::to_string(i++) + ".json");
+    std::ofstream(cfg) << text << "\n";
+    const VerifyOutput r = verify({"--config", cfg.string(), "--out", out.string()});
+    EXPECT_EQ(r.status, 2) << text << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(mentions), std::string::npos) << text << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << text;
+  }
+  for (const char* bad : {"0", "-5", "1e6", "abc"}) {
+    const VerifyOutput r = verify({"--mc-trials", bad, "--out", out.string()});
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find("--mc-trials"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << bad;
+  }
+}
+
+// The flight-geometry results reach the record and the report: λ per tracker, the
+// acceptance curves (the ideal first) and the two figures.
+TEST_F(VerifyRun, FlightGeometryIsInTheRecordAndTheReport) {
+  const auto record = dpcheck::reports::from_results_json(*results_);
+  ASSERT_TRUE(record.system.ran);
+  EXPECT_EQ(record.system.lambdas.size(), 8u);  // 4 variants x 2 trackers
+  ASSERT_FALSE(record.system.acceptance.empty());
+  EXPECT_EQ(record.system.acceptance.front().variant, "ideal");
+  EXPECT_EQ(record.system.acceptance.size(), 1u + 4u * 2u);  // ideal + variants x {double, hfp32}
+  EXPECT_EQ(record.system.trials, 40000u);
+  EXPECT_NE(report_->find("## Flight geometry"), std::string::npos);
+  EXPECT_NE(report_->find("figures/figure-4.svg"), std::string::npos);
+  EXPECT_NE(report_->find("figures/figure-5.svg"), std::string::npos);
+  for (const auto& l : record.system.lambdas) {
+    if (l.checked) {
+      EXPECT_TRUE(l.within_window) << l.variant << " " << l.tracker;
+    }
+  }
 }
