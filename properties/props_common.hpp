@@ -7,7 +7,7 @@
 // cross_product. A role outside these is a user-added variant whose formulas dpcheck does
 // not know: it gets the generic properties only (P-NORM-UNIT on its alignment vectors,
 // P-COS-LE-1 if its LOS test is a cosine, P-DIR-SPHERE, P-DECIDE-ORACLE, P-DECIDE-RULE,
-// P-DEGRADATION),
+// P-DEGRADATION, and in the flight geometry P-GEO-DECIDE-ORACLE),
 // judged against the memo's goal for a fixed variant with the widest allowance any of the
 // memo's fixes of its LOS kind needs.
 #include <string>

@@ -188,6 +188,16 @@ void fields(is<SystemAcceptance> auto& a, auto&& f) {
   f("excess_lo", a.excess_lo);
   f("excess_hi", a.excess_hi);
 }
+void fields(is<SystemCounts> auto& c, auto&& f) {
+  f("bins", c.bins);
+  f("variants", c.variants);
+  f("arithmetics", c.arithmetics);
+  f("trials", c.trials);
+  f("ideal", c.ideal);
+  f("accepted", c.accepted);
+  f("excess", c.excess);
+  f("near_limit", c.near_limit);
+}
 void fields(is<SystemAnalysis> auto& a, auto&& f) {
   f("ran", a.ran);
   f("assumptions", a.assumptions);
@@ -200,6 +210,7 @@ void fields(is<SystemAnalysis> auto& a, auto&& f) {
   f("rate_max_deg_s", a.rate_max_deg_s);
   f("rate_bins", a.rate_bins);
   f("acceptance", a.acceptance);
+  f("counts", a.counts);
 }
 void fields(is<RunRecord> auto& r, auto&& f) {
   f("schema", r.schema);

@@ -205,6 +205,14 @@ struct SystemAcceptance {
   double excess_fraction = 0, excess_lo = 0, excess_hi = 0;  ///< accepted, ideal rejected
 };
 
+/// The Monte Carlo's raw counts (analysis::McCounts as stored): what shards carry, so a
+/// merge sums them and summarises once. Index of accepted/excess: (arith · variants +
+/// variant) · bins + bin.
+struct SystemCounts {
+  int bins = 0, variants = 0, arithmetics = 0;
+  std::vector<std::uint64_t> trials, ideal, accepted, excess, near_limit;
+};
+
 /// The flight-geometry analyses: the chain, the trackers, λ per attitude, the debris Monte
 /// Carlo. `assumptions` states every convention and distribution the numbers rest on.
 struct SystemAnalysis {
@@ -217,6 +225,7 @@ struct SystemAnalysis {
   double sigma_arcsec = 0, rate_min_deg_s = 0, rate_max_deg_s = 0;
   int rate_bins = 0;
   std::vector<SystemAcceptance> acceptance;  ///< the ideal first
+  SystemCounts counts;                       ///< the counts acceptance was summarised from
 };
 
 struct RunRecord {

@@ -119,6 +119,62 @@ analysis::McConfig monte_carlo_config(const Config& config, const variants::Regi
   return mc;
 }
 
+analysis::McCounts system_counts_of(const reports::RunRecord& record) {
+  const reports::SystemCounts& c = record.system.counts;
+  analysis::McCounts n;
+  n.bins = c.bins;
+  n.variants = c.variants;
+  n.arithmetics = c.arithmetics;
+  auto in = [](const std::vector<std::uint64_t>& v) {
+    return std::vector<std::int64_t>(v.begin(), v.end());
+  };
+  n.trials = in(c.trials);
+  n.ideal = in(c.ideal);
+  n.accepted = in(c.accepted);
+  n.excess = in(c.excess);
+  n.near_limit = in(c.near_limit);
+  return n;
+}
+
+CheckResult record_monte_carlo(const Config& config, const variants::Registry& reg,
+                               const analysis::McCounts& counts, reports::RunRecord& record) {
+  const analysis::McConfig mc = monte_carlo_config(config, reg);
+  const analysis::McSummary s = analysis::summarise(mc, counts);
+  reports::SystemAnalysis& sys = record.system;
+  sys.trials = static_cast<std::uint64_t>(s.trials);
+  sys.near_limit = static_cast<std::uint64_t>(s.near_limit);
+  sys.seed = mc.seed;
+  sys.sigma_arcsec = mc.sigma_arcsec;
+  sys.rate_min_deg_s = mc.rate_min_deg_s;
+  sys.rate_max_deg_s = mc.rate_max_deg_s;
+  sys.rate_bins = mc.rate_bins;
+  sys.acceptance.clear();
+  for (const auto& c : s.curves) {
+    sys.acceptance.push_back(acceptance_of(c));
+    const std::string key = "system.debris." + c.variant + "." + c.arithmetic;
+    record.metrics[key + ".rate50_deg_s"] = c.rate50_deg_s;
+    record.metrics[key + ".debris_fraction"] = c.debris_fraction;
+  }
+  auto out = [](const std::vector<std::int64_t>& v) {
+    return std::vector<std::uint64_t>(v.begin(), v.end());
+  };
+  sys.counts = {counts.bins,        counts.variants,       counts.arithmetics,
+                out(counts.trials), out(counts.ideal),     out(counts.accepted),
+                out(counts.excess), out(counts.near_limit)};
+  std::erase_if(record.figures, [](const reports::Figure& f) { return f.id == "figure-5"; });
+  record.figures.push_back(acceptance_figure(s, config.system));
+  return CheckResult{
+      "SYSTEM-MONTE-CARLO",
+      "harness",
+      s.trials == mc.trials,
+      fmt::format("{} trials run through every variant in double and hfp32", mc.trials),
+      fmt::format("{} trials; ideal test's 50 % rate {:.5g} deg/s", s.trials,
+                  s.curves.front().rate50_deg_s),
+      "",
+      "",
+      ""};
+}
+
 std::vector<CheckResult> check_system(const Config& config, const variants::Registry& reg,
                                       Progress& progress, reports::RunRecord& record) {
   std::vector<CheckResult> out;
@@ -187,34 +243,9 @@ std::vector<CheckResult> check_system(const Config& config, const variants::Regi
 
   progress.begin("flight geometry: debris Monte Carlo", 1);
   const analysis::McConfig mc = monte_carlo_config(config, reg);
-  // The lead's sharding and thread pool split exactly this call: any partition of [0, N)
-  // summed with McCounts::operator+= gives these counts.
-  const analysis::McCounts counts = analysis::run_trials(mc, 0, mc.trials);
-  const analysis::McSummary s = analysis::summarise(mc, counts);
-  sys.trials = static_cast<std::uint64_t>(s.trials);
-  sys.near_limit = static_cast<std::uint64_t>(s.near_limit);
-  sys.seed = mc.seed;
-  sys.sigma_arcsec = mc.sigma_arcsec;
-  sys.rate_min_deg_s = mc.rate_min_deg_s;
-  sys.rate_max_deg_s = mc.rate_max_deg_s;
-  sys.rate_bins = mc.rate_bins;
-  for (const auto& c : s.curves) {
-    sys.acceptance.push_back(acceptance_of(c));
-    const std::string key = "system.debris." + c.variant + "." + c.arithmetic;
-    record.metrics[key + ".rate50_deg_s"] = c.rate50_deg_s;
-    record.metrics[key + ".debris_fraction"] = c.debris_fraction;
-  }
-  record.figures.push_back(acceptance_figure(s, config.system));
-  CheckResult ran{"SYSTEM-MONTE-CARLO",
-                  "harness",
-                  s.trials == mc.trials,
-                  fmt::format("{} trials run through every variant in double and hfp32", mc.trials),
-                  fmt::format("{} trials; ideal test's 50 % rate {:.5g} deg/s", s.trials,
-                              s.curves.front().rate50_deg_s),
-                  "",
-                  "",
-                  ""};
-  out.push_back(ran);
+  // The shard and thread boundary: any partition of [0, N) run separately and summed with
+  // McCounts::operator+= gives these counts, and record_monte_carlo summarises them.
+  out.push_back(record_monte_carlo(config, reg, analysis::run_trials(mc, 0, mc.trials), record));
   progress.end();
   return out;
 }

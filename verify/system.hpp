@@ -15,6 +15,14 @@ namespace dpcheck::verify {
 /// partition of [0, trials) sums to the run's counts (the shard and thread boundary).
 analysis::McConfig monte_carlo_config(const Config& config, const variants::Registry& reg);
 
+/// Summarises Monte Carlo counts (run_trials over [0, trials), or the sum of shards' counts)
+/// into record.system (acceptance curves, counts), figure-5 and the system.debris.* metrics,
+/// and returns SYSTEM-MONTE-CARLO. A merge of shard records calls this with the summed
+/// counts (system_counts_of reads them back from a record).
+CheckResult record_monte_carlo(const Config& config, const variants::Registry& reg,
+                               const analysis::McCounts& counts, reports::RunRecord& record);
+analysis::McCounts system_counts_of(const reports::RunRecord& record);
+
 /// λ versus outer roll (SYSTEM-LAMBDA) and the debris Monte Carlo (SYSTEM-MONTE-CARLO);
 /// fills record.system, two figures (figure-4, figure-5) and the system.* metrics.
 std::vector<CheckResult> check_system(const Config& config, const variants::Registry& reg,
