@@ -143,7 +143,7 @@ Hi cross_rel(const Hi&) {
 //   product of the computed factors errs by ≤ √3(e_X + e_Y)(1 + |δ|) per entry (a column
 //   of length ≤ 1 + |δ| has 1-norm ≤ √3(1 + |δ|)), and its rounding adds γ3·(|X||Y|)_ij ≤
 //   3u(1 + |δ|) (Cauchy-Schwarz on unit rows and columns).
-// Ry·Rx·Rz... in the chain's order: Rx·Ry: √3·2lib + 3u; Rz·(Rx·Ry): √3(lib + 2√3 lib +
+// In the order chain.hpp forms them: Rx·Ry: √3·2lib + 3u; Rz·(Rx·Ry): √3(lib + 2√3 lib +
 // 3u) + 3u ≈ 7.8 lib + 8.2u; dp·Rx: √3·2lib + 3u ≈ 3.5 lib + 3u; the last product:
 // √3(11.3 lib + 11.2u) + 3u ≤ 20 lib + 23u, all × (1 + |δ|)².
 template <class T>
