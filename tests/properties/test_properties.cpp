@@ -160,8 +160,8 @@ TEST(Applicability, AnUnknownRoleGetsTheGenericProperties) {
   std::vector<std::string> applied;
   for (const dp::PropertyDef& p : dp::catalogue())
     if (p.applies(e)) applied.push_back(p.id);
-  const std::vector<std::string> generic{"P-NORM-UNIT",     "P-COS-LE-1",    "P-DIR-SPHERE",
-                                         "P-DECIDE-ORACLE", "P-DECIDE-RULE", "P-DEGRADATION",
+  const std::vector<std::string> generic{"P-NORM-UNIT",        "P-COS-LE-1",    "P-DIR-SPHERE",
+                                         "P-DECIDE-ORACLE",    "P-DECIDE-RULE", "P-DEGRADATION",
                                          "P-GEO-DECIDE-ORACLE"};
   EXPECT_EQ(applied, generic);
 }
