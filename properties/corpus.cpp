@@ -54,7 +54,8 @@ std::optional<CorpusLine> parse_corpus_line(std::string_view line, std::string* 
   const auto input = parse_fields(trim(line));
   if (!input)
     return fail("malformed fields '" + std::string(trim(line)) +
-                "'; expected delta=<x> tol12=<x> u=<x>,<x>,<x> v=<x>,<x>,<x> (hex floats)");
+                "'; expected delta=<x> tol12=<x> u=<x>,<x>,<x> v=<x>,<x>,<x> "
+                "[gimbals=<x>,<x>,<x>,<x>] (finite hex floats)");
   c.input = *input;
   return c;
 }
