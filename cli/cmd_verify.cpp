@@ -32,6 +32,7 @@ struct VerifyFlags {
   std::string summary_to;
   CLI::Option* summary_opt = nullptr;
   bool pdf = false;
+  std::string mc_trials;
   bool quiet = false;
 };
 
@@ -49,6 +50,14 @@ int parse_cases(const std::string& s) {
     throw UsageError("--cases: '" + s +
                      "' is not accepted; accepted: an integer from 1 to 10000000");
   return static_cast<int>(std::stoll(s));
+}
+
+long long parse_mc_trials(const std::string& s) {
+  if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos ||
+      std::stoll(s) < 1 || std::stoll(s) > 100000000)
+    throw UsageError("--mc-trials: '" + s +
+                     "' is not accepted; accepted: an integer from 1 to 100000000");
+  return std::stoll(s);
 }
 
 int parse_jobs(const std::string& s) {
@@ -71,6 +80,7 @@ std::string command_line(const VerifyFlags& f) {
   add("--baseline", f.baseline);
   add("--seed", f.seed);
   add("--cases", f.cases);
+  add("--mc-trials", f.mc_trials);
   return c;
 }
 
@@ -108,6 +118,9 @@ Command make_verify_command() {
         sub.add_flag("--pdf", f->pdf,
                      "also print report.html to DIR/report.pdf with headless Chromium (must be "
                      "installed)");
+        sub.add_option("--mc-trials", f->mc_trials,
+                       "debris Monte Carlo trials (default from the configuration's "
+                       "system.trials, 40000; 1000000 for an evidence run)");
         sub.add_flag("-q,--quiet", f->quiet, "no progress on stderr");
         return [f](Io& io) {
           const RunOutput output =
@@ -119,6 +132,7 @@ Command make_verify_command() {
           if (!f->candidate.empty()) o.candidate = f->candidate;
           if (!f->seed.empty()) o.seed = parse_seed(f->seed);
           if (!f->cases.empty()) o.cases = parse_cases(f->cases);
+          if (!f->mc_trials.empty()) o.mc_trials = parse_mc_trials(f->mc_trials);
           o.command_line = command_line(*f);
           verify::Config config;
           try {

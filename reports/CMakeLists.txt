@@ -8,6 +8,7 @@ add_library(dpcheck_reports
   report_document.cpp
   summary_document.cpp
   case_text.cpp
+  system_section.cpp
   markdown_writer.cpp
   html_writer.cpp
   junit_writer.cpp

@@ -12,6 +12,7 @@
 #include "reports/number_format.hpp"
 #include "reports/summary_document.hpp"
 #include "reports/svg_writer.hpp"
+#include "reports/system_section.hpp"
 
 namespace dpcheck::reports {
 namespace {
@@ -610,6 +611,8 @@ doc::Document build_document(const RunRecord& r) {
                 provenance(r),
                 assumptions(r),
                 property_appendix(r)};
+  // Issue 10's flight geometry, after the flight arithmetic, when the analyses ran.
+  if (r.system.ran) d.sections.insert(d.sections.begin() + 6, system_section(r));
   return d;
 }
 

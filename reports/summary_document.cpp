@@ -9,6 +9,7 @@
 #include "reports/doc_helpers.hpp"
 #include "reports/markdown_writer.hpp"
 #include "reports/report_document.hpp"
+#include "reports/system_section.hpp"
 
 namespace dpcheck::reports {
 namespace {
@@ -266,6 +267,7 @@ doc::Section build_summary_section(const RunRecord& r, const std::string& report
   findings(s, r, c);
   memo_figures(s, r, c, report);
   headline(s, r, c, report);
+  for (auto& b : system_summary(r)) s.blocks.push_back(std::move(b));  // the flight geometry
   provenance(s, r, c, report);
   where_to_look(s, report);
   return s;

@@ -6,6 +6,7 @@
 // first tests pin that this is the gate of a full run: equal rows for the same
 // configuration, and the CLI path for one candidate of each list.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
@@ -74,7 +75,8 @@ std::string slurp(const std::string& path) {
 constexpr int kCliCases = 40;
 
 CliRun verify_cli(const std::string& candidate) {
-  const std::string dir = testing::TempDir() + "dpcheck-gate-" + candidate;
+  const std::string dir =
+      testing::TempDir() + "dpcheck-gate-" + std::to_string(::getpid()) + "-" + candidate;
   std::vector<std::string> args{"verify",      "-q",      "--cases", std::to_string(kCliCases),
                                 "--candidate", candidate, "--out",   dir};
   std::istringstream in;
