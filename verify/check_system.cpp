@@ -10,6 +10,7 @@
 #include "geometry/conventions.hpp"
 #include "oracle/backends.hpp"
 #include "verify/evidence.hpp"
+#include "verify/run_units.hpp"
 #include "verify/system.hpp"
 
 namespace dpcheck::verify {
@@ -176,7 +177,8 @@ CheckResult record_monte_carlo(const Config& config, const variants::Registry& r
 }
 
 std::vector<CheckResult> check_system(const Config& config, const variants::Registry& reg,
-                                      Progress& progress, reports::RunRecord& record) {
+                                      Progress& progress, reports::RunRecord& record,
+                                      const UnitResults* units) {
   std::vector<CheckResult> out;
   const oracle::MemoAnswer a =
       memo_at(config.delta_rad, config.tol_cases.front(), config.interval_s);
@@ -245,7 +247,10 @@ std::vector<CheckResult> check_system(const Config& config, const variants::Regi
   const analysis::McConfig mc = monte_carlo_config(config, reg);
   // The shard and thread boundary: any partition of [0, N) run separately and summed with
   // McCounts::operator+= gives these counts, and record_monte_carlo summarises them.
-  out.push_back(record_monte_carlo(config, reg, analysis::run_trials(mc, 0, mc.trials), record));
+  out.push_back(record_monte_carlo(config, reg,
+                                   units != nullptr ? monte_carlo_counts(config, *units)
+                                                    : analysis::run_trials(mc, 0, mc.trials),
+                                   record));
   progress.end();
   return out;
 }

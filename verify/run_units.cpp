@@ -1,5 +1,6 @@
 #include "verify/run_units.hpp"
 
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "distribute/process_pool.hpp"
@@ -9,6 +10,7 @@
 #include "properties/outcome_codec.hpp"
 #include "properties/property.hpp"
 #include "verify/evidence.hpp"
+#include "verify/system.hpp"
 
 namespace dpcheck::verify {
 
@@ -21,6 +23,62 @@ std::string mutant_unit_key(std::string_view candidate) {
   return "mutant/" + std::string(candidate);
 }
 
+std::vector<std::pair<std::int64_t, std::int64_t>> monte_carlo_blocks(std::int64_t trials) {
+  std::vector<std::pair<std::int64_t, std::int64_t>> out;
+  for (std::int64_t b = 0; b < trials; b += kMonteCarloBlock)
+    out.emplace_back(b, std::min(trials, b + kMonteCarloBlock));
+  return out;
+}
+
+std::string monte_carlo_unit_key(std::int64_t begin, std::int64_t end) {
+  return "montecarlo/" + std::to_string(begin) + "-" + std::to_string(end);
+}
+
+std::string encode(const analysis::McCounts& c) {
+  nlohmann::json j;
+  j["bins"] = c.bins;
+  j["variants"] = c.variants;
+  j["arithmetics"] = c.arithmetics;
+  j["trials"] = c.trials;
+  j["ideal"] = c.ideal;
+  j["accepted"] = c.accepted;
+  j["excess"] = c.excess;
+  j["near_limit"] = c.near_limit;
+  return j.dump();
+}
+
+analysis::McCounts decode_counts(const std::string& text) {
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    analysis::McCounts c;
+    c.bins = j.at("bins").get<int>();
+    c.variants = j.at("variants").get<int>();
+    c.arithmetics = j.at("arithmetics").get<int>();
+    c.trials = j.at("trials").get<std::vector<std::int64_t>>();
+    c.ideal = j.at("ideal").get<std::vector<std::int64_t>>();
+    c.accepted = j.at("accepted").get<std::vector<std::int64_t>>();
+    c.excess = j.at("excess").get<std::vector<std::int64_t>>();
+    c.near_limit = j.at("near_limit").get<std::vector<std::int64_t>>();
+    return c;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("encoded Monte Carlo counts: ") + e.what());
+  }
+}
+
+analysis::McCounts monte_carlo_counts(const Config& config, const UnitResults& units) {
+  analysis::McCounts sum;
+  bool first = true;
+  for (const auto& [b, e] : monte_carlo_blocks(config.system.trials)) {
+    const analysis::McCounts c = decode_counts(unit_result(units, monte_carlo_unit_key(b, e)));
+    if (first)
+      sum = c;
+    else
+      sum += c;
+    first = false;
+  }
+  return sum;
+}
+
 UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
                     const variants::Registry& reg) {
   // Copies of what each unit needs, so the plan outlives nothing it points into but the
@@ -31,6 +89,9 @@ UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
     properties::Scalar scalar;
   };
   struct Units {
+    variants::Registry reg;  // the Monte Carlo's variants point into it
+    analysis::McConfig mc;
+    std::vector<std::pair<std::int64_t, std::int64_t>> blocks;
     std::vector<variants::Entry> candidates;  // mutant self-check
     std::vector<PropertyUnit> runs;
     std::vector<Requirement> reqs;
@@ -50,6 +111,10 @@ UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
   for (const auto& e : mutants::registry().entries()) u->candidates.push_back(e);
   for (const auto& e : mutants::benign_registry().entries()) u->candidates.push_back(e);
   for (const auto& e : u->candidates) plan.keys.push_back(mutant_unit_key(e.name));
+  u->reg = reg;
+  u->mc = monte_carlo_config(config, u->reg);
+  u->blocks = monte_carlo_blocks(config.system.trials);
+  for (const auto& [b, e] : u->blocks) plan.keys.push_back(monte_carlo_unit_key(b, e));
   for (const auto& def : properties::catalogue())
     for (const auto& e : reg.entries())
       if (def.applies(e))
@@ -65,7 +130,10 @@ UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
       return mutants::serialize(
           mutants::judge_variant(u->candidates[i], u->mutant_settings, domain_of));
     }
-    const PropertyUnit& r = u->runs.at(i - u->candidates.size());
+    i -= u->candidates.size();
+    if (i < u->blocks.size())
+      return encode(analysis::run_trials(u->mc, u->blocks[i].first, u->blocks[i].second));
+    const PropertyUnit& r = u->runs.at(i - u->blocks.size());
     return properties::encode(properties::run_property(*r.def, r.entry, r.scalar, u->settings,
                                                        domain_of_check(u->reqs, r.def->id)));
   };
@@ -77,9 +145,9 @@ UnitResults compute_units(const UnitPlan& plan, int jobs, const distribute::Shar
   std::vector<std::size_t> mine;
   for (std::size_t i = 0; i < plan.keys.size(); ++i)
     if (shard == nullptr || shard->owns(i)) mine.push_back(i);
-  progress.begin(jobs > 1
-                     ? "properties and mutant self-check (" + std::to_string(jobs) + " processes)"
-                     : std::string("properties and mutant self-check"),
+  progress.begin(jobs > 1 ? "properties, mutant self-check, Monte Carlo (" + std::to_string(jobs) +
+                                " processes)"
+                          : std::string("properties, mutant self-check, Monte Carlo"),
                  static_cast<int>(mine.size()));
   const std::vector<std::string> results = distribute::map_in_processes(
       mine, jobs, plan.compute, [&](std::size_t i) { progress.tick(plan.keys[i]); });

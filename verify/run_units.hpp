@@ -1,15 +1,17 @@
 #pragma once
 // The expensive, independent units of a verify run, computed apart from the checks that
-// read them: every (property, variant, scalar) run and every candidate of the mutant
-// self-check. Each unit has a stable key and a text result that depends on the run's
-// configuration, seed and the unit alone, so the units can be computed in worker
-// processes (--jobs) or on other machines (--shard) and give the same run record.
+// read them: every (property, variant, scalar) run, every candidate of the mutant
+// self-check, and the debris Monte Carlo in blocks of trials. Each unit has a stable key and a text
+// result that depends on the run's configuration, seed and the unit alone, so the units can be
+// computed in worker processes (--jobs) or on other machines (--shard) and give the same run
+// record.
 #include <cstddef>
 #include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "analysis/monte_carlo.hpp"
 #include "distribute/shard.hpp"
 #include "variants/registry.hpp"
 #include "verify/config.hpp"
@@ -31,6 +33,18 @@ struct UnitPlan {
 std::string property_unit_key(const std::string& property_id, std::string_view variant,
                               std::string_view scalar);
 std::string mutant_unit_key(std::string_view candidate);
+
+/// Trials per Monte Carlo unit: 5000 trials cost about 65 ms of CPU (double and hfp32), a
+/// grain that keeps the workers evenly loaded and the unit count small.
+inline constexpr std::int64_t kMonteCarloBlock = 5000;
+/// The trial blocks [begin, end) of a run of `trials` trials, in order.
+std::vector<std::pair<std::int64_t, std::int64_t>> monte_carlo_blocks(std::int64_t trials);
+std::string monte_carlo_unit_key(std::int64_t begin, std::int64_t end);
+/// Counts as text and back (std::invalid_argument on text that is not encoded counts).
+std::string encode(const analysis::McCounts& c);
+analysis::McCounts decode_counts(const std::string& text);
+/// The run's Monte Carlo counts: its blocks' counts summed in order.
+analysis::McCounts monte_carlo_counts(const Config& config, const UnitResults& units);
 
 /// The units of a full run of config over reg (run_registry(config.candidate)).
 UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,

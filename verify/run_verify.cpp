@@ -135,7 +135,7 @@ reports::RunRecord run_verify(const Config& config, const VerifyOptions& options
   const properties::RunSettings mutant_settings{config.seed, std::min(config.cases, kMutantCases)};
   add(check_mutants(mutant_settings, reqs, progress, r, units));
   add(run_analyses(config, reg, progress, r));
-  add(check_system(config, reg, progress, r));
+  add(check_system(config, reg, progress, r, units));
 
   std::vector<std::string> names;
   for (const auto& e : reg.entries()) names.emplace_back(e.name);

@@ -8,6 +8,7 @@
 #include "verify/config.hpp"
 #include "verify/progress.hpp"
 #include "verify/requirements.hpp"
+#include "verify/run_units.hpp"
 
 namespace dpcheck::verify {
 
@@ -25,7 +26,10 @@ analysis::McCounts system_counts_of(const reports::RunRecord& record);
 
 /// λ versus outer roll (SYSTEM-LAMBDA) and the debris Monte Carlo (SYSTEM-MONTE-CARLO);
 /// fills record.system, two figures (figure-4, figure-5) and the system.* metrics.
+/// The Monte Carlo's counts come from units when given (the run's blocks, computed in
+/// worker processes or merged from shards), else are computed here in one piece.
 std::vector<CheckResult> check_system(const Config& config, const variants::Registry& reg,
-                                      Progress& progress, reports::RunRecord& record);
+                                      Progress& progress, reports::RunRecord& record,
+                                      const UnitResults* units = nullptr);
 
 }  // namespace dpcheck::verify

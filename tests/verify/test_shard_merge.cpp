@@ -9,6 +9,9 @@
 #include <sstream>
 
 #include "cli/run_cli.hpp"
+#include "verify/run_units.hpp"
+#include "verify/run_verify.hpp"
+#include "verify/system.hpp"
 
 namespace fs = std::filesystem;
 
@@ -157,4 +160,24 @@ TEST(ShardMerge, MalformedShardOrJobsFlagsExitTwoBeforeAnyWork) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(out));
   }
+}
+
+TEST(ShardMerge, MonteCarloBlocksSumToTheWholeRunAndSurviveTheirEncoding) {
+  namespace dv = dpcheck::verify;
+  dv::Config c = dv::default_config();
+  c.system.trials = 12345;  // not a multiple of the block: the last block is short
+  const auto reg = dv::run_registry(c.candidate);
+  const auto mc = dv::monte_carlo_config(c, reg);
+  const auto blocks = dv::monte_carlo_blocks(c.system.trials);
+  ASSERT_EQ(blocks.size(), 3u);
+  EXPECT_EQ(blocks.back(), (std::pair<std::int64_t, std::int64_t>{10000, 12345}));
+  dv::UnitResults units;
+  for (const auto& [b, e] : blocks)
+    units[dv::monte_carlo_unit_key(b, e)] = dv::encode(dpcheck::analysis::run_trials(mc, b, e));
+  const auto whole = dpcheck::analysis::run_trials(mc, 0, c.system.trials);
+  EXPECT_EQ(dv::monte_carlo_counts(c, units), whole);
+  EXPECT_EQ(dv::decode_counts(dv::encode(whole)), whole);
+  EXPECT_THROW(dv::decode_counts("{}"), std::invalid_argument);
+  units.erase(units.begin());
+  EXPECT_THROW(dv::monte_carlo_counts(c, units), std::runtime_error);
 }

@@ -202,6 +202,8 @@ TEST(VerifyOutputs, PdfWithoutChromiumAndAnUnwritableSummaryExitTwoBeforeAnyWork
   EXPECT_NE(u.err.find("--summary-to: "), std::string::npos) << u.err;
   EXPECT_EQ(std::count(u.err.begin(), u.err.end(), '\n'), 1) << u.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
 // Issue 10's bad input for the flight-geometry analyses: NaN or infinite values, σ < 0, a
 // rate <= 0 or an empty rate range, a grid without 90°, and a malformed --mc-trials.
 TEST_F(VerifyRun, SystemBadInputExitsTwoAndWritesNothing) {
