@@ -58,6 +58,17 @@ constexpr std::size_t kDetailMax = 400;
 
 const std::string kAppendixTitle = "Appendix: property runs";
 
+// A matrix cell past this many bytes (a criterion listing every variant's bound, a measured
+// value listing every scalar) is cut at a "; " boundary; results.json keeps it whole.
+constexpr std::size_t kCellMax = 300;
+
+std::string clipped(const std::string& text, std::size_t max) {
+  if (text.size() <= max) return text;
+  const auto at = text.rfind("; ", max);
+  return clip(text, at == std::string::npos || at < max / 4 ? max : at, "") +
+         " … (whole text in results.json)";
+}
+
 // A detail as text, its replay commands as code spans: they must copy from the raw
 // Markdown as typed (text escaping would turn approx_dp into approx\_dp there).
 Rich detail_spans(const std::string& detail) {
@@ -146,9 +157,10 @@ doc::Section traceability(const RunRecord& r) {
     above = &q;
     const Cell expected =
         same ? cell("as in the row above", Tone::muted)
-             : cell(q.expected + (q.tolerance.empty() ? "" : "\ntolerance: " + q.tolerance));
+             : cell(clipped(q.expected, kCellMax) +
+                    (q.tolerance.empty() ? "" : "\ntolerance: " + clipped(q.tolerance, kCellMax)));
     m.rows.push_back({cell(q.requirement_id), code_cell(q.variant), cell(q.check), expected,
-                      cell(q.measured), cell(q.margin), verdict_cell(q.verdict),
+                      cell(clipped(q.measured, kCellMax)), cell(q.margin), verdict_cell(q.verdict),
                       cell(q.gating ? "yes" : "no")});
   }
   table_or(s, m, "No requirement was evaluated.");
@@ -409,20 +421,42 @@ doc::Section property_results(const RunRecord& r) {
 doc::Section property_appendix(const RunRecord& r) {
   auto s = section(kAppendixTitle);
   s.blocks.push_back(Paragraph{
-      {text("Every property run: its outcome, the cases judged (with how many of them lay outside "
-            "the requirement's operating domain and how many were discarded, when any) and the "
-            "seed that replays the run. results.json holds the same and the distribution over "
-            "generator regions "
-            "of each run.")}});
-  Table t{
-      {"Property", "Variant", "Scalar", "Outcome", "Cases", "Seed"}, {}, {18, 17, 10, 20, 18, 17}};
-  for (const auto& p : r.properties) {
-    const Outcome o = outcome(p);
-    std::string cases = std::to_string(p.cases_run);
-    if (p.outside > 0 || p.discards > 0)
-      cases += fmt::format(" ({} outside, {} discarded)", p.outside, p.discards);
-    t.rows.push_back({cell(p.property_id), code_cell(p.variant), cell(p.scalar),
-                      cell(o.word, o.tone), cell(cases), code_cell(std::to_string(p.seed))});
+      {text("Every property run: its outcome and the cases judged (with how many of them lay "
+            "outside the requirement's operating domain and how many were discarded, when any). "
+            "The scalar types of one property and variant with the same outcome and count share "
+            "a row. Each run's seed is derived from the run seed and the property, variant and "
+            "scalar names, so the run seed replays every run; results.json lists each run's "
+            "seed and its distribution over generator regions.")}});
+  Table t{{"Property", "Variant", "Scalars", "Outcome", "Cases"}, {}, {20, 18, 27, 17, 18}};
+  // Consecutive runs of one property and variant, grouped by (outcome, cases).
+  for (std::size_t i = 0; i < r.properties.size();) {
+    std::size_t j = i;
+    while (j < r.properties.size() && r.properties[j].property_id == r.properties[i].property_id &&
+           r.properties[j].variant == r.properties[i].variant)
+      ++j;
+    std::vector<std::pair<std::string, std::string>> keys;  // (outcome, cases), first seen
+    std::vector<std::string> scalars;
+    std::vector<Tone> tones;
+    for (std::size_t k = i; k < j; ++k) {
+      const PropertyRun& p = r.properties[k];
+      const Outcome o = outcome(p);
+      std::string cases = std::to_string(p.cases_run);
+      if (p.outside > 0 || p.discards > 0)
+        cases += fmt::format(" ({} outside, {} discarded)", p.outside, p.discards);
+      const std::pair<std::string, std::string> key{o.word, cases};
+      const auto at = std::find(keys.begin(), keys.end(), key);
+      if (at == keys.end()) {
+        keys.push_back(key);
+        scalars.push_back(p.scalar);
+        tones.push_back(o.tone);
+      } else {
+        scalars[static_cast<std::size_t>(at - keys.begin())] += ", " + p.scalar;
+      }
+    }
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      t.rows.push_back({cell(r.properties[i].property_id), code_cell(r.properties[i].variant),
+                        cell(scalars[k]), cell(keys[k].first, tones[k]), cell(keys[k].second)});
+    i = j;
   }
   table_or(s, t, "No properties were run.");
 
@@ -443,9 +477,9 @@ doc::Section property_appendix(const RunRecord& r) {
     if (p.replay.empty()) l.items.push_back({text("case: "), code(p.counterexample)});
     if (!p.replay.empty()) l.items.push_back({text("replay: "), code(p.replay)});
     l.items.push_back({text("decimal: "), code(case_decimal(p.counterexample))});
-    s.blocks.push_back(
-        Paragraph{{strong(p.property_id), text(" · "), code(p.variant),
-                   text(" · " + p.scalar + " · " + outcome(p).word + ": " + p.message)}});
+    s.blocks.push_back(Paragraph{
+        {strong(p.property_id), text(" · "), code(p.variant),
+         text(" · " + p.scalar + " · " + outcome(p).word + ": " + clipped(p.message, kCellMax))}});
     s.blocks.push_back(std::move(l));
   }
   // What failed outside the domain is information for the reviewer, never a gate.
