@@ -7,6 +7,7 @@
 
 #include "oracle/memo_equations.hpp"
 #include "oracle/real_vec.hpp"
+#include "properties/scalar_units.hpp"
 #include "properties/sensitivity.hpp"
 #include "reports/number_format.hpp"
 #include "variants/decimal.hpp"
@@ -156,6 +157,13 @@ Mp largest_angle_read_as_zero_in(const variants::Entry& e, const std::string& de
   };
   Mp lo = 0, hi = boost::math::constants::half_pi<Mp>();
   if (!reads_zero(lo)) return Mp(0);  // not even parallel end points read above 1
+  // The smallest angle T can tell from 0 at the input: its cosine is the value below 1. If
+  // that already reads as non-zero, only exactly parallel end points read as zero (the
+  // stretch is smaller than T's resolution), and the bisection would return its own floor.
+  if constexpr (!std::is_same_v<T, Mp>) {
+    const long double gap = static_cast<long double>(T(1) - properties::step_down(T(1)));
+    if (!reads_zero(sqrt(2 * Mp(gap)))) return Mp(0);
+  }
   if (reads_zero(hi))
     throw std::runtime_error("largest_angle_read_as_zero: " + std::string(e.name) +
                              " reads a right angle as zero");
