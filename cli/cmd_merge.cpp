@@ -8,7 +8,6 @@
 
 #include "cli/command.hpp"
 #include "cli/run_output.hpp"
-#include "verify/baseline.hpp"
 #include "verify/run_verify.hpp"
 #include "verify/shard_record.hpp"
 
@@ -18,11 +17,8 @@ namespace {
 
 struct MergeFlags {
   std::vector<std::string> shards;
-  std::string out = "dpcheck-out";
+  OutputFlags output;
   std::string baseline;
-  std::string summary_to;
-  CLI::Option* summary_opt = nullptr;
-  bool pdf = false;
   bool quiet = false;
 };
 
@@ -38,22 +34,12 @@ Command make_merge_command() {
         auto f = std::make_shared<MergeFlags>();
         sub.add_option("shards", f->shards, "shard directories (or shard-I-of-N.json files)")
             ->required();
-        sub.add_option("--out", f->out,
-                       "report directory, replaced atomically (default dpcheck-out)");
+        add_output_flags(sub, f->output);
         sub.add_option("--baseline", f->baseline,
                        "results.json of a previous run: metric regressions fail the gate");
-        f->summary_opt =
-            sub.add_option("--summary-to", f->summary_to,
-                           "also append summary.md to FILE (e.g. $GITHUB_STEP_SUMMARY)")
-                ->type_name("FILE");
-        sub.add_flag("--pdf", f->pdf,
-                     "also print report.html to DIR/report.pdf with headless Chromium");
         sub.add_flag("-q,--quiet", f->quiet, "no progress on stderr");
         return [f](Io& io) {
-          const RunOutput output =
-              check_output(f->out, f->pdf,
-                           f->summary_opt->count() > 0 ? std::optional<std::string>(f->summary_to)
-                                                       : std::nullopt);
+          const RunOutput output = check_output(f->output);
           std::vector<verify::ShardRecord> records;
           verify::MergedShards merged;
           try {
@@ -66,14 +52,7 @@ Command make_merge_command() {
           if (merged.config_source != "built-in default") o.config_path = merged.config_source;
           o.command_line = merged.command_line;
           o.units = &merged.units;
-          if (!f->baseline.empty()) {
-            try {
-              o.baseline_record = verify::read_baseline(f->baseline);
-            } catch (const std::exception& e) {
-              throw UsageError(std::string("--baseline: ") + e.what());
-            }
-            o.baseline = f->baseline;
-          }
+          load_baseline(f->baseline, o);
           reports::RunRecord record;
           try {
             verify::Progress progress(std::cerr, verify::Progress::detect(f->quiet));

@@ -23,15 +23,12 @@ namespace {
 struct VerifyFlags {
   std::string config;
   std::string candidate;
-  std::string out = "dpcheck-out";
+  OutputFlags output;
   std::string baseline;
   std::string seed;
   std::string cases;
   std::string jobs;
   std::string shard;
-  std::string summary_to;
-  CLI::Option* summary_opt = nullptr;
-  bool pdf = false;
   std::string mc_trials;
   bool quiet = false;
 };
@@ -98,8 +95,7 @@ Command make_verify_command() {
                        "JSON configuration file (default: the built-in memo configuration)");
         sub.add_option("--candidate", f->candidate,
                        "the variant to gate (default exact_dp, the memo's recommendation)");
-        sub.add_option("--out", f->out,
-                       "report directory, replaced atomically (default dpcheck-out)");
+        add_output_flags(sub, f->output);
         sub.add_option("--baseline", f->baseline,
                        "results.json of a previous run: metric regressions fail the gate");
         sub.add_option("--seed", f->seed, "run seed (default from the configuration, 19791001)");
@@ -111,22 +107,9 @@ Command make_verify_command() {
         sub.add_option("--shard", f->shard,
                        "I/N: compute only this machine's share of the units and write "
                        "DIR/shard-I-of-N.json for `dpcheck merge` (0 <= I < N)");
-        f->summary_opt =
-            sub.add_option("--summary-to", f->summary_to,
-                           "also append summary.md to FILE (e.g. $GITHUB_STEP_SUMMARY)")
-                ->type_name("FILE");
-        sub.add_flag("--pdf", f->pdf,
-                     "also print report.html to DIR/report.pdf with headless Chromium (must be "
-                     "installed)");
-        sub.add_option("--mc-trials", f->mc_trials,
-                       "debris Monte Carlo trials (default from the configuration's "
-                       "system.trials, 40000; 1000000 for an evidence run)");
         sub.add_flag("-q,--quiet", f->quiet, "no progress on stderr");
         return [f](Io& io) {
-          const RunOutput output =
-              check_output(f->out, f->pdf,
-                           f->summary_opt->count() > 0 ? std::optional<std::string>(f->summary_to)
-                                                       : std::nullopt);
+          const RunOutput output = check_output(f->output);
           verify::VerifyOptions o;
           if (!f->config.empty()) o.config_path = f->config;
           if (!f->candidate.empty()) o.candidate = f->candidate;
@@ -140,14 +123,7 @@ Command make_verify_command() {
           } catch (const std::exception& e) {
             throw UsageError(e.what());
           }
-          if (!f->baseline.empty()) {
-            try {
-              o.baseline_record = verify::read_baseline(f->baseline);
-            } catch (const std::exception& e) {
-              throw UsageError(std::string("--baseline: ") + e.what());
-            }
-            o.baseline = f->baseline;
-          }
+          load_baseline(f->baseline, o);
           o.jobs = f->jobs.empty() ? distribute::available_cores() : parse_jobs(f->jobs);
           verify::Progress progress(std::cerr, verify::Progress::detect(f->quiet));
           if (!f->shard.empty()) {
@@ -161,7 +137,7 @@ Command make_verify_command() {
               throw UsageError(
                   "--shard: not accepted with --baseline, --pdf or --summary-to; accepted: give "
                   "them to dpcheck merge");
-            return write_shard(config, o, shard, f->out, progress, io);
+            return write_shard(config, o, shard, f->output.out, progress, io);
           }
           reports::RunRecord record;
           try {

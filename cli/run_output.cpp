@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -10,6 +11,7 @@
 #include "cli/pdf_print.hpp"
 #include "reports/report_dir.hpp"
 #include "reports/summary_document.hpp"
+#include "verify/baseline.hpp"
 #include "verify/provenance.hpp"
 #include "verify/requirements.hpp"
 #include "verify/run_units.hpp"
@@ -54,12 +56,35 @@ void append_summary(const std::string& file, const std::string& summary) {
 
 }  // namespace
 
-RunOutput check_output(const std::string& out, bool pdf,
-                       const std::optional<std::string>& summary_to) {
-  if (out.empty()) throw UsageError("--out: empty; accepted: a directory path");
+void add_output_flags(CLI::App& sub, OutputFlags& f) {
+  sub.add_option("--out", f.out, "report directory, replaced atomically (default dpcheck-out)");
+  f.summary_opt = sub.add_option("--summary-to", f.summary_to,
+                                 "also append summary.md to FILE (e.g. $GITHUB_STEP_SUMMARY)")
+                      ->type_name("FILE");
+  sub.add_flag("--pdf", f.pdf,
+               "also print report.html to DIR/report.pdf with headless Chromium (must be "
+               "installed)");
+}
+
+void load_baseline(const std::string& path, verify::VerifyOptions& o) {
+  if (path.empty()) return;
+  try {
+    o.baseline_record = verify::read_baseline(path);
+  } catch (const std::exception& e) {
+    throw UsageError(std::string("--baseline: ") + e.what());
+  }
+  o.baseline = path;
+}
+
+RunOutput check_output(const OutputFlags& f) {
+  if (f.out.empty()) throw UsageError("--out: empty; accepted: a directory path");
+  const std::optional<std::string> summary_to =
+      f.summary_opt != nullptr && f.summary_opt->count() > 0
+          ? std::optional<std::string>(f.summary_to)
+          : std::nullopt;
   RunOutput o;
-  o.out = out;
-  if (pdf && !(o.chromium = find_chromium()))
+  o.out = f.out;
+  if (f.pdf && !(o.chromium = find_chromium()))
     throw UsageError(
         "--pdf: chromium not found on PATH; accepted: --pdf with headless Chromium "
         "installed (Debian: apt-get install chromium), or no --pdf");

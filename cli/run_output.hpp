@@ -12,7 +12,26 @@
 #include "verify/progress.hpp"
 #include "verify/run_verify.hpp"
 
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
+
 namespace dpcheck::cli {
+
+/// The flags of every command that writes a report directory (verify, merge).
+struct OutputFlags {
+  std::string out = "dpcheck-out";
+  std::string summary_to;
+  CLI::Option* summary_opt = nullptr;
+  bool pdf = false;
+};
+
+/// Declares --out, --summary-to and --pdf on sub, bound to f.
+void add_output_flags(CLI::App& sub, OutputFlags& f);
+
+/// Reads the --baseline file into o (UsageError naming the flag when it is not a record).
+void load_baseline(const std::string& path, verify::VerifyOptions& o);
 
 /// Where a run's results go: --out, --pdf (the chromium found), --summary-to.
 struct RunOutput {
@@ -23,8 +42,7 @@ struct RunOutput {
 
 /// Checks the output flags before any work: --out not empty, chromium on PATH for --pdf, a
 /// writable --summary-to. Throws UsageError.
-RunOutput check_output(const std::string& out, bool pdf,
-                       const std::optional<std::string>& summary_to);
+RunOutput check_output(const OutputFlags& f);
 
 /// Writes record's report directory (and PDF), appends the summary, and prints the gate
 /// lines; returns the exit status (0 every gate passed, 1 one failed).
