@@ -244,13 +244,14 @@ std::vector<CheckResult> check_system(const Config& config, const variants::Regi
   progress.end();
 
   progress.begin("flight geometry: debris Monte Carlo", 1);
-  const analysis::McConfig mc = monte_carlo_config(config, reg);
-  // The shard and thread boundary: any partition of [0, N) run separately and summed with
-  // McCounts::operator+= gives these counts, and record_monte_carlo summarises them.
-  out.push_back(record_monte_carlo(config, reg,
-                                   units != nullptr ? monte_carlo_counts(config, *units)
-                                                    : analysis::run_trials(mc, 0, mc.trials),
-                                   record));
+  // The shard and thread boundary: the run's blocks (units) summed with McCounts::operator+=
+  // give the counts of one piece, and record_monte_carlo summarises either.
+  auto in_one_piece = [&] {
+    const analysis::McConfig mc = monte_carlo_config(config, reg);
+    return analysis::run_trials(mc, 0, mc.trials);
+  };
+  out.push_back(record_monte_carlo(
+      config, reg, units != nullptr ? monte_carlo_counts(config, *units) : in_one_piece(), record));
   progress.end();
   return out;
 }
