@@ -12,6 +12,16 @@ option(DPCHECK_BUILD_TESTS "Build the dpcheck test suite" ${DPCHECK_TOP_LEVEL})
 option(DPCHECK_BUILD_BENCHMARKS "Build the Google Benchmark target" ${DPCHECK_TOP_LEVEL})
 option(DPCHECK_WERROR "Treat compiler warnings as errors" OFF)
 option(DPCHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Unity (jumbo) build: each target's sources compiled a batch at a time, so the headers every
+# unit shares (Eigen, Boost.Multiprecision, CLI11, nlohmann-json, rapidcheck) are parsed and
+# their templates instantiated and optimized once per batch instead of once per file. Measured
+# on 2 cores (README, Build): the largest single saving of compile time available here.
+option(DPCHECK_UNITY_BUILD "Compile each target's sources in batches (unity build)" ON)
+set(DPCHECK_UNITY_BATCH 0 CACHE STRING "Sources per unity batch (0: one batch per target)")
+if(DPCHECK_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${DPCHECK_UNITY_BATCH})
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -22,8 +22,8 @@ namespace dpcheck::analysis {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180;
-constexpr double kArcsec = kDeg / 3600;
+constexpr double kRadPerDeg = kPi / 180;
+constexpr double kArcsec = kRadPerDeg / 3600;
 constexpr int kLastSample = 20;  // 21 samples, 0-based
 
 // Sub-streams of a trial: its geometry, then one per sample's noise.
@@ -47,10 +47,11 @@ TrialGeometry draw(const McConfig& c, const std::vector<int>& used, std::int64_t
   const geometry::Tracker tracker =
       (s.next() & 1) ? geometry::Tracker::minus_z : geometry::Tracker::minus_y;
   g.gimbals = {kPi * (2 * s.uniform() - 1), kPi * (2 * s.uniform() - 1),
-               c.inner_roll_max_deg * kDeg * (2 * s.uniform() - 1), kPi * (2 * s.uniform() - 1)};
+               c.inner_roll_max_deg * kRadPerDeg * (2 * s.uniform() - 1),
+               kPi * (2 * s.uniform() - 1)};
   // The track: length rate × interval in the tangent plane, a random direction, its middle
   // uniform over the part of the field that keeps the whole track inside.
-  const double length = rate * kDeg * c.interval_s, psi = 2 * kPi * s.uniform();
+  const double length = rate * kRadPerDeg * c.interval_s, psi = 2 * kPi * s.uniform();
   const double dh = std::cos(psi) * length, dv = std::sin(psi) * length;
   auto middle = [&](double extent) {
     const double room = geometry::kHalfFieldRad - std::abs(extent) / 2;

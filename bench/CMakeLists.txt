@@ -5,3 +5,9 @@ target_link_libraries(dpcheck_bench PRIVATE dpcheck::variants dpcheck::oracle dp
                                             benchmark::benchmark)
 # Logged in the benchmark context so a figure always says how it was built.
 target_compile_definitions(dpcheck_bench PRIVATE DPCHECK_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+# Two unity batches: the loops over the variant structs (which include the variant headers,
+# so touching a variant rebuilds only them) and the rest.
+set_target_properties(dpcheck_bench PROPERTIES UNITY_BUILD_MODE GROUP)
+set_source_files_properties(los_bench.cpp hfp_bench.cpp los_inputs.cpp PROPERTIES UNITY_GROUP variant_loops)
+set_source_files_properties(main.cpp ratio_reporter.cpp angle_bench.cpp mpfr_c.cpp certify_bench.cpp mc_bench.cpp
+                            PROPERTIES UNITY_GROUP other)

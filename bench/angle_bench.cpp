@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "bench/common.hpp"
 #include "bench/los_inputs.hpp"
 #include "bench/mpfr_c.hpp"
 #include "oracle/backends.hpp"
@@ -21,7 +22,7 @@ namespace bmp = boost::multiprecision;
 namespace orc = dpcheck::oracle;
 
 /// Pairs per iteration: one evaluation takes microseconds, so a short batch suffices.
-constexpr std::size_t kBatch = 256;
+constexpr std::size_t kAngleBatch = 256;
 /// Largest angle of a pair: twice the STS-1 acceptance limit acos(TOL12) ~ 2.29e-3 rad,
 /// the regime the oracle judges (nearly parallel vectors, where |u×v| cancels).
 constexpr double kMaxAngle = 2 * 2.2898e-3;
@@ -61,11 +62,6 @@ template <class R>
   for (std::size_t i = 0; i < b.u.size(); ++i) b.angle[i] = orc::angle_between(b.u[i], b.v[i]);
 }
 
-[[noreturn]] void fail(const std::string& what) {
-  std::fprintf(stderr, "dpcheck_bench: %s\n", what.c_str());
-  std::abort();
-}
-
 /// |x − ref| / |ref| as a double; x is held exactly (set at 4x its precision).
 double relative_error_mpfr(mpfr_srcptr x, mpfr_srcptr ref) {
   mpfr_t a;
@@ -95,7 +91,7 @@ void register_member(const std::string& name, F loop) {
       loop();
       benchmark::ClobberMemory();
     }
-    s.SetItemsProcessed(s.iterations() * static_cast<std::int64_t>(kBatch));
+    s.SetItemsProcessed(s.iterations() * static_cast<std::int64_t>(kAngleBatch));
   });
   add_min_statistic(b);
 }
@@ -149,7 +145,7 @@ Comparison register_bits(const std::vector<PairD>& pairs) {
       group,
       "mpfr_c",
       {"cpp_bin_float", "mpfr_backend", "mpfr_backend_stack", "mpfr_c", "mpfr_c_fused"},
-      double(kBatch),
+      double(kAngleBatch),
       {{"mpfr_backend", 1.25}}};
 }
 
@@ -157,7 +153,7 @@ Comparison register_bits(const std::vector<PairD>& pairs) {
 
 std::vector<Comparison> register_angle_benchmarks(std::uint64_t seed) {
   // A different stream from the LOS batch's, so the two families are independent samples.
-  const std::vector<PairD> pairs = make_pairs(seed + 1, kBatch, kMaxAngle);
+  const std::vector<PairD> pairs = make_pairs(seed + 1, kAngleBatch, kMaxAngle);
   return {register_bits<128>(pairs), register_bits<256>(pairs), register_bits<512>(pairs)};
 }
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "bench/common.hpp"
 #include "bench/los_inputs.hpp"
 #include "oracle/backends.hpp"
 #include "oracle/certify.hpp"
@@ -26,8 +27,6 @@ using Fixed = orc::MpfrReal<154>;
 constexpr std::size_t kPairs = 32;
 /// The oracle's default request, and the report's.
 constexpr int kDigitCounts[] = {30, 45};
-constexpr const char* kTol12 = "0.999997378244306";
-constexpr const char* kDelta = "0.002";
 constexpr const char* kInterval = "3.2";
 constexpr const char* kLambdaIdeal = "0.041";
 
@@ -41,11 +40,6 @@ orc::RVec3<R> vec(const std::array<orc::Exact, 3>& v) {
 std::array<orc::Exact, 3> exact(const std::array<double, 3>& v) {
   return {orc::Exact::from_double(v[0]), orc::Exact::from_double(v[1]),
           orc::Exact::from_double(v[2])};
-}
-
-[[noreturn]] void fail(const std::string& what) {
-  std::fprintf(stderr, "dpcheck_bench: %s\n", what.c_str());
-  std::abort();
 }
 
 /// A certified decimal rounded to d significant digits differs from the true value by at
@@ -62,7 +56,7 @@ void expect_same(const std::string& what, const orc::Certified& c, const Fixed& 
 }
 
 template <class F>
-void register_member(const std::string& name, std::int64_t items, F loop) {
+void register_timed(const std::string& name, std::int64_t items, F loop) {
   auto* b = benchmark::RegisterBenchmark(name.c_str(), [items, loop](benchmark::State& s) {
     for (auto _ : s) loop();
     s.SetItemsProcessed(s.iterations() * items);
@@ -116,33 +110,33 @@ Comparison pair_family(const std::vector<orc::PairQuery>& qs, bool whole_pair, i
   const auto items = static_cast<std::int64_t>(qs.size());
   if (whole_pair) {
     for (const orc::Proof proof : {orc::Proof::ball, orc::Proof::agreement})
-      register_member(group + (proof == orc::Proof::ball ? "/ball" : "/agreement"), items,
-                      [queries, proof] {
-                        for (const orc::PairQuery& q : *queries) {
-                          orc::PairAnswer a = orc::pair(q, proof);
-                          benchmark::DoNotOptimize(a);
-                        }
-                      });
-    register_member(group + "/fixed512", items, [queries, fixed3] {
+      register_timed(group + (proof == orc::Proof::ball ? "/ball" : "/agreement"), items,
+                     [queries, proof] {
+                       for (const orc::PairQuery& q : *queries) {
+                         orc::PairAnswer a = orc::pair(q, proof);
+                         benchmark::DoNotOptimize(a);
+                       }
+                     });
+    register_timed(group + "/fixed512", items, [queries, fixed3] {
       for (const orc::PairQuery& q : *queries) {
         auto f = fixed3(q);
         benchmark::DoNotOptimize(f);
       }
     });
   } else {
-    register_member(group + "/ball", items, [queries, angle, digits] {
+    register_timed(group + "/ball", items, [queries, angle, digits] {
       for (const orc::PairQuery& q : *queries) {
         orc::Certified c = orc::certify(angle(q), digits);
         benchmark::DoNotOptimize(c);
       }
     });
-    register_member(group + "/agreement", items, [queries, angle, digits] {
+    register_timed(group + "/agreement", items, [queries, angle, digits] {
       for (const orc::PairQuery& q : *queries) {
         orc::Certified c = orc::certify_by_agreement(angle(q), digits);
         benchmark::DoNotOptimize(c);
       }
     });
-    register_member(group + "/fixed512", items, [queries] {
+    register_timed(group + "/fixed512", items, [queries] {
       for (const orc::PairQuery& q : *queries) {
         Fixed a = orc::angle_between(vec<Fixed>(q.u), vec<Fixed>(q.v));
         benchmark::DoNotOptimize(a);
@@ -183,12 +177,12 @@ Comparison memo_family(int digits) {
     expect_same(group + " eq3", a.eps_los_max_rad, f[3]);
     expect_same(group + " eq5", a.lambda_approx_deg_s, f[5]);
     expect_same(group + " degradation", a.degradation, f[6]);
-    register_member(group + (proof == orc::Proof::ball ? "/ball" : "/agreement"), 1, [q, proof] {
+    register_timed(group + (proof == orc::Proof::ball ? "/ball" : "/agreement"), 1, [q, proof] {
       orc::MemoAnswer r = orc::memo(q, proof);
       benchmark::DoNotOptimize(r);
     });
   }
-  register_member(group + "/fixed512", 1, [q] {
+  register_timed(group + "/fixed512", 1, [q] {
     std::vector<Fixed> r = memo_fixed(q);
     benchmark::DoNotOptimize(r);
   });

@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "bench/common.hpp"
 #include "bench/los_inputs.hpp"
 #include "variants/all.hpp"
 #include "variants/thresholds.hpp"
@@ -21,9 +22,7 @@ namespace vs = dpcheck::variants;
 
 /// 2^14 pairs: the emulated loops take ~0.1 µs a pair, so a batch is a few ms; the branch
 /// still straddles the threshold (half the pairs accepted).
-constexpr std::size_t kBatch = std::size_t{1} << 14;
-constexpr const char* kTol12 = "0.999997378244306";
-constexpr const char* kDelta = "0.002";
+constexpr std::size_t kHfpBatch = std::size_t{1} << 14;
 
 template <class T>
 struct Case {
@@ -85,7 +84,7 @@ void add(const std::vector<PairD>& pairs, std::vector<Comparison>& out) {
 
 std::vector<Comparison> register_hfp_benchmarks(std::uint64_t seed) {
   const double limit = std::acos(std::strtod(kTol12, nullptr));
-  const std::vector<PairD> pairs = make_pairs(seed, kBatch, 2.0 * limit);
+  const std::vector<PairD> pairs = make_pairs(seed, kHfpBatch, 2.0 * limit);
   std::vector<Comparison> out;
   add<vs::ApproxDp>(pairs, out);
   add<vs::ExactDp>(pairs, out);

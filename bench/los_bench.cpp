@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "bench/common.hpp"
 #include "bench/los_inputs.hpp"
 #include "bench/los_plain.hpp"
 #include "variants/all.hpp"
@@ -25,10 +26,7 @@ namespace vs = dpcheck::variants;
 /// is made too long to learn: 2^18 pairs, 6 MiB (float) or 12 MiB (double) per layout,
 /// streamed sequentially. The loops stay compute-bound: approx_dp takes the same time per
 /// pair on this batch as on 4096 pairs that fit in L2.
-constexpr std::size_t kBatch = std::size_t{1} << 18;
-/// TOL12 for STS-1, cos(0.041 deg/s x 3.2 s) (FACTS.md), and the memo's largest |δ|.
-constexpr const char* kTol12 = "0.999997378244306";
-constexpr const char* kDelta = "0.002";
+constexpr std::size_t kLosBatch = std::size_t{1} << 18;
 
 /// The measured pairs in T, in the layouts the three paths read (the same bytes: three
 /// contiguous T per vector), shared by every variant.
@@ -111,11 +109,6 @@ template <class K, class T>
   return n;
 }
 
-[[noreturn]] void fail(const std::string& what) {
-  std::fprintf(stderr, "dpcheck_bench: %s\n", what.c_str());
-  std::abort();
-}
-
 /// The ratio is only meaningful if the three paths compute the same thing: every pair's
 /// LOS value bit for bit, and so the same decisions.
 template <class V, class K, class T>
@@ -196,7 +189,7 @@ std::vector<Comparison> register_los_benchmarks(std::uint64_t seed) {
   // Angles up to twice the acceptance limit acos(TOL12) ~ 2.29e-3 rad, so about half the
   // pairs are accepted and the decision branch is not predictable.
   const double limit = std::acos(std::strtod(kTol12, nullptr));
-  const std::vector<PairD> pairs = make_pairs(seed, kBatch, 2.0 * limit);
+  const std::vector<PairD> pairs = make_pairs(seed, kLosBatch, 2.0 * limit);
   const auto f = make_inputs<float>(pairs);
   const auto d = make_inputs<double>(pairs);
   std::vector<Comparison> out;

@@ -9,7 +9,7 @@ namespace dpcheck::bench {
 
 namespace {
 
-constexpr std::int64_t kBatch = 1000;  // trials per iteration
+constexpr std::int64_t kMcBatch = 1000;  // trials per iteration
 
 analysis::McConfig config(std::uint64_t seed, properties::Scalar s) {
   analysis::McConfig c;
@@ -30,15 +30,15 @@ std::vector<Comparison> register_mc_benchmarks(std::uint64_t seed) {
       std::int64_t next = 0;
       for (auto _ : state) {
         // A fresh range each iteration: the trials differ, the work per trial does not.
-        benchmark::DoNotOptimize(analysis::run_trials(c, next, next + kBatch));
-        next += kBatch;
+        benchmark::DoNotOptimize(analysis::run_trials(c, next, next + kMcBatch));
+        next += kMcBatch;
       }
-      state.SetItemsProcessed(state.iterations() * kBatch);
+      state.SetItemsProcessed(state.iterations() * kMcBatch);
     });
     b->Unit(benchmark::kMillisecond);
     add_min_statistic(b);
   }
-  return {Comparison{"BM_MonteCarlo", "double", {"double", "hfp32"}, double(kBatch), {}}};
+  return {Comparison{"BM_MonteCarlo", "double", {"double", "hfp32"}, double(kMcBatch), {}}};
 }
 
 }  // namespace dpcheck::bench

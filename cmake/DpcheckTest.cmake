@@ -7,6 +7,11 @@ function(dpcheck_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE dpcheck::options GTest::gtest_main ${ARG_LIBS})
+  # A unity batch of one file saves nothing and would compile the file as an included one.
+  list(LENGTH ARG_SOURCES _count)
+  if(_count EQUAL 1)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
+  endif()
   # gtest_discover_tests flattens PROPERTIES, so a list of labels must keep its ';' escaped.
   string(REPLACE ";" "\\;" _labels "${ARG_LABELS}")
   # Discovery at test time keeps configure fast and lets ctest -j spread the cases.

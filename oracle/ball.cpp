@@ -11,7 +11,7 @@ namespace {
 // 128 bits until a certifier says otherwise: enough for a stray Ball built outside one.
 thread_local long g_prec = 128;
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_decimal_digit(char c) { return c >= '0' && c <= '9'; }
 
 /// Splits [+-]digits[.digits][(e|E)[+-]digits] into an integer mantissa text and a power
 /// of ten. False on anything else.
@@ -24,9 +24,9 @@ bool split_decimal(std::string_view s, std::string& mantissa, long long& exp10) 
   }
   std::size_t digits = 0;
   long long frac = 0;
-  for (; i < s.size() && is_digit(s[i]); ++i, ++digits) mantissa += s[i];
+  for (; i < s.size() && is_decimal_digit(s[i]); ++i, ++digits) mantissa += s[i];
   if (i < s.size() && s[i] == '.') {
-    for (++i; i < s.size() && is_digit(s[i]); ++i, ++digits, ++frac) mantissa += s[i];
+    for (++i; i < s.size() && is_decimal_digit(s[i]); ++i, ++digits, ++frac) mantissa += s[i];
   }
   if (digits == 0) return false;
   long long e = 0;
@@ -35,7 +35,7 @@ bool split_decimal(std::string_view s, std::string& mantissa, long long& exp10) 
     bool neg = false;
     if (i < s.size() && (s[i] == '+' || s[i] == '-')) neg = s[i++] == '-';
     std::size_t exp_digits = 0;
-    for (; i < s.size() && is_digit(s[i]) && exp_digits < 10; ++i, ++exp_digits)
+    for (; i < s.size() && is_decimal_digit(s[i]) && exp_digits < 10; ++i, ++exp_digits)
       e = e * 10 + (s[i] - '0');
     if (exp_digits == 0 || exp_digits > 9) return false;
     if (neg) e = -e;

@@ -58,7 +58,7 @@ gen::Weights alignment_weights() {
   return w;
 }
 
-const char* kTolerance =
+const char* kAlignmentTolerance =
     "the two computed unit vectors are each within their direction rounding of the exact "
     "arithmetic ones: small-angle (2 + |delta|)u plus exact form lib + (3 + |delta|)u, times "
     "(1 + 32u) (see P-DIR-*); in float at delta = 0.002 that is ~8e-7 rad, below the ~1e-6 "
@@ -76,7 +76,7 @@ void add_alignment_properties(std::vector<PropertyDef>& out) {
       "single vectors (U and V of generated passes), weighted to the 45-degree ring and the "
       "plane; delta mostly +-0.002; the variant against the production exact_dp in the same "
       "scalar; roles with the small-angle matrix",
-      kTolerance, kEveryScalar, [](const Entry& e) { return small_angle_role(e.role); },
+      kAlignmentTolerance, kEveryScalar, [](const Entry& e) { return small_angle_role(e.role); },
       [](const Entry&) { return Expectation::finding; },
       [] { return gen::pass_case(alignment_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {
@@ -94,7 +94,7 @@ void add_alignment_properties(std::vector<PropertyDef>& out) {
       "delta^2/4 (1.0e-6 rad at delta = 0.002), still far below the 68 arcsec (3.3e-4 rad) "
       "STS-1 alignment accuracy, so the memo's conclusion stands",
       "memo 2.1, 3.0; oracle/memo_equations.hpp direction_error_sphere_max", "as P-ALIGN-EQ1",
-      kTolerance, kEveryScalar, [](const Entry& e) { return small_angle_role(e.role); },
+      kAlignmentTolerance, kEveryScalar, [](const Entry& e) { return small_angle_role(e.role); },
       [](const Entry&) { return Expectation::holds; },
       [] { return gen::pass_case(alignment_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {

@@ -145,7 +145,7 @@ Verdict check_degradation(const Entry& e, const PassCase& c, bool memo_claim) {
   return Verdict::ok();
 }
 
-const char* kTolerance =
+const char* kDegradationTolerance =
     "theta* must lie in [lo, hi] around the role's exact-arithmetic boundary: cosine tests "
     "|stretch cos theta* - TOL12| <= e with e = 2u (V's rounding) + the role's dot budget "
     "(approx: (2(1 + |delta|) + 3)u (1 + delta^2); exact: 2(lib + (2 + |delta|)u) + 3u; "
@@ -168,7 +168,7 @@ void add_degradation_properties(std::vector<PropertyDef>& out) {
       "delta = +-0.002; TOL12 from lambda_ideal on a grid of 17 log-spaced values in [0.005, "
       "0.5] deg/s and STS-1's 0.041 deg/s (36 distinct cases, each measured once and memoized); "
       "lambda by bisection on the variant's own decision (measure_lambda), every role",
-      kTolerance, kEveryScalar, [](const Entry&) { return true; },
+      kDegradationTolerance, kEveryScalar, [](const Entry&) { return true; },
       [](const Entry&) { return Expectation::holds; }, [] { return degradation_case(false); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {
         return check_degradation<decltype(t)>(e, c, false);

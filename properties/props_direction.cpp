@@ -74,7 +74,7 @@ const char* kDomain =
     "U and V of generated passes, weighted to the V3 = 0 plane (eq. (1)'s case) and the "
     "45-degree ring (the true maximum), plus axes, poles, near-plane and uniform vectors; "
     "delta mostly +-0.002, also 0 and log-uniform";
-const char* kTolerance =
+const char* kDirectionTolerance =
     "angle between the variant's unitized vector (exact in 80 digits) and the exact rotation "
     "Delta_bar v: small-angle form (2 + |delta|)u(1 + 32u) (vector error (1 + |delta|)u, see "
     "P-NORM-APPROX, plus u for the division; unitizing by a scalar turns nothing); exact form "
@@ -88,7 +88,7 @@ void add_direction_properties(std::vector<PropertyDef>& out) {
       "epsilon = angle(UNIT(Delta v), Delta_bar v) is greatest when V3 = 0, so epsilon <= "
       "eq. (1) = acos[(cos d + d sin d)/sqrt(1 + d^2)] for every vector, with equality for "
       "V3 = 0 (finding F-1: false out of the plane, epsilon reaches ~delta^2/4 at 45 degrees)",
-      "memo 2.1, eq. (1), Figure 1", kDomain, kTolerance, kEveryScalar,
+      "memo 2.1, eq. (1), Figure 1", kDomain, kDirectionTolerance, kEveryScalar,
       [](const Entry& e) { return small_angle_role(e.role); },
       [](const Entry&) { return Expectation::finding; },
       [] { return gen::pass_case(direction_weights()); },
@@ -107,7 +107,7 @@ void add_direction_properties(std::vector<PropertyDef>& out) {
       "(the memo's own cos epsilon minimised over h = V1^2 + V2^2, near h = 1/2) for every "
       "vector; for the small-angle form epsilon = eq. (1) exactly when V3 = 0",
       "memo 2.1, eq. (1); oracle/memo_equations.hpp direction_error_sphere_max", kDomain,
-      kTolerance, kEveryScalar, [](const Entry&) { return true; },
+      kDirectionTolerance, kEveryScalar, [](const Entry&) { return true; },
       [](const Entry&) { return Expectation::holds; },
       [] { return gen::pass_case(direction_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {
@@ -118,7 +118,7 @@ void add_direction_properties(std::vector<PropertyDef>& out) {
       "with the exact matrix (the memo's recommendation) the alignment vector's direction is "
       "the exact rotation's: epsilon = 0 up to rounding",
       "memo 3.0 (recommendation: replace the approximation by the exact matrix)", kDomain,
-      kTolerance, kEveryScalar, [](const Entry& e) { return e.role == role::exact_dp; },
+      kDirectionTolerance, kEveryScalar, [](const Entry& e) { return e.role == role::exact_dp; },
       [](const Entry&) { return Expectation::holds; },
       [] { return gen::pass_case(direction_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {

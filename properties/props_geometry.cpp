@@ -29,7 +29,7 @@ gen::FlightWeights stretch_weights() {
   return w;
 }
 
-gen::FlightWeights decision_weights() {
+gen::FlightWeights flight_decision_weights() {
   gen::FlightWeights w;
   // Wide and near-parallel pairs keep float and hfp32 judgeable: there the chain's rounding
   // margin (below) swallows every pair straddling the limit.
@@ -254,7 +254,7 @@ void add_geometry_properties(std::vector<PropertyDef>& out) {
       [](const Entry& e) {
         return e.role == role::approx_dp ? Expectation::anomaly_expected : Expectation::holds;
       },
-      [] { return gen::flight_case(decision_weights()); },
+      [] { return gen::flight_case(flight_decision_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {
         if (!has_gimbals(c)) return Verdict::discard("not a flight-geometry case");
         return check_decision<decltype(t)>(e, c);

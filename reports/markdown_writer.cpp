@@ -6,7 +6,7 @@
 namespace dpcheck::reports {
 namespace {
 
-std::string rich(const doc::Rich& r) {
+std::string md_rich(const doc::Rich& r) {
   std::string out;
   for (const auto& s : r) {
     const bool at_line_start = out.empty();  // later spans continue the line
@@ -29,7 +29,7 @@ std::string rich(const doc::Rich& r) {
   return out;
 }
 
-std::string cell(const doc::Cell& c) {
+std::string table_cell(const doc::Cell& c) {
   if (c.code) return md_code_span(c.text, true);
   // Markdown has no colour: a failing verdict is bold instead.
   const bool loud = c.tone == doc::Tone::fail && !c.text.empty();
@@ -42,14 +42,14 @@ std::string row(const std::vector<std::string>& cells) {
   return out + "\n";
 }
 
-struct Render {
+struct MdRender {
   std::string& out;
   void operator()(const doc::Heading& h) const {
     out += "### " + md_escape(h.text, false) + "\n\n";
   }
-  void operator()(const doc::Paragraph& p) const { out += rich(p.text) + "\n\n"; }
+  void operator()(const doc::Paragraph& p) const { out += md_rich(p.text) + "\n\n"; }
   void operator()(const doc::List& l) const {
-    for (const auto& i : l.items) out += "- " + rich(i) + "\n";
+    for (const auto& i : l.items) out += "- " + md_rich(i) + "\n";
     out += "\n";
   }
   void operator()(const doc::Table& t) const {
@@ -58,7 +58,7 @@ struct Render {
     out += row(head) + row(rule);
     for (const auto& r : t.rows) {
       std::vector<std::string> cells;
-      for (const auto& c : r) cells.push_back(cell(c));
+      for (const auto& c : r) cells.push_back(table_cell(c));
       out += row(cells);
     }
     out += "\n";
@@ -76,7 +76,7 @@ struct Render {
 }  // namespace
 
 std::string render_markdown(const doc::Document& d) {
-  std::string out = "# " + md_escape(d.title, false) + "\n\n" + rich(d.subtitle) + "\n\n";
+  std::string out = "# " + md_escape(d.title, false) + "\n\n" + md_rich(d.subtitle) + "\n\n";
   if (d.contents) {
     out += "**Contents:** ";
     for (std::size_t i = 0; i < d.sections.size(); ++i) {
@@ -88,7 +88,7 @@ std::string render_markdown(const doc::Document& d) {
   }
   for (const auto& s : d.sections) {
     out += "## " + md_escape(s.title, false) + "\n\n";
-    for (const auto& b : s.blocks) std::visit(Render{out}, b);
+    for (const auto& b : s.blocks) std::visit(MdRender{out}, b);
   }
   while (out.size() > 1 && out[out.size() - 2] == '\n') out.pop_back();  // one final newline
   return out;

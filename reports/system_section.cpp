@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "reports/doc_helpers.hpp"
 #include "reports/number_format.hpp"
 #include "reports/report_document.hpp"
 
@@ -10,12 +11,12 @@ namespace dpcheck::reports {
 namespace {
 
 using doc::Cell;
+using doc::cell;
 using doc::Span;
+using doc::text;
 using doc::Tone;
 
-Span text(std::string s) { return {Span::Kind::text, std::move(s), Tone::none}; }
-Cell cell(std::string s, Tone t = Tone::none) { return {std::move(s), t, false}; }
-Cell num(double v, int sig = 6) { return cell(format_number(v, sig)); }
+Cell num(double v, int sig = 6) { return doc::num_cell(v, sig); }
 std::string pct(double x) { return fmt::format("{:+.2f} %", x * 100); }
 
 const SystemAcceptance* ideal_of(const SystemAnalysis& s) {

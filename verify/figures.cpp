@@ -12,6 +12,7 @@
 #include "reports/number_format.hpp"
 #include "variants/decimal.hpp"
 #include "variants/registry.hpp"
+#include "verify/require_certified.hpp"
 
 namespace dpcheck::verify {
 
@@ -28,12 +29,6 @@ const variants::Entry& entry(std::string_view name) {
   const variants::Entry* e = variants::registry().find(name);
   if (e == nullptr) throw std::runtime_error("variant not registered: " + std::string(name));
   return *e;
-}
-
-const oracle::Certified& certified(const oracle::Certified& c, const char* what) {
-  if (!c.certified)
-    throw std::runtime_error(std::string("oracle could not certify ") + what + ": " + c.note);
-  return c;
 }
 
 double arcsec(double rad) { return rad * (648000.0 / boost::math::constants::pi<double>()); }

@@ -11,6 +11,7 @@
 #include "variants/decimal.hpp"
 #include "variants/registry.hpp"
 #include "variants/thresholds.hpp"
+#include "verify/require_certified.hpp"
 
 namespace dpcheck::verify {
 
@@ -20,12 +21,6 @@ oracle::Exact exact(const std::string& text, const char* what) {
   const auto x = oracle::Exact::parse_decimal(text);
   if (!x) throw std::invalid_argument(std::string(what) + ": '" + text + "' is not a decimal");
   return *x;
-}
-
-const oracle::Certified& certified(const oracle::Certified& c, const char* what) {
-  if (!c.certified)
-    throw std::runtime_error(std::string("oracle could not certify ") + what + ": " + c.note);
-  return c;
 }
 
 /// Decimal text of x to 15 significant digits, trailing zeros of the mantissa dropped.

@@ -13,7 +13,7 @@ namespace oracle = dpcheck::oracle;
 
 const std::vector<std::string> kSts1 = {"oracle", "--delta", "0.002", "--lambda-ideal", "0.041"};
 
-oracle::MemoAnswer sts1_memo(int digits = 30) {
+oracle::MemoAnswer sts1_oracle_memo(int digits = 30) {
   return oracle::memo(oracle::MemoQuery{*oracle::Exact::parse_decimal("0.002"),
                                         {std::nullopt, oracle::Exact::parse_decimal("0.041")},
                                         *oracle::Exact::parse_decimal("3.2"),
@@ -44,7 +44,7 @@ TEST(OracleCommand, JsonHasEveryMemoKeyInTheCertifiedShape) {
 
 TEST(OracleCommand, JsonValuesAreTheOracleLibrarysToTheLastBit) {
   const json j = sts1_json();
-  const oracle::MemoAnswer a = sts1_memo();
+  const oracle::MemoAnswer a = sts1_oracle_memo();
   const std::vector<std::pair<const char*, const oracle::Certified*>> results{
       {"tol12", &a.tol12},
       {"eps_direction_max_rad", &a.eps_direction_max_rad},
@@ -87,7 +87,7 @@ TEST(OracleCommand, InputsAreReportedExactlyAsGiven) {
 
 TEST(OracleCommand, JsonListsTheCrossChecks) {
   const json j = sts1_json();
-  const oracle::MemoAnswer a = sts1_memo();
+  const oracle::MemoAnswer a = sts1_oracle_memo();
   ASSERT_TRUE(j["cross_checks"].is_array());
   ASSERT_EQ(j["cross_checks"].size(), a.cross_checks.size());
   for (std::size_t i = 0; i < a.cross_checks.size(); ++i) {
@@ -101,7 +101,7 @@ TEST(OracleCommand, TableShowsEachEquationWithItsValue) {
   const auto r = run(kSts1);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty());
-  const oracle::MemoAnswer a = sts1_memo();
+  const oracle::MemoAnswer a = sts1_oracle_memo();
   for (const char* label : {"TOL12", "eq. (1)", "eq. (3)", "eq. (4)", "eq. (5)", "degradation"})
     EXPECT_NE(r.out.find(label), std::string::npos) << label;
   for (const oracle::Certified* c : {&a.tol12, &a.eps_direction_max_rad, &a.eps_los_max_rad,

@@ -7,14 +7,14 @@ namespace do_ = dpcheck::oracle;
 
 namespace {
 
-do_::Exact dec(const char* s) { return *do_::Exact::parse_decimal(s); }
+do_::Exact pair_dec(const char* s) { return *do_::Exact::parse_decimal(s); }
 
 do_::PairQuery query(std::array<const char*, 3> u, std::array<const char*, 3> v) {
-  return do_::PairQuery{dec("0.002"),
-                        do_::Tolerance{std::nullopt, dec("0.041")},
-                        dec("3.2"),
-                        {dec(u[0]), dec(u[1]), dec(u[2])},
-                        {dec(v[0]), dec(v[1]), dec(v[2])},
+  return do_::PairQuery{pair_dec("0.002"),
+                        do_::Tolerance{std::nullopt, pair_dec("0.041")},
+                        pair_dec("3.2"),
+                        {pair_dec(u[0]), pair_dec(u[1]), pair_dec(u[2])},
+                        {pair_dec(v[0]), pair_dec(v[1]), pair_dec(v[2])},
                         30};
 }
 

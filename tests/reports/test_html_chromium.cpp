@@ -18,18 +18,13 @@
 #include "reports/report_dir.hpp"
 #include "reports/svg_writer.hpp"
 #include "reports/text_escape.hpp"
+#include "tests/reports/occurrences.hpp"
 #include "xml_check.hpp"
 
 namespace dpcheck::reports {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::size_t count(const std::string& s, const std::string& what) {
-  std::size_t n = 0;
-  for (auto p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
-  return n;
-}
 
 std::uint32_t be32(const std::string& s, std::size_t at) {
   std::uint32_t v = 0;
@@ -164,11 +159,11 @@ RunRecord record_with_real_titles() {
 TEST_F(Chromium, FiguresAndTablesReachTheDomWithoutConsoleErrors) {
   const Run r = chromium("dom", "--dump-dom", report());
   ASSERT_EQ(r.rc, 0) << r.log;
-  EXPECT_EQ(count(r.out, "<svg "), testing::fixture_record().figures.size());
-  EXPECT_GE(count(r.out, "<polyline "), 6u);  // the curves, not just empty frames
-  EXPECT_GE(count(r.out, "<table"), 10u);
-  EXPECT_GE(count(r.out, "<td"), 100u);
-  EXPECT_EQ(count(r.out, "<script"), 0u);
+  EXPECT_EQ(count_occurrences(r.out, "<svg "), testing::fixture_record().figures.size());
+  EXPECT_GE(count_occurrences(r.out, "<polyline "), 6u);  // the curves, not just empty frames
+  EXPECT_GE(count_occurrences(r.out, "<table"), 10u);
+  EXPECT_GE(count_occurrences(r.out, "<td"), 100u);
+  EXPECT_EQ(count_occurrences(r.out, "<script"), 0u);
   EXPECT_FALSE(console_output(r.log)) << r.log;
 }
 

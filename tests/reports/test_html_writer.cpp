@@ -7,6 +7,7 @@
 #include "golden.hpp"
 #include "reports/html_writer.hpp"
 #include "reports/svg_writer.hpp"
+#include "tests/reports/occurrences.hpp"
 
 namespace dpcheck::reports {
 namespace {
@@ -16,12 +17,6 @@ std::string lower(std::string s) {
     return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
   });
   return s;
-}
-
-std::size_t count(const std::string& s, const std::string& what) {
-  std::size_t n = 0;
-  for (auto p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
-  return n;
 }
 
 TEST(Html, Golden) { EXPECT_GOLDEN("report.html", to_html(testing::fixture_record())); }
@@ -35,7 +30,8 @@ TEST(Html, NoScriptAndEveryRecordStringEscaped) {
   const std::string html = to_html(testing::fixture_record());
   EXPECT_EQ(lower(html).find("<script"), std::string::npos);
   EXPECT_GE(
-      count(html, "&lt;script&gt;alert(1)&lt;/script&gt; | a &amp; b &quot;q&quot; &#39;a&#39;"),
+      count_occurrences(
+          html, "&lt;script&gt;alert(1)&lt;/script&gt; | a &amp; b &quot;q&quot; &#39;a&#39;"),
       10u);
   // Event-handler attributes would run script without a <script> element.
   for (const char* attr : {" onload=", " onerror=", " onclick=", "javascript:"}) {
@@ -49,7 +45,8 @@ TEST(Html, SelfContained) {
     EXPECT_EQ(html.find(external), std::string::npos) << external;
   }
   // The only URL is the SVG namespace name, which is never fetched.
-  EXPECT_EQ(count(html, "://"), count(html, "xmlns=\"http://www.w3.org/2000/svg\""));
+  EXPECT_EQ(count_occurrences(html, "://"),
+            count_occurrences(html, "xmlns=\"http://www.w3.org/2000/svg\""));
   EXPECT_NE(html.find("content-security-policy"), std::string::npos);
 }
 
@@ -57,8 +54,9 @@ TEST(Html, FiguresInlinedVerbatimAndSectionsPresent) {
   const auto r = testing::fixture_record();
   const std::string html = to_html(r);
   for (const auto& f : r.figures) EXPECT_NE(html.find(to_svg(f)), std::string::npos) << f.id;
-  EXPECT_EQ(count(html, "<section id="), 12u);  // the summary, ten sections, the appendix
-  EXPECT_GE(count(html, "<table"), 10u);
+  EXPECT_EQ(count_occurrences(html, "<section id="),
+            12u);  // the summary, ten sections, the appendix
+  EXPECT_GE(count_occurrences(html, "<table"), 10u);
   EXPECT_NE(html.find("<figcaption><strong>Figure 2.</strong>"), std::string::npos);
 }
 

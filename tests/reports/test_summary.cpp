@@ -11,6 +11,7 @@
 #include "reports/markdown_writer.hpp"
 #include "reports/report_document.hpp"
 #include "reports/summary_document.hpp"
+#include "tests/reports/occurrences.hpp"
 #include "xml_check.hpp"
 
 namespace dpcheck::reports {
@@ -64,12 +65,6 @@ RunRecord worst_case(std::size_t variants, std::size_t requirements) {
   return r;
 }
 
-std::size_t count(const std::string& s, const std::string& what) {
-  std::size_t n = 0;
-  for (auto p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
-  return n;
-}
-
 TEST(Summary, Golden) {
   EXPECT_GOLDEN("summary.md", to_summary_markdown(testing::fixture_record()));
 }
@@ -83,7 +78,7 @@ TEST(Summary, WorstCaseOfTodaysCatalogueFitsWithoutCuttingARow) {
     EXPECT_NE(md.find("variant_with_a_long_name_" + std::to_string(v) + "` |"), std::string::npos)
         << v;
   EXPECT_EQ(md.find("shortened"), std::string::npos);
-  EXPECT_GE(count(md, "**FAIL**"), 6u + 3u);  // each variant, each gate
+  EXPECT_GE(count_occurrences(md, "**FAIL**"), 6u + 3u);  // each variant, each gate
 }
 
 TEST(Summary, AnyRecordFitsAndSaysWhenShortened) {

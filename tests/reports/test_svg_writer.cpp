@@ -9,6 +9,7 @@
 #include "fixture_record.hpp"
 #include "golden.hpp"
 #include "reports/svg_writer.hpp"
+#include "tests/reports/occurrences.hpp"
 #include "xml_check.hpp"
 
 namespace dpcheck::reports {
@@ -19,12 +20,6 @@ std::vector<std::string> labels(const Axis& a) {
   for (const auto& t : a.major)
     v.push_back(t.text + (t.superscript.empty() ? "" : "^" + t.superscript));
   return v;
-}
-
-std::size_t count(const std::string& s, const std::string& what) {
-  std::size_t n = 0;
-  for (auto p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
-  return n;
 }
 
 TEST(LinearAxis, DeltaRangeGetsHalfMilliradianSteps) {
@@ -129,7 +124,7 @@ TEST(Svg, EmptyFigureDrawsALabelledFrame) {
   const std::string svg = to_svg(f);
   EXPECT_NE(svg.find(">no data<"), std::string::npos);
   EXPECT_NE(svg.find("empty series (no data)"), std::string::npos);
-  EXPECT_EQ(count(svg, "<polyline"), 0u);
+  EXPECT_EQ(count_occurrences(svg, "<polyline"), 0u);
   EXPECT_NE(svg.find("δ (rad)"), std::string::npos);
   Figure none{"figure-8", "No series", "x", "y", false, false, {}, ""};
   EXPECT_NE(to_svg(none).find(">no data<"), std::string::npos);
@@ -147,10 +142,10 @@ TEST(Svg, SolidDashedAndSinglePointSeries) {
             {"one", false, {{0.5, 0.5}}}},
            ""};
   const std::string svg = to_svg(f);
-  EXPECT_EQ(count(svg, "<polyline"), 2u);
-  EXPECT_EQ(count(svg, "<circle"), 1u);
+  EXPECT_EQ(count_occurrences(svg, "<polyline"), 2u);
+  EXPECT_EQ(count_occurrences(svg, "<circle"), 1u);
   // Once on the dashed curve, once on its legend sample.
-  EXPECT_EQ(count(svg, "stroke-dasharray"), 2u);
+  EXPECT_EQ(count_occurrences(svg, "stroke-dasharray"), 2u);
   // Linear [0, 1]: data corners map onto the plot frame's corners (84, 348) and (696, 48).
   EXPECT_NE(svg.find(R"(points="84.00,348.00 696.00,48.00")"), std::string::npos) << svg;
 }
@@ -174,8 +169,9 @@ TEST(Svg, EscapesLabels) {
 TEST(Svg, ALongTitleWrapsAndMovesThePlotDown) {
   Figure f = testing::fixture_record().figures[0];
   const std::string short_svg = to_svg(f);
-  f.title = "Figure 1. Star measurement vector directional error versus the outer roll to pitch "
-            "gimbal nonorthogonality angle";
+  f.title =
+      "Figure 1. Star measurement vector directional error versus the outer roll to pitch "
+      "gimbal nonorthogonality angle";
   const std::string svg = to_svg(f);
   const auto title = svg.substr(svg.find("<text class=\"title\""));
   const std::string text = title.substr(0, title.find("</text>"));
@@ -183,7 +179,8 @@ TEST(Svg, ALongTitleWrapsAndMovesThePlotDown) {
   EXPECT_NE(svg.find("<g transform=\"translate(0 19.00)\">"), std::string::npos);
   EXPECT_EQ(short_svg.find("<g transform="), std::string::npos);  // a short title: as before
   // Every line fits the estimate's width; the Chromium test measures the real boxes.
-  for (const auto& line : wrap_text(f.title, 15, true, 720 - 32)) EXPECT_LT(line.size(), 80u) << line;
+  for (const auto& line : wrap_text(f.title, 15, true, 720 - 32))
+    EXPECT_LT(line.size(), 80u) << line;
   EXPECT_EQ(wrap_text("one", 15, true, 10), std::vector<std::string>{"one"});  // a long word stays
   EXPECT_EQ(wrap_text("", 15, true, 100), std::vector<std::string>{""});
 }

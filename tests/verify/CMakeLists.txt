@@ -1,7 +1,13 @@
-dpcheck_add_test(test_verify_config SOURCES test_config.cpp test_provenance.cpp test_requirements.cpp LIBS dpcheck::verify LABELS verify)
-dpcheck_add_test(test_verify_analyses SOURCES test_figures.cpp test_accuracy.cpp test_simulation.cpp LIBS dpcheck::verify LABELS verify)
-dpcheck_add_test(test_verify_system SOURCES test_system.cpp LIBS dpcheck::verify LABELS verify)
-dpcheck_add_test(test_verify_run SOURCES test_verify_run.cpp LIBS dpcheck::cli dpcheck::reports LABELS verify)
-# The candidate gate on mutants/' two lists: benign candidates pass, mutants fail.
-dpcheck_add_test(test_candidate_gate SOURCES test_candidate_gate.cpp LIBS dpcheck::cli dpcheck::verify LABELS verify)
-dpcheck_add_test(test_shard_merge SOURCES test_shard_merge.cpp LIBS dpcheck::cli dpcheck::verify LABELS verify)
+# Configuration, provenance, requirements, the analyses, the flight geometry, whole runs
+# through the CLI, the candidate gate on mutants/' two lists (benign candidates pass, mutants
+# fail), and sharded runs merged. One executable: each would otherwise compile and link the
+# verify headers again.
+dpcheck_add_test(test_verify
+                 SOURCES test_config.cpp test_provenance.cpp test_requirements.cpp test_figures.cpp
+                         test_accuracy.cpp test_simulation.cpp test_system.cpp test_verify_run.cpp
+                         test_candidate_gate.cpp test_shard_merge.cpp
+                 LIBS dpcheck::cli dpcheck::verify dpcheck::reports LABELS verify)
+# These three drive whole runs with fixtures and helpers of their own in anonymous namespaces
+# (Scratch, slurp, verify): each compiles on its own rather than in the unity batch.
+set_source_files_properties(test_verify_run.cpp test_candidate_gate.cpp test_shard_merge.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -24,14 +24,14 @@ constexpr double kDelta = 0.002;
 /// The sampled angles span [1e-6, 1e-1] rad (accuracy.hpp).
 constexpr double kRhoMin = 1e-6, kRhoMax = 1e-1;
 
-dv::Config small_config() {
+dv::Config accuracy_config() {
   dv::Config c = dv::default_config();
   c.cases = 200;
   return c;
 }
 
 const dv::VariantComparison& comparison() {
-  static const dv::VariantComparison v = dv::compare_variants(small_config());
+  static const dv::VariantComparison v = dv::compare_variants(accuracy_config());
   return v;
 }
 
@@ -235,7 +235,7 @@ TEST(VariantComparison, WideWorstInputsCarryTheirFullMantissa) {
 }
 
 TEST(VariantComparison, TwoRunsAreIdentical) {
-  const auto a = dv::compare_variants(small_config());
+  const auto a = dv::compare_variants(accuracy_config());
   const auto& b = comparison();
   ASSERT_EQ(a.stats.size(), b.stats.size());
   for (std::size_t i = 0; i < a.stats.size(); ++i) {

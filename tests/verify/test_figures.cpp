@@ -23,7 +23,7 @@ const TruthReal kUMp = dv::to_truth(std::numeric_limits<Mp>::epsilon() / 2);
 /// One unit in the last of the oracle's certified digits, relative.
 const TruthReal kOracleRel = pow(TruthReal(10), 1 - dv::kOracleDigits);
 
-dv::Config small_config() {
+dv::Config figures_config() {
   dv::Config c = dv::default_config();
   c.delta_points = 5;
   c.simulation_pairs = 200;
@@ -40,15 +40,15 @@ const dpcheck::variants::Entry& variant(std::string_view name) {
 /// the tests that look at it: ctest runs every test in its own process).
 struct Lazy {
   const dv::Figure1Result& figure1() const {
-    static const auto r = dv::figure1(small_config());
+    static const auto r = dv::figure1(figures_config());
     return r;
   }
   const dv::Figure2Result& figure2() const {
-    static const auto r = dv::figure2(small_config());
+    static const auto r = dv::figure2(figures_config());
     return r;
   }
   const dv::Figure3Result& figure3() const {
-    static const auto r = dv::figure3(small_config());
+    static const auto r = dv::figure3(figures_config());
     return r;
   }
 };
@@ -217,7 +217,7 @@ TEST(Figure3, OneCurvePerCaseAndVariantOfItsTest) {
 TEST(Figure3, MeasuredSensitivityIsTheOraclesWithinTheRoundingWindow) {
   // properties/lambda_window.hpp: the exact boundary widened by the rounding budget of each
   // variant's decision in double (derived for |δ| <= 0.01; the grid stops at 0.002).
-  const dv::Config c = small_config();
+  const dv::Config c = figures_config();
   for (const auto& curve : extras().figure3().curves) {
     const auto tc = std::find_if(c.tol_cases.begin(), c.tol_cases.end(),
                                  [&](const auto& t) { return t.name == curve.case_name; });
@@ -244,7 +244,7 @@ TEST(Figure3, ApproxDpAtTheLargestDeltaIsTheMemosDegradedSensitivity) {
 }
 
 TEST(Figures, TwoRunsAreIdentical) {
-  const dv::Config c = small_config();
+  const dv::Config c = figures_config();
   const auto a = dv::make_figures(c);
   const auto b = dv::make_figures(c);
   ASSERT_EQ(a.size(), 3u);
@@ -261,7 +261,7 @@ TEST(Figures, TwoRunsAreIdentical) {
 
 TEST(Figures, ExtrasAtTheRequirementsDelta) {
   dv::FigureExtras x;
-  const auto figures = dv::make_figures(small_config(), &x);
+  const auto figures = dv::make_figures(figures_config(), &x);
   ASSERT_EQ(figures.size(), 3u);
   EXPECT_EQ(figures[0].id, "figure-1");
   EXPECT_EQ(figures[1].id, "figure-2");

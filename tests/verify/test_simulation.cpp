@@ -18,11 +18,11 @@ using dv::TruthReal;
 namespace {
 
 /// Unit roundoff of mp50.
-const Mp kUMp = std::numeric_limits<Mp>::epsilon() / 2;
+const Mp kUnitRoundoffMp = std::numeric_limits<Mp>::epsilon() / 2;
 
 Mp dot(const MpVec& a, const MpVec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-dv::Config small_config() {
+dv::Config simulation_config() {
   dv::Config c = dv::default_config();
   c.delta_points = 5;
   c.simulation_pairs = 300;
@@ -76,9 +76,9 @@ TEST(PairSampler, DirectionsAreUnitPerpendicularAndTurnedByTheAngle) {
     const MpVec w = s.perpendicular(u);
     // Normalising is a 3-term dot, a sqrt and a division: a few units of mp50 roundoff;
     // Boost's sqrt is allowed 1024 (no documented bound), as in tests/memo.
-    EXPECT_LT(abs(dot(u, u) - 1), 2048 * kUMp);
-    EXPECT_LT(abs(dot(w, w) - 1), 2048 * kUMp);
-    EXPECT_LT(abs(dot(u, w)), 2048 * kUMp);
+    EXPECT_LT(abs(dot(u, u) - 1), 2048 * kUnitRoundoffMp);
+    EXPECT_LT(abs(dot(w, w) - 1), 2048 * kUnitRoundoffMp);
+    EXPECT_LT(abs(dot(u, w)), 2048 * kUnitRoundoffMp);
     const Mp rho = Mp("1e-3") * (i + 1);
     const MpVec v = dv::PairSampler::turned(u, w, rho);
     const dpcheck::oracle::RVec3<TruthReal> a{dv::to_truth(u[0]), dv::to_truth(u[1]),
@@ -123,7 +123,7 @@ TEST(PairSampler, ToTruthIsExact) {
 }
 
 TEST(Simulation, PairsFollowTheDefinition) {
-  const dv::Config c = small_config();
+  const dv::Config c = simulation_config();
   const Mp rho_ref = dv::simulation_rho_ref(c);
   // ρ_ref = λ_ideal · interval: 0.041 deg/s · 3.2 s in rad.
   EXPECT_LT(abs(rho_ref / (Mp("0.041") * Mp("3.2") * boost::math::constants::pi<Mp>() / 180) - 1),
@@ -143,7 +143,7 @@ TEST(Simulation, PairsFollowTheDefinition) {
 }
 
 TEST(Simulation, IsDeterministic) {
-  const dv::Config c = small_config();
+  const dv::Config c = simulation_config();
   const auto grid = dv::log_delta_grid(c.delta_max_rad, c.delta_points);
   const auto a = dv::simulate_los_error(c, grid);
   const auto b = dv::simulate_los_error(c, grid);
@@ -159,7 +159,7 @@ TEST(Simulation, IsDeterministic) {
 }
 
 TEST(Simulation, ErrorsStayWithinTheLargestErrorTheGeometryAllows) {
-  const dv::Config c = small_config();
+  const dv::Config c = simulation_config();
   const auto grid = dv::log_delta_grid(c.delta_max_rad, c.delta_points);
   const auto sim = dv::simulate_los_error(c, grid);
   for (std::size_t k = 0; k < grid.size(); ++k) {
@@ -199,7 +199,7 @@ TEST(Simulation, FractionOfCosinesAboveOneMatchesTheGeometry) {
 }
 
 TEST(Simulation, DefinitionStatesItsParameters) {
-  const dv::Config c = small_config();
+  const dv::Config c = simulation_config();
   const std::string d = dv::simulation_definition(c, dv::simulation_rho_ref(c));
   EXPECT_NE(d.find("300 star pairs"), std::string::npos) << d;
   EXPECT_NE(d.find("uniform on the unit sphere"), std::string::npos);
