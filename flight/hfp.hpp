@@ -37,6 +37,8 @@
 // Elementary functions that the variants take of premission constants (cos δ, sin δ:
 // SDP and CDP come from the ground calibration software) and of reported angles (acos,
 // asin) are the exact value converted by the constant policy (truncated by default).
+#include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -156,9 +158,15 @@ class Hfp {
   /// IEEE single precision on purpose (the mutants' "compare in float").
   explicit operator float() const { return static_cast<float>(static_cast<double>(*this)); }
 
-  friend Hfp operator+(const Hfp& a, const Hfp& b) { return add(a.unpack(), b.unpack(), false); }
-  friend Hfp operator-(const Hfp& a, const Hfp& b) { return add(a.unpack(), b.unpack(), true); }
-  friend Hfp operator*(const Hfp& a, const Hfp& b) { return mul(a, b); }
+  // always_inline: the emulated LOS test is a few dozen of these; as calls they cost more
+  // than the arithmetic (bench/hfp_bench.cpp).
+  [[gnu::always_inline]] friend Hfp operator+(const Hfp& a, const Hfp& b) {
+    return add_words(a.bits_, b.bits_);
+  }
+  [[gnu::always_inline]] friend Hfp operator-(const Hfp& a, const Hfp& b) {
+    return add_words(a.bits_, b.bits_ ^ sign_bit);
+  }
+  [[gnu::always_inline]] friend Hfp operator*(const Hfp& a, const Hfp& b) { return mul(a, b); }
   friend Hfp operator/(const Hfp& a, const Hfp& b) { return div(a, b); }
   Hfp operator-() const { return is_zero() ? *this : raw(bits_ ^ sign_bit); }
   Hfp operator+() const { return *this; }
@@ -213,7 +221,8 @@ class Hfp {
     return x.neg ? -mag : mag;
   }
   static Hfp add(detail::Unpacked a, detail::Unpacked b, bool subtract);
-  static Hfp mul(const Hfp& a, const Hfp& b);
+  [[gnu::always_inline]] static Hfp add_words(Word x, Word y);
+  [[gnu::always_inline]] static Hfp mul(const Hfp& a, const Hfp& b);
   static Hfp div(const Hfp& a, const Hfp& b);
   template <int E>
   friend Hfp<E> sqrt(const Hfp<E>& x);
@@ -298,23 +307,77 @@ Hfp<D> Hfp<D>::add(detail::Unpacked a, detail::Unpacked b, bool subtract) {
   return pack(a.neg, exp, static_cast<std::uint64_t>(r >> (4 * extra)), "add");
 }
 
+// The guard-digit sum on whole words: the same rule as add() (the model test holds both
+// against tests/flight/hfp_model.cpp), written for the LOS test's inner loops. The hot
+// operations are declared inline: `extern template class Hfp<...>` below would otherwise
+// keep every call out of line. The sum of
+// two normalized operands is found on one 64-bit intermediate, since D digits, a guard digit
+// and a carry take at most 4D + 5 <= 61 bits; normalization is one count of leading zeros
+// instead of a digit-by-digit loop. Zero operands and the wide policy take add().
 template <int D>
-Hfp<D> Hfp<D>::mul(const Hfp& a, const Hfp& b) {
-  if (a.is_zero() || b.is_zero()) return Hfp();
-  const detail::Unpacked x = a.unpack(), y = b.unpack();
-  using u128 = std::conditional_t<D == 6, std::uint64_t, detail::u128>;  // 2·4D bits
-  // Exact 2D-digit product of fractions in [1/16, 1): at most one leading zero digit.
-  u128 p = u128(x.frac) * y.frac;
-  int exp = x.exp + y.exp;
-  if (p < (u128(frac_min) << (4 * D))) {
-    p <<= 4;
-    --exp;
+inline Hfp<D> Hfp<D>::add_words(Word x, Word y) {
+  constexpr Word frac_mask = Word(frac_limit - 1);
+  if (policy().add == AddPolicy::wide) [[unlikely]]
+    return add(raw(x).unpack(), raw(y).unpack(), false);
+  // A zero operand leaves the other unchanged (add()'s pack of it); 0 + 0 is add()'s
+  // counted significance. The small-angle matrix makes a third of the products zero.
+  if ((y & frac_mask) == 0) {
+    if ((x & frac_mask) != 0) return raw(x);
+    return add(raw(x).unpack(), raw(y).unpack(), false);
   }
-  return pack(x.neg != y.neg, exp, static_cast<std::uint64_t>(p >> (4 * D)), "multiply");
+  if ((x & frac_mask) == 0) return raw(y);
+  // The operand order, the alignment and the normalization depend on the data, so they are
+  // selects rather than branches: a mispredicted branch costs more than the whole sum.
+  // Normalized magnitudes order as their words do: characteristic first, then fraction.
+  const bool swap = (x & ~sign_bit) < (y & ~sign_bit);
+  const Word big = swap ? y : x;
+  const Word small = swap ? x : y;
+  const int cx = static_cast<int>((big >> fraction_bits) & 0x7f);
+  const int shift = cx - static_cast<int>((small >> fraction_bits) & 0x7f);  // digits small moves
+  // One guard digit; a shift of D + 1 digits or more leaves nothing of the smaller operand.
+  const std::uint64_t gx = std::uint64_t(big & frac_mask) << 4;
+  const std::uint64_t gy = (std::uint64_t(small & frac_mask) << 4) >> (4 * std::min(shift, D + 1));
+  const bool same_sign = ((x ^ y) & sign_bit) == 0;
+  const std::uint64_t r = gx + (same_sign ? gy : std::uint64_t(0) - gy);
+  if (r == 0) [[unlikely]] {
+    ++events().significance;
+    return Hfp();
+  }
+  // The normalized intermediate has its leading bit at 4D .. 4D + 3. A carry puts it at
+  // 4D + 4: k = -1, shift right one digit (the lost digit truncated). Cancellation puts it
+  // below: k > 0 digits left.
+  const int top = 63 - std::countl_zero(r);
+  const int k = (4 * D + 3 - top) >> 2;
+  const std::uint64_t n = (r << (4 * std::max(k, 0))) >> (k < 0 ? 8 : 4);  // guard dropped
+  const int c = cx - k;
+  if (static_cast<unsigned>(c) > 127u) [[unlikely]] {
+    if (c > 127) detail::throw_overflow("add");
+    ++events().underflow;
+    return Hfp();
+  }
+  return raw((big & sign_bit) | (Word(static_cast<unsigned>(c)) << fraction_bits) |
+             static_cast<Word>(n));
 }
 
 template <int D>
-Hfp<D> Hfp<D>::div(const Hfp& a, const Hfp& b) {
+inline Hfp<D> Hfp<D>::mul(const Hfp& a, const Hfp& b) {
+  if (a.is_zero() || b.is_zero()) return Hfp();
+  using u128 = std::conditional_t<D == 6, std::uint64_t, detail::u128>;  // 2·4D bits
+  // Exact 2D-digit product of fractions in [1/16, 1): at most one leading zero digit.
+  u128 p = u128(a.fraction()) * b.fraction();
+  int c = a.characteristic() + b.characteristic() - 64;
+  const bool low = p < (u128(frac_min) << (4 * D));
+  p <<= low ? 4 : 0;
+  c -= low ? 1 : 0;
+  if (c < 0 || c > 127) [[unlikely]]
+    return pack(a.negative() != b.negative(), c - 64, static_cast<std::uint64_t>(p >> (4 * D)),
+                "multiply");
+  return raw(((a.bits_ ^ b.bits_) & sign_bit) | (Word(static_cast<unsigned>(c)) << fraction_bits) |
+             static_cast<Word>(p >> (4 * D)));
+}
+
+template <int D>
+inline Hfp<D> Hfp<D>::div(const Hfp& a, const Hfp& b) {
   if (b.is_zero()) throw DivideByZero("Hfp: divide by zero");
   if (a.is_zero()) return Hfp();
   const detail::Unpacked x = a.unpack(), y = b.unpack();
