@@ -220,7 +220,7 @@ class Hfp {
                              : (x.frac == y.frac ? 0 : (x.frac < y.frac ? -1 : 1));
     return x.neg ? -mag : mag;
   }
-  static Hfp add(detail::Unpacked a, detail::Unpacked b, bool subtract);
+  static Hfp add_wide(detail::Unpacked a, detail::Unpacked b);
   [[gnu::always_inline]] static Hfp add_words(Word x, Word y);
   [[gnu::always_inline]] static Hfp mul(const Hfp& a, const Hfp& b);
   static Hfp div(const Hfp& a, const Hfp& b);
@@ -252,24 +252,15 @@ constexpr typename Hfp<D>::Word Hfp<D>::from_integer(long long n) {
                            (Word(static_cast<unsigned>(e + 64)) << fraction_bits) | Word(m));
 }
 
+// Policy `wide`: the exact sum of two non-zero operands, truncated once. The intermediate
+// keeps D + 2 digits below the D (4(2D + 2) bits: 56 for short, 120 for long) and a sticky
+// flag for what is shifted out beyond them.
 template <int D>
-Hfp<D> Hfp<D>::add(detail::Unpacked a, detail::Unpacked b, bool subtract) {
-  if (subtract) b.neg = !b.neg;
-  if (b.frac == 0) {
-    if (a.frac != 0) return pack(a.neg, a.exp, a.frac, "add");
-    // 0 + 0 too has a zero result fraction: a significance exception (A22-6821, Add Normalized).
-    ++events().significance;
-    return Hfp();
-  }
-  if (a.frac == 0) return pack(b.neg, b.exp, b.frac, "add");
+Hfp<D> Hfp<D>::add_wide(detail::Unpacked a, detail::Unpacked b) {
   if (a.exp < b.exp || (a.exp == b.exp && a.frac < b.frac)) std::swap(a, b);
   const int shift = a.exp - b.exp;  // hex digits b moves right
-  // The widest intermediate is 4(2D + 2) bits (wide policy): 56 for short, 120 for long.
   using u128 = std::conditional_t<D == 6, std::uint64_t, detail::u128>;
-  // Width of the intermediate below the D digits: one guard digit (S/360), or D + 2 digits
-  // plus a sticky flag for the exact-then-truncate policy.
-  const bool wide = policy().add == AddPolicy::wide;
-  const int extra = wide ? D + 2 : 1;
+  constexpr int extra = D + 2;
   u128 fa = u128(a.frac) << (4 * extra);
   u128 fb = u128(b.frac) << (4 * extra);
   bool sticky = false;
@@ -280,7 +271,6 @@ Hfp<D> Hfp<D>::add(detail::Unpacked a, detail::Unpacked b, bool subtract) {
     sticky = (fb & ((u128(1) << (4 * shift)) - 1)) != 0;
     fb >>= 4 * shift;
   }
-  if (!wide) sticky = false;  // the guard-digit machine simply loses the shifted-out digits
   u128 r;
   if (a.neg == b.neg) {
     r = fa + fb;  // exact value in (r, r + 1) when sticky: truncation is that of r
@@ -307,25 +297,27 @@ Hfp<D> Hfp<D>::add(detail::Unpacked a, detail::Unpacked b, bool subtract) {
   return pack(a.neg, exp, static_cast<std::uint64_t>(r >> (4 * extra)), "add");
 }
 
-// The guard-digit sum on whole words: the same rule as add() (the model test holds both
-// against tests/flight/hfp_model.cpp), written for the LOS test's inner loops. The hot
-// operations are declared inline: `extern template class Hfp<...>` below would otherwise
-// keep every call out of line. The sum of
-// two normalized operands is found on one 64-bit intermediate, since D digits, a guard digit
-// and a carry take at most 4D + 5 <= 61 bits; normalization is one count of leading zeros
-// instead of a digit-by-digit loop. Zero operands and the wide policy take add().
+// Add and subtract (y arrives with its sign already flipped for a subtraction). The S/360
+// rule (A22-6821, "Add Normalized"): the smaller operand shifted right, one guard digit kept,
+// the sum normalized with the guard digit taking part, then truncated to D digits. It is
+// found on one 64-bit intermediate, since D digits, a guard digit and a carry take at most
+// 4D + 5 <= 61 bits; normalization is one count of leading zeros. The hot operations are
+// declared inline: `extern template class Hfp<...>` below would otherwise keep every call
+// out of line.
 template <int D>
 inline Hfp<D> Hfp<D>::add_words(Word x, Word y) {
   constexpr Word frac_mask = Word(frac_limit - 1);
-  if (policy().add == AddPolicy::wide) [[unlikely]]
-    return add(raw(x).unpack(), raw(y).unpack(), false);
-  // A zero operand leaves the other unchanged (add()'s pack of it); 0 + 0 is add()'s
-  // counted significance. The small-angle matrix makes a third of the products zero.
+  // Under either policy a zero operand leaves the other unchanged, and 0 + 0 has a zero
+  // result fraction: a significance exception, counted. The small-angle matrix makes a
+  // third of the products zero.
   if ((y & frac_mask) == 0) {
     if ((x & frac_mask) != 0) return raw(x);
-    return add(raw(x).unpack(), raw(y).unpack(), false);
+    ++events().significance;
+    return Hfp();
   }
   if ((x & frac_mask) == 0) return raw(y);
+  if (policy().add == AddPolicy::wide) [[unlikely]]
+    return add_wide(raw(x).unpack(), raw(y).unpack());
   // The operand order, the alignment and the normalization depend on the data, so they are
   // selects rather than branches: a mispredicted branch costs more than the whole sum.
   // Normalized magnitudes order as their words do: characteristic first, then fraction.
