@@ -39,6 +39,7 @@
 // asin) are the exact value converted by the constant policy (truncated by default).
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -381,12 +382,31 @@ inline Hfp<D> Hfp<D>::div(const Hfp& a, const Hfp& b) {
     num >>= 4;
     ++exp;
   }
-  return pack(x.neg != y.neg, exp, static_cast<std::uint64_t>(num / y.frac), "divide");
+  std::uint64_t q;
+  if constexpr (D == 6) {
+    // num < 2^48 and the divisor < 2^24 are exact in double, whose correctly rounded
+    // quotient is the true floor or one above it (it cannot fall below an integer it
+    // equals), settled with one integer product: cheaper than a 64-bit integer divide.
+    q = static_cast<std::uint64_t>(static_cast<double>(num) / static_cast<double>(y.frac));
+    q -= q * y.frac > num ? 1 : 0;
+  } else {
+    q = static_cast<std::uint64_t>(num / y.frac);
+  }
+  return pack(x.neg != y.neg, exp, q, "divide");
 }
 
 namespace detail {
 /// floor(sqrt(n)) for n < 2^120.
 std::uint64_t isqrt(u128 n);
+/// floor(sqrt(n)) for n < 2^48 (the short format's radicands). n is exact in double and
+/// its correctly rounded root is within one of the floor (rounding can reach the next
+/// integer only from below it), so one step each way settles it.
+inline std::uint64_t isqrt48(std::uint64_t n) {
+  auto r = static_cast<std::uint64_t>(std::sqrt(static_cast<double>(n)));
+  r -= r * r > n ? 1 : 0;
+  r += (r + 1) * (r + 1) <= n ? 1 : 0;
+  return r;
+}
 }  // namespace detail
 
 template <int E>
@@ -402,6 +422,8 @@ Hfp<E> sqrt(const Hfp<E>& x) {
   const bool odd = (u.exp & 1) != 0;
   const u128 n = u128(u.frac) << (4 * (odd ? E - 1 : E));
   const int exp = odd ? (u.exp + 1) / 2 : u.exp / 2;
+  if constexpr (E == 6)
+    return H::pack(false, exp, detail::isqrt48(static_cast<std::uint64_t>(n)), "sqrt");
   return H::pack(false, exp, detail::isqrt(n), "sqrt");
 }
 
@@ -435,6 +457,21 @@ Hfp<D> Hfp<D>::next_up() const {
 
 /// A short value in a long register (LE into a long register: low digits zero): exact.
 inline hfp64 to_long(const hfp32& x) { return hfp64::raw(std::uint64_t(x.bits()) << 32); }
+/// ME: two short operands, their full 12-digit product in a long register (the low two
+/// digits zero). Equal, bit for bit, to to_long(a) * to_long(b), which it replaces on the
+/// dot product's hot path: the 6-digit fractions multiply in 64 bits, not 128.
+[[gnu::always_inline]] inline hfp64 exact_product(const hfp32& a, const hfp32& b) {
+  if (a.is_zero() || b.is_zero()) return hfp64();
+  std::uint64_t p = a.fraction() * b.fraction();  // exact: 48 bits at most
+  // Fractions in [1/16, 1) give a product in [1/256, 1): at most one leading zero digit.
+  const bool low = p < (std::uint64_t(1) << 44);
+  p <<= low ? 4 : 0;
+  const int c = a.characteristic() + b.characteristic() - 64 - (low ? 1 : 0);
+  const bool neg = a.negative() != b.negative();
+  if (c < 0 || c > 127) [[unlikely]]
+    return to_long(a) * to_long(b);  // the multiply's own overflow and underflow handling
+  return hfp64::raw((neg ? std::uint64_t(1) << 63 : 0) | (std::uint64_t(c) << 56) | (p << 8));
+}
 /// A long register stored short (STE): its leading 6 digits, i.e. the truncation.
 inline hfp32 to_short(const hfp64& x) {
   const auto hi = static_cast<std::uint32_t>(x.bits() >> 32);

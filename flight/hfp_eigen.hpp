@@ -10,7 +10,7 @@
 // Order. In a truncating base-16 format (a + b) + c and a + (b + c) differ in the last
 // digit, so the order of a sum is part of the arithmetic. HAL/S evaluates
 // U1 V1 + U2 V2 + U3 V3 left to right, and so does the run-time library's vector code
-// (see flight/README.md for the sources). Eigen's fully unrolled fixed-size reductions split
+// (the README, "In flight arithmetic", and the report name the sources). Eigen's fully unrolled fixed-size reductions split
 // a sum in halves (a0 + (a1 + a2) for three terms); the specialisations below make every sum
 // of hfp values (dot products, and the coefficients of matrix products, which Eigen forms
 // as sums) fold left to right instead.
@@ -53,15 +53,16 @@ struct is_hfp32_dot<
     : std::true_type {};
 
 /// Left-to-right fold of a sum of hfp values, whatever Eigen's unrolling decision.
+/// always_inline: out of line, the call costs as much as one of the emulated adds.
 template <class Evaluator, class H, class Xpr>
-H hfp_sum_left_to_right(const Evaluator& eval, const Xpr& xpr) {
+[[gnu::always_inline]] inline H hfp_sum_left_to_right(const Evaluator& eval, const Xpr& xpr) {
   if constexpr (is_hfp32_dot<Xpr>::value) {
     // VV6S3: exact products (12 digits fit the long format), long sums, stored short.
-    using dpcheck::flight::to_long;
+    using dpcheck::flight::exact_product;
     const auto& a = xpr.lhs();
     const auto& b = xpr.rhs();
-    dpcheck::flight::hfp64 acc = to_long(a.coeff(0)) * to_long(b.coeff(0));
-    for (Index i = 1; i < xpr.size(); ++i) acc = acc + to_long(a.coeff(i)) * to_long(b.coeff(i));
+    dpcheck::flight::hfp64 acc = exact_product(a.coeff(0), b.coeff(0));
+    for (Index i = 1; i < xpr.size(); ++i) acc = acc + exact_product(a.coeff(i), b.coeff(i));
     return dpcheck::flight::to_short(acc);
   }
   H res = eval.coeffByOuterInner(0, 0);
@@ -76,7 +77,8 @@ struct redux_impl<scalar_sum_op<dpcheck::flight::Hfp<D>, dpcheck::flight::Hfp<D>
                   DefaultTraversal, CompleteUnrolling> {
   using Scalar = dpcheck::flight::Hfp<D>;
   template <class Xpr>
-  static Scalar run(const Evaluator& eval, const scalar_sum_op<Scalar, Scalar>&, const Xpr& xpr) {
+  [[gnu::always_inline]] static Scalar run(const Evaluator& eval,
+                                           const scalar_sum_op<Scalar, Scalar>&, const Xpr& xpr) {
     return hfp_sum_left_to_right<Evaluator, Scalar>(eval, xpr);
   }
 };
@@ -86,8 +88,55 @@ struct redux_impl<scalar_sum_op<dpcheck::flight::Hfp<D>, dpcheck::flight::Hfp<D>
                   DefaultTraversal, NoUnrolling> {
   using Scalar = dpcheck::flight::Hfp<D>;
   template <class Xpr>
-  static Scalar run(const Evaluator& eval, const scalar_sum_op<Scalar, Scalar>&, const Xpr& xpr) {
+  [[gnu::always_inline]] static Scalar run(const Evaluator& eval,
+                                           const scalar_sum_op<Scalar, Scalar>&, const Xpr& xpr) {
     return hfp_sum_left_to_right<Evaluator, Scalar>(eval, xpr);
+  }
+};
+
+/// The 3×3 matrix times a 3-vector (every end point of every variant): the same MV6S3 sums
+/// as Eigen's coefficient-based product, row i = (m_i0 v0 + m_i1 v1) + m_i2 v2, but the three
+/// rows advance together. Eigen forms them one after the other through an out-of-line
+/// coefficient call, so each row's chain of dependent emulated adds waits for the previous
+/// row's; interleaved, the three independent chains overlap in the pipeline.
+template <int D>
+struct generic_product_impl<Matrix<dpcheck::flight::Hfp<D>, 3, 3>,
+                            Matrix<dpcheck::flight::Hfp<D>, 3, 1>, DenseShape, DenseShape,
+                            CoeffBasedProductMode> {
+  using H = dpcheck::flight::Hfp<D>;
+  using Lhs = Matrix<H, 3, 3>;
+  using Rhs = Matrix<H, 3, 1>;
+
+  [[gnu::always_inline]] static void rows(H (&r)[3], const Lhs& m, const Rhs& v) {
+    const H v0 = v.coeff(0), v1 = v.coeff(1), v2 = v.coeff(2);
+    r[0] = m.coeff(0, 0) * v0;
+    r[1] = m.coeff(1, 0) * v0;
+    r[2] = m.coeff(2, 0) * v0;
+    r[0] = r[0] + m.coeff(0, 1) * v1;
+    r[1] = r[1] + m.coeff(1, 1) * v1;
+    r[2] = r[2] + m.coeff(2, 1) * v1;
+    r[0] = r[0] + m.coeff(0, 2) * v2;
+    r[1] = r[1] + m.coeff(1, 2) * v2;
+    r[2] = r[2] + m.coeff(2, 2) * v2;
+  }
+  // The rows are complete before dst is written, so dst may alias v (v = m * v).
+  template <class Dst>
+  static void evalTo(Dst& dst, const Lhs& m, const Rhs& v) {
+    H r[3];
+    rows(r, m, v);
+    for (int i = 0; i < 3; ++i) dst.coeffRef(i) = r[i];
+  }
+  template <class Dst>
+  static void addTo(Dst& dst, const Lhs& m, const Rhs& v) {
+    H r[3];
+    rows(r, m, v);
+    for (int i = 0; i < 3; ++i) dst.coeffRef(i) = dst.coeff(i) + r[i];
+  }
+  template <class Dst>
+  static void subTo(Dst& dst, const Lhs& m, const Rhs& v) {
+    H r[3];
+    rows(r, m, v);
+    for (int i = 0; i < 3; ++i) dst.coeffRef(i) = dst.coeff(i) - r[i];
   }
 };
 

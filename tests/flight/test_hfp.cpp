@@ -20,6 +20,22 @@ using dpcheck::flight::PolicyScope;
 hfp32 w32(std::uint32_t w) { return hfp32::from_bits(w); }
 hfp64 w64(std::uint64_t w) { return hfp64::from_bits(w); }
 
+/// Normalized short words from a fixed xorshift stream: the same cases every run.
+struct ShortWords {
+  std::uint64_t s = 0x9E3779B97F4A7C15ull;
+  std::uint64_t next() {
+    s ^= s << 13;
+    s ^= s >> 7;
+    s ^= s << 17;
+    return s;
+  }
+  /// Random sign and fraction with characteristic c.
+  hfp32 operator()(std::uint32_t c) {
+    const auto frac = static_cast<std::uint32_t>(0x100000u + next() % 0xF00000u);
+    return w32(static_cast<std::uint32_t>((next() & 1u) << 31) | (c << 24) | frac);
+  }
+};
+
 TEST(HfpVectors, ConstantsTruncated) {
   EXPECT_EQ(hfp32(1).bits(), 0x41100000u);
   EXPECT_EQ(hfp32("3.14159265358979323846264338327950288").bits(), 0x413243F6u);
@@ -125,9 +141,82 @@ TEST(HfpEigen, SumsAndMatrixProductsAddShortLeftToRight) {
   const hfp32 right = a(0) + (a(1) + a(2));
   ASSERT_NE(left.bits(), right.bits()) << "the vector does not distinguish the orders";
   EXPECT_EQ(a.sum().bits(), left.bits());
+  // The rows hold the order-sensitive terms in different columns (a(1) = a(2)): row 0 folds
+  // to `left`, row 2 to `right`, and x (which weights column 1) tells m x from its transpose.
   Eigen::Matrix<hfp32, 3, 3> m;
-  m << a(0), a(1), a(2), hfp32(0), hfp32(1), hfp32(0), hfp32(0), hfp32(0), hfp32(1);
-  EXPECT_EQ((m * one)(0).bits(), left.bits());
+  m << a(0), a(1), a(2), a(1), a(0), hfp32(0), a(1), a(2), a(0);
+  auto fold = [&](int i, const Eigen::Matrix<hfp32, 3, 1>& v) {
+    return (m(i, 0) * v(0) + m(i, 1) * v(1)) + m(i, 2) * v(2);
+  };
+  Eigen::Matrix<hfp32, 3, 1> y = m * one;
+  EXPECT_EQ(y(0).bits(), left.bits());
+  EXPECT_EQ(y(2).bits(), right.bits());
+  const Eigen::Matrix<hfp32, 3, 1> x(hfp32(1), w32(0x41200000), hfp32(1));
+  y = m * x;
+  const Eigen::Matrix<hfp32, 3, 1> yt = m.transpose() * x;
+  ASSERT_NE(y, yt) << "x does not tell m x from its transpose";
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(y(i).bits(), fold(i, x).bits()) << "row " << i;
+  // Random rows of mixed magnitudes, where any other order of a row's fold differs from
+  // the left-to-right one in some case.
+  ShortWords word;
+  int differ = 0;
+  for (int k = 0; k < 2000; ++k) {
+    Eigen::Matrix<hfp32, 3, 3> r;
+    Eigen::Matrix<hfp32, 3, 1> v;
+    for (int i = 0; i < 9; ++i) r(i) = word(62 + static_cast<std::uint32_t>(word.next() % 5));
+    for (int i = 0; i < 3; ++i) v(i) = word(64 + static_cast<std::uint32_t>(word.next() % 2));
+    const Eigen::Matrix<hfp32, 3, 1> p = r * v;
+    for (int i = 0; i < 3; ++i) {
+      const hfp32 a0 = r(i, 0) * v(0), a1 = r(i, 1) * v(1), a2 = r(i, 2) * v(2);
+      ASSERT_EQ(p(i).bits(), ((a0 + a1) + a2).bits()) << "case " << k << " row " << i;
+      differ += ((a0 + a2) + a1).bits() != p(i).bits() && (a0 + (a1 + a2)).bits() != p(i).bits();
+    }
+  }
+  EXPECT_GT(differ, 100) << "the random rows do not tell the orders apart";
+  // In place: the rows read the vector before any is stored.
+  Eigen::Matrix<hfp32, 3, 1> z = x;
+  z = m * z;
+  EXPECT_EQ(z, y);
+  z += m * x;
+  EXPECT_EQ(z(2).bits(), (y(2) + fold(2, x)).bits());
+}
+
+// exact_product is the dot product's ME: it must equal the long multiply of the operands
+// in long registers bit for bit, across the characteristic range where the long multiply
+// overflows (thrown) or underflows (a counted zero).
+TEST(HfpEigen, ExactProductIsTheLongMultiply) {
+  ShortWords word;
+  using dpcheck::flight::exact_product;
+  using dpcheck::flight::to_long;
+  int compared = 0;
+  for (std::uint32_t ca : {0u, 1u, 31u, 32u, 33u, 64u, 65u, 96u, 126u, 127u})
+    for (std::uint32_t cb : {0u, 1u, 31u, 32u, 33u, 64u, 65u, 96u, 126u, 127u})
+      for (int k = 0; k < 200; ++k) {
+        const hfp32 a = word(ca), b = word(cb);
+        const auto before = events().underflow;
+        bool threw_long = false, threw_exact = false;
+        hfp64 want, got;
+        try {
+          want = to_long(a) * to_long(b);
+        } catch (const dpcheck::flight::ExponentOverflow&) {
+          threw_long = true;
+        }
+        const auto long_underflows = events().underflow - before;
+        try {
+          got = exact_product(a, b);
+        } catch (const dpcheck::flight::ExponentOverflow&) {
+          threw_exact = true;
+        }
+        ASSERT_EQ(threw_exact, threw_long)
+            << dpcheck::flight::hex_word(a) << " " << dpcheck::flight::hex_word(b);
+        ASSERT_EQ(got.bits(), want.bits())
+            << dpcheck::flight::hex_word(a) << " " << dpcheck::flight::hex_word(b);
+        ASSERT_EQ(events().underflow - before, 2 * long_underflows);
+        ++compared;
+      }
+  EXPECT_TRUE(exact_product(hfp32(0), hfp32(3)).is_zero());
+  EXPECT_TRUE(exact_product(hfp32(3), hfp32(0)).is_zero());
+  EXPECT_EQ(compared, 20000);
 }
 
 // Dot products (VV6S3): exact products summed in long, left to right, stored short. With
