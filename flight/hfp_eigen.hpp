@@ -10,10 +10,10 @@
 // Order. In a truncating base-16 format (a + b) + c and a + (b + c) differ in the last
 // digit, so the order of a sum is part of the arithmetic. HAL/S evaluates
 // U1 V1 + U2 V2 + U3 V3 left to right, and so does the run-time library's vector code
-// (the README, "In flight arithmetic", and the report name the sources). Eigen's fully unrolled fixed-size reductions split
-// a sum in halves (a0 + (a1 + a2) for three terms); the specialisations below make every sum
-// of hfp values (dot products, and the coefficients of matrix products, which Eigen forms
-// as sums) fold left to right instead.
+// (the README, "In the flight computer's arithmetic", and the report name the sources). Eigen's
+// fully unrolled fixed-size reductions split a sum in halves (a0 + (a1 + a2) for three terms); the
+// specialisations below make every sum of hfp values (dot products, and the coefficients of matrix
+// products, which Eigen forms as sums) fold left to right instead.
 #include <Eigen/Core>
 
 #include "flight/hfp.hpp"
