@@ -1,4 +1,12 @@
 cmake_minimum_required(VERSION 3.25)
+# Release optimizes at -O2 rather than CMake's -O3: measured on 2 cores (README, Build), -O2
+# compiles every unit about a fifth faster, and `dpcheck verify` runs no slower and writes
+# byte-identical results (no -ffast-math either way, so IEEE results do not depend on the
+# level). Set before project() so that a cache value the user gives still wins; the
+# benchmark keeps -O3 (bench/CMakeLists.txt).
+if(NOT DEFINED CACHE{CMAKE_CXX_FLAGS_RELEASE})
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags used by the CXX compiler during RELEASE builds.")
+endif()
 project(dpcheck VERSION 0.1.0 DESCRIPTION "Verification harness for star-tracker DP-matrix variants" LANGUAGES CXX)
 
 # Tests and benchmarks default on only when dpcheck is the top-level project, so that a
@@ -22,6 +30,10 @@ if(DPCHECK_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE ${DPCHECK_UNITY_BATCH})
 endif()
+
+# Added after the Release flags of test executables (cmake/DpcheckTest.cmake); empty keeps
+# the Release level for them too.
+set(DPCHECK_TEST_OPTIMIZATION "-O1" CACHE STRING "Optimization of the test units in Release builds")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

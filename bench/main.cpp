@@ -25,6 +25,9 @@
 #ifndef DPCHECK_BENCH_BUILD_TYPE
 #define DPCHECK_BENCH_BUILD_TYPE "unknown"
 #endif
+#ifndef DPCHECK_BENCH_FLAGS
+#define DPCHECK_BENCH_FLAGS "unknown"
+#endif
 
 namespace {
 
@@ -68,6 +71,7 @@ int main(int user_argc, char** user_argv) {
   benchmark::AddCustomContext("cpu_model", cpu_model());
   benchmark::AddCustomContext("compiler", "GCC " __VERSION__);
   benchmark::AddCustomContext("build_type", DPCHECK_BENCH_BUILD_TYPE);
+  benchmark::AddCustomContext("compiler_flags", DPCHECK_BENCH_FLAGS);
   char seed[32];
   std::snprintf(seed, sizeof seed, "0x%llx", static_cast<unsigned long long>(kSeed));
   benchmark::AddCustomContext("seed", seed);

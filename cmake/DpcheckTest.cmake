@@ -7,6 +7,10 @@ function(dpcheck_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE dpcheck::options GTest::gtest_main ${ARG_LIBS})
+  # The test units themselves optimize less than the code they test (README, Build): they
+  # are compiled on every clean build and mostly call into the libraries, which keep the
+  # Release level. IEEE results do not depend on the level (no -ffast-math).
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:${DPCHECK_TEST_OPTIMIZATION}>)
   # A unity batch of one file saves nothing and would compile the file as an included one.
   list(LENGTH ARG_SOURCES _count)
   if(_count EQUAL 1)
