@@ -7,7 +7,3 @@ dpcheck_add_test(test_verify
                          test_accuracy.cpp test_simulation.cpp test_system.cpp test_verify_run.cpp
                          test_candidate_gate.cpp test_shard_merge.cpp
                  LIBS dpcheck::cli dpcheck::verify dpcheck::reports LABELS verify)
-# These three drive whole runs with fixtures and helpers of their own in anonymous namespaces
-# (Scratch, slurp, verify): each compiles on its own rather than in the unity batch.
-set_source_files_properties(test_verify_run.cpp test_candidate_gate.cpp test_shard_merge.cpp
-                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

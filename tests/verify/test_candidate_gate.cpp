@@ -11,9 +11,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/run_cli.hpp"
 #include "mutants/registry.hpp"
 #include "reports/json_writer.hpp"
+#include "tests/verify/whole_run.hpp"
 #include "verify/config.hpp"
 #include "verify/run_verify.hpp"
 
@@ -58,18 +58,18 @@ std::vector<std::string> names(const dpcheck::variants::Registry& reg) {
   return out;
 }
 
+}  // namespace
+
+// The fixture and its record type stand outside the anonymous namespace: the TEST_F classes
+// derive from the fixture, and in the unity batch (where this file is an included one) GCC
+// warns of a base or member type with internal linkage.
 struct CliRun {
   int status;
   std::string out;
   std::string results_json;
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+namespace {
 
 // `dpcheck verify --candidate NAME` at 40 cases, as tests/verify/test_verify_run.cpp runs it.
 constexpr int kCliCases = 40;
@@ -77,13 +77,12 @@ constexpr int kCliCases = 40;
 CliRun verify_cli(const std::string& candidate) {
   const std::string dir =
       testing::TempDir() + "dpcheck-gate-" + std::to_string(::getpid()) + "-" + candidate;
-  std::vector<std::string> args{"verify",      "-q",      "--cases", std::to_string(kCliCases),
-                                "--candidate", candidate, "--out",   dir};
-  std::istringstream in;
-  std::ostringstream out, err;
-  const int status = dpcheck::cli::run_cli(args, in, out, err);
-  return {status, out.str() + err.str(), slurp(dir + "/results.json")};
+  const auto r = dpcheck::testing_support::run_verify({"--candidate", candidate, "--out", dir},
+                                                      std::to_string(kCliCases));
+  return {r.status, r.out + r.err, dpcheck::testing_support::slurp(dir + "/results.json")};
 }
+
+}  // namespace
 
 class CandidateCli : public testing::Test {
  protected:
@@ -100,8 +99,6 @@ class CandidateCli : public testing::Test {
 };
 CliRun* CandidateCli::ok_ = nullptr;
 CliRun* CandidateCli::bad_ = nullptr;
-
-}  // namespace
 
 TEST_F(CandidateCli, SelectsTestCandidatesAndNamesTheDomainOfAFailure) {
   EXPECT_EQ(ok_->status, 0) << ok_->out;

@@ -1,14 +1,13 @@
 // Work split across processes (--jobs) and machines (--shard I/N, then dpcheck merge) gives
 // the unsplit run's report directory byte for byte; shards that are not one run are refused.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "cli/run_cli.hpp"
+#include "tests/verify/whole_run.hpp"
 #include "verify/run_units.hpp"
 #include "verify/run_verify.hpp"
 #include "verify/system.hpp"
@@ -17,47 +16,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Output {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-Output cli(std::vector<std::string> args) {
-  std::istringstream in;
-  std::ostringstream out, err;
-  const int status = dpcheck::cli::run_cli(args, in, out, err);
-  return {status, out.str(), err.str()};
-}
+using Output = dpcheck::testing_support::CliOutput;
+using dpcheck::testing_support::run_dpcheck;
+using dpcheck::testing_support::slurp;
 
 // Few cases keep the suite fast; the split does not depend on the count.
-Output verify(std::vector<std::string> extra, const std::string& cases = "30") {
-  std::vector<std::string> args{"verify", "-q", "--cases", cases};
-  args.insert(args.end(), extra.begin(), extra.end());
-  return cli(args);
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
+Output verify_30(std::vector<std::string> extra, const std::string& cases = "30") {
+  return dpcheck::testing_support::run_verify(std::move(extra), cases);
 }
 
 const char* const kFiles[] = {"results.json", "report.md", "report.html", "junit.xml"};
 
 // Each test makes its own runs: ctest runs every test in a process of its own.
-struct Scratch {
-  Scratch() {
-    ::setenv("SOURCE_DATE_EPOCH", "307584000", 1);
-    dir = fs::temp_directory_path() /
-          ("dpcheck-shard-test-" + std::to_string(::getpid()) + "-" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Scratch() { fs::remove_all(dir); }
-  fs::path dir;
+struct ShardScratch : dpcheck::testing_support::Scratch {
+  ShardScratch() : Scratch("shard-test") {}
 };
 
 void expect_same_reports(const fs::path& a, const fs::path& b) {
@@ -74,7 +46,7 @@ std::vector<std::string> shards(const fs::path& dir, const std::string& tag, int
     std::vector<std::string> args{
         "--jobs", "2", "--shard", std::to_string(i) + "/" + std::to_string(n), "--out", d.string()};
     args.insert(args.end(), extra.begin(), extra.end());
-    const Output r = verify(args, cases);
+    const Output r = verify_30(args, cases);
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out.find("shard " + std::to_string(i) + "/" + std::to_string(n) + ": "), 0u)
         << r.out;
@@ -86,17 +58,17 @@ std::vector<std::string> shards(const fs::path& dir, const std::string& tag, int
 Output merge(std::vector<std::string> dirs, const fs::path& out) {
   std::vector<std::string> args{"merge", "-q", "--out", out.string()};
   args.insert(args.end(), dirs.begin(), dirs.end());
-  return cli(args);
+  return run_dpcheck(args);
 }
 
 }  // namespace
 
 TEST(ShardMerge, WorkerProcessesAndMergedShardsGiveTheUnsplitRunsReportsByteForByte) {
-  Scratch s;
+  ShardScratch s;
   const fs::path whole = s.dir / "whole";
-  const Output one = verify({"--jobs", "1", "--out", whole.string()});
+  const Output one = verify_30({"--jobs", "1", "--out", whole.string()});
   ASSERT_EQ(one.status, 0) << one.err;
-  const Output two = verify({"--jobs", "2", "--out", (s.dir / "jobs2").string()});
+  const Output two = verify_30({"--jobs", "2", "--out", (s.dir / "jobs2").string()});
   EXPECT_EQ(two.status, 0) << two.err;
   expect_same_reports(whole, s.dir / "jobs2");
   for (int n : {1, 3, 7}) {
@@ -113,7 +85,7 @@ TEST(ShardMerge, WorkerProcessesAndMergedShardsGiveTheUnsplitRunsReportsByteForB
 }
 
 TEST(ShardMerge, ShardsThatAreNotOneRunExitTwoAndWriteNothing) {
-  Scratch s;
+  ShardScratch s;
   // One case per property: the refusals come before any work is merged.
   const auto three = shards(s.dir, "three", 3, {}, "1");
   const std::string other_seed = shards(s.dir, "seed", 1, {"--seed", "7"}, "1").front();
@@ -145,7 +117,7 @@ TEST(ShardMerge, ShardsThatAreNotOneRunExitTwoAndWriteNothing) {
 }
 
 TEST(ShardMerge, MalformedShardOrJobsFlagsExitTwoBeforeAnyWork) {
-  Scratch s;
+  ShardScratch s;
   const fs::path out = s.dir / "flags";
   for (const std::vector<std::string>& args : {std::vector<std::string>{"--shard", "3/3"},
                                                {"--shard", "0/0"},
@@ -154,7 +126,7 @@ TEST(ShardMerge, MalformedShardOrJobsFlagsExitTwoBeforeAnyWork) {
                                                {"--jobs", "many"}}) {
     std::vector<std::string> a = args;
     a.insert(a.end(), {"--out", out.string()});
-    const Output r = verify(a);
+    const Output r = verify_30(a);
     EXPECT_EQ(r.status, 2) << args[0] << " " << args[1];
     EXPECT_NE(r.err.find("accepted:"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;

@@ -7,38 +7,26 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/run_cli.hpp"
 #include "reports/json_writer.hpp"
+#include "tests/verify/whole_run.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct VerifyOutput {
-  int status;
-  std::string out;
-  std::string err;
-};
+using VerifyOutput = dpcheck::testing_support::CliOutput;
+using dpcheck::testing_support::Scratch;
+using dpcheck::testing_support::slurp;
 
 // Few cases keep the suite fast; the gate logic does not depend on the count.
-const char* kCases = "40";
-
-VerifyOutput verify(std::vector<std::string> extra) {
-  std::vector<std::string> args{"verify", "-q", "--cases", kCases};
-  args.insert(args.end(), extra.begin(), extra.end());
-  std::istringstream in;
-  std::ostringstream out, err;
-  const int status = dpcheck::cli::run_cli(args, in, out, err);
-  return {status, out.str(), err.str()};
+VerifyOutput verify_40(std::vector<std::string> extra) {
+  return dpcheck::testing_support::run_verify(std::move(extra), "40");
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+}  // namespace
 
+// Outside the anonymous namespace: the TEST_F classes derive from it, and in the unity
+// batch (where this file is an included one) GCC warns of a base with internal linkage.
 class VerifyRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -47,7 +35,7 @@ class VerifyRun : public ::testing::Test {
                         ("dpcheck-verify-test-" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
     fs::create_directories(*dir_);
-    first_ = new VerifyOutput(verify({"--out", (*dir_ / "out").string()}));
+    first_ = new VerifyOutput(verify_40({"--out", (*dir_ / "out").string()}));
     results_ = new std::string(slurp(*dir_ / "out" / "results.json"));
     report_ = new std::string(slurp(*dir_ / "out" / "report.md"));
   }
@@ -69,8 +57,6 @@ VerifyOutput* VerifyRun::first_ = nullptr;
 std::string* VerifyRun::results_ = nullptr;
 std::string* VerifyRun::report_ = nullptr;
 
-}  // namespace
-
 TEST_F(VerifyRun, RecommendedFixPassesEveryGate) {
   EXPECT_EQ(first_->status, 0) << first_->out << first_->err;
   EXPECT_NE(first_->out.find("PASS   self-check"), std::string::npos) << first_->out;
@@ -87,14 +73,15 @@ TEST_F(VerifyRun, RecommendedFixPassesEveryGate) {
 }
 
 TEST_F(VerifyRun, SameInputsAndSeedGiveByteIdenticalReports) {
-  const VerifyOutput again = verify({"--out", (*dir_ / "out").string()});
+  const VerifyOutput again = verify_40({"--out", (*dir_ / "out").string()});
   ASSERT_EQ(again.status, first_->status);
   EXPECT_EQ(slurp(*dir_ / "out" / "results.json"), *results_);
   EXPECT_EQ(slurp(*dir_ / "out" / "report.md"), *report_);
 }
 
 TEST_F(VerifyRun, FlightSoftwareAsBuiltFailsTheSensitivityRequirement) {
-  const VerifyOutput r = verify({"--candidate", "approx_dp", "--out", (*dir_ / "approx").string()});
+  const VerifyOutput r =
+      verify_40({"--candidate", "approx_dp", "--out", (*dir_ / "approx").string()});
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("FAIL   candidate: approx_dp"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("R-LOS-SENS"), std::string::npos) << r.out;
@@ -109,12 +96,12 @@ TEST_F(VerifyRun, BaselineRegressionFailsTheGate) {
   const fs::path b = *dir_ / "baseline.json";
   std::ofstream(b) << dpcheck::reports::to_results_json(base);
   const VerifyOutput r =
-      verify({"--baseline", b.string(), "--out", (*dir_ / "regressed").string()});
+      verify_40({"--baseline", b.string(), "--out", (*dir_ / "regressed").string()});
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("lambda.exact_dp.double"), std::string::npos) << r.out;
   // Its own results as a baseline: no regression.
-  const VerifyOutput same = verify({"--baseline", (*dir_ / "out" / "results.json").string(),
-                                    "--out", (*dir_ / "same").string()});
+  const VerifyOutput same = verify_40({"--baseline", (*dir_ / "out" / "results.json").string(),
+                                       "--out", (*dir_ / "same").string()});
   EXPECT_EQ(same.status, 0) << same.out << same.err;
 }
 
@@ -128,39 +115,28 @@ TEST_F(VerifyRun, BadInputExitsTwoAndWritesNothing) {
            {"--candidate", "nonexistent", "--out", out.string()},
            {"--seed", "-1", "--out", out.string()},
            {"--baseline", cfg.string(), "--out", out.string()}}) {
-    const VerifyOutput r = verify(args);
+    const VerifyOutput r = verify_40(args);
     EXPECT_EQ(r.status, 2) << args[1] << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(out)) << args[1];
   }
-  const VerifyOutput r = verify({"--config", cfg.string(), "--out", out.string()});
+  const VerifyOutput r = verify_40({"--config", cfg.string(), "--out", out.string()});
   EXPECT_NE(r.err.find("bad.json:3: colour: unknown key"), std::string::npos) << r.err;
 }
 
 // Each TEST_F runs as its own ctest process with its own SetUpTestSuite run: the checks on
 // the suite's run go into the tests above, and what needs a run of its own or none is a TEST.
 
-// A fresh directory per test, removed afterwards.
-struct Scratch {
-  fs::path dir =
-      fs::temp_directory_path() / ("dpcheck-verify-scratch-" + std::to_string(::getpid()));
-  Scratch() {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Scratch() { fs::remove_all(dir); }
-};
-
 TEST(VerifyOutputs, SummaryToAppendsAndPdfPrintsThePages) {
   ::setenv("SOURCE_DATE_EPOCH", "307584000", 1);
-  const Scratch s;
+  const Scratch s("verify-scratch");
   const fs::path step = s.dir / "step-summary.md";
   std::ofstream(step) << "# earlier step\n";
   std::vector<std::string> args{"--summary-to", step.string(), "--out", (s.dir / "pdf").string()};
   const bool chromium = std::system("command -v chromium >/dev/null 2>&1") == 0;
   if (chromium) args.push_back("--pdf");
-  const VerifyOutput r = verify(args);
+  const VerifyOutput r = verify_40(args);
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   const std::string summary = slurp(s.dir / "pdf" / "summary.md");
   EXPECT_EQ(slurp(step), "# earlier step\n\n" + summary);
@@ -185,11 +161,11 @@ TEST(VerifyOutputs, SummaryToAppendsAndPdfPrintsThePages) {
 }
 
 TEST(VerifyOutputs, PdfWithoutChromiumAndAnUnwritableSummaryExitTwoBeforeAnyWork) {
-  const Scratch s;
+  const Scratch s("verify-scratch");
   const fs::path out = s.dir / "never";
   const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
   ::setenv("PATH", (s.dir / "no-such-bin").c_str(), 1);
-  const VerifyOutput r = verify({"--pdf", "--out", out.string()});
+  const VerifyOutput r = verify_40({"--pdf", "--out", out.string()});
   ::setenv("PATH", path.c_str(), 1);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(r.err,
@@ -197,7 +173,7 @@ TEST(VerifyOutputs, PdfWithoutChromiumAndAnUnwritableSummaryExitTwoBeforeAnyWork
             "headless Chromium installed (Debian: apt-get install chromium), or no --pdf\n");
   EXPECT_FALSE(fs::exists(out));
   const VerifyOutput u =
-      verify({"--summary-to", (s.dir / "no-dir" / "s.md").string(), "--out", out.string()});
+      verify_40({"--summary-to", (s.dir / "no-dir" / "s.md").string(), "--out", out.string()});
   EXPECT_EQ(u.status, 2) << u.err;
   EXPECT_NE(u.err.find("--summary-to: "), std::string::npos) << u.err;
   EXPECT_EQ(std::count(u.err.begin(), u.err.end(), '\n'), 1) << u.err;
@@ -225,7 +201,7 @@ TEST_F(VerifyRun, SystemBadInputExitsTwoAndWritesNothing) {
   for (const auto& [text, mentions] : cases) {
     const fs::path cfg = *dir_ / ("system-" + std::to_string(i++) + ".json");
     std::ofstream(cfg) << text << "\n";
-    const VerifyOutput r = verify({"--config", cfg.string(), "--out", out.string()});
+    const VerifyOutput r = verify_40({"--config", cfg.string(), "--out", out.string()});
     EXPECT_EQ(r.status, 2) << text << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -233,7 +209,7 @@ TEST_F(VerifyRun, SystemBadInputExitsTwoAndWritesNothing) {
     EXPECT_FALSE(fs::exists(out)) << text;
   }
   for (const char* bad : {"0", "-5", "1e6", "abc"}) {
-    const VerifyOutput r = verify({"--mc-trials", bad, "--out", out.string()});
+    const VerifyOutput r = verify_40({"--mc-trials", bad, "--out", out.string()});
     EXPECT_EQ(r.status, 2) << bad;
     EXPECT_NE(r.err.find("--mc-trials"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out)) << bad;
