@@ -6,8 +6,7 @@ target_link_libraries(dpcheck_bench PRIVATE dpcheck::variants dpcheck::oracle dp
 # The references (float, double, the plain loops) are timed as the optimizer makes them
 # fastest: at -O2 GCC 12 does not vectorize the float loops, which slows the reference by
 # half and would flatter every ratio against it. The rest of dpcheck builds at -O2.
-set(_bench_opt $<$<CONFIG:Release>:-O3>)
-target_compile_options(dpcheck_bench PRIVATE ${_bench_opt})
+target_compile_options(dpcheck_bench PRIVATE $<$<CONFIG:Release>:-O3>)
 # Logged in the benchmark context so a figure always says how it was built.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bench_bt)
 target_compile_definitions(dpcheck_bench PRIVATE DPCHECK_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"

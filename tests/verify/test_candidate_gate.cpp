@@ -6,7 +6,6 @@
 // first tests pin that this is the gate of a full run: equal rows for the same
 // configuration, and the CLI path for one candidate of each list.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
@@ -74,12 +73,12 @@ namespace {
 // `dpcheck verify --candidate NAME` at 40 cases, as tests/verify/test_verify_run.cpp runs it.
 constexpr int kCliCases = 40;
 
+// The report directory goes with the scratch directory once results.json is read back.
 CliRun verify_cli(const std::string& candidate) {
-  const std::string dir =
-      testing::TempDir() + "dpcheck-gate-" + std::to_string(::getpid()) + "-" + candidate;
-  const auto r = dpcheck::testing_support::run_verify({"--candidate", candidate, "--out", dir},
-                                                      std::to_string(kCliCases));
-  return {r.status, r.out + r.err, dpcheck::testing_support::slurp(dir + "/results.json")};
+  const dpcheck::testing_support::Scratch s("gate-" + candidate);
+  const auto r = dpcheck::testing_support::run_verify(
+      {"--candidate", candidate, "--out", (s.dir / "out").string()}, std::to_string(kCliCases));
+  return {r.status, r.out + r.err, dpcheck::testing_support::slurp(s.dir / "out" / "results.json")};
 }
 
 }  // namespace

@@ -30,29 +30,25 @@ VerifyOutput verify_40(std::vector<std::string> extra) {
 class VerifyRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    ::setenv("SOURCE_DATE_EPOCH", "307584000", 1);
-    dir_ = new fs::path(fs::temp_directory_path() /
-                        ("dpcheck-verify-test-" + std::to_string(::getpid())));
-    fs::remove_all(*dir_);
-    fs::create_directories(*dir_);
-    first_ = new VerifyOutput(verify_40({"--out", (*dir_ / "out").string()}));
-    results_ = new std::string(slurp(*dir_ / "out" / "results.json"));
-    report_ = new std::string(slurp(*dir_ / "out" / "report.md"));
+    scratch_ = new Scratch("verify-test");
+    first_ = new VerifyOutput(verify_40({"--out", (dir() / "out").string()}));
+    results_ = new std::string(slurp(dir() / "out" / "results.json"));
+    report_ = new std::string(slurp(dir() / "out" / "report.md"));
   }
   static void TearDownTestSuite() {
-    fs::remove_all(*dir_);
-    delete dir_;
+    delete scratch_;
     delete first_;
     delete results_;
     delete report_;
   }
-  static fs::path* dir_;
+  static const fs::path& dir() { return scratch_->dir; }
+  static Scratch* scratch_;
   static VerifyOutput* first_;
   static std::string* results_;
   static std::string* report_;
 };
 
-fs::path* VerifyRun::dir_ = nullptr;
+Scratch* VerifyRun::scratch_ = nullptr;
 VerifyOutput* VerifyRun::first_ = nullptr;
 std::string* VerifyRun::results_ = nullptr;
 std::string* VerifyRun::report_ = nullptr;
@@ -64,7 +60,7 @@ TEST_F(VerifyRun, RecommendedFixPassesEveryGate) {
   for (const char* f : {"summary.md", "report.md", "report.html", "results.json", "junit.xml",
                         "figures/figure-1.svg", "figures/figure-2.svg", "figures/figure-3.svg",
                         "figures/figure-4.svg", "figures/figure-5.svg"})
-    EXPECT_TRUE(fs::exists(*dir_ / "out" / f)) << f;
+    EXPECT_TRUE(fs::exists(dir() / "out" / f)) << f;
   const auto record = dpcheck::reports::from_results_json(*results_);
   EXPECT_TRUE(record.passed);
   EXPECT_EQ(record.candidate, "exact_dp");
@@ -73,15 +69,15 @@ TEST_F(VerifyRun, RecommendedFixPassesEveryGate) {
 }
 
 TEST_F(VerifyRun, SameInputsAndSeedGiveByteIdenticalReports) {
-  const VerifyOutput again = verify_40({"--out", (*dir_ / "out").string()});
+  const VerifyOutput again = verify_40({"--out", (dir() / "out").string()});
   ASSERT_EQ(again.status, first_->status);
-  EXPECT_EQ(slurp(*dir_ / "out" / "results.json"), *results_);
-  EXPECT_EQ(slurp(*dir_ / "out" / "report.md"), *report_);
+  EXPECT_EQ(slurp(dir() / "out" / "results.json"), *results_);
+  EXPECT_EQ(slurp(dir() / "out" / "report.md"), *report_);
 }
 
 TEST_F(VerifyRun, FlightSoftwareAsBuiltFailsTheSensitivityRequirement) {
   const VerifyOutput r =
-      verify_40({"--candidate", "approx_dp", "--out", (*dir_ / "approx").string()});
+      verify_40({"--candidate", "approx_dp", "--out", (dir() / "approx").string()});
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("FAIL   candidate: approx_dp"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("R-LOS-SENS"), std::string::npos) << r.out;
@@ -93,25 +89,25 @@ TEST_F(VerifyRun, BaselineRegressionFailsTheGate) {
   // A baseline whose measured lambda differs from this run's by far more than 1e-9.
   auto base = dpcheck::reports::from_results_json(*results_);
   base.metrics["lambda.exact_dp.double"] *= 1.001;
-  const fs::path b = *dir_ / "baseline.json";
+  const fs::path b = dir() / "baseline.json";
   std::ofstream(b) << dpcheck::reports::to_results_json(base);
   const VerifyOutput r =
-      verify_40({"--baseline", b.string(), "--out", (*dir_ / "regressed").string()});
+      verify_40({"--baseline", b.string(), "--out", (dir() / "regressed").string()});
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("lambda.exact_dp.double"), std::string::npos) << r.out;
   // Its own results as a baseline: no regression.
-  const VerifyOutput same = verify_40({"--baseline", (*dir_ / "out" / "results.json").string(),
-                                       "--out", (*dir_ / "same").string()});
+  const VerifyOutput same = verify_40({"--baseline", (dir() / "out" / "results.json").string(),
+                                       "--out", (dir() / "same").string()});
   EXPECT_EQ(same.status, 0) << same.out << same.err;
 }
 
 TEST_F(VerifyRun, BadInputExitsTwoAndWritesNothing) {
-  const fs::path cfg = *dir_ / "bad.json";
+  const fs::path cfg = dir() / "bad.json";
   std::ofstream(cfg) << "{\n  \"cases\": 10,\n  \"colour\": \"red\"\n}\n";
-  const fs::path out = *dir_ / "never";
+  const fs::path out = dir() / "never";
   for (const auto& args : std::vector<std::vector<std::string>>{
            {"--config", cfg.string(), "--out", out.string()},
-           {"--config", (*dir_ / "missing.json").string(), "--out", out.string()},
+           {"--config", (dir() / "missing.json").string(), "--out", out.string()},
            {"--candidate", "nonexistent", "--out", out.string()},
            {"--seed", "-1", "--out", out.string()},
            {"--baseline", cfg.string(), "--out", out.string()}}) {
@@ -129,7 +125,6 @@ TEST_F(VerifyRun, BadInputExitsTwoAndWritesNothing) {
 // the suite's run go into the tests above, and what needs a run of its own or none is a TEST.
 
 TEST(VerifyOutputs, SummaryToAppendsAndPdfPrintsThePages) {
-  ::setenv("SOURCE_DATE_EPOCH", "307584000", 1);
   const Scratch s("verify-scratch");
   const fs::path step = s.dir / "step-summary.md";
   std::ofstream(step) << "# earlier step\n";
@@ -183,7 +178,7 @@ TEST(VerifyOutputs, PdfWithoutChromiumAndAnUnwritableSummaryExitTwoBeforeAnyWork
 // Issue 10's bad input for the flight-geometry analyses: NaN or infinite values, σ < 0, a
 // rate <= 0 or an empty rate range, a grid without 90°, and a malformed --mc-trials.
 TEST_F(VerifyRun, SystemBadInputExitsTwoAndWritesNothing) {
-  const fs::path out = *dir_ / "never-system";
+  const fs::path out = dir() / "never-system";
   const std::vector<std::pair<std::string, std::string>> cases{
       {R"({"system": {"noise_arcsec": "-1"}})", "system.noise_arcsec"},
       {R"({"system": {"noise_arcsec": "nan"}})", "system.noise_arcsec"},
@@ -199,7 +194,7 @@ TEST_F(VerifyRun, SystemBadInputExitsTwoAndWritesNothing) {
   };
   int i = 0;
   for (const auto& [text, mentions] : cases) {
-    const fs::path cfg = *dir_ / ("system-" + std::to_string(i++) + ".json");
+    const fs::path cfg = dir() / ("system-" + std::to_string(i++) + ".json");
     std::ofstream(cfg) << text << "\n";
     const VerifyOutput r = verify_40({"--config", cfg.string(), "--out", out.string()});
     EXPECT_EQ(r.status, 2) << text << ": " << r.err;
