@@ -177,8 +177,10 @@ std::vector<CheckResult> los_angle_checks(const Config& config, const variants::
 
 std::vector<CheckResult> check_accuracy(const Config& config, const variants::Registry& reg,
                                         Progress& progress, reports::RunRecord& record) {
-  auto ticker = [&](std::string_view step, int, int) { progress.tick(std::string(step)); };
-  progress.begin("variant comparison", 16);
+  auto ticker = [&](std::string_view step, int done, int total) {
+    progress.report(std::string(step), done, total);
+  };
+  progress.begin("variant comparison", 0);
   const VariantComparison cmp = compare_variants(config, ticker, reg);
   progress.end();
   record.accuracy = cmp.stats;
@@ -199,11 +201,9 @@ std::vector<CheckResult> check_accuracy(const Config& config, const variants::Re
 std::vector<CheckResult> run_analyses(const Config& config, const variants::Registry& reg,
                                       Progress& progress, reports::RunRecord& record) {
   auto ticker = [&](std::string_view step, int done, int total) {
-    (void)done;
-    (void)total;
-    progress.tick(std::string(step));
+    progress.report(std::string(step), done, total);
   };
-  progress.begin("figures", 3 * config.delta_points);
+  progress.begin("figures", 0);
   FigureExtras extras;
   record.figures = make_figures(config, &extras, ticker);
   progress.end();

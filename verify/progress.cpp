@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <ostream>
 
 namespace dpcheck::verify {
@@ -26,12 +27,20 @@ void Progress::begin(const std::string& step, int total) {
   start_ = std::chrono::steady_clock::now();
   open_ = true;
   if (mode_ == Mode::lines)
-    err_ << "dpcheck verify: " << step_ << " (" << total_ << ")\n" << std::flush;
+    err_ << "dpcheck verify: " << step_ << (total_ > 0 ? " (" + std::to_string(total_) + ")" : "")
+         << "\n"
+         << std::flush;
   if (mode_ == Mode::bar) draw("");
 }
 
 void Progress::tick(const std::string& what) {
   ++done_;
+  if (mode_ == Mode::bar) draw(what);
+}
+
+void Progress::report(const std::string& what, int done, int total) {
+  done_ = done;
+  total_ = total;
   if (mode_ == Mode::bar) draw(what);
 }
 
@@ -44,12 +53,19 @@ void Progress::end() {
     err_ << fmt::format("dpcheck verify: {} done in {:.1f} s\n", step_, s) << std::flush;
 }
 
-void Progress::draw(const std::string& what) {
+std::string Progress::bar_line(const std::string& step, int done, int total,
+                               const std::string& what) {
   constexpr int width = 30;
-  const int filled = total_ > 0 ? done_ * width / total_ : width;
-  err_ << "\r\033[K" << step_ << " [" << std::string(filled, '#')
-       << std::string(width - filled, ' ') << "] " << done_ << "/" << total_ << " "
-       << what.substr(0, 40) << std::flush;
+  const int clamped = total > 0 ? std::clamp(done, 0, total) : 0;
+  const int filled =
+      total > 0 ? static_cast<int>(static_cast<long long>(clamped) * width / total) : width;
+  return step + " [" + std::string(static_cast<std::size_t>(filled), '#') +
+         std::string(static_cast<std::size_t>(width - filled), ' ') + "] " + std::to_string(done) +
+         "/" + std::to_string(total) + " " + what.substr(0, 40);
+}
+
+void Progress::draw(const std::string& what) {
+  err_ << "\r\033[K" << bar_line(step_, done_, total_, what) << std::flush;
 }
 
 }  // namespace dpcheck::verify

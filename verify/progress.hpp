@@ -20,8 +20,17 @@ class Progress {
   void begin(const std::string& step, int total);
   /// One unit done; what names it (a property and variant).
   void tick(const std::string& what);
+  /// A sub-step that counts its own work reports where it is: done of total in what. The
+  /// bar then shows that sub-step's fraction, so a step made of sub-steps whose sizes are
+  /// known only as each starts never has to guess a grand total.
+  void report(const std::string& what, int done, int total);
   /// The step is finished.
   void end();
+
+  /// The bar line for a step, done of total, naming what: never wider than the fixed
+  /// layout, whatever done and total are (a count past its total shows a full bar).
+  static std::string bar_line(const std::string& step, int done, int total,
+                              const std::string& what);
 
  private:
   void draw(const std::string& what);

@@ -22,3 +22,10 @@ add_test(NAME cli_binary_version
                  -P ${_run_binary})
 set_tests_properties(cli_binary_bad_flag_exits_2 cli_binary_bad_value_exits_2 cli_binary_version
                      PROPERTIES LABELS cli)
+
+# The real binary under a pseudo-terminal (progress bar drawn). Its own executable: it needs
+# the binary built and runs it, where test_cli drives run_cli in-process.
+dpcheck_add_test(test_terminal SOURCES test_terminal.cpp
+                 LIBS dpcheck::verify nlohmann_json::nlohmann_json LABELS cli)
+target_compile_definitions(test_terminal PRIVATE DPCHECK_EXE="$<TARGET_FILE:dpcheck>")
+add_dependencies(test_terminal dpcheck)

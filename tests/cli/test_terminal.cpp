@@ -1,0 +1,122 @@
+// `dpcheck verify` as a person runs it: in a terminal, where stderr is a tty and the
+// progress bar is drawn. Every other test redirects stderr, which draws plain lines, so
+// only this one exercises the bar (it once crashed on a step that reported more units than
+// it had announced). The real binary runs under a pseudo-terminal made with forkpty.
+#include <gtest/gtest.h>
+#include <pty.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "verify/progress.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TerminalRun {
+  int status = -1;  // exit code, or -1 when it did not exit normally
+  std::string screen;
+};
+
+TerminalRun run_in_terminal(const std::vector<std::string>& args) {
+  std::vector<std::string> argv_s{DPCHECK_EXE};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  winsize ws{};
+  ws.ws_row = 24;
+  ws.ws_col = 80;
+  int master = -1;
+  const pid_t pid = ::forkpty(&master, nullptr, nullptr, &ws);
+  if (pid < 0) return {};
+  if (pid == 0) {
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  TerminalRun r;
+  char buf[4096];
+  for (;;) {
+    const ssize_t n = ::read(master, buf, sizeof buf);
+    if (n > 0) {
+      r.screen.append(buf, static_cast<std::size_t>(n));
+      continue;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    break;  // EIO once the child has closed the terminal
+  }
+  ::close(master);
+  int wstatus = 0;
+  ::waitpid(pid, &wstatus, 0);
+  r.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
+  return r;
+}
+
+struct Dir {
+  explicit Dir(const std::string& tag)
+      : path(fs::temp_directory_path() /
+             ("dpcheck-tty-" + tag + "-" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~Dir() { fs::remove_all(path); }
+  fs::path path;
+};
+
+void expect_drawn_and_written(const TerminalRun& r, const fs::path& out) {
+  EXPECT_EQ(r.status, 0) << r.screen.substr(r.screen.size() > 2000 ? r.screen.size() - 2000 : 0);
+  EXPECT_NE(r.screen.find("] "), std::string::npos) << "no progress bar was drawn";
+  EXPECT_NE(r.screen.find("\r\033[K"), std::string::npos) << "the bar was not redrawn in place";
+  EXPECT_EQ(r.screen.find("internal error"), std::string::npos) << r.screen;
+  std::ifstream f(out / "results.json");
+  ASSERT_TRUE(f) << "no results.json in " << out;
+  const auto j = nlohmann::json::parse(f, nullptr, false);
+  EXPECT_FALSE(j.is_discarded()) << "results.json does not parse";
+}
+
+TEST(Terminal, DefaultConfigurationDrawsTheBarAndWritesTheReport) {
+  Dir d("default");
+  const auto r = run_in_terminal({"verify", "--cases", "40", "--out", (d.path / "r").string()});
+  expect_drawn_and_written(r, d.path / "r");
+}
+
+// Step sizes other than the default's: an odd number of delta points (Figures 1-3 are
+// drawn on that grid) and a few Monte Carlo trials, so every sub-step has another count.
+TEST(Terminal, OddStepCountsDrawTheBarAndWriteTheReport) {
+  Dir d("odd");
+  for (const int points : {7}) {
+    const fs::path config = d.path / ("c" + std::to_string(points) + ".json");
+    std::ofstream(config) << "{\"delta_points\": " << points
+                          << ", \"simulation_pairs\": 30, \"system\": {\"trials\": 7}}";
+    const fs::path out = d.path / ("r" + std::to_string(points));
+    const auto r = run_in_terminal(
+        {"verify", "--cases", "40", "--config", config.string(), "--out", out.string()});
+    expect_drawn_and_written(r, out);
+  }
+}
+
+// The bar itself: a count past its total, a zero or negative total, and a negative count
+// keep the fixed layout (30 cells between the brackets) and never throw.
+TEST(Terminal, BarLineKeepsItsWidthForAnyCount) {
+  using dpcheck::verify::Progress;
+  for (const auto& [done, total] : std::vector<std::pair<int, int>>{
+           {0, 63}, {31, 63}, {63, 63}, {66, 63}, {1000, 1}, {-1, 5}, {3, 0}, {0, -4}}) {
+    const std::string line = Progress::bar_line("figures", done, total, "figure 3");
+    const auto open = line.find('['), close = line.find(']');
+    ASSERT_NE(open, std::string::npos) << line;
+    ASSERT_NE(close, std::string::npos) << line;
+    EXPECT_EQ(close - open - 1, 30u) << done << "/" << total << ": " << line;
+  }
+  EXPECT_NE(Progress::bar_line("s", 66, 63, "").find("[##############################]"),
+            std::string::npos);
+}
+
+}  // namespace
