@@ -34,6 +34,7 @@ using V3 = std::array<double, 3>;
 
 struct TrialGeometry {
   int bin = 0;
+  int cell = 0;  ///< bin · cells_per_bin + where the rate fell inside the bin
   std::array<double, 4> gimbals{};
   std::array<V3, kLastSample + 1> samples{};  ///< only the indices some variant uses are set
 };
@@ -43,7 +44,10 @@ TrialGeometry draw(const McConfig& c, const std::vector<int>& used, std::int64_t
   TrialStream s(c.seed, static_cast<std::uint64_t>(trial), kGeometryStream);
   g.bin = static_cast<int>(trial % c.rate_bins);
   const double lmin = std::log(c.rate_min_deg_s), lmax = std::log(c.rate_max_deg_s);
-  const double rate = std::exp(lmin + (lmax - lmin) * (g.bin + s.uniform()) / c.rate_bins);
+  const double within = s.uniform();
+  const int per_bin = cells_per_bin(c.rate_bins);
+  g.cell = g.bin * per_bin + std::min(per_bin - 1, static_cast<int>(within * per_bin));
+  const double rate = std::exp(lmin + (lmax - lmin) * (g.bin + within) / c.rate_bins);
   const geometry::Tracker tracker =
       (s.next() & 1) ? geometry::Tracker::minus_z : geometry::Tracker::minus_y;
   g.gimbals = {kPi * (2 * s.uniform() - 1), kPi * (2 * s.uniform() - 1),
@@ -107,10 +111,11 @@ struct ArithmeticIn final : Arithmetic {
       const variants::Mat3<T> chain = inner * skewed;
       const auto u = o.endpoint(chain, in_t(g.samples[e.first_sample]));
       const auto v = o.endpoint(chain, in_t(g.samples[e.last_sample]));
-      if (o.accepts(u, v, th)) {
+      const bool accepts = o.accepts(u, v, th);
+      if (accepts) ++out.accepted[out.cell_at(arith, static_cast<int>(k), g.cell)];
+      if (accepts != ideal) {
         const std::size_t at = out.at(arith, static_cast<int>(k), g.bin);
-        ++out.accepted[at];
-        if (!ideal) ++out.excess[at];
+        ++(accepts ? out.excess : out.missed)[at];
       }
     }
   }
@@ -142,6 +147,7 @@ McCounts& McCounts::operator+=(const McCounts& o) {
   add(ideal, o.ideal);
   add(accepted, o.accepted);
   add(excess, o.excess);
+  add(missed, o.missed);
   add(near_limit, o.near_limit);
   return *this;
 }
@@ -153,12 +159,13 @@ McCounts run_trials(const McConfig& c, std::int64_t begin, std::int64_t end) {
   out.bins = c.rate_bins;
   out.variants = static_cast<int>(c.variants.size());
   out.arithmetics = static_cast<int>(c.arithmetics.size());
-  const auto cells = static_cast<std::size_t>(out.bins) * out.variants * out.arithmetics;
-  out.trials.assign(out.bins, 0);
-  out.ideal.assign(out.bins, 0);
+  const auto curves = static_cast<std::size_t>(out.variants) * out.arithmetics;
+  out.trials.assign(out.cells(), 0);
+  out.ideal.assign(out.cells(), 0);
   out.near_limit.assign(out.bins, 0);
-  out.accepted.assign(cells, 0);
-  out.excess.assign(cells, 0);
+  out.accepted.assign(curves * out.cells(), 0);
+  out.excess.assign(curves * out.bins, 0);
+  out.missed.assign(curves * out.bins, 0);
   if (begin == end) return out;
 
   std::set<int> used_set;
@@ -188,8 +195,8 @@ McCounts run_trials(const McConfig& c, std::int64_t begin, std::int64_t end) {
       ideal = oracle::angle_between(fa, fb) < limit;
       ++out.near_limit[g.bin];
     }
-    ++out.trials[g.bin];
-    if (ideal) ++out.ideal[g.bin];
+    ++out.trials[g.cell];
+    if (ideal) ++out.ideal[g.cell];
     for (std::size_t k = 0; k < arith.size(); ++k)
       arith[k]->run(g, static_cast<int>(k), out, ideal);
   }
@@ -207,35 +214,228 @@ double bin_centre_deg_s(const McConfig& c, int bin) {
 
 namespace {
 
-AcceptanceCurve curve_of(const McConfig& c, const McCounts& n, const std::int64_t* accepted,
-                         const std::int64_t* excess) {
-  AcceptanceCurve cv;
-  std::int64_t total = 0, acc = 0, exc = 0;
-  for (int b = 0; b < n.bins; ++b) {
-    const Proportion p = wilson(accepted[b], n.trials[b]);
-    cv.points.push_back({bin_centre_deg_s(c, b), n.trials[b], accepted[b], p.p, p.lo, p.hi});
-    total += n.trials[b];
-    acc += accepted[b];
-    exc += excess ? excess[b] : 0;
-  }
-  for (std::size_t b = 1; b < cv.points.size(); ++b) {
-    const auto &l = cv.points[b - 1], &h = cv.points[b];
-    if (l.p >= 0.5 && h.p < 0.5) {
-      const double f = (l.p - 0.5) / (l.p - h.p);
-      cv.rate50_deg_s =
-          std::exp(std::log(l.rate_deg_s) + f * (std::log(h.rate_deg_s) - std::log(l.rate_deg_s)));
-      break;
+/// Weighted least squares of p on (1, t, t²) over cells, t the log rate less x0, weights
+/// the cells' trials; the sandwich covariance uses the fitted p's binomial variance.
+struct QuadraticFit {
+  std::array<double, 3> beta{};
+  std::array<std::array<double, 3>, 3> cov{};
+  bool ok = false;
+};
+
+bool solve3(std::array<std::array<double, 3>, 3> a, std::array<double, 3>& x,
+            std::array<std::array<double, 3>, 3>* inverse) {
+  // Gauss-Jordan with partial pivoting on [a | I], which also yields the inverse.
+  std::array<std::array<double, 3>, 3> inv{};
+  for (int i = 0; i < 3; ++i) inv[i][i] = 1;
+  std::array<double, 3> b = x;
+  for (int c = 0; c < 3; ++c) {
+    int piv = c;
+    for (int r = c + 1; r < 3; ++r)
+      if (std::abs(a[r][c]) > std::abs(a[piv][c])) piv = r;
+    if (a[piv][c] == 0) return false;
+    std::swap(a[c], a[piv]);
+    std::swap(inv[c], inv[piv]);
+    std::swap(b[c], b[piv]);
+    const double d = a[c][c];
+    for (int k = 0; k < 3; ++k) {
+      a[c][k] /= d;
+      inv[c][k] /= d;
+    }
+    b[c] /= d;
+    for (int r = 0; r < 3; ++r) {
+      if (r == c) continue;
+      const double f = a[r][c];
+      for (int k = 0; k < 3; ++k) {
+        a[r][k] -= f * a[c][k];
+        inv[r][k] -= f * inv[c][k];
+      }
+      b[r] -= f * b[c];
     }
   }
-  // Equal trials per bin of equal log width, rates log-uniform inside each: the pooled
-  // fraction is the acceptance of the log-uniform debris distribution.
-  const Proportion d = wilson(acc, total), e = wilson(exc, total);
-  cv.debris_fraction = d.p;
-  cv.debris_lo = d.lo;
-  cv.debris_hi = d.hi;
-  cv.excess_fraction = e.p;
-  cv.excess_lo = e.lo;
-  cv.excess_hi = e.hi;
+  x = b;
+  if (inverse) *inverse = inv;
+  return true;
+}
+
+struct CellData {
+  std::vector<double> x;  ///< log rate of the cell's centre
+  const std::int64_t* n;
+  const std::int64_t* k;
+};
+
+QuadraticFit fit_quadratic(const CellData& d, double x0, double half_width) {
+  std::array<std::array<double, 3>, 3> xtwx{};
+  std::array<double, 3> xtwy{};
+  int used = 0;
+  for (std::size_t i = 0; i < d.x.size(); ++i) {
+    const double t = d.x[i] - x0;
+    if (d.n[i] == 0 || std::abs(t) > half_width) continue;
+    const std::array<double, 3> f{1, t, t * t};
+    const double w = static_cast<double>(d.n[i]);
+    const double p = static_cast<double>(d.k[i]) / w;
+    for (int r = 0; r < 3; ++r) {
+      xtwy[r] += w * f[r] * p;
+      for (int c = 0; c < 3; ++c) xtwx[r][c] += w * f[r] * f[c];
+    }
+    ++used;
+  }
+  QuadraticFit q;
+  std::array<std::array<double, 3>, 3> inv{};
+  q.beta = xtwy;
+  if (used < 4 || !solve3(xtwx, q.beta, &inv)) return q;
+  // Meat: sum of n p(1 - p) f fᵀ with p the fitted value (clipped into [0, 1]).
+  std::array<std::array<double, 3>, 3> meat{};
+  for (std::size_t i = 0; i < d.x.size(); ++i) {
+    const double t = d.x[i] - x0;
+    if (d.n[i] == 0 || std::abs(t) > half_width) continue;
+    const std::array<double, 3> f{1, t, t * t};
+    const double p = std::clamp(q.beta[0] + q.beta[1] * t + q.beta[2] * t * t, 0.0, 1.0);
+    const double v = static_cast<double>(d.n[i]) * p * (1 - p);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) meat[r][c] += v * f[r] * f[c];
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      double s = 0;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) s += inv[r][i] * meat[i][j] * inv[j][c];
+      q.cov[r][c] = s;
+    }
+  q.ok = true;
+  return q;
+}
+
+}  // namespace
+
+Rate50 rate50_of(const McConfig& c, const std::int64_t* n, const std::int64_t* k) {
+  const int per_bin = cells_per_bin(c.rate_bins), cells = c.rate_bins * per_bin;
+  const double lmin = std::log(c.rate_min_deg_s), lmax = std::log(c.rate_max_deg_s);
+  const double cell_width = (lmax - lmin) / cells, bin_width = cell_width * per_bin;
+  CellData d{{}, n, k};
+  for (int i = 0; i < cells; ++i) d.x.push_back(lmin + (i + 0.5) * cell_width);
+  // A first crossing on the bins: the first bin at or above 50 % followed by one below.
+  std::vector<double> p;
+  for (int b = 0; b < c.rate_bins; ++b) {
+    std::int64_t nb = 0, kb = 0;
+    for (int j = b * per_bin; j < (b + 1) * per_bin; ++j) {
+      nb += n[j];
+      kb += k[j];
+    }
+    p.push_back(nb > 0 ? static_cast<double>(kb) / static_cast<double>(nb) : -1);
+  }
+  Rate50 r;
+  double x0 = 0;
+  bool found = false;
+  for (int b = 1; b < c.rate_bins && !found; ++b)
+    if (p[b - 1] >= 0.5 && p[b] >= 0 && p[b] < 0.5) {
+      const double f = (p[b - 1] - 0.5) / (p[b - 1] - p[b]);
+      x0 = lmin + (b - 0.5 + f) * bin_width;
+      found = true;
+    }
+  if (!found) return r;
+  // The window: where the curve falls from about 0.8 to 0.2, from a first fit over three
+  // bins; never narrower than 8 cells nor wider than 8 bins. Two passes recentre it.
+  double half = 1.5 * bin_width;
+  double t = 0;
+  QuadraticFit q;
+  for (int pass = 0; pass < 3; ++pass) {
+    q = fit_quadratic(d, x0, half);
+    if (!q.ok || q.beta[1] >= 0) return r;
+    const double slope = q.beta[1];
+    // The root of beta0 - 0.5 + beta1 t + beta2 t² nearest 0, by Newton from the linear root.
+    t = -(q.beta[0] - 0.5) / slope;
+    for (int it = 0; it < 20; ++it) {
+      const double g = q.beta[0] - 0.5 + slope * t + q.beta[2] * t * t;
+      const double dg = slope + 2 * q.beta[2] * t;
+      if (dg >= 0) return r;
+      t -= g / dg;
+    }
+    if (std::abs(t) > half) return r;
+    x0 += t;
+    half = std::clamp(0.3 / -slope, 8 * cell_width, 8 * bin_width);
+  }
+  q = fit_quadratic(d, x0, half);
+  if (!q.ok) return r;
+  const double g0 = q.beta[0] - 0.5;
+  t = -g0 / q.beta[1];
+  for (int it = 0; it < 20; ++it) {
+    const double dg = q.beta[1] + 2 * q.beta[2] * t;
+    if (dg >= 0) return r;
+    t -= (g0 + q.beta[1] * t + q.beta[2] * t * t) / dg;
+  }
+  // Delta method: dt/dbeta = -(1, t, t²) / (beta1 + 2 beta2 t).
+  const double dg = q.beta[1] + 2 * q.beta[2] * t;
+  const std::array<double, 3> jac{-1 / dg, -t / dg, -t * t / dg};
+  double var = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) var += jac[i] * q.cov[i][j] * jac[j];
+  r.rate_deg_s = std::exp(x0 + t);
+  r.se_deg_s = r.rate_deg_s * std::sqrt(std::max(0.0, var));
+  for (std::size_t i = 0; i < d.x.size(); ++i)
+    if (n[i] > 0 && std::abs(d.x[i] - x0) <= half) ++r.cells_used;
+  return r;
+}
+
+Fraction stratified_fraction(const std::vector<std::int64_t>& k,
+                             const std::vector<std::int64_t>& n) {
+  Fraction f;
+  std::int64_t total = 0;
+  bool every_bin_has_two = !n.empty();
+  for (std::size_t b = 0; b < n.size(); ++b) {
+    f.count += k[b];
+    total += n[b];
+    every_bin_has_two = every_bin_has_two && n[b] >= 2;
+  }
+  if (!every_bin_has_two || f.count < 10 || total - f.count < 10) {
+    const Proportion w = wilson(f.count, total);
+    f.p = w.p;
+    f.lo = w.lo;
+    f.hi = w.hi;
+    return f;
+  }
+  // Bins are strata of equal probability (equal log width under the log-uniform rates):
+  // the estimate is the mean of the bins' proportions, its variance the mean of their
+  // binomial variances over the bin count (unbiased, n_b - 1).
+  const double bins = static_cast<double>(n.size());
+  double mean = 0, var = 0;
+  for (std::size_t b = 0; b < n.size(); ++b) {
+    const double nb = static_cast<double>(n[b]), pb = static_cast<double>(k[b]) / nb;
+    mean += pb / bins;
+    var += pb * (1 - pb) / (nb - 1) / (bins * bins);
+  }
+  const double half = kZ95 * std::sqrt(var);
+  f.p = mean;
+  f.lo = std::max(0.0, mean - half);
+  f.hi = std::min(1.0, mean + half);
+  f.stratified = true;
+  return f;
+}
+
+namespace {
+
+AcceptanceCurve curve_of(const McConfig& c, const McCounts& n, const std::int64_t* accepted,
+                         const std::int64_t* excess, const std::int64_t* missed) {
+  AcceptanceCurve cv;
+  std::vector<std::int64_t> bin_n, bin_k, bin_e, bin_m;
+  for (int b = 0; b < n.bins; ++b) {
+    std::int64_t nb = 0, kb = 0;
+    const int per_bin = cells_per_bin(n.bins);
+    for (int j = b * per_bin; j < (b + 1) * per_bin; ++j) {
+      nb += n.trials[j];
+      kb += accepted[j];
+    }
+    const Proportion p = wilson(kb, nb);
+    cv.points.push_back({bin_centre_deg_s(c, b), nb, kb, p.p, p.lo, p.hi});
+    bin_n.push_back(nb);
+    bin_k.push_back(kb);
+    bin_e.push_back(excess ? excess[b] : 0);
+    bin_m.push_back(missed ? missed[b] : 0);
+  }
+  cv.rate50 = rate50_of(c, n.trials.data(), accepted);
+  cv.debris = stratified_fraction(bin_k, bin_n);
+  cv.excess = stratified_fraction(bin_e, bin_n);
+  cv.missed = stratified_fraction(bin_m, bin_n);
+  cv.differing = cv.excess.count + cv.missed.count;
   return cv;
 }
 
@@ -243,22 +443,26 @@ AcceptanceCurve curve_of(const McConfig& c, const McCounts& n, const std::int64_
 
 McSummary summarise(const McConfig& c, const McCounts& n) {
   McSummary s;
-  for (int b = 0; b < n.bins; ++b) {
-    s.trials += n.trials[b];
-    s.near_limit += n.near_limit[b];
-  }
-  AcceptanceCurve ideal = curve_of(c, n, n.ideal.data(), nullptr);
+  for (int b = 0; b < n.bins; ++b) s.near_limit += n.near_limit[b];
+  for (const std::int64_t t : n.trials) s.trials += t;
+  AcceptanceCurve ideal = curve_of(c, n, n.ideal.data(), nullptr, nullptr);
   ideal.variant = "ideal";
   ideal.arithmetic = "oracle";
   ideal.ratio_to_ideal = 1;
   s.curves.push_back(ideal);
+  const double r0 = ideal.rate50.rate_deg_s, s0 = ideal.rate50.se_deg_s;
   for (int a = 0; a < n.arithmetics; ++a)
     for (int v = 0; v < n.variants; ++v) {
       AcceptanceCurve cv =
-          curve_of(c, n, n.accepted.data() + n.at(a, v, 0), n.excess.data() + n.at(a, v, 0));
+          curve_of(c, n, n.accepted.data() + n.cell_at(a, v, 0), n.excess.data() + n.at(a, v, 0),
+                   n.missed.data() + n.at(a, v, 0));
       cv.variant = std::string(c.variants[v]->name);
       cv.arithmetic = std::string(properties::name(c.arithmetics[a]));
-      cv.ratio_to_ideal = ideal.rate50_deg_s > 0 ? cv.rate50_deg_s / ideal.rate50_deg_s : 0;
+      const double r1 = cv.rate50.rate_deg_s, s1 = cv.rate50.se_deg_s;
+      if (r0 > 0 && r1 > 0) {
+        cv.ratio_to_ideal = r1 / r0;
+        cv.ratio_se = cv.ratio_to_ideal * std::sqrt((s1 / r1) * (s1 / r1) + (s0 / r0) * (s0 / r0));
+      }
       s.curves.push_back(std::move(cv));
     }
   return s;

@@ -34,18 +34,32 @@ struct McConfig {
   std::vector<properties::Scalar> arithmetics{properties::Scalar::f64, properties::Scalar::h32};
 };
 
-/// Mergeable integer counts: per rate bin the trials and the ideal test's accepts, and per
-/// (arithmetic, variant, bin) the variant's accepts and its accepts the ideal test rejected.
+/// Rate cells per bin: the 50 % rate is read on cells finer than the bins, about 1280 of
+/// them whatever the bin count (0.0036 in log rate over the default 0.01-1 deg/s), so that
+/// the within-bin average of a steep acceptance curve (3 to 5 bins across its transition at
+/// the default 80 bins) does not move it. A trial's cell is where its own log-uniform rate
+/// fell inside its bin: the draw is the same for every cell count.
+constexpr int cells_per_bin(int bins) { return bins > 0 ? (1280 + bins - 1) / bins : 1; }
+
+/// Mergeable integer counts. Per rate cell (bin · cells_per_bin(bins) + cell) the trials and the
+/// ideal test's accepts, and per (arithmetic, variant, cell) the variant's accepts; per
+/// (arithmetic, variant, bin) its accepts the ideal test rejected (excess) and its rejects
+/// the ideal test accepted (missed).
 struct McCounts {
   int bins = 0, variants = 0, arithmetics = 0;
-  std::vector<std::int64_t> trials;      ///< [bin]
-  std::vector<std::int64_t> ideal;       ///< [bin]
-  std::vector<std::int64_t> accepted;    ///< [(arith * variants + variant) * bins + bin]
-  std::vector<std::int64_t> excess;      ///< same index: accepted where the ideal rejected
+  std::vector<std::int64_t> trials;      ///< [cell]
+  std::vector<std::int64_t> ideal;       ///< [cell]
+  std::vector<std::int64_t> accepted;    ///< [cell_at(arith, variant, cell)]
+  std::vector<std::int64_t> excess;      ///< [at(arith, variant, bin)]: accepted, ideal rejected
+  std::vector<std::int64_t> missed;      ///< same index: rejected, ideal accepted
   std::vector<std::int64_t> near_limit;  ///< [bin]: ideal decided at 30+ digits (filter)
 
+  int cells() const { return bins * cells_per_bin(bins); }
   std::size_t at(int arith, int variant, int bin) const {
     return (static_cast<std::size_t>(arith) * variants + variant) * bins + bin;
+  }
+  std::size_t cell_at(int arith, int variant, int cell) const {
+    return (static_cast<std::size_t>(arith) * variants + variant) * cells() + cell;
   }
   /// Adds other's counts (same shape, else std::invalid_argument).
   McCounts& operator+=(const McCounts& other);
@@ -62,18 +76,41 @@ struct AcceptancePoint {
   double p = 0, lo = 0, hi = 0;
 };
 
+/// A fraction of all debris with its 95 % interval, and how the interval was formed.
+struct Fraction {
+  std::int64_t count = 0;  ///< trials counted (over every bin)
+  double p = 0, lo = 0, hi = 0;
+  /// true: the stratified design's normal interval (bins are strata of equal weight);
+  /// false: the pooled Wilson interval, which is wider (used when fewer than 10 trials are
+  /// counted, or fewer than 10 are not, where the normal approximation fails).
+  bool stratified = false;
+};
+
+/// The 50 % rate of an acceptance curve, read on the rate cells: a quadratic in log rate
+/// fitted to the cells' proportions (weights: their trials) over the window where the
+/// curve falls from about 0.8 to 0.2, and solved for 0.5; se from the fit's sandwich
+/// covariance with binomial cell variances (delta method). rate 0: the curve never
+/// crosses 50 %.
+struct Rate50 {
+  double rate_deg_s = 0, se_deg_s = 0;
+  int cells_used = 0;  ///< cells in the fitting window
+};
+
 struct AcceptanceCurve {
   std::string variant;     ///< "ideal" for the oracle's test
   std::string arithmetic;  ///< "double", "hfp32", ... ("oracle" for the ideal)
   std::vector<AcceptancePoint> points;
-  /// The rate where P(accept) crosses 50 %, interpolated in log rate between the bins
-  /// around the first crossing; 0 when the curve never crosses.
-  double rate50_deg_s = 0;
-  double ratio_to_ideal = 0;  ///< rate50 / the ideal test's rate50
-  /// The fraction of debris accepted for the log-uniform rate distribution, with its
-  /// 95 % Wilson interval, and the part of it the ideal test rejects (excess).
-  double debris_fraction = 0, debris_lo = 0, debris_hi = 0;
-  double excess_fraction = 0, excess_lo = 0, excess_hi = 0;
+  Rate50 rate50;
+  /// rate50 / the ideal test's rate50, and its standard error, taking the two as
+  /// independent; they share their trials and are positively correlated, so this
+  /// overstates the error of the ratio.
+  double ratio_to_ideal = 0, ratio_se = 0;
+  /// The fraction of debris accepted for the log-uniform rate distribution, the part of
+  /// it the ideal test rejects (excess), and the debris the ideal test accepts and this
+  /// test rejects (missed).
+  Fraction debris, excess, missed;
+  /// Trials on which this test and the ideal test decide differently (excess + missed).
+  std::int64_t differing = 0;
 };
 
 struct McSummary {
@@ -86,6 +123,11 @@ McSummary summarise(const McConfig& config, const McCounts& counts);
 
 /// The bin's rate bounds, deg/s.
 double bin_low_deg_s(const McConfig& c, int bin);
+/// The 50 % rate from per-cell trials and accepts (cells_per_bin cells per bin of c).
+Rate50 rate50_of(const McConfig& c, const std::int64_t* trials, const std::int64_t* accepted);
+/// The debris fraction of per-bin counts k[b] of n[b] under the stratified design.
+Fraction stratified_fraction(const std::vector<std::int64_t>& k,
+                             const std::vector<std::int64_t>& n);
 double bin_centre_deg_s(const McConfig& c, int bin);
 
 }  // namespace dpcheck::analysis

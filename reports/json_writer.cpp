@@ -130,6 +130,13 @@ void fields(is<Finding> auto& x, auto&& f) {
   f("title", x.title);
   f("text", x.text);
   f("memo_agrees", x.memo_agrees);
+  f("rests_on", x.rests_on);
+}
+void fields(is<Assumption> auto& a, auto&& f) {
+  f("id", a.id);
+  f("what", a.what);
+  f("source", a.source);
+  f("alternatives", a.alternatives);
 }
 void fields(is<BaselineComparison> auto& b, auto&& f) {
   f("metric", b.metric);
@@ -149,6 +156,7 @@ void fields(is<FlightLambda> auto& l, auto&& f) {
   f("inside_window", l.inside_window);
   f("monotone", l.monotone);
   f("note", l.note);
+  f("rests_on", l.rests_on);
 }
 void fields(is<FlightArithmetic> auto& a, auto&& f) {
   f("semantics", a.semantics);
@@ -180,13 +188,24 @@ void fields(is<SystemAcceptance> auto& a, auto&& f) {
   f("lo", a.lo);
   f("hi", a.hi);
   f("rate50_deg_s", a.rate50_deg_s);
+  f("rate50_se_deg_s", a.rate50_se_deg_s);
   f("ratio_to_ideal", a.ratio_to_ideal);
+  f("ratio_se", a.ratio_se);
   f("debris_fraction", a.debris_fraction);
   f("debris_lo", a.debris_lo);
   f("debris_hi", a.debris_hi);
+  f("debris_stratified", a.debris_stratified);
   f("excess_fraction", a.excess_fraction);
   f("excess_lo", a.excess_lo);
   f("excess_hi", a.excess_hi);
+  f("excess_stratified", a.excess_stratified);
+  f("excess_trials", a.excess_trials);
+  f("missed_fraction", a.missed_fraction);
+  f("missed_lo", a.missed_lo);
+  f("missed_hi", a.missed_hi);
+  f("missed_stratified", a.missed_stratified);
+  f("missed_trials", a.missed_trials);
+  f("rests_on", a.rests_on);
 }
 void fields(is<SystemCounts> auto& c, auto&& f) {
   f("bins", c.bins);
@@ -196,6 +215,7 @@ void fields(is<SystemCounts> auto& c, auto&& f) {
   f("ideal", c.ideal);
   f("accepted", c.accepted);
   f("excess", c.excess);
+  f("missed", c.missed);
   f("near_limit", c.near_limit);
 }
 void fields(is<SystemAnalysis> auto& a, auto&& f) {
@@ -232,6 +252,7 @@ void fields(is<RunRecord> auto& r, auto&& f) {
   f("mutants", r.mutants);
   f("figures", r.figures);
   f("findings", r.findings);
+  f("assumption_register", r.assumption_register);
   f("baseline", r.baseline);
   f("metrics", r.metrics);
 }
@@ -370,7 +391,11 @@ void from_json(const Json& j, const std::string& path, T& out) {
     // Keys added after dpcheck-run/1 was first written (the operating domain, benign
     // candidates) may be absent from an older baseline: they keep their defaults.
     static const std::set<std::string> added{
-        "domain", "gating", "outside", "outside_failed", "outside_example", "benign", "system"};
+        "domain", "gating", "outside", "outside_failed", "outside_example", "benign", "system",
+        // issue 19: the debris table's uncertainties and missed decisions, the register
+        "rate50_se_deg_s", "ratio_se", "debris_stratified", "excess_stratified", "excess_trials",
+        "missed_fraction", "missed_lo", "missed_hi", "missed_stratified", "missed_trials", "missed",
+        "assumption_register", "rests_on"};
     if (it == j.end() && added.count(key)) return;
     if (it == j.end()) fail(path, std::string("missing key \"") + key + "\"");
     from_json(*it, path + "." + key, member);

@@ -590,6 +590,14 @@ doc::Section assumptions(const RunRecord& r) {
                       cell(c.note)});
   }
   table_or(s, t, "No TOL12 cases configured.");
+  s.blocks.push_back(doc::Heading{"Assumption register"});
+  s.blocks.push_back(doc::Paragraph{
+      {text("Every modelling assumption a result rests on, with its source and its "
+            "alternatives. Each finding, flight λ and debris row names the ids it depends on.")}});
+  doc::Table reg{{"Id", "Assumed", "Source", "Alternatives"}, {}};
+  for (const auto& a : r.assumption_register)
+    reg.rows.push_back({code_cell(a.id), cell(a.what), cell(a.source), cell(a.alternatives)});
+  table_or(s, reg, "No assumptions recorded.");
   return s;
 }
 

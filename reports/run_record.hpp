@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dpcheck::reports {
@@ -141,10 +142,30 @@ struct Figure {
 
 /// A conclusion generated from measured values (never canned text).
 struct Finding {
+  Finding() = default;
+  /// The findings' writers give the first four; rests_on is set where a finding rests on
+  /// assumptions.
+  Finding(std::string id_, std::string title_, std::string text_, bool memo_agrees_,
+          std::vector<std::string> rests_on_ = {})
+      : id(std::move(id_)),
+        title(std::move(title_)),
+        text(std::move(text_)),
+        memo_agrees(memo_agrees_),
+        rests_on(std::move(rests_on_)) {}
   std::string id;  ///< "F-1", ...
   std::string title;
-  std::string text;         ///< the sentence(s), with the measured numbers in them
-  bool memo_agrees = true;  ///< false when dpcheck contradicts the memo
+  std::string text;                   ///< the sentence(s), with the measured numbers in them
+  bool memo_agrees = true;            ///< false when dpcheck contradicts the memo
+  std::vector<std::string> rests_on;  ///< ids in the assumption register
+};
+
+/// One modelling assumption (verify/assumptions.hpp): what is assumed, on what source, and
+/// what else could be true.
+struct Assumption {
+  std::string id;  ///< "A-SQRT", ...
+  std::string what;
+  std::string source;
+  std::string alternatives;
 };
 
 /// λ measured from one variant's accept decisions in one flight-arithmetic scalar (hfp32,
@@ -159,6 +180,7 @@ struct FlightLambda {
   bool inside_window = false;
   bool monotone = true;  ///< no non-monotone decision seen around the boundary
   std::string note;
+  std::vector<std::string> rests_on;  ///< ids in the assumption register
 };
 
 /// The AP-101 arithmetic section: what the emulator models, λ in it, and its events.
@@ -199,18 +221,26 @@ struct SystemAcceptance {
   std::string variant;     ///< "ideal" for the oracle's test on the same noisy samples
   std::string arithmetic;  ///< double | hfp32 | ... | oracle
   std::vector<double> rate_deg_s, p, lo, hi;
-  double rate50_deg_s = 0;  ///< 0: the curve never crosses 50 %
-  double ratio_to_ideal = 0;
+  double rate50_deg_s = 0;     ///< 0: the curve never crosses 50 %
+  double rate50_se_deg_s = 0;  ///< its standard error (fit on the rate cells)
+  double ratio_to_ideal = 0, ratio_se = 0;
+  /// Fractions of all debris with 95 % intervals: stratified over the rate bins where
+  /// `*_stratified`, else the pooled Wilson interval (fewer than 10 counted or not counted).
   double debris_fraction = 0, debris_lo = 0, debris_hi = 0;
   double excess_fraction = 0, excess_lo = 0, excess_hi = 0;  ///< accepted, ideal rejected
+  double missed_fraction = 0, missed_lo = 0, missed_hi = 0;  ///< rejected, ideal accepted
+  bool debris_stratified = false, excess_stratified = false, missed_stratified = false;
+  std::uint64_t excess_trials = 0, missed_trials = 0;  ///< the counts behind the two fractions
+  std::vector<std::string> rests_on;                   ///< ids in the assumption register
 };
 
 /// The Monte Carlo's raw counts (analysis::McCounts as stored): what shards carry, so a
-/// merge sums them and summarises once. Index of accepted/excess: (arith · variants +
-/// variant) · bins + bin.
+/// merge sums them and summarises once. trials and ideal per rate cell (bin ·
+/// analysis::cells_per_bin(bins) + cell), accepted per (arith · variants + variant) · cells +
+/// cell, excess and missed per (arith · variants + variant) · bins + bin, near_limit per bin.
 struct SystemCounts {
   int bins = 0, variants = 0, arithmetics = 0;
-  std::vector<std::uint64_t> trials, ideal, accepted, excess, near_limit;
+  std::vector<std::uint64_t> trials, ideal, accepted, excess, missed, near_limit;
 };
 
 /// The flight-geometry analyses: the chain, the trackers, λ per attitude, the debris Monte
@@ -249,8 +279,9 @@ struct RunRecord {
   std::vector<MutantRun> mutants;
   std::vector<Figure> figures;
   std::vector<Finding> findings;
-  std::vector<BaselineComparison> baseline;  ///< empty without --baseline
-  std::map<std::string, double> metrics;     ///< flat metric id → value, what --baseline compares
+  std::vector<Assumption> assumption_register;  ///< every modelling assumption (verify/assumptions)
+  std::vector<BaselineComparison> baseline;     ///< empty without --baseline
+  std::map<std::string, double> metrics;  ///< flat metric id → value, what --baseline compares
 };
 
 }  // namespace dpcheck::reports

@@ -37,6 +37,24 @@ std::string interval(double p, double lo, double hi) {
                      format_number(hi, 4));
 }
 
+std::string join(const std::vector<std::string>& ids) {
+  std::string out;
+  for (const auto& id : ids) out += (out.empty() ? "" : ", ") + id;
+  return out;
+}
+
+/// A rate or ratio with its standard error: "0.04098 ± 0.00002".
+std::string with_se(double v, double se) {
+  return se > 0 ? fmt::format("{} ± {}", format_number(v, 5), format_number(se, 2))
+                : format_number(v, 5);
+}
+
+/// A fraction of the debris with its interval, marked (W) where the interval is the pooled
+/// Wilson one rather than the stratified design's.
+std::string fraction(double p, double lo, double hi, bool stratified) {
+  return interval(p, lo, hi) + (stratified ? "" : " (W)");
+}
+
 }  // namespace
 
 std::vector<doc::Block> system_summary(const RunRecord& r) {
@@ -60,21 +78,28 @@ std::vector<doc::Block> system_summary(const RunRecord& r) {
   p.push_back(text("the worst case over attitudes equals eq. (5) (SYSTEM-LAMBDA)."));
   out.push_back(doc::Paragraph{p});
   if (const SystemAcceptance* id = ideal_of(s)) {
-    doc::Rich q{text(
-        fmt::format("Debris Monte Carlo ({} trials, σ = {} arcsec, rates "
-                    "log-uniform {}–{} deg/s; assumptions): the ideal test accepts "
-                    "50 % at {} deg/s and {} of the debris; ",
-                    s.trials, format_number(s.sigma_arcsec, 4), format_number(s.rate_min_deg_s, 4),
-                    format_number(s.rate_max_deg_s, 4), format_number(id->rate50_deg_s, 4),
-                    interval(id->debris_fraction, id->debris_lo, id->debris_hi)))};
+    doc::Rich q{text(fmt::format(
+        "Debris Monte Carlo ({} trials, σ = {} arcsec, rates "
+        "log-uniform {}–{} deg/s; assumptions): the ideal test accepts "
+        "50 % at {} deg/s and {} of the debris; ",
+        s.trials, format_number(s.sigma_arcsec, 4), format_number(s.rate_min_deg_s, 4),
+        format_number(s.rate_max_deg_s, 4), with_se(id->rate50_deg_s, id->rate50_se_deg_s),
+        fraction(id->debris_fraction, id->debris_lo, id->debris_hi, id->debris_stratified)))};
     for (const auto& a : s.acceptance) {
       if (a.variant == "ideal") continue;
-      q.push_back(text(fmt::format("{} in {}: 50 % at {} deg/s ({}× ideal), debris {}; ", a.variant,
-                                   a.arithmetic, format_number(a.rate50_deg_s, 4),
-                                   format_number(a.ratio_to_ideal, 4),
-                                   interval(a.debris_fraction, a.debris_lo, a.debris_hi))));
+      q.push_back(text(fmt::format(
+          "{} in {}: 50 % at {} deg/s ({}× ideal), debris {}, {}; ", a.variant, a.arithmetic,
+          with_se(a.rate50_deg_s, a.rate50_se_deg_s), with_se(a.ratio_to_ideal, a.ratio_se),
+          fraction(a.debris_fraction, a.debris_lo, a.debris_hi, a.debris_stratified),
+          a.excess_trials + a.missed_trials == 0
+              ? std::string("identical decisions to the ideal test on every trial")
+              : fmt::format("{} trials decided otherwise than the ideal test ({} accepted that "
+                            "it rejects, {} rejected that it accepts)",
+                            a.excess_trials + a.missed_trials, a.excess_trials, a.missed_trials))));
     }
-    q.push_back(text("95 % Wilson intervals in brackets."));
+    q.push_back(
+        text("50 % rates ± their standard error; 95 % intervals of the stratified design "
+             "in brackets, (W): pooled Wilson interval where fewer than 10 trials count."));
     out.push_back(doc::Paragraph{q});
   }
   return out;
@@ -122,21 +147,34 @@ doc::Section system_section(const RunRecord& r) {
   s.blocks.push_back(doc::Paragraph{{text(fmt::format(
       "{} trials, seed {}, each run through every variant in every listed arithmetic and "
       "through the ideal test on the same noisy samples; σ = {} arcsec per sample and field "
-      "axis, debris rates log-uniform on [{}, {}] deg/s in {} bins (assumptions). {} trials lay "
-      "so close to the limit that the ideal test was decided at 40 digits.",
+      "axis, debris rates log-uniform on [{}, {}] deg/s in {} bins, the trials spread evenly "
+      "over the bins (a stratified design; assumptions). {} trials lay so close to the limit "
+      "that the ideal test was decided at 40 digits. The 50 % rate is read on cells {} times "
+      "finer than the bins (a quadratic in log rate fitted where the curve falls from about "
+      "0.8 to 0.2), so it does not move with the bin count; ± is its standard error. "
+      "Fractions are of all debris, with the stratified design's 95 % interval; (W) marks the "
+      "pooled Wilson interval, used where fewer than 10 trials count.",
       sys.trials, sys.seed, format_number(sys.sigma_arcsec, 4),
       format_number(sys.rate_min_deg_s, 4), format_number(sys.rate_max_deg_s, 4), sys.rate_bins,
-      sys.near_limit))}});
-  doc::Table a{{"Variant", "Arithmetic", "50 % rate (deg/s)", "Ratio to ideal",
-                "Debris accepted [95 % Wilson]", "Accepted, ideal rejects [95 % Wilson]"},
-               {}};
-  for (const auto& c : sys.acceptance)
+      sys.near_limit, sys.counts.bins > 0 ? sys.counts.trials.size() / sys.counts.bins : 1))}});
+  doc::Table a{
+      {"Variant", "Arithmetic", "50 % rate (deg/s)", "Ratio to ideal", "Debris accepted [95 %]",
+       "Accepted, ideal rejects [95 %]", "Rejected, ideal accepts [95 %]", "Rests on"},
+      {}};
+  for (const auto& c : sys.acceptance) {
+    const bool ideal = c.variant == "ideal";
     a.rows.push_back(
         {cell(c.variant), cell(c.arithmetic),
-         c.rate50_deg_s > 0 ? num(c.rate50_deg_s, 5) : cell("no crossing", Tone::muted),
-         num(c.ratio_to_ideal, 5), cell(interval(c.debris_fraction, c.debris_lo, c.debris_hi)),
-         c.variant == "ideal" ? cell("—", Tone::muted)
-                              : cell(interval(c.excess_fraction, c.excess_lo, c.excess_hi))});
+         c.rate50_deg_s > 0 ? cell(with_se(c.rate50_deg_s, c.rate50_se_deg_s))
+                            : cell("no crossing", Tone::muted),
+         ideal ? cell("1", Tone::muted) : cell(with_se(c.ratio_to_ideal, c.ratio_se)),
+         cell(fraction(c.debris_fraction, c.debris_lo, c.debris_hi, c.debris_stratified)),
+         ideal ? cell("—", Tone::muted)
+               : cell(fraction(c.excess_fraction, c.excess_lo, c.excess_hi, c.excess_stratified)),
+         ideal ? cell("—", Tone::muted)
+               : cell(fraction(c.missed_fraction, c.missed_lo, c.missed_hi, c.missed_stratified)),
+         cell(join(c.rests_on))});
+  }
   s.blocks.push_back(std::move(a));
   return s;
 }

@@ -9,6 +9,7 @@
 #include "analysis/monte_carlo.hpp"
 #include "geometry/conventions.hpp"
 #include "oracle/backends.hpp"
+#include "verify/assumptions.hpp"
 #include "verify/evidence.hpp"
 #include "verify/run_units.hpp"
 #include "verify/system.hpp"
@@ -72,8 +73,8 @@ reports::Figure acceptance_figure(const analysis::McSummary& s, const SystemConf
       "azimuth uniform, inner roll uniform within +-{} deg, a straight track at the rate over "
       "the interval in a random direction wholly inside the 10 x 10 deg field, per-sample "
       "Gaussian noise sigma = {} arcsec per field axis (assumption). The ideal test decides on "
-      "the oracle's true angle between the same noisy end points. 95 % Wilson intervals are "
-      "in results.json.",
+      "the oracle's true angle between the same noisy end points. Each point is a bin's "
+      "proportion; its 95 % Wilson interval is in results.json.",
       s.trials, sc.rate_bins, sc.debris_rate_min_deg_s, sc.debris_rate_max_deg_s,
       sc.inner_roll_max_deg, sc.noise_arcsec);
   return f;
@@ -89,14 +90,21 @@ reports::SystemAcceptance acceptance_of(const analysis::AcceptanceCurve& c) {
     a.lo.push_back(p.lo);
     a.hi.push_back(p.hi);
   }
-  a.rate50_deg_s = c.rate50_deg_s;
+  a.rate50_deg_s = c.rate50.rate_deg_s;
+  a.rate50_se_deg_s = c.rate50.se_deg_s;
   a.ratio_to_ideal = c.ratio_to_ideal;
-  a.debris_fraction = c.debris_fraction;
-  a.debris_lo = c.debris_lo;
-  a.debris_hi = c.debris_hi;
-  a.excess_fraction = c.excess_fraction;
-  a.excess_lo = c.excess_lo;
-  a.excess_hi = c.excess_hi;
+  a.ratio_se = c.ratio_se;
+  auto put = [](const analysis::Fraction& f, double& p, double& lo, double& hi, bool& strat) {
+    p = f.p;
+    lo = f.lo;
+    hi = f.hi;
+    strat = f.stratified;
+  };
+  put(c.debris, a.debris_fraction, a.debris_lo, a.debris_hi, a.debris_stratified);
+  put(c.excess, a.excess_fraction, a.excess_lo, a.excess_hi, a.excess_stratified);
+  put(c.missed, a.missed_fraction, a.missed_lo, a.missed_hi, a.missed_stratified);
+  a.excess_trials = static_cast<std::uint64_t>(c.excess.count);
+  a.missed_trials = static_cast<std::uint64_t>(c.missed.count);
   return a;
 }
 
@@ -133,6 +141,7 @@ analysis::McCounts system_counts_of(const reports::RunRecord& record) {
   n.ideal = in(c.ideal);
   n.accepted = in(c.accepted);
   n.excess = in(c.excess);
+  n.missed = in(c.missed);
   n.near_limit = in(c.near_limit);
   return n;
 }
@@ -150,18 +159,27 @@ CheckResult record_monte_carlo(const Config& config, const variants::Registry& r
   sys.rate_max_deg_s = mc.rate_max_deg_s;
   sys.rate_bins = mc.rate_bins;
   sys.acceptance.clear();
+  namespace as = assumption;
   for (const auto& c : s.curves) {
     sys.acceptance.push_back(acceptance_of(c));
+    // Every row rests on the simulated scene; a row in the flight arithmetic also on the
+    // emulation (the run's default policy: guard-digit add, SQRT and the routines as coded).
+    auto& rests = sys.acceptance.back().rests_on;
+    rests = ids({as::noise, as::debris, as::trackers, as::chain});
+    if (c.arithmetic.starts_with("hfp"))
+      for (auto id : {as::add, as::constants, as::routines, as::sqrt, as::unit, as::cross,
+                      as::los_precision, as::chain_precision})
+        rests.emplace_back(id);
     const std::string key = "system.debris." + c.variant + "." + c.arithmetic;
-    record.metrics[key + ".rate50_deg_s"] = c.rate50_deg_s;
-    record.metrics[key + ".debris_fraction"] = c.debris_fraction;
+    record.metrics[key + ".rate50_deg_s"] = c.rate50.rate_deg_s;
+    record.metrics[key + ".debris_fraction"] = c.debris.p;
   }
   auto out = [](const std::vector<std::int64_t>& v) {
     return std::vector<std::uint64_t>(v.begin(), v.end());
   };
-  sys.counts = {counts.bins,        counts.variants,       counts.arithmetics,
-                out(counts.trials), out(counts.ideal),     out(counts.accepted),
-                out(counts.excess), out(counts.near_limit)};
+  sys.counts = {counts.bins,        counts.variants,    counts.arithmetics,
+                out(counts.trials), out(counts.ideal),  out(counts.accepted),
+                out(counts.excess), out(counts.missed), out(counts.near_limit)};
   std::erase_if(record.figures, [](const reports::Figure& f) { return f.id == "figure-5"; });
   record.figures.push_back(acceptance_figure(s, config.system));
   return CheckResult{
@@ -170,7 +188,7 @@ CheckResult record_monte_carlo(const Config& config, const variants::Registry& r
       s.trials == mc.trials,
       fmt::format("{} trials run through every variant in double and hfp32", mc.trials),
       fmt::format("{} trials; ideal test's 50 % rate {:.5g} deg/s", s.trials,
-                  s.curves.front().rate50_deg_s),
+                  s.curves.front().rate50.rate_deg_s),
       "",
       "",
       ""};

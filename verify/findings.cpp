@@ -6,6 +6,8 @@
 #include <optional>
 #include <string_view>
 
+#include "verify/assumptions.hpp"
+
 namespace dpcheck::verify {
 
 namespace {
@@ -229,6 +231,18 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
            fmt::format("{} failed for {} in {}: {} (counterexample {}; replay: {})", p.property_id,
                        p.variant, p.scalar, p.message, p.counterexample, p.replay),
            false});
+  // What each finding rests on beyond the memo and the oracle: the flight-arithmetic ones on
+  // the emulation's assumptions (register under Assumptions); the others are computed in
+  // IEEE arithmetic and the oracle only.
+  namespace a = assumption;
+  for (auto& f : out) {
+    if (f.id == "M-1")  // its last sentence gives the degradation in hfp32 and hfp64
+      f.rests_on = ids({a::add, a::constants, a::routines, a::los_precision});
+    else if (f.id == "F-4")
+      f.rests_on = ids({a::add, a::constants, a::routines, a::cross, a::los_precision});
+    else if (f.id == "F-6")
+      f.rests_on = ids({a::add, a::sqrt, a::unit, a::constants, a::routines, a::los_precision});
+  }
   return out;
 }
 

@@ -43,6 +43,7 @@ std::string encode(const analysis::McCounts& c) {
   j["ideal"] = c.ideal;
   j["accepted"] = c.accepted;
   j["excess"] = c.excess;
+  j["missed"] = c.missed;
   j["near_limit"] = c.near_limit;
   return j.dump();
 }
@@ -58,6 +59,7 @@ analysis::McCounts decode_counts(const std::string& text) {
     c.ideal = j.at("ideal").get<std::vector<std::int64_t>>();
     c.accepted = j.at("accepted").get<std::vector<std::int64_t>>();
     c.excess = j.at("excess").get<std::vector<std::int64_t>>();
+    c.missed = j.at("missed").get<std::vector<std::int64_t>>();
     c.near_limit = j.at("near_limit").get<std::vector<std::int64_t>>();
     return c;
   } catch (const nlohmann::json::exception& e) {

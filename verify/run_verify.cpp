@@ -7,6 +7,7 @@
 #include "mutants/registry.hpp"
 #include "oracle/backends.hpp"
 #include "variants/registry.hpp"
+#include "verify/assumptions.hpp"
 #include "verify/baseline.hpp"
 #include "verify/evidence.hpp"
 #include "verify/findings.hpp"
@@ -172,6 +173,7 @@ reports::RunRecord run_verify(const Config& config, const VerifyOptions& options
   }
   r.passed = true;
   for (const auto& g : r.gates) r.passed = r.passed && g.passed;
+  r.assumption_register = assumption_register(r);
   r.findings = write_findings(r);
   return r;
 }

@@ -4,6 +4,7 @@
 // more (the memo's anomaly), and bad shapes are refused.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "analysis/monte_carlo.hpp"
@@ -14,6 +15,12 @@
 namespace {
 
 namespace an = dpcheck::analysis;
+
+/// Only the named variant, in double: the cheap configuration of the statistical tests.
+void only(an::McConfig& c, std::string_view variant) {
+  std::erase_if(c.variants, [&](const auto* e) { return e->name != variant; });
+  c.arithmetics = {dpcheck::properties::Scalar::f64};
+}
 
 an::McConfig config(std::int64_t trials) {
   an::McConfig c;
@@ -54,16 +61,130 @@ TEST(MonteCarlo, FixesMatchTheIdealTestAndApproxDpAcceptsMore) {
   for (const auto& cv : s.curves) {
     if (cv.arithmetic != "double") continue;
     if (cv.variant == "approx_dp") {
-      EXPECT_GT(cv.debris_fraction, ideal.debris_fraction);
-      EXPECT_GT(cv.excess_fraction, 0);
+      EXPECT_GT(cv.debris.p, ideal.debris.p);
+      EXPECT_GT(cv.excess.p, 0);
       EXPECT_GT(cv.ratio_to_ideal, 1.05);
     } else {
       // The fixes decide as the ideal test on all but a handful of trials (their design
       // margins are ~δ² relative; the noise puts few trials that close to the limit).
-      EXPECT_LE(cv.excess_fraction, 1e-3) << cv.variant;
-      EXPECT_NEAR(cv.debris_fraction, ideal.debris_fraction, 2e-3) << cv.variant;
+      EXPECT_LE(cv.excess.p, 1e-3) << cv.variant;
+      EXPECT_LE(cv.missed.p, 1e-3) << cv.variant;
+      EXPECT_NEAR(cv.debris.p, ideal.debris.p, 2e-3) << cv.variant;
     }
   }
+}
+
+// Every trial is counted once per curve: a variant's accepts less its excess plus its
+// missed equals the ideal test's accepts (the two tests differ only on excess and missed).
+TEST(MonteCarlo, ExcessAndMissedReconcileWithTheIdealTest) {
+  const an::McConfig c = config(4000);
+  const an::McCounts n = an::run_trials(c, 0, c.trials);
+  std::int64_t ideal = 0;
+  for (auto k : n.ideal) ideal += k;
+  for (int a = 0; a < n.arithmetics; ++a)
+    for (int v = 0; v < n.variants; ++v) {
+      std::int64_t acc = 0, exc = 0, mis = 0;
+      for (int j = 0; j < n.cells(); ++j) acc += n.accepted[n.cell_at(a, v, j)];
+      for (int b = 0; b < n.bins; ++b) {
+        exc += n.excess[n.at(a, v, b)];
+        mis += n.missed[n.at(a, v, b)];
+      }
+      EXPECT_EQ(acc - exc + mis, ideal) << a << " " << v;
+    }
+}
+
+// The exact matrix through the chain in the short format rejects real star passes (issue 19,
+// item 5): in hfp32 its missed count is far above double's, where it matches the ideal test.
+TEST(MonteCarlo, ExactMatrixInHfp32RejectsStarPassesTheIdealTestAccepts) {
+  const an::McConfig c = config(20000);
+  const an::McSummary s = an::summarise(c, an::run_trials(c, 0, c.trials));
+  const an::AcceptanceCurve *f64 = nullptr, *h32 = nullptr;
+  for (const auto& cv : s.curves)
+    if (cv.variant == "exact_dp") (cv.arithmetic == "double" ? f64 : h32) = &cv;
+  ASSERT_TRUE(f64 && h32);
+  EXPECT_LE(f64->missed.count, 5);
+  EXPECT_GT(h32->missed.count, 50 * (f64->missed.count + 1));
+  EXPECT_LT(h32->ratio_to_ideal, 0.9);
+}
+
+// The 50 % rate does not move with the bin count (issue 19, item 6). The same 10^6 trials in
+// 20, 80 and 160 bins (the rates drawn anew for each: a trial's rate depends on its bin) must
+// give 50 % rates that agree within 4 combined standard errors, for the ideal test and for
+// approx_dp. The reading it replaced (linear interpolation between bin-centre proportions)
+// must fail the same check: at 20 bins it read the ideal test's rate ~1 % low, ~14 standard
+// errors.
+double interpolated_rate50(const an::McConfig& c, const an::AcceptanceCurve& cv) {
+  (void)c;
+  for (std::size_t b = 1; b < cv.points.size(); ++b) {
+    const auto &l = cv.points[b - 1], &h = cv.points[b];
+    if (l.p >= 0.5 && h.p < 0.5) {
+      const double f = (l.p - 0.5) / (l.p - h.p);
+      return std::exp(std::log(l.rate_deg_s) +
+                      f * (std::log(h.rate_deg_s) - std::log(l.rate_deg_s)));
+    }
+  }
+  return 0;
+}
+
+TEST(MonteCarlo, FiftyPercentRateDoesNotDependOnTheBinning) {
+  std::vector<an::McSummary> runs;
+  std::vector<an::McConfig> configs;
+  for (int bins : {20, 80, 160}) {
+    an::McConfig c = config(1000000);
+    c.rate_bins = bins;
+    only(c, "approx_dp");
+    configs.push_back(c);
+    runs.push_back(an::summarise(c, an::run_trials(c, 0, c.trials)));
+  }
+  int interpolation_disagreements = 0;
+  for (std::size_t curve = 0; curve < 2; ++curve)
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      for (std::size_t j = i + 1; j < runs.size(); ++j) {
+        const auto &a = runs[i].curves.at(curve), &b = runs[j].curves.at(curve);
+        ASSERT_GT(a.rate50.rate_deg_s, 0);
+        ASSERT_GT(a.rate50.se_deg_s, 0);
+        const double se = std::hypot(a.rate50.se_deg_s, b.rate50.se_deg_s);
+        EXPECT_LT(std::abs(a.rate50.rate_deg_s - b.rate50.rate_deg_s), 4 * se)
+            << a.variant << " bins " << configs[i].rate_bins << " vs " << configs[j].rate_bins
+            << ": " << a.rate50.rate_deg_s << " vs " << b.rate50.rate_deg_s << " (se " << se << ")";
+        const double ia = interpolated_rate50(configs[i], a),
+                     ib = interpolated_rate50(configs[j], b);
+        if (std::abs(ia - ib) >= 4 * se) ++interpolation_disagreements;
+      }
+  EXPECT_GT(interpolation_disagreements, 0)
+      << "the binned interpolation would pass too: the check cannot tell the estimators apart";
+  // Its standard error is that of a 50 % rate at 10^6 trials: about 1e-3 relative (0.8e-3
+  // measured for the ideal test, 1.5e-3 for approx_dp, whose transition is wider).
+  EXPECT_LT(runs[1].curves[0].rate50.se_deg_s / runs[1].curves[0].rate50.rate_deg_s, 2e-3);
+}
+
+// The stratified interval covers the debris fraction as often as it claims. 200 independent
+// runs of 2000 trials: the truth is taken as the mean over all 4e5 trials (its own error is
+// 1/sqrt(200) of one run's). Coverage of a 95 % interval over 200 runs has sd 1.5 %: 0.90 is
+// more than 3 sd below 0.95, so an interval as narrow as half the right one (coverage ~0.67)
+// fails, and so would one too wide to be useful (coverage 1.0 with width >= Wilson's).
+TEST(MonteCarlo, StratifiedIntervalsCoverAndAreNarrowerThanWilson) {
+  constexpr int kRuns = 200;
+  std::vector<an::AcceptanceCurve> ideal;
+  double truth = 0;
+  for (int r = 0; r < kRuns; ++r) {
+    an::McConfig c = config(2000);
+    c.seed = 1000 + static_cast<std::uint64_t>(r);
+    only(c, "approx_dp");
+    ideal.push_back(an::summarise(c, an::run_trials(c, 0, c.trials)).curves.front());
+    truth += ideal.back().debris.p / kRuns;
+  }
+  int covered = 0;
+  double ratio = 0;
+  for (const auto& cv : ideal) {
+    ASSERT_TRUE(cv.debris.stratified);
+    covered += cv.debris.lo <= truth && truth <= cv.debris.hi;
+    const an::Proportion w = an::wilson(cv.debris.count, 2000);
+    ratio += (w.hi - w.lo) / (cv.debris.hi - cv.debris.lo) / kRuns;
+  }
+  EXPECT_GE(covered, 0.90 * kRuns) << covered << " of " << kRuns;
+  EXPECT_LE(covered, kRuns);
+  EXPECT_GT(ratio, 2) << "the stratified interval is not much narrower than the pooled Wilson";
 }
 
 TEST(MonteCarlo, RefusesBadShapes) {

@@ -309,12 +309,39 @@ RunRecord fixture_record() {
   r.checks_without_requirement = {"bench.angle_throughput"};
   r.accuracy = accuracy();
   r.flight.semantics = {"Every result truncated <never rounded> & \"cited\" (A22-6821)."};
-  r.flight.lambdas = {
-      {"approx_dp", "hfp32", "guard-digit", 0.0646001310220967, 0.575613, 0.063941478976,
-       0.066353945910, true, true, ""},
-      {"unitized_endpoints", "hfp32", "wide", 0.0542466886138904, 0.32309, 0, 0.0605821111545, true,
-       true, ""},
-      {"user_variant", "hfp64", "guard-digit", 0.041, 0, 0, 0, false, true, "no window derived"}};
+  r.flight.lambdas = {{"approx_dp",
+                       "hfp32",
+                       "guard-digit",
+                       0.0646001310220967,
+                       0.575613,
+                       0.063941478976,
+                       0.066353945910,
+                       true,
+                       true,
+                       "",
+                       {"A-ADD", "A-CONST"}},
+                      {"unitized_endpoints",
+                       "hfp32",
+                       "wide",
+                       0.0542466886138904,
+                       0.32309,
+                       0,
+                       0.0605821111545,
+                       true,
+                       true,
+                       "",
+                       {}},
+                      {"user_variant",
+                       "hfp64",
+                       "guard-digit",
+                       0.041,
+                       0,
+                       0,
+                       0,
+                       false,
+                       true,
+                       "no window derived",
+                       {}}};
   r.flight.tol12_word = "X'40FFFFD4' = 0.9999973773956298828125";
   r.flight.cosine_step_fraction = 0.0113673198012201;
   r.flight.underflows = 0;
@@ -328,10 +355,15 @@ RunRecord fixture_record() {
        "2.66666026668e-9 rad at V3 = 0; both are below 6e-4 arcsec, so the memo's conclusion "
        "(\"insignificant\") stands.",
        false},
-      {"F-2", "approx_dp makes the LOS rate test 58.9% less sensitive",
+      {"F-2",
+       "approx_dp makes the LOS rate test 58.9% less sensitive",
        "λ = 0.0651589 deg/s at δ = 0.002 rad against λ ideal = 0.041 deg/s: 58.924% greater "
        "(memo: 59%).",
-       true}};
+       true,
+       {"A-ADD", "A-SQRT"}}};
+  r.assumption_register = {
+      {"A-ADD", "One guard digit <as S/360> & \"cited\".", "A22-6821", "wide add"},
+      {"A-SQRT", "SQRT as coded.", "RUNASM/SQRT", "exact root truncated"}};
   r.baseline = {{"accuracy.exact_dp.f32.max_err_ulps", 0.5, 0.75, 0.1, true},
                 {"lambda.approx_dp.sts1", 0.0651589, 0.0651589, 1e-7, false}};
   r.metrics = {{"accuracy.exact_dp.f32.max_err_ulps", 0.75},
