@@ -4,8 +4,10 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -24,6 +26,11 @@ namespace {
 constexpr std::string_view kScalarAccepted = "float, double, long-double, hfp32 or hfp64";
 constexpr std::string_view kInputAccepted =
     "a readable CSV file (or - for stdin) of lines delta,ux,uy,uz,vx,vy,vz";
+constexpr std::string_view kInputSizeAccepted =
+    "an input of at most 1 GiB (1073741824 bytes); split a larger one";
+/// Limits on --input (README, "The other commands"): one line is held at a time.
+constexpr std::size_t kMaxInputLineBytes = 4096;
+constexpr std::uintmax_t kMaxInputBytes = std::uintmax_t{1} << 30;
 constexpr std::array<std::string_view, 7> kFields = {"delta", "ux", "uy", "uz", "vx", "vy", "vz"};
 
 struct EvalFlags {
@@ -111,50 +118,162 @@ PairInput parse_csv_line(const std::string& where, int line, std::string_view te
   return p;
 }
 
-/// Reads and validates the whole CSV before anything is evaluated or printed. Blank lines
-/// and lines starting with '#' are skipped; a first content line starting with a letter
-/// is a header.
-std::vector<PairInput> read_csv(std::istream& stdin_stream, const std::string& name) {
-  std::ifstream file;
-  std::istream* in = &stdin_stream;
-  if (name != "-") {
-    file.open(name, std::ios::binary);
-    if (!file) reject("--input", name, "cannot open file", kInputAccepted);
-    in = &file;
-  }
-  std::vector<PairInput> pairs;
-  bool content_seen = false;
-  std::string raw;
-  for (int line = 1; std::getline(*in, raw); ++line) {
-    const std::string_view text = trim(raw);
-    if (text.empty() || text.front() == '#') continue;
-    const bool letter = (text.front() >= 'a' && text.front() <= 'z') ||
-                        (text.front() >= 'A' && text.front() <= 'Z');
-    const bool header = letter && !content_seen;
-    content_seen = true;
-    if (header) continue;
-    pairs.push_back(parse_csv_line("--input '" + printable(name) + "' line " + std::to_string(line),
-                                   line, text));
-  }
-  if (in->bad()) reject("--input", name, "read error", kInputAccepted);
-  if (pairs.empty()) reject("--input", name, "no data lines", kInputAccepted);
-  return pairs;
+/// The header rule: the first content line is a header when its first field (trimmed) is
+/// one of the column names, letter case ignored. Anything else, a hex word X'...' included,
+/// is data.
+bool is_header(std::string_view text) {
+  const std::string_view first = trim(text.substr(0, text.find(',')));
+  return std::any_of(kFields.begin(), kFields.end(), [&](std::string_view name) {
+    return first.size() == name.size() &&
+           std::equal(first.begin(), first.end(), name.begin(),
+                      [](char a, char b) { return (a | 0x20) == b; });
+  });
 }
 
-std::vector<PairInput> read_pairs(const EvalFlags& f, std::istream& in) {
-  if (f.input_opt->count() > 0) {
+/// Reads --input one line at a time, never more than one line held: blank lines and lines
+/// starting with '#' are skipped, a first content line that is_header is skipped, every
+/// other line is a pair. A line over kMaxInputLineBytes or an input over kMaxInputBytes is
+/// refused when it is reached (a regular file's size before anything is read).
+class CsvReader {
+ public:
+  CsvReader(std::istream& in, std::string name) : in_(in), name_(std::move(name)) {}
+
+  /// The next pair, or nullopt at the end of the input. Throws UsageError.
+  std::optional<PairInput> next() {
+    std::string raw;
+    while (read_line(raw)) {
+      const std::string_view text = trim(raw);
+      if (text.empty() || text.front() == '#') continue;
+      const bool header = !content_seen_ && is_header(text);
+      content_seen_ = true;
+      if (header) continue;
+      return parse_csv_line(where(), line_, text);
+    }
+    if (in_.bad()) reject("--input", name_, "read error", kInputAccepted);
+    return std::nullopt;
+  }
+
+  /// Back to the first line (a seekable input's second pass).
+  void rewind(std::istream::pos_type start) {
+    in_.clear();
+    in_.seekg(start);
+    line_ = 0;
+    bytes_ = 0;
+    content_seen_ = false;
+  }
+
+ private:
+  std::string where() const {
+    return "--input '" + printable(name_) + "' line " + std::to_string(line_);
+  }
+
+  bool read_line(std::string& raw) {
+    raw.clear();
+    std::streambuf* sb = in_.rdbuf();
+    using traits = std::streambuf::traits_type;
+    bool any = false;
+    for (;;) {
+      const traits::int_type c = sb->sbumpc();
+      if (traits::eq_int_type(c, traits::eof())) {
+        if (any) ++line_;
+        return any;
+      }
+      if (!any) any = true;
+      if (++bytes_ > kMaxInputBytes)
+        reject("--input", name_,
+               "longer than " + std::to_string(kMaxInputBytes) + " bytes (stopped at line " +
+                   std::to_string(line_ + 1) + ")",
+               kInputSizeAccepted);
+      if (traits::to_char_type(c) == '\n') {
+        ++line_;
+        return true;
+      }
+      if (raw.size() == kMaxInputLineBytes) {
+        ++line_;
+        reject(where(), raw, "longer than " + std::to_string(kMaxInputLineBytes) + " bytes",
+               "lines of at most " + std::to_string(kMaxInputLineBytes) + " bytes");
+      }
+      raw.push_back(traits::to_char_type(c));
+    }
+  }
+
+  std::istream& in_;
+  std::string name_;
+  int line_ = 0;
+  std::uintmax_t bytes_ = 0;
+  bool content_seen_ = false;
+};
+
+/// Where the pairs come from: the flags (one pair) or --input. A seekable input (a regular
+/// file, or stdin redirected from one) is validated whole in a first pass and evaluated in
+/// a second, so a bad line prints nothing; a pipe or terminal is validated line by line
+/// just before each pair is evaluated. Either way one line is held at a time.
+class PairSource {
+ public:
+  PairSource(const EvalFlags& f, std::istream& in) {
+    if (f.input_opt->count() == 0) {
+      PairInput p;
+      p.delta = parse_delta("--delta", required_flag(f.delta_opt, f.delta, kDeltaAccepted));
+      p.u = parse_vector("--u", required_flag(f.u_opt, f.u, kVectorAccepted));
+      p.v = parse_vector("--v", required_flag(f.v_opt, f.v, kVectorAccepted));
+      single_ = std::move(p);
+      return;
+    }
     for (const CLI::Option* o : {f.delta_opt, f.u_opt, f.v_opt})
       if (o->count() > 0)
         throw UsageError("--input '" + printable(f.input) + "' with " + o->get_name() +
                          ": both given; accepted: either --input FILE or --delta, --u and --v");
-    return read_csv(in, f.input);
+    std::istream* stream = &in;
+    bool seekable = false;
+    if (f.input != "-") {
+      std::error_code ec;
+      const auto status = std::filesystem::status(f.input, ec);
+      if (std::filesystem::is_directory(status))
+        reject("--input", f.input, "is a directory", kInputAccepted);
+      file_.open(f.input, std::ios::binary);
+      if (!file_) reject("--input", f.input, "cannot open file", kInputAccepted);
+      stream = &file_;
+      seekable = std::filesystem::is_regular_file(status);
+    }
+    start_ = stream->tellg();
+    seekable = seekable || start_ != std::istream::pos_type(-1);
+    if (seekable) {
+      stream->seekg(0, std::ios::end);
+      const auto end = stream->tellg();
+      stream->seekg(start_);
+      if (end != std::istream::pos_type(-1) &&
+          static_cast<std::uintmax_t>(end - start_) > kMaxInputBytes)
+        reject("--input", f.input,
+               "is " + std::to_string(static_cast<std::uintmax_t>(end - start_)) +
+                   " bytes, over the limit of " + std::to_string(kMaxInputBytes),
+               kInputSizeAccepted);
+    }
+    reader_.emplace(*stream, f.input);
+    if (seekable) {
+      std::size_t n = 0;
+      while (reader_->next()) ++n;
+      if (n == 0) reject("--input", f.input, "no data lines", kInputAccepted);
+      reader_->rewind(start_);
+    }
+    name_ = f.input;
   }
-  PairInput p;
-  p.delta = parse_delta("--delta", required_flag(f.delta_opt, f.delta, kDeltaAccepted));
-  p.u = parse_vector("--u", required_flag(f.u_opt, f.u, kVectorAccepted));
-  p.v = parse_vector("--v", required_flag(f.v_opt, f.v, kVectorAccepted));
-  return {std::move(p)};
-}
+
+  std::optional<PairInput> next() {
+    if (!reader_) return std::exchange(single_, std::nullopt);
+    std::optional<PairInput> p = reader_->next();
+    if (!p && count_ == 0) reject("--input", name_, "no data lines", kInputAccepted);
+    if (p) ++count_;
+    return p;
+  }
+
+ private:
+  std::optional<PairInput> single_;
+  std::ifstream file_;
+  std::optional<CsvReader> reader_;
+  std::istream::pos_type start_ = 0;
+  std::string name_;
+  std::size_t count_ = 0;
+};
 
 /// TOL12 as decimal text for the variants: the user's own text, or the oracle's certified
 /// cos(lambda_ideal * interval). Never through a double: each variant rounds it once.
@@ -371,34 +490,40 @@ Command make_eval_command() {
         sub.footer(
             "--input CSV: each data line is delta,ux,uy,uz,vx,vy,vz (plain decimals, spaces around "
             "fields allowed). Blank lines and lines starting with # are skipped; the first other "
-            "line may be a header if it starts with a letter. The whole input is validated before "
-            "anything is printed; an error names the line. Nonzero numbers must lie within "
-            "1e-300..1e300 in magnitude; vector components within 1e15, the largest >= 1e-15.\n");
+            "line is a header if its first field is a column name. A regular file (or stdin "
+            "redirected from one) is validated whole before anything is printed; from a pipe each "
+            "line is validated as it is reached, and each pair is printed as it is evaluated. An "
+            "error names the line. Nonzero numbers must lie within 1e-300..1e300 in magnitude; "
+            "vector components within 1e15, the largest >= 1e-15. Lines of at most 4096 bytes, "
+            "inputs of at most 1 GiB.\n");
         return [f](Io& io) {
           const Scalar scalar = parse_scalar(f->scalar);
           const flight::PolicyScope policy(
               {parse_add_policy(f->add_policy), flight::ConstantPolicy::truncate});
           const ToleranceFlags::Parsed t = f->tolerance.parse();
-          const std::vector<PairInput> pairs = read_pairs(*f, io.in);
+          PairSource pairs(*f, io.in);
           const std::string tol12 = variant_tol12(t);
-          for (std::size_t i = 0; i < pairs.size(); ++i)
-            warn_if_not_unit(io.err, pairs[i], i, tol12);
+          // Each pair is written and flushed as soon as it is evaluated, to stdout itself.
+          std::ostream& out = io.stream ? *io.stream : io.out;
           bool certified = true;
-          if (!f->json)
-            io.out << "variants in " << scalar_name(scalar) << " with TOL12 = " << tol12
-                   << (t.tolerance.tol12 ? std::string(" (as given)")
-                                         : " (oracle cos(" + t.tolerance.lambda_ideal->text +
-                                               " deg/s * " + t.interval.text + " s))")
-                   << "\n"
-                   << "the variants use u and v as given; the oracle normalizes them\n";
-          for (std::size_t i = 0; i < pairs.size(); ++i) {
-            const std::vector<VariantResult> vr = run_variants(scalar, pairs[i], tol12);
-            const oracle::PairAnswer o = run_oracle(pairs[i], t);
+          std::size_t i = 0;
+          for (std::optional<PairInput> p = pairs.next(); p; p = pairs.next(), ++i) {
+            warn_if_not_unit(io.err, *p, i, tol12);
+            if (i == 0 && !f->json)
+              out << "variants in " << scalar_name(scalar) << " with TOL12 = " << tol12
+                  << (t.tolerance.tol12 ? std::string(" (as given)")
+                                        : " (oracle cos(" + t.tolerance.lambda_ideal->text +
+                                              " deg/s * " + t.interval.text + " s))")
+                  << "\n"
+                  << "the variants use u and v as given; the oracle normalizes them\n";
+            const std::vector<VariantResult> vr = run_variants(scalar, *p, tol12);
+            const oracle::PairAnswer o = run_oracle(*p, t);
             certified = certified && o.true_angle_rad.certified && o.true_rate_deg_s.certified;
             if (f->json)
-              io.out << pair_json(pairs[i], t.digits, scalar, tol12, vr, o).dump() << '\n';
+              out << pair_json(*p, t.digits, scalar, tol12, vr, o).dump() << '\n';
             else
-              io.out << "\n" << pair_text(pairs[i], i, scalar, vr, o);
+              out << "\n" << pair_text(*p, i, scalar, vr, o);
+            out.flush();
           }
           return certified ? 0 : 1;
         };

@@ -18,6 +18,9 @@ struct Io {
   std::istream& in;
   std::ostream& out;
   std::ostream& err;  ///< warnings, written as they arise (the action may still fail)
+  /// stdout itself, for an action that streams its answer (eval): what is written here stays
+  /// even if the action fails later. Null when the caller gives none.
+  std::ostream* stream = nullptr;
 };
 
 /// Runs a parsed subcommand; returns the exit status (0 on success).

@@ -152,9 +152,16 @@ std::optional<std::string> hex_word_decimal(Where where, std::string_view text,
     flight::hfp64 h;
     if (flight::parse_hex_word(text, h, error)) return flight::exact_decimal(h);
   } else {
-    error = "a hex word has 8 (short) or 16 (long) hex digits";
+    error = "has neither 8 (short) nor 16 (long) hex digits";
   }
-  reject(where, text, error, accepted);
+  // parse_hex_word quotes the word and lists its own accepted forms; reject does both.
+  const std::string quoted = "'" + std::string(text) + "' ";
+  if (error.rfind(quoted, 0) == 0) error.erase(0, quoted.size());
+  error = error.substr(0, error.find("; accepted"));
+  reject(where, text, "not an AP-101 hex word: " + error,
+         "X'hhhhhhhh' (short) or X'hhhhhhhhhhhhhhhh' (long) with a normalized fraction or a "
+         "true zero, or " +
+             std::string(accepted));
 }
 
 }  // namespace

@@ -19,10 +19,15 @@ std::vector<Command> all_commands() {
 
 /// Messages may quote what the user typed or a file held; keep the report on one line, and
 /// show a control character (a NUL, a newline, an escape sequence) as \xNN rather than
-/// sending it to the terminal.
+/// sending it to the terminal. Each quote is cut short where it is made; as a backstop, a
+/// message over kMaxMessage bytes is cut too, saying how much was left out.
 std::string one_line(std::string_view s) {
   static constexpr char kHex[] = "0123456789ABCDEF";
+  constexpr std::size_t kMaxMessage = 2000;
   std::string out;
+  if (s.size() > kMaxMessage)
+    return one_line(s.substr(0, kMaxMessage)) + "... (" + std::to_string(s.size() - kMaxMessage) +
+           " more bytes)";
   for (char c : s) {
     const auto u = static_cast<unsigned char>(c);
     if (u < 0x20 || u == 0x7f) {
@@ -75,7 +80,7 @@ int run_cli(const std::vector<std::string>& args, std::istream& in, std::ostream
     if (!sub->parsed()) continue;
     const std::string prefix = "dpcheck " + sub->get_name() + ": ";
     std::ostringstream buffer;
-    Io io{in, buffer, err};
+    Io io{in, buffer, err, &out};
     try {
       const int status = action(io);
       out << buffer.str() << std::flush;

@@ -1,7 +1,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <streambuf>
 
 #include "cli_run.hpp"
 #include "oracle/oracle.hpp"
@@ -262,6 +264,114 @@ TEST(EvalCommand, MissingInputFileIsAUsageError) {
   EXPECT_TRUE(usage_error(
       run({"eval", "--tol12", "0.9", "--input", ::testing::TempDir() + "no/such/file.csv"}),
       "--input"));
+}
+
+// Issue 18: the first content line is a header only when its first field is a column
+// name; a line starting with a hex word is data (it used to be taken for a header).
+TEST(EvalCommand, AFirstLineStartingWithAHexWordIsData) {
+  const auto r = run({"eval", "--lambda-ideal", "0.041", "--input", "-", "--json"},
+                     "X'3E83126F',1,0,0,0.999999,0.001,0\n0.001,0,1,0,0,1,0\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto docs = json_lines(r.out);
+  ASSERT_EQ(docs.size(), 2u) << r.out;
+  EXPECT_EQ(docs[0]["input"]["line"], 1);
+  EXPECT_EQ(docs[1]["input"]["line"], 2);
+}
+
+TEST(EvalCommand, AHeaderIsAFirstLineWhoseFirstFieldIsAColumnName) {
+  const auto header = run({"eval", "--tol12", "0.9", "--input", "-", "--json"},
+                          "Delta , UX,uy,uz,vx,vy,vz\n0.001,0,1,0,0,1,0\n");
+  ASSERT_EQ(header.status, 0) << header.err;
+  EXPECT_EQ(json_lines(header.out).size(), 1u);
+  // Any other first line is data, and a line that is no pair is named.
+  EXPECT_TRUE(usage_error(run({"eval", "--tol12", "0.9", "--input", "-"},
+                              "angle,ux,uy,uz,vx,vy,vz\n0.001,0,1,0,0,1,0\n"),
+                          "line 1 field delta 'angle'"));
+}
+
+TEST(EvalCommand, ABadHexWordNamesTheLineTheFieldAndTheAcceptedForms) {
+  const auto r = run({"eval", "--tol12", "0.9", "--input", "-"}, "X'3E83126G',1,0,0,1,0,0\n");
+  EXPECT_TRUE(usage_error(r, "line 1 field delta 'X'3E83126G''")) << r.err;
+  EXPECT_NE(r.err.find("not an AP-101 hex word"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("accepted: X'hhhhhhhh' (short) or X'hhhhhhhhhhhhhhhh' (long)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(usage_error(run({"eval", "--tol12", "0.9", "--input", "-"},
+                              "0.001,0,1,0,0,1,0\n0.001,X'4110',0,0,1,0,0\n"),
+                          "line 2 field ux 'X'4110''"));
+}
+
+// Limits (README, "The other commands"): a line over 4096 bytes is refused even when it is
+// a valid pair (here 0.001 written with 5000 trailing zeros), quoted by an excerpt only.
+TEST(EvalCommand, ALineOverTheLimitIsRefusedWithAnExcerpt) {
+  const std::string line = "0.001" + std::string(5000, '0') + ",0,1,0,0,1,0\n";
+  const auto r = run({"eval", "--tol12", "0.9", "--input", "-"}, "0.001,0,1,0,0,1,0\n" + line);
+  EXPECT_TRUE(usage_error(r, "line 2 '0.001000")) << r.err;
+  EXPECT_NE(r.err.find("longer than 4096 bytes"), std::string::npos) << r.err;
+  EXPECT_LT(r.err.size(), 300u) << r.err;
+}
+
+// A regular file over 1 GiB is refused from its size, before a byte is read (the file is
+// sparse: it takes no disk space).
+TEST(EvalCommand, AFileOverTheSizeLimitIsRefusedUnread) {
+  const std::string path = ::testing::TempDir() + "dpcheck_eval_huge.csv";
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << "0.001,0,1,0,0,1,0\n";
+  }
+  std::filesystem::resize_file(path, (std::uintmax_t{1} << 30) + 1);
+  const auto r = run({"eval", "--tol12", "0.9", "--input", path});
+  std::filesystem::remove(path);
+  EXPECT_TRUE(usage_error(r, "is 1073741825 bytes, over the limit of 1073741824")) << r.err;
+}
+
+/// A stdin that cannot seek (a pipe's behaviour) and that, before handing out each line
+/// after the first, records what stdout holds by then.
+class PipeLikeBuffer : public std::streambuf {
+ public:
+  PipeLikeBuffer(std::vector<std::string> lines, const std::ostringstream& out)
+      : lines_(std::move(lines)), out_(out) {}
+  std::vector<std::string> seen;  ///< stdout before line k + 1 (k >= 1) was read
+
+ protected:
+  int_type underflow() override {
+    if (next_ == lines_.size()) return traits_type::eof();
+    if (next_ > 0) seen.push_back(out_.str());
+    current_ = lines_[next_++];
+    setg(current_.data(), current_.data(), current_.data() + current_.size());
+    return traits_type::to_int_type(current_[0]);
+  }
+
+ private:
+  std::vector<std::string> lines_;
+  const std::ostringstream& out_;
+  std::string current_;
+  std::size_t next_ = 0;
+};
+
+// From a pipe, each pair is printed as soon as it is evaluated: the first answer is out
+// before the second line is read (it used to wait for the end of the input).
+TEST(EvalCommand, FromAPipeEachPairIsPrintedBeforeTheNextLineIsRead) {
+  std::ostringstream out, err;
+  PipeLikeBuffer buffer(
+      {"delta,ux,uy,uz,vx,vy,vz\n", "0.002,1,0,0,0.999999,0.001,0\n", "0.001,0,1,0,0,1,0\n"}, out);
+  std::istream in(&buffer);
+  const int status = dpcheck::cli::run_cli(
+      {"eval", "--lambda-ideal", "0.041", "--input", "-", "--json"}, in, out, err);
+  ASSERT_EQ(status, 0) << err.str();
+  ASSERT_EQ(buffer.seen.size(), 2u);
+  EXPECT_EQ(buffer.seen[0], "");                     // before line 2: the header only
+  EXPECT_EQ(json_lines(buffer.seen[1]).size(), 1u);  // before line 3: line 2's answer
+  EXPECT_EQ(json_lines(out.str()).size(), 2u);
+  // A bad line from a pipe stops the run there: the pairs above it stay printed.
+  std::ostringstream out2, err2;
+  PipeLikeBuffer bad({"0.001,0,1,0,0,1,0\n", "0.001,0,1,0,0,1\n"}, out2);
+  std::istream in2(&bad);
+  EXPECT_EQ(
+      dpcheck::cli::run_cli({"eval", "--tol12", "0.9", "--input", "-", "--json"}, in2, out2, err2),
+      2);
+  EXPECT_EQ(json_lines(out2.str()).size(), 1u);
+  EXPECT_NE(err2.str().find("line 2"), std::string::npos) << err2.str();
 }
 
 }  // namespace
