@@ -27,8 +27,38 @@ std::string_view word(std::string_view& s) {
 
 }  // namespace
 
+std::string excerpt(std::string_view s) {
+  constexpr std::size_t kMax = 80;
+  std::string out;
+  for (char c : s.substr(0, kMax)) {
+    const auto u = static_cast<unsigned char>(c);
+    out += u < 0x20 || u == 0x7f ? '?' : c;
+  }
+  if (s.size() > kMax) out += "...";
+  return out;
+}
+
+std::string scalar_list() {
+  std::string list;
+  for (Scalar s : kAllScalars) list += (list.empty() ? "" : ", ") + std::string(name(s));
+  return list;
+}
+
+std::string corpus_record(std::string_view property_id, std::string_view variant, Scalar scalar,
+                          std::string_view fields) {
+  return std::string(property_id) + " " + std::string(variant) + " " + std::string(name(scalar)) +
+         " " + std::string(fields) + kRecordEnd;
+}
+
 std::optional<CorpusLine> parse_corpus_line(std::string_view line, std::string* error) {
   if (error) error->clear();
+  auto fail = [&](std::string m) -> std::optional<CorpusLine> {
+    if (error) *error = std::move(m);
+    return std::nullopt;
+  };
+  if (line.size() > kMaxCorpusLineBytes)
+    return fail("a line of " + std::to_string(line.size()) + " bytes ('" + excerpt(line) +
+                "'); accepted: at most " + std::to_string(kMaxCorpusLineBytes) + " bytes");
   CorpusLine c;
   const auto hash = line.find('#');
   if (hash != std::string_view::npos) {
@@ -37,25 +67,28 @@ std::optional<CorpusLine> parse_corpus_line(std::string_view line, std::string* 
   }
   line = trim(line);
   if (line.empty()) return std::nullopt;
-  auto fail = [&](std::string m) -> std::optional<CorpusLine> {
-    if (error) *error = std::move(m);
-    return std::nullopt;
-  };
+  // The record ends in kRecordEnd and holds it nowhere else, so no proper prefix of a record
+  // is one: a line cut anywhere (inside its last number too) is refused, never replayed.
+  if (line.back() != kRecordEnd || line.find(kRecordEnd) != line.size() - 1)
+    return fail("'" + excerpt(line) + "' does not end in '" + std::string(1, kRecordEnd) +
+                "' (cut short?); expected exactly one '" + std::string(1, kRecordEnd) +
+                "', at the end: '<property-id> <variant> <scalar> delta=... tol12=... u=... "
+                "v=...;'");
+  line = trim(line.substr(0, line.size() - 1));
   c.property_id = std::string(word(line));
   c.variant = std::string(word(line));
   const std::string_view scalar = word(line);
   if (c.variant.empty() || scalar.empty())
-    return fail("expected '<property-id> <variant> <scalar> delta=... tol12=... u=... v=...'");
+    return fail("expected '<property-id> <variant> <scalar> delta=... tol12=... u=... v=...;'");
   const auto s = parse_scalar(scalar);
-  if (!s)
-    return fail("unknown scalar '" + std::string(scalar) +
-                "'; accepted: float, double, long-double, mp50");
+  if (!s) return fail("unknown scalar '" + excerpt(scalar) + "'; accepted: " + scalar_list());
   c.scalar = *s;
   const auto input = parse_fields(trim(line));
   if (!input)
-    return fail("malformed fields '" + std::string(trim(line)) +
+    return fail("malformed fields '" + excerpt(trim(line)) +
                 "'; expected delta=<x> tol12=<x> u=<x>,<x>,<x> v=<x>,<x>,<x> "
-                "[gimbals=<x>,<x>,<x>,<x>] (finite hex floats)");
+                "[gimbals=<x>,<x>,<x>,<x>], each <x> a finite hex float [-]0x<h>[.<h>]p<+|-><d>, "
+                "decimal or AP-101 hex word X'...'");
   c.input = *input;
   return c;
 }
@@ -87,9 +120,9 @@ std::optional<Verdict> replay(const CorpusLine& c, const variants::Registry& reg
     return std::nullopt;
   };
   const PropertyDef* def = find_property(c.property_id);
-  if (!def) return fail("unknown property '" + c.property_id + "'");
+  if (!def) return fail("unknown property '" + excerpt(c.property_id) + "'");
   const variants::Entry* e = reg.find(c.variant);
-  if (!e) return fail("unknown variant '" + c.variant + "'; accepted: " + reg.names());
+  if (!e) return fail("unknown variant '" + excerpt(c.variant) + "'; accepted: " + reg.names());
   if (std::find(def->scalars.begin(), def->scalars.end(), c.scalar) == def->scalars.end())
     return fail(c.property_id + " does not run in " + std::string(name(c.scalar)));
   if (def->applies && !def->applies(*e))

@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "properties/corpus.hpp"
 #include "properties/hexfloat.hpp"
 #include "properties/seed_hash.hpp"
 
@@ -244,7 +245,7 @@ Outcome run_property(const PropertyDef& def, const variants::Entry& e, Scalar s,
     if (const auto raw = parse_fields(cx.fields); raw && (s == Scalar::h32 || s == Scalar::h64))
       cx.fields = s == Scalar::h32 ? to_fields(rounded_to<variants::hfp32>(*raw), &word<6>)
                                    : to_fields(rounded_to<variants::hfp64>(*raw), &word<14>);
-    cx.corpus_line = def.id + " " + out.variant + " " + std::string(name(s)) + " " + cx.fields;
+    cx.corpus_line = corpus_record(def.id, out.variant, s, cx.fields);
     // The hexadecimal formats' words are written X'...': inside single quotes the shell would
     // strip theirs, so such a line is double-quoted (it holds no $, ` or \).
     cx.replay = cx.corpus_line.find('\'') == std::string::npos

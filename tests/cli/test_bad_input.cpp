@@ -123,26 +123,26 @@ INSTANTIATE_TEST_SUITE_P(
                 "--add-policy 'round'"},
         BadCase{{"replay",
                  "P-COS-LE-1 approx_dp hfp32 delta=X'3E83126F' tol12=X'40FFFFD4' "
-                 "u=X'41100000',0x0p+0,0x0p+0 v=X'4110000G',0x0p+0,0x0p+0"},
+                 "u=X'41100000',0x0p+0,0x0p+0 v=X'4110000G',0x0p+0,0x0p+0;"},
                 "line"},
         BadCase{{"replay",
                  "P-COS-LE-1 approx_dp hfp32 delta=X'3E83126F' tol12=X'40FFFFD4' "
-                 "u=X'41010000',0x0p+0,0x0p+0 v=X'41100000',0x0p+0,0x0p+0"},
+                 "u=X'41010000',0x0p+0,0x0p+0 v=X'41100000',0x0p+0,0x0p+0;"},
                 "line"},
         // Flight-geometry cases (issue 10): gimbal angles may wrap, but must be finite.
         BadCase{{"replay",
                  "P-GEO-STRETCH approx_dp double delta=0x1p-9 tol12=0x1.ffffap-1 "
                  "u=0x0p+0,-0x1p+0,0x0p+0 v=0x0p+0,-0x1p+0,0x0p+0 "
-                 "gimbals=nan,0x0p+0,0x0p+0,0x0p+0"},
+                 "gimbals=nan,0x0p+0,0x0p+0,0x0p+0;"},
                 "gimbals="},
         BadCase{{"replay",
                  "P-GEO-STRETCH approx_dp double delta=0x1p-9 tol12=0x1.ffffap-1 "
                  "u=0x0p+0,-0x1p+0,0x0p+0 v=0x0p+0,-0x1p+0,0x0p+0 "
-                 "gimbals=0x0p+0,inf,0x0p+0,0x0p+0"},
+                 "gimbals=0x0p+0,inf,0x0p+0,0x0p+0;"},
                 "gimbals="},
         BadCase{{"replay",
                  "P-GEO-STRETCH approx_dp double delta=0x1p-9 tol12=0x1.ffffap-1 "
-                 "u=0x0p+0,-0x1p+0,0x0p+0 v=0x0p+0,-0x1p+0,0x0p+0 gimbals=0x0p+0"},
+                 "u=0x0p+0,-0x1p+0,0x0p+0 v=0x0p+0,-0x1p+0,0x0p+0 gimbals=0x0p+0;"},
                 "gimbals="},
         BadCase{eval_args({"--u", "1,0,0", "--v", "1,0,0", "--input", "-"}), "--input"}));
 
