@@ -297,6 +297,23 @@ Json to_json(const T& s) {
 
 const char* kind(const Json& j) { return j.type_name(); }
 
+/// j as an error message quotes it: a scalar as JSON text of at most 80 bytes, an array or an
+/// object by its kind only. Dumping a container would echo any size and recurse through any
+/// depth (a value nested 100k deep overflowed the stack here).
+std::string shown(const Json& j) {
+  constexpr std::size_t kMax = 80;
+  if (j.is_structured()) return std::string("an ") + kind(j);
+  if (j.is_string()) {
+    const auto& s = j.get_ref<const std::string&>();
+    if (s.size() > kMax)
+      return Json(s.substr(0, kMax)).dump(-1, ' ', false, Json::error_handler_t::replace) + "...";
+  }
+  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+/// An object key inside a path of a message, cut to 80 bytes.
+std::string key_shown(const std::string& k) { return k.size() > 80 ? k.substr(0, 80) + "..." : k; }
+
 void from_json(const Json& j, const std::string& path, std::string& out) {
   if (!j.is_string()) fail(path, std::string("expected a string, found ") + kind(j));
   out = j.get<std::string>();
@@ -329,7 +346,7 @@ void from_json(const Json& j, const std::string& path, double& out) {
     if (s == "Infinity") return void(out = std::numeric_limits<double>::infinity());
     if (s == "-Infinity") return void(out = -std::numeric_limits<double>::infinity());
   }
-  fail(path, "expected a number (or \"NaN\", \"Infinity\", \"-Infinity\"), found " + j.dump());
+  fail(path, "expected a number (or \"NaN\", \"Infinity\", \"-Infinity\"), found " + shown(j));
 }
 void from_json(const Json& j, const std::string& path, Verdict& out) {
   if (j.is_string()) {
@@ -338,7 +355,7 @@ void from_json(const Json& j, const std::string& path, Verdict& out) {
     }
   }
   fail(path,
-       "expected one of \"pass\", \"fail\", \"finding\", \"not-evaluated\", found " + j.dump());
+       "expected one of \"pass\", \"fail\", \"finding\", \"not-evaluated\", found " + shown(j));
 }
 template <record_struct T>
 void from_json(const Json& j, const std::string& path, T& out);
@@ -360,7 +377,7 @@ template <class T>
 void from_json(const Json& j, const std::string& path, std::map<std::string, T>& out) {
   if (!j.is_object()) fail(path, std::string("expected an object, found ") + kind(j));
   out.clear();
-  for (const auto& [k, v] : j.items()) from_json(v, path + "." + k, out[k]);
+  for (const auto& [k, v] : j.items()) from_json(v, path + "." + key_shown(k), out[k]);
 }
 template <record_struct T>
 void from_json(const Json& j, const std::string& path, T& out) {
@@ -395,7 +412,7 @@ RunRecord from_results_json(std::string_view text) {
   const RunRecord defaults;
   if (!j.contains("schema") || j["schema"] != defaults.schema) {
     fail("$.schema", "expected \"" + defaults.schema + "\", found " +
-                         (j.contains("schema") ? j["schema"].dump() : std::string("nothing")));
+                         (j.contains("schema") ? shown(j["schema"]) : std::string("nothing")));
   }
   RunRecord r;
   from_json(j, "$", r);

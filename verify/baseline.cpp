@@ -1,12 +1,11 @@
 #include "verify/baseline.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 #include "reports/json_writer.hpp"
+#include "verify/input_limits.hpp"
 
 namespace dpcheck::verify {
 
@@ -42,16 +41,28 @@ std::vector<reports::BaselineComparison> compare_with_baseline(const reports::Ru
 }
 
 reports::RunRecord read_baseline(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw std::runtime_error(path.string() +
-                             ": cannot be read; give a results.json from a previous run");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  const std::string text = [&] {
+    try {
+      return read_bounded_file(path, kMaxBaselineBytes,
+                               "a results.json from a previous run, at most 64 MiB");
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(e.what());
+    }
+  }();
+  const auto refuse = [&](const std::string& what) {
+    return std::runtime_error(excerpt(path.string()) +
+                              ": not a dpcheck results.json: " + clip_message(what));
+  };
+  // nlohmann's serializer recurses through a value as deep as it is nested (the messages
+  // below may dump one): refuse a deep text before it is parsed.
+  if (const int line = json_too_deep_line(text))
+    throw refuse("line " + std::to_string(line) + ": arrays and objects nested deeper than " +
+                 std::to_string(kMaxJsonDepth) + " levels; accepted: at most " +
+                 std::to_string(kMaxJsonDepth));
   try {
-    return reports::from_results_json(ss.str());
+    return reports::from_results_json(text);
   } catch (const std::exception& e) {
-    throw std::runtime_error(path.string() + ": not a dpcheck results.json: " + e.what());
+    throw refuse(e.what());
   }
 }
 

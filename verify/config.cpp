@@ -8,6 +8,7 @@
 
 #include "oracle/backends.hpp"
 #include "oracle/exact.hpp"
+#include "verify/input_limits.hpp"
 #include "verify/json_text.hpp"
 
 namespace dpcheck::verify {
@@ -25,7 +26,7 @@ class Checker {
   [[noreturn]] void fail(int line, const std::string& key, const std::string& what) const {
     // The key, the value quoted in `what` and the file name may hold any byte of the file.
     throw ConfigError(
-        printable_text(file_ + ":" + std::to_string(line) + ": " + key + ": " + what));
+        printable_text(file_ + ":" + std::to_string(line) + ": " + excerpt(key) + ": " + what));
   }
 
   /// Every string and key of the document is UTF-8 (the run record, its JSON and its
@@ -74,7 +75,7 @@ class Checker {
       fail(v.line, key,
            std::string("expected a decimal number (") + accepted + "), got " + v.type_name());
     if (!oracle::Exact::parse_decimal(v.text))
-      fail(v.line, key, "'" + v.text + "' is not a decimal number; accepted: " + accepted);
+      fail(v.line, key, "'" + excerpt(v.text) + "' is not a decimal number; accepted: " + accepted);
     return v.text;
   }
 
@@ -84,10 +85,10 @@ class Checker {
     if (v.type != JsonValue::Type::number)
       fail(v.line, key, "expected " + accepted + ", got " + v.type_name());
     if (v.text.find_first_of(".eE") != std::string::npos || v.text.size() > 19)
-      fail(v.line, key, "'" + v.text + "' is not " + accepted);
+      fail(v.line, key, "'" + excerpt(v.text) + "' is not " + accepted);
     const long long x = std::stoll(v.text);
     if (x < lo || x > hi)
-      fail(v.line, key, "'" + v.text + "' is out of range; accepted: " + accepted);
+      fail(v.line, key, "'" + excerpt(v.text) + "' is out of range; accepted: " + accepted);
     return x;
   }
 
@@ -99,7 +100,7 @@ class Checker {
       if (!ok) {
         std::string list;
         for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-        fail(obj.member_lines[i], where + obj.members[i].first,
+        fail(obj.member_lines[i], where + excerpt(obj.members[i].first),
              "unknown key; accepted keys: " + list);
       }
     }
@@ -127,14 +128,14 @@ void read_tol_case(const Checker& ck, const JsonValue& v, const std::string& key
       const Real lam = real(*t.lambda_ideal_deg_s);
       if (lam <= 0 || lam * real(interval) >= 180)
         ck.fail(m.line, mk,
-                "'" + m.text +
+                "'" + excerpt(m.text) +
                     "' is out of range; accepted: > 0 deg/s and lambda * interval_s < 180 deg");
     } else if (k == "tol12") {
       t.tol12 = ck.decimal(m, mk, "strictly between -1 and 1");
       const Real x = real(*t.tol12);
       if (x <= -1 || x >= 1)
         ck.fail(m.line, mk,
-                "'" + m.text + "' is out of range; accepted: strictly between -1 and 1");
+                "'" + excerpt(m.text) + "' is out of range; accepted: strictly between -1 and 1");
     } else if (k == "assumption") {
       t.assumption = ck.boolean(m, mk);
     } else if (k == "note") {
@@ -163,23 +164,25 @@ void read_system(const Checker& ck, const JsonValue& v, SystemConfig& s) {
     else if (k == "noise_arcsec") {
       s.noise_arcsec = ck.decimal(m, mk, "arcsec, >= 0 and <= 3600");
       if (real(s.noise_arcsec) < 0 || real(s.noise_arcsec) > 3600)
-        ck.fail(m.line, mk, "'" + m.text + "' is out of range; accepted: 0 to 3600 arcsec");
+        ck.fail(m.line, mk,
+                "'" + excerpt(m.text) + "' is out of range; accepted: 0 to 3600 arcsec");
     } else if (k == "debris_rate_min_deg_s" || k == "debris_rate_max_deg_s") {
       const std::string d = ck.decimal(m, mk, "deg/s, > 0 and <= 10");
       if (real(d) <= 0 || real(d) > 10)
-        ck.fail(m.line, mk, "'" + m.text + "' is out of range; accepted: > 0 and <= 10 deg/s");
+        ck.fail(m.line, mk,
+                "'" + excerpt(m.text) + "' is out of range; accepted: > 0 and <= 10 deg/s");
       (k == "debris_rate_min_deg_s" ? s.debris_rate_min_deg_s : s.debris_rate_max_deg_s) = d;
     } else if (k == "rate_bins")
       s.rate_bins = static_cast<int>(ck.integer(m, mk, 2, 400));
     else if (k == "inner_roll_max_deg") {
       s.inner_roll_max_deg = ck.decimal(m, mk, "deg, 0 to 90");
       if (real(s.inner_roll_max_deg) < 0 || real(s.inner_roll_max_deg) > 90)
-        ck.fail(m.line, mk, "'" + m.text + "' is out of range; accepted: 0 to 90 deg");
+        ck.fail(m.line, mk, "'" + excerpt(m.text) + "' is out of range; accepted: 0 to 90 deg");
     } else if (k == "outer_roll_steps") {
       s.outer_roll_steps = static_cast<int>(ck.integer(m, mk, 4, 720));
       if (s.outer_roll_steps % 4 != 0)
         ck.fail(m.line, mk,
-                "'" + m.text +
+                "'" + excerpt(m.text) +
                     "' is not accepted; accepted: a multiple of 4 from 4 to 720 "
                     "(the grid must hold 0 and 90 deg)");
     }
@@ -240,13 +243,13 @@ Config parse_config(std::string_view text, const std::string& file) {
       if (c.candidate.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
                                         "0123456789_") != std::string::npos)
         ck.fail(m.line, k,
-                "'" + c.candidate +
+                "'" + excerpt(c.candidate) +
                     "' is not a variant name; accepted: letters, digits and _ "
                     "(dpcheck variants lists the names)");
     } else if (k == "interval_s") {
       c.interval_s = ck.decimal(m, k, "seconds, > 0");
       if (real(c.interval_s) <= 0)
-        ck.fail(m.line, k, "'" + m.text + "' is out of range; accepted: > 0 s");
+        ck.fail(m.line, k, "'" + excerpt(m.text) + "' is out of range; accepted: > 0 s");
     } else if (k == "delta_rad" || k == "delta_max_rad") {
       // The rounding windows behind the derived tolerances treat δ-weighted terms as tiny
       // (properties/lambda_window.hpp); that holds to |δ| = 0.01, five times the Shuttle
@@ -255,7 +258,7 @@ Config parse_config(std::string_view text, const std::string& file) {
       const char* accepted = is_max ? "0 < delta_max_rad <= 0.01 rad" : "|delta_rad| <= 0.01 rad";
       const std::string d = ck.decimal(m, k, accepted);
       if (abs(real(d)) > Real("0.01") || (is_max && real(d) <= 0))
-        ck.fail(m.line, k, "'" + m.text + "' is out of range; accepted: " + accepted);
+        ck.fail(m.line, k, "'" + excerpt(m.text) + "' is out of range; accepted: " + accepted);
       (is_max ? c.delta_max_rad : c.delta_rad) = d;
     } else if (k == "delta_points")
       c.delta_points = static_cast<int>(ck.integer(m, k, 2, 401));
@@ -272,7 +275,7 @@ Config parse_config(std::string_view text, const std::string& file) {
     else if (k == "baseline_rel_tolerance") {
       c.baseline_rel_tolerance = ck.decimal(m, k, ">= 0");
       if (real(c.baseline_rel_tolerance) < 0)
-        ck.fail(m.line, k, "'" + m.text + "' is out of range; accepted: >= 0");
+        ck.fail(m.line, k, "'" + excerpt(m.text) + "' is out of range; accepted: >= 0");
     } else if (k == "tol12_cases")
       tol_cases = &m;
     else if (k == "system")
@@ -297,13 +300,14 @@ Config parse_config(std::string_view text, const std::string& file) {
 }
 
 Config load_config(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw ConfigError(path.string() + ": cannot be read; give a readable JSON configuration file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw ConfigError(path.string() + ": read error");
-  return parse_config(ss.str(), path.string());
+  std::string text;
+  try {
+    text = read_bounded_file(path, kMaxConfigBytes,
+                             "a readable JSON configuration file of at most 1 MiB");
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
+  }
+  return parse_config(text, path.string());
 }
 
 std::string canonical_json(const Config& c) {

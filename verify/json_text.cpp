@@ -113,7 +113,7 @@ class Reader {
       for (const auto& m : v.members)
         if (m.first == key) {
           line_ = key_line;
-          fail("duplicate key \"" + key + "\"");
+          fail("duplicate key \"" + (key.size() > 80 ? key.substr(0, 80) + "..." : key) + "\"");
         }
       expect(':', "after a key");
       JsonValue member = value(depth + 1);

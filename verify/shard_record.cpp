@@ -1,10 +1,9 @@
 #include "verify/shard_record.hpp"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 
+#include "verify/input_limits.hpp"
 #include "verify/provenance.hpp"
 
 namespace dpcheck::verify {
@@ -37,6 +36,11 @@ std::string encode(const ShardRecord& r) {
 }
 
 ShardRecord decode_shard(const std::string& text, const std::string& file) {
+  if (const int line = json_too_deep_line(text))
+    throw std::invalid_argument(excerpt(file) + ": not a dpcheck shard record: line " +
+                                std::to_string(line) + ": nested deeper than " +
+                                std::to_string(kMaxJsonDepth) + " levels; accepted: at most " +
+                                std::to_string(kMaxJsonDepth));
   try {
     const json j = json::parse(text);
     if (!j.is_object() || j.value("format", "") != kFormat)
@@ -53,7 +57,8 @@ ShardRecord decode_shard(const std::string& text, const std::string& file) {
     r.units = j.at("units").get<UnitResults>();
     return r;
   } catch (const json::exception& e) {
-    throw std::invalid_argument(file + ": not a dpcheck shard record: " + e.what());
+    throw std::invalid_argument(excerpt(file) +
+                                ": not a dpcheck shard record: " + clip_message(e.what()));
   }
 }
 
@@ -74,14 +79,10 @@ ShardRecord read_shard(const std::filesystem::path& path) {
       throw std::invalid_argument(path.string() + ": holds " + std::to_string(found) +
                                   " shard records (shard-I-of-N.json); accepted: exactly one");
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw std::invalid_argument(file.string() +
-                                ": cannot be read; accepted: a shard directory or shard file "
-                                "written by dpcheck verify --shard I/N");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return decode_shard(text.str(), file.string());
+  return decode_shard(read_bounded_file(file, kMaxShardBytes,
+                                        "a shard directory or shard file written by dpcheck "
+                                        "verify --shard I/N, at most 256 MiB"),
+                      file.string());
 }
 
 MergedShards merge_shards(const std::vector<ShardRecord>& shards) {

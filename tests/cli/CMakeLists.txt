@@ -1,9 +1,14 @@
 # tests for cli/: run_cli driven in-process, plus ctests of the real binary.
 dpcheck_add_test(test_cli
   SOURCES test_input_validation.cpp test_cmd_variants.cpp test_cmd_oracle.cpp test_cmd_eval.cpp
-          test_bad_input.cpp test_cmd_replay.cpp test_input_edges.cpp
+          test_bad_input.cpp test_cmd_replay.cpp test_input_edges.cpp test_input_limits.cpp
   LIBS dpcheck::cli dpcheck::oracle dpcheck::variants fmt::fmt
   LABELS cli)
+
+# eval's streaming, measured on the real binary (a child process per case).
+dpcheck_add_test(test_eval_stream SOURCES test_eval_stream.cpp LABELS cli)
+target_compile_definitions(test_eval_stream PRIVATE DPCHECK_EXE="$<TARGET_FILE:dpcheck>")
+add_dependencies(test_eval_stream dpcheck)
 
 set(_run_binary "${CMAKE_CURRENT_SOURCE_DIR}/run_binary.cmake")
 add_test(NAME cli_binary_bad_flag_exits_2
