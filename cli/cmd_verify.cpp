@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -62,6 +64,17 @@ int parse_jobs(const std::string& s) {
       std::stoi(s) < 1 || std::stoi(s) > 256)
     throw UsageError("--jobs: '" + s + "' is not accepted; accepted: an integer from 1 to 256");
   return std::stoi(s);
+}
+
+// DPCHECK_STALL_SECONDS: how long a --jobs worker may use no CPU on a unit before the run
+// fails; 0 turns the watchdog off (a debugger stopping a worker).
+std::chrono::milliseconds parse_stall_seconds(const std::string& s) {
+  if (s.empty() || s.size() > 5 || s.find_first_not_of("0123456789") != std::string::npos ||
+      std::stoi(s) > 86400)
+    throw UsageError("DPCHECK_STALL_SECONDS: '" + s +
+                     "' is not accepted; accepted: an integer from 0 (no watchdog) to 86400 "
+                     "(seconds)");
+  return std::chrono::seconds(std::stoi(s));
 }
 
 // What determines the results, not where they go (--out, --summary-to, --pdf) or how the
@@ -125,6 +138,8 @@ Command make_verify_command() {
           }
           load_baseline(f->baseline, o);
           o.jobs = f->jobs.empty() ? distribute::available_cores() : parse_jobs(f->jobs);
+          if (const char* stall = std::getenv("DPCHECK_STALL_SECONDS"))
+            o.stall_timeout = parse_stall_seconds(stall);
           verify::Progress progress(std::cerr, verify::Progress::detect(f->quiet));
           if (!f->shard.empty()) {
             distribute::Shard shard;

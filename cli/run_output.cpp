@@ -130,7 +130,7 @@ int write_shard(const verify::Config& config, const verify::VerifyOptions& optio
   try {
     const verify::UnitPlan plan =
         verify::plan_units(config, verify::requirements(), verify::run_registry(config.candidate));
-    r.units = verify::compute_units(plan, options.jobs, &shard, progress);
+    r.units = verify::compute_units(plan, options.jobs, options.stall_timeout, &shard, progress);
     r.units_planned = plan.keys.size();
   } catch (const std::exception& e) {
     throw UsageError(std::string("internal error: ") + e.what());

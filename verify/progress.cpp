@@ -15,7 +15,9 @@ Progress::Mode Progress::detect(bool quiet) {
 Progress::Progress(std::ostream& err, Mode mode) : err_(err), mode_(mode) {}
 
 Progress::~Progress() {
-  if (open_) end();
+  // A step still open here was cut short by an exception, whose message follows: the bar
+  // is cleared, and no "done" line claims that the step finished.
+  if (open_ && mode_ == Mode::bar) err_ << "\r\033[K" << std::flush;
 }
 
 void Progress::begin(const std::string& step, int total) {

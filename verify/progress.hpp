@@ -14,6 +14,7 @@ class Progress {
   static Mode detect(bool quiet);
 
   Progress(std::ostream& err, Mode mode);
+  /// A step that was not ended (an exception) is not reported as done.
   ~Progress();
 
   /// A new step with total units of work ("properties", 168).

@@ -140,8 +140,8 @@ UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
   return plan;
 }
 
-UnitResults compute_units(const UnitPlan& plan, int jobs, const distribute::Shard* shard,
-                          Progress& progress) {
+UnitResults compute_units(const UnitPlan& plan, int jobs, std::chrono::milliseconds stall_timeout,
+                          const distribute::Shard* shard, Progress& progress) {
   std::vector<std::size_t> mine;
   for (std::size_t i = 0; i < plan.keys.size(); ++i)
     if (shard == nullptr || shard->owns(i)) mine.push_back(i);
@@ -149,8 +149,11 @@ UnitResults compute_units(const UnitPlan& plan, int jobs, const distribute::Shar
                                 " processes)"
                           : std::string("properties, mutant self-check, Monte Carlo"),
                  static_cast<int>(mine.size()));
+  distribute::PoolOptions pool;
+  pool.stall_timeout = stall_timeout;
+  pool.name = [&](std::size_t i) { return plan.keys[i]; };
   const std::vector<std::string> results = distribute::map_in_processes(
-      mine, jobs, plan.compute, [&](std::size_t i) { progress.tick(plan.keys[i]); });
+      mine, jobs, plan.compute, [&](std::size_t i) { progress.tick(plan.keys[i]); }, pool);
   progress.end();
   UnitResults out;
   for (std::size_t k = 0; k < mine.size(); ++k) out.emplace(plan.keys[mine[k]], results[k]);

@@ -5,6 +5,7 @@
 // result that depends on the run's configuration, seed and the unit alone, so the units can be
 // computed in worker processes (--jobs) or on other machines (--shard) and give the same run
 // record.
+#include <chrono>
 #include <cstddef>
 #include <functional>
 #include <map>
@@ -51,9 +52,10 @@ UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
                     const variants::Registry& reg);
 
 /// Computes the plan's units in `jobs` processes: all of them, or with shard only the
-/// shard's own. Progress counts units as they finish.
-UnitResults compute_units(const UnitPlan& plan, int jobs, const distribute::Shard* shard,
-                          Progress& progress);
+/// shard's own. Progress counts units as they finish. A worker that uses no CPU for
+/// stall_timeout while it holds a unit fails the call (distribute::map_in_processes).
+UnitResults compute_units(const UnitPlan& plan, int jobs, std::chrono::milliseconds stall_timeout,
+                          const distribute::Shard* shard, Progress& progress);
 
 /// The result of unit key; throws std::runtime_error naming the key when it is missing
 /// (a merge whose shards lack a unit).

@@ -127,7 +127,8 @@ reports::RunRecord run_verify(const Config& config, const VerifyOptions& options
   UnitResults computed;
   const UnitResults* units = options.units;
   if (units == nullptr) {
-    computed = compute_units(plan_units(config, reqs, reg), options.jobs, nullptr, progress);
+    computed = compute_units(plan_units(config, reqs, reg), options.jobs, options.stall_timeout,
+                             nullptr, progress);
     units = &computed;
   }
   const properties::RunSettings settings{config.seed, config.cases};

@@ -1,12 +1,14 @@
 #pragma once
 // `dpcheck verify`: runs every check, evaluates the requirements, decides the gates, and
 // returns the run record the reports are written from.
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "distribute/process_pool.hpp"
 #include "reports/run_record.hpp"
 #include "variants/registry.hpp"
 #include "verify/config.hpp"
@@ -27,6 +29,8 @@ struct VerifyOptions {
   std::string command_line;  ///< recorded in provenance
   /// Worker processes for the run's units (properties, mutant self-check): --jobs.
   int jobs = 1;
+  /// A worker that uses no CPU for this long on a unit fails the run: DPCHECK_STALL_SECONDS.
+  std::chrono::milliseconds stall_timeout = distribute::kDefaultStallTimeout;
   /// The units already computed (dpcheck merge of shard records): none is computed again.
   const UnitResults* units = nullptr;
 };

@@ -1,8 +1,15 @@
 // The process pool and the shard split: results independent of the number of workers,
 // failures reported rather than lost, and the --shard grammar.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
+#include <filesystem>
+#include <regex>
 #include <set>
 #include <string>
 #include <vector>
@@ -27,6 +34,108 @@ std::string unit(std::size_t i) {
   if (i == 5) return "";
   if (i == 11) return std::string(200000, static_cast<char>('a' + i % 26));
   return "unit " + std::to_string(i * i) + std::string(i % 5, '\0');
+}
+
+// Units named "u<i>", with the stall timeout given.
+dd::PoolOptions named(std::chrono::milliseconds stall) {
+  dd::PoolOptions o;
+  o.stall_timeout = stall;
+  o.name = [](std::size_t i) { return "u" + std::to_string(i); };
+  return o;
+}
+
+// The message of the UnitError the pool throws for 12 units of fn; "" if none.
+std::string pool_error(const std::function<std::string(std::size_t)>& fn, int jobs,
+                       std::chrono::milliseconds stall) {
+  try {
+    dd::map_in_processes(first(12), jobs, fn, {}, named(stall));
+  } catch (const dd::UnitError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// This process has no child left: none running, none a zombie.
+void expect_no_child() {
+  errno = 0;
+  EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1);
+  EXPECT_EQ(errno, ECHILD);
+}
+
+std::size_t open_fds() {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator("/proc/self/fd")) ++n;
+  return n;
+}
+
+// What became of the two workers of a parent ended by a signal.
+struct Orphans {
+  bool parent_died_of_signal = false;
+  int adopted = 0;         // workers re-parented to the observer (the parent did not reap them)
+  int adopted_killed = 0;  // of those, how many had died of SIGKILL
+  int alive = 0;           // workers still running 3 s after the parent's end
+  std::string detail;
+};
+
+// An observer process (a subreaper, so that orphans become its children) forks a parent
+// that runs a pool of two workers, each of which reports its pid and sleeps. The observer
+// then sends the signal to the parent and reports what became of the workers.
+Orphans end_parent_of_sleeping_workers(int sig) {
+  int report[2];
+  if (::pipe(report) != 0) return {false, 0, 0, 0, "pipe failed"};
+  const pid_t observer = ::fork();
+  if (observer == 0) {
+    ::close(report[0]);
+    ::prctl(PR_SET_CHILD_SUBREAPER, 1);
+    int pids[2];
+    if (::pipe(pids) != 0) ::_exit(10);
+    const pid_t parent = ::fork();
+    if (parent == 0) {
+      ::close(pids[0]);
+      const int to = pids[1];
+      auto fn = [to](std::size_t) -> std::string {
+        const pid_t me = ::getpid();
+        if (::write(to, &me, sizeof me) != sizeof me) ::_exit(11);
+        ::sleep(30);
+        return "";
+      };
+      dd::map_in_processes(first(2), 2, fn);
+      ::_exit(12);
+    }
+    ::close(pids[1]);
+    pid_t workers[2];
+    for (pid_t& w : workers)
+      if (::read(pids[0], &w, sizeof w) != sizeof w) ::_exit(13);
+    ::kill(parent, sig);
+    int status = 0;
+    ::waitpid(parent, &status, 0);
+    int r[4] = {WIFSIGNALED(status) && WTERMSIG(status) == sig, 0, 0, 0};
+    for (pid_t w : workers) {
+      int ws = 0;
+      pid_t got = 0;
+      for (int k = 0; k < 300 && (got = ::waitpid(w, &ws, WNOHANG)) == 0; ++k) ::usleep(10000);
+      if (got == w) {
+        ++r[1];
+        r[2] += WIFSIGNALED(ws) && WTERMSIG(ws) == SIGKILL;
+      } else if (got == 0) {
+        ++r[3];
+        ::kill(w, SIGKILL);
+        ::waitpid(w, nullptr, 0);
+      }
+    }
+    if (::write(report[1], r, sizeof r) != sizeof r) ::_exit(14);
+    ::_exit(0);
+  }
+  ::close(report[1]);
+  int r[4] = {0, 0, 0, 0};
+  const bool got = ::read(report[0], r, sizeof r) == sizeof r;
+  ::close(report[0]);
+  int status = 0;
+  ::waitpid(observer, &status, 0);
+  Orphans o{r[0] != 0, r[1], r[2], r[3], ""};
+  o.detail = got ? "observer status " + std::to_string(status)
+                 : "no report; observer status " + std::to_string(status);
+  return o;
 }
 
 }  // namespace
@@ -65,12 +174,140 @@ TEST(ProcessPool, AUnitThatThrowsFailsTheCallWithItsIndexAndText) {
   }
 }
 
-TEST(ProcessPool, AWorkerThatDiesFailsTheCall) {
+TEST(ProcessPool, AThrownErrorNamesTheUnitByItsName) {
+  auto fn = [](std::size_t i) -> std::string {
+    if (i == 13) throw std::runtime_error("thirteen");
+    return std::to_string(i);
+  };
+  for (int jobs : {1, 2}) {
+    try {
+      dd::map_in_processes(first(30), jobs, fn, {}, named(std::chrono::seconds(60)));
+      ADD_FAILURE() << "no error with " << jobs << " jobs";
+    } catch (const dd::UnitError& e) {
+      EXPECT_STREQ(e.what(), "unit 'u13': thirteen") << jobs << " jobs";
+    }
+  }
+}
+
+TEST(ProcessPool, AWorkerThatExitsFailsTheCallNamingTheUnitAndTheStatus) {
   auto fn = [](std::size_t i) -> std::string {
     if (i == 4) ::_exit(3);
     return std::to_string(i);
   };
-  EXPECT_THROW(dd::map_in_processes(first(10), 2, fn), dd::UnitError);
+  const std::string m = pool_error(fn, 2, std::chrono::seconds(60));
+  EXPECT_TRUE(std::regex_match(
+      m,
+      std::regex("worker pid [0-9]+ exited with status 3 on unit 'u4' before sending its result")))
+      << m;
+  expect_no_child();
+}
+
+TEST(ProcessPool, AWorkerKilledByASignalFailsTheCallNamingTheUnitAndTheSignal) {
+  auto fn = [](std::size_t i) -> std::string {
+    if (i == 6) {
+      ::signal(SIGSEGV, SIG_DFL);  // not a sanitizer's handler
+      ::raise(SIGSEGV);
+    }
+    return std::to_string(i);
+  };
+  const std::string m = pool_error(fn, 3, std::chrono::seconds(60));
+  EXPECT_TRUE(
+      std::regex_match(m, std::regex("worker pid [0-9]+ was killed by signal 11 \\(SIGSEGV, "
+                                     "Segmentation fault\\) on unit 'u6' before sending "
+                                     "its result")))
+      << m;
+  expect_no_child();
+}
+
+// A stopped worker uses no CPU: after the stall timeout it is killed, every worker is
+// reaped, and the call fails naming the worker, the timeout and the unit.
+TEST(ProcessPool, AStoppedWorkerIsKilledAfterTheStallTimeoutAndNamed) {
+  auto fn = [](std::size_t i) -> std::string {
+    if (i == 3) ::raise(SIGSTOP);
+    if (i > 3) ::usleep(20000);
+    return std::to_string(i);
+  };
+  ::alarm(60);  // on a pool without a watchdog, this test would hang
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string m = pool_error(fn, 2, std::chrono::milliseconds(300));
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ::alarm(0);
+  EXPECT_TRUE(std::regex_match(
+      m, std::regex("worker pid [0-9]+ made no progress for 0.3 s on unit 'u3'; killed")))
+      << m;
+  EXPECT_GE(s, 0.3);
+  EXPECT_LT(s, 10.0);
+  expect_no_child();
+}
+
+// Units that sleep, wait in a system call or compute are not stalled: they use CPU or
+// finish within the timeout.
+TEST(ProcessPool, BusyUnitsLongerThanTheStallTimeoutAreNotStalled) {
+  auto fn = [](std::size_t i) -> std::string {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(400);
+    volatile unsigned long long x = 0;
+    while (std::chrono::steady_clock::now() < until) x = x + 1;
+    return std::to_string(i);
+  };
+  const auto got = dd::map_in_processes(first(4), 2, fn, {}, named(std::chrono::milliseconds(200)));
+  EXPECT_EQ(got, (std::vector<std::string>{"0", "1", "2", "3"}));
+  expect_no_child();
+}
+
+// A worker holds its own two pipe ends and what the parent had open before the call,
+// nothing else (not the other workers' pipes, not the parent's signal pipe); the parent
+// holds no more descriptors afterwards than before.
+TEST(ProcessPool, WorkersInheritNoDescriptorOfThePool) {
+  const std::size_t before = open_fds();
+  auto fn = [](std::size_t) { return std::to_string(open_fds()); };
+  for (int jobs : {2, 5}) {
+    const auto got = dd::map_in_processes(first(10), jobs, fn);
+    for (const auto& n : got) EXPECT_EQ(n, std::to_string(before + 2)) << jobs << " jobs";
+    EXPECT_EQ(open_fds(), before) << jobs << " jobs";
+  }
+}
+
+// SIGTERM while the workers run: with the caller's own handler the process survives the
+// signal, which is passed on once the workers are reaped, and the call throws Interrupted.
+TEST(ProcessPool, SigtermKillsAndReapsTheWorkersThenReachesTheCallersHandler) {
+  static volatile sig_atomic_t handled = 0;
+  handled = 0;
+  struct sigaction count {
+  }, previous{};
+  count.sa_handler = [](int) { handled = handled + 1; };
+  ::sigaction(SIGTERM, &count, &previous);
+  auto fn = [](std::size_t i) -> std::string {
+    if (i == 1) ::kill(::getppid(), SIGTERM);
+    ::pause();
+    return "";
+  };
+  try {
+    dd::map_in_processes(first(4), 2, fn);
+    ADD_FAILURE() << "no error";
+  } catch (const dd::Interrupted& e) {
+    EXPECT_STREQ(e.what(), "interrupted by SIGTERM; every worker killed");
+  }
+  ::sigaction(SIGTERM, &previous, nullptr);
+  EXPECT_EQ(handled, 1);
+  expect_no_child();
+}
+
+// A parent killed by SIGTERM (default disposition) first kills and reaps its workers: none
+// is left to be adopted. The observer is a subreaper, so an orphaned worker would be its child.
+TEST(ProcessPool, AParentEndedBySigtermReapsItsWorkersFirst) {
+  const Orphans o = end_parent_of_sleeping_workers(SIGTERM);
+  EXPECT_TRUE(o.parent_died_of_signal) << o.detail;
+  EXPECT_EQ(o.adopted, 0) << o.detail;
+  EXPECT_EQ(o.alive, 0) << o.detail;
+}
+
+// A parent killed by SIGKILL cannot clean up: its workers die with it (PR_SET_PDEATHSIG).
+TEST(ProcessPool, WorkersDieWithAParentKilledBySigkill) {
+  const Orphans o = end_parent_of_sleeping_workers(SIGKILL);
+  EXPECT_TRUE(o.parent_died_of_signal) << o.detail;
+  EXPECT_EQ(o.alive, 0) << o.detail;
+  EXPECT_EQ(o.adopted, 2) << o.detail;
+  EXPECT_EQ(o.adopted_killed, 2) << o.detail;
 }
 
 TEST(ProcessPool, AvailableCoresIsPositive) { EXPECT_GE(dd::available_cores(), 1); }
