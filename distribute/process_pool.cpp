@@ -182,6 +182,8 @@ class Pool {
     const int period = stall.count() > 0
                            ? static_cast<int>(std::clamp<long long>(stall.count() / 4, 10, 1000))
                            : -1;
+    period_ = std::chrono::milliseconds(period);
+    last_watch_ = Clock::now();
     std::size_t received = 0;
     while (received < n) {
       std::vector<pollfd> fds{pollfd{signal_pipe_[0], POLLIN, 0}};
@@ -355,11 +357,16 @@ class Pool {
   // A busy worker whose CPU time has not moved for the stall timeout is stopped, blocked
   // or deadlocked: it is killed and the call fails. Where the CPU clock cannot be read,
   // nothing is judged.
+  //
+  // Time this process did not watch (it was stopped too, as by Ctrl-Z and fg, or not
+  // scheduled) does not count: a worker continued after its parent has not yet run again.
   void watch(Clock::time_point now) {
+    const bool away = now - last_watch_ > 2 * period_;
+    last_watch_ = now;
     for (auto& w : workers_) {
       if (!w.busy) continue;
       const long long cpu = cpu_time_ns(w.pid);
-      if (cpu < 0 || cpu != w.cpu_ns) {
+      if (away || cpu < 0 || cpu != w.cpu_ns) {
         w.cpu_ns = cpu;
         w.last_progress = now;
         continue;
@@ -407,6 +414,8 @@ class Pool {
   const PoolOptions& options_;
   std::vector<Worker> workers_;
   std::uint64_t next_ = 0;
+  std::chrono::milliseconds period_{0};  // between two looks at the workers
+  Clock::time_point last_watch_{};
   int signal_pipe_[2] = {-1, -1};
   struct sigaction previous_pipe_ {};
   std::array<struct sigaction, kEndSignals.size()> previous_{};

@@ -254,6 +254,47 @@ TEST(ProcessPool, BusyUnitsLongerThanTheStallTimeoutAreNotStalled) {
   expect_no_child();
 }
 
+// Ctrl-Z stops the parent with its workers: the time all were stopped is not a stall. Here
+// the workers are stopped 300 ms before the parent and continued 150 ms after it: each
+// stretch the parent sees is within the 500 ms timeout.
+TEST(ProcessPool, TimeTheParentWasStoppedDoesNotCountAsAStall) {
+  int pids[2];
+  ASSERT_EQ(::pipe(pids), 0);
+  const pid_t parent = ::fork();
+  if (parent == 0) {
+    ::close(pids[0]);
+    const int to = pids[1];
+    auto fn = [to](std::size_t i) -> std::string {
+      const pid_t me = ::getpid();
+      if (::write(to, &me, sizeof me) != sizeof me) ::_exit(3);
+      const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(1500);
+      while (std::chrono::steady_clock::now() < until) {
+      }
+      return std::to_string(i);
+    };
+    try {
+      dd::map_in_processes(first(2), 2, fn, {}, named(std::chrono::milliseconds(500)));
+    } catch (...) {
+      ::_exit(1);
+    }
+    ::_exit(0);
+  }
+  ::close(pids[1]);
+  pid_t workers[2] = {0, 0};
+  for (pid_t& w : workers) ASSERT_EQ(::read(pids[0], &w, sizeof w), sizeof w);
+  ::close(pids[0]);
+  for (pid_t w : workers) ::kill(w, SIGSTOP);
+  ::usleep(300000);  // the parent sees them stopped, for less than the timeout
+  ::kill(parent, SIGSTOP);
+  ::usleep(1500000);
+  ::kill(parent, SIGCONT);
+  ::usleep(150000);
+  for (pid_t w : workers) ::kill(w, SIGCONT);
+  int status = 0;
+  ASSERT_EQ(::waitpid(parent, &status, 0), parent);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+}
+
 // A worker holds its own two pipe ends and what the parent had open before the call,
 // nothing else (not the other workers' pipes, not the parent's signal pipe); the parent
 // holds no more descriptors afterwards than before.
@@ -281,12 +322,14 @@ TEST(ProcessPool, SigtermKillsAndReapsTheWorkersThenReachesTheCallersHandler) {
     ::pause();
     return "";
   };
+  ::alarm(60);  // on a pool that does not catch SIGTERM, this test would hang
   try {
     dd::map_in_processes(first(4), 2, fn);
     ADD_FAILURE() << "no error";
   } catch (const dd::Interrupted& e) {
     EXPECT_STREQ(e.what(), "interrupted by SIGTERM; every worker killed");
   }
+  ::alarm(0);
   ::sigaction(SIGTERM, &previous, nullptr);
   EXPECT_EQ(handled, 1);
   expect_no_child();

@@ -93,8 +93,12 @@ std::optional<int> wait_exit(pid_t pid, std::chrono::seconds limit) {
     if (::waitpid(pid, &status, WNOHANG) == pid) return status;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+  // Still running: it and its workers are killed, so that a failing test leaves nothing.
+  const auto workers = children_of(pid);
+  for (pid_t w : workers) ::kill(w, SIGKILL);
   ::kill(pid, SIGKILL);
   ::waitpid(pid, nullptr, 0);
+  for (pid_t w : workers) ::waitpid(w, nullptr, 0);  // adopted by this subreaper
   return std::nullopt;
 }
 
