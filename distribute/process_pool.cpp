@@ -220,6 +220,7 @@ class Pool {
     g_signal_fd = signal_pipe_[1];
     struct sigaction handle {};
     handle.sa_handler = on_end_signal;
+    handle.sa_flags = SA_RESTART;  // poll is interrupted all the same
     ::sigemptyset(&handle.sa_mask);
     for (std::size_t k = 0; k < kEndSignals.size(); ++k) {
       ::sigaction(kEndSignals[k], nullptr, &previous_[k]);
