@@ -9,7 +9,6 @@
 #include <cerrno>
 #include <chrono>
 #include <filesystem>
-#include <regex>
 #include <set>
 #include <string>
 #include <vector>
@@ -53,6 +52,14 @@ std::string pool_error(const std::function<std::string(std::size_t)>& fn, int jo
     return e.what();
   }
   return "";
+}
+
+// m is "worker pid N" then tail, N a number.
+bool is_worker_message(const std::string& m, const std::string& tail) {
+  const std::string head = "worker pid ";
+  if (m.rfind(head, 0) != 0) return false;
+  const std::size_t end = m.find_first_not_of("0123456789", head.size());
+  return end != std::string::npos && end > head.size() && m.substr(end) == tail;
 }
 
 // This process has no child left: none running, none a zombie.
@@ -195,9 +202,7 @@ TEST(ProcessPool, AWorkerThatExitsFailsTheCallNamingTheUnitAndTheStatus) {
     return std::to_string(i);
   };
   const std::string m = pool_error(fn, 2, std::chrono::seconds(60));
-  EXPECT_TRUE(std::regex_match(
-      m,
-      std::regex("worker pid [0-9]+ exited with status 3 on unit 'u4' before sending its result")))
+  EXPECT_TRUE(is_worker_message(m, " exited with status 3 on unit 'u4' before sending its result"))
       << m;
   expect_no_child();
 }
@@ -211,10 +216,9 @@ TEST(ProcessPool, AWorkerKilledByASignalFailsTheCallNamingTheUnitAndTheSignal) {
     return std::to_string(i);
   };
   const std::string m = pool_error(fn, 3, std::chrono::seconds(60));
-  EXPECT_TRUE(
-      std::regex_match(m, std::regex("worker pid [0-9]+ was killed by signal 11 \\(SIGSEGV, "
-                                     "Segmentation fault\\) on unit 'u6' before sending "
-                                     "its result")))
+  EXPECT_TRUE(is_worker_message(m,
+                                " was killed by signal 11 (SIGSEGV, Segmentation fault) on unit "
+                                "'u6' before sending its result"))
       << m;
   expect_no_child();
 }
@@ -232,9 +236,7 @@ TEST(ProcessPool, AStoppedWorkerIsKilledAfterTheStallTimeoutAndNamed) {
   const std::string m = pool_error(fn, 2, std::chrono::milliseconds(300));
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ::alarm(0);
-  EXPECT_TRUE(std::regex_match(
-      m, std::regex("worker pid [0-9]+ made no progress for 0.3 s on unit 'u3'; killed")))
-      << m;
+  EXPECT_TRUE(is_worker_message(m, " made no progress for 0.3 s on unit 'u3'; killed")) << m;
   EXPECT_GE(s, 0.3);
   EXPECT_LT(s, 10.0);
   expect_no_child();

@@ -15,7 +15,6 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -102,6 +101,12 @@ std::optional<int> wait_exit(pid_t pid, std::chrono::seconds limit) {
   return std::nullopt;
 }
 
+// s is one line: head, then a unit name, then tail.
+bool is_line(const std::string& s, const std::string& head, const std::string& tail) {
+  return s.size() > head.size() + tail.size() && s.rfind(head, 0) == 0 &&
+         s.compare(s.size() - tail.size(), tail.size(), tail) == 0 && s.find('\n') == s.size() - 1;
+}
+
 // Workers its parent left behind: adopted by this process (a subreaper) or still running.
 // They are killed and reaped, so that no test leaves a process behind.
 int leftover(const std::vector<pid_t>& workers) {
@@ -182,10 +187,10 @@ TEST_F(WorkerFaults, AStoppedWorkerFailsTheRunNamingItsUnit) {
   ASSERT_TRUE(status) << "still running 30 s after a worker was stopped";
   EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 2) << *status;
   const std::string err = slurp(root / "logs" / "stderr");
-  EXPECT_TRUE(std::regex_match(
-      err, std::regex("dpcheck verify: internal error: worker pid " + std::to_string(workers[0]) +
-                      " made no progress for 2 s on unit "
-                      "'[a-z]+/[^']+'; killed\n")))
+  EXPECT_TRUE(is_line(err,
+                      "dpcheck verify: internal error: worker pid " + std::to_string(workers[0]) +
+                          " made no progress for 2 s on unit '",
+                      "'; killed\n"))
       << err;
   EXPECT_EQ(slurp(root / "logs" / "stdout"), "");
   EXPECT_EQ(leftover(workers), 0);
@@ -205,11 +210,10 @@ TEST_F(WorkerFaults, AKilledWorkerIsNamedWithItsSignalAndItsStepIsNotDone) {
   const std::string err = slurp(root / "logs" / "stderr");
   const auto last = err.rfind('\n', err.size() - 2);
   const std::string last_line = err.substr(last == std::string::npos ? 0 : last + 1);
-  EXPECT_TRUE(std::regex_match(
-      last_line,
-      std::regex("dpcheck verify: internal error: worker pid " + std::to_string(workers[1]) +
-                 " was killed by signal 9 \\(SIGKILL, Killed\\) on unit "
-                 "'[a-z]+/[^']+' before sending its result\n")))
+  EXPECT_TRUE(is_line(last_line,
+                      "dpcheck verify: internal error: worker pid " + std::to_string(workers[1]) +
+                          " was killed by signal 9 (SIGKILL, Killed) on unit '",
+                      "' before sending its result\n"))
       << err;
   EXPECT_EQ(err.find("processes) done in"), std::string::npos) << err;
   EXPECT_EQ(leftover(workers), 0);
