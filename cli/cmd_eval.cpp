@@ -22,6 +22,7 @@ namespace dpcheck::cli {
 namespace {
 
 constexpr std::string_view kScalarAccepted = "float, double, long-double, hfp32 or hfp64";
+constexpr std::string_view kAddPolicyAccepted = "guard-digit or wide";
 constexpr std::string_view kInputAccepted =
     "a readable CSV file (or - for stdin) of lines delta,ux,uy,uz,vx,vy,vz";
 constexpr std::array<std::string_view, 7> kFields = {"delta", "ux", "uy", "uz", "vx", "vy", "vz"};
@@ -60,7 +61,7 @@ Scalar parse_scalar(const std::string& text) {
 flight::AddPolicy parse_add_policy(const std::string& text) {
   if (text == "guard-digit") return flight::AddPolicy::guard_digit;
   if (text == "wide") return flight::AddPolicy::wide;
-  reject("--add-policy", text, "unknown add/subtract policy", "guard-digit or wide");
+  reject("--add-policy", text, "unknown add/subtract policy", kAddPolicyAccepted);
 }
 
 std::string_view scalar_name(Scalar s) {
@@ -344,29 +345,40 @@ void warn_if_not_unit(std::ostream& err, const PairInput& p, std::size_t index,
 
 Command make_eval_command() {
   return Command{
-      "eval", "Run end-point pairs through every registered variant beside the oracle truth",
+      "eval",
+      "Run end-point pairs through every registered variant beside the oracle truth. Exit 0: "
+      "every oracle value proven; 1: the oracle could not prove one; 2: bad usage or input "
+      "(nothing printed)",
       [](CLI::App& sub) -> Action {
         auto f = std::make_shared<EvalFlags>();
-        f->delta_opt =
+        f->delta_opt = non_empty(
             sub.add_option("--delta", f->delta, "DP nonorthogonality angle in rad, |delta| < 0.5")
-                ->type_name("RAD");
-        f->u_opt = sub.add_option("--u", f->u,
-                                  "first end-point vector as measured (nav-base frame, before the "
-                                  "DP matrix), X,Y,Z; need not be unit length")
-                       ->type_name("X,Y,Z");
-        f->v_opt = sub.add_option("--v", f->v, "last end-point vector, X,Y,Z")->type_name("X,Y,Z");
-        f->input_opt = sub.add_option("--input", f->input,
-                                      "CSV of pairs instead of --delta/--u/--v, - for stdin")
-                           ->type_name("FILE");
+                ->type_name("RAD"),
+            std::string(kDeltaAccepted));
+        f->u_opt = non_empty(sub.add_option("--u", f->u,
+                                            "first end-point vector as measured (nav-base frame, "
+                                            "before the DP matrix), X,Y,Z; need not be unit length")
+                                 ->type_name("X,Y,Z"),
+                             std::string(kVectorAccepted));
+        f->v_opt = non_empty(
+            sub.add_option("--v", f->v, "last end-point vector, X,Y,Z")->type_name("X,Y,Z"),
+            std::string(kVectorAccepted));
+        f->input_opt =
+            non_empty(sub.add_option("--input", f->input,
+                                     "CSV of pairs instead of --delta/--u/--v, - for stdin")
+                          ->type_name("FILE"),
+                      std::string(kInputAccepted));
         f->tolerance.add_to(sub);
-        sub.add_option("--scalar", f->scalar,
-                       "variant arithmetic: float, double (default), long-double, or the AP-101's "
-                       "hexadecimal hfp32 (short) or hfp64 (long)")
-            ->type_name("TYPE");
-        sub.add_option("--add-policy", f->add_policy,
-                       "hfp32/hfp64 add and subtract: guard-digit (one guard digit, S/360; "
-                       "default) or wide (exact sum truncated once)")
-            ->type_name("POLICY");
+        non_empty(sub.add_option("--scalar", f->scalar,
+                                 "variant arithmetic: float, double (default), long-double, or the "
+                                 "AP-101's hexadecimal hfp32 (short) or hfp64 (long)")
+                      ->type_name("TYPE"),
+                  std::string(kScalarAccepted));
+        non_empty(sub.add_option("--add-policy", f->add_policy,
+                                 "hfp32/hfp64 add and subtract: guard-digit (one guard digit, "
+                                 "S/360; default) or wide (exact sum truncated once)")
+                      ->type_name("POLICY"),
+                  std::string(kAddPolicyAccepted));
         sub.add_flag("--json", f->json, "one JSON object per pair, one per line");
         sub.footer(
             "--input CSV: each data line is delta,ux,uy,uz,vx,vy,vz (plain decimals, spaces around "

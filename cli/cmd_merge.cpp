@@ -29,14 +29,13 @@ Command make_merge_command() {
       "merge",
       "Merge the shard records of one `dpcheck verify --shard I/N` run (every I once) into the "
       "report directory the unsharded run writes. Exit 0: every gate passed; 1: a gate failed; "
-      "2: bad usage or shards that do not form one run",
+      "2: bad usage or shards that do not form one run (nothing written)",
       [](CLI::App& sub) -> Action {
         auto f = std::make_shared<MergeFlags>();
         sub.add_option("shards", f->shards, "shard directories (or shard-I-of-N.json files)")
             ->required();
         add_output_flags(sub, f->output);
-        sub.add_option("--baseline", f->baseline,
-                       "results.json of a previous run: metric regressions fail the gate");
+        add_baseline_flag(sub, f->baseline);
         sub.add_flag("-q,--quiet", f->quiet, "no progress on stderr");
         return [f](Io& io) {
           const RunOutput output = check_output(f->output);

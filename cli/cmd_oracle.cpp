@@ -115,12 +115,16 @@ std::string to_text(const oracle::MemoAnswer& a, const Number& delta, const Numb
 
 Command make_oracle_command() {
   return Command{
-      "oracle", "Certified values of the memo's equations (1)-(5) at one delta and tolerance",
+      "oracle",
+      "Certified values of the memo's equations (1)-(5) at one delta and tolerance. Exit 0: "
+      "every value proven; 1: a value could not be proven or a cross-check backend disagrees; "
+      "2: bad usage",
       [](CLI::App& sub) -> Action {
         auto f = std::make_shared<OracleFlags>();
-        f->delta_opt =
+        f->delta_opt = non_empty(
             sub.add_option("--delta", f->delta, "DP nonorthogonality angle in rad, |delta| < 0.5")
-                ->type_name("RAD");
+                ->type_name("RAD"),
+            std::string(kDeltaAccepted));
         f->tolerance.add_to(sub);
         sub.add_flag("--json", f->json,
                      "one JSON object; each number as {value, decimal, certified_digits}");

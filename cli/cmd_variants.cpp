@@ -12,7 +12,9 @@ namespace dpcheck::cli {
 
 Command make_variants_command() {
   return Command{
-      "variants", "List the registered variants: name, LOS quantity (cos/sin), summary",
+      "variants",
+      "List the registered variants: name, LOS quantity (cos/sin), summary. Exit 0; 2: bad "
+      "usage",
       [](CLI::App& sub) -> Action {
         auto json = std::make_shared<bool>(false);
         sub.add_flag("--json", *json, "one JSON array of {name, los_quantity, summary}");

@@ -11,6 +11,7 @@
 
 #include "cli/command.hpp"
 #include "cli/run_output.hpp"
+#include "cli/shared_flags.hpp"
 #include "distribute/process_pool.hpp"
 #include "distribute/shard.hpp"
 #include "verify/baseline.hpp"
@@ -33,34 +34,36 @@ struct VerifyFlags {
   bool quiet = false;
 };
 
+constexpr const char* kSeedAccepted = "an unsigned 64-bit integer (0 to 18446744073709551615)";
+constexpr const char* kCasesAccepted = "an integer from 1 to 10000000";
+constexpr const char* kMcTrialsAccepted = "an integer from 1 to 100000000";
+constexpr const char* kJobsAccepted = "an integer from 1 to 256";
+
 std::uint64_t parse_seed(const std::string& s) {
-  const char* accepted = "an unsigned 64-bit integer (0 to 18446744073709551615)";
   if (s.empty() || s.size() > 20 || s.find_first_not_of("0123456789") != std::string::npos ||
       (s.size() == 20 && s > "18446744073709551615"))
-    throw UsageError("--seed: '" + s + "' is not accepted; accepted: " + accepted);
+    throw UsageError("--seed: '" + s + "' is not accepted; accepted: " + kSeedAccepted);
   return std::stoull(s);
 }
 
 int parse_cases(const std::string& s) {
   if (s.empty() || s.size() > 8 || s.find_first_not_of("0123456789") != std::string::npos ||
       std::stoll(s) < 1 || std::stoll(s) > 10000000)
-    throw UsageError("--cases: '" + s +
-                     "' is not accepted; accepted: an integer from 1 to 10000000");
+    throw UsageError("--cases: '" + s + "' is not accepted; accepted: " + kCasesAccepted);
   return static_cast<int>(std::stoll(s));
 }
 
 long long parse_mc_trials(const std::string& s) {
   if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos ||
       std::stoll(s) < 1 || std::stoll(s) > 100000000)
-    throw UsageError("--mc-trials: '" + s +
-                     "' is not accepted; accepted: an integer from 1 to 100000000");
+    throw UsageError("--mc-trials: '" + s + "' is not accepted; accepted: " + kMcTrialsAccepted);
   return std::stoll(s);
 }
 
 int parse_jobs(const std::string& s) {
   if (s.empty() || s.size() > 3 || s.find_first_not_of("0123456789") != std::string::npos ||
       std::stoi(s) < 1 || std::stoi(s) > 256)
-    throw UsageError("--jobs: '" + s + "' is not accepted; accepted: an integer from 1 to 256");
+    throw UsageError("--jobs: '" + s + "' is not accepted; accepted: " + kJobsAccepted);
   return std::stoi(s);
 }
 
@@ -88,25 +91,45 @@ Command make_verify_command() {
       "verify",
       "Run the whole verification and write DIR/summary.md, report.md, report.html, results.json, "
       "junit.xml, figures/*.svg (and report.pdf with --pdf). Exit 0: every gate passed; 1: a gate "
-      "failed; 2: bad usage, bad config or internal error",
+      "failed; 2: bad usage, bad config or internal error (nothing written)",
       [](CLI::App& sub) -> Action {
         auto f = std::make_shared<VerifyFlags>();
-        sub.add_option("--config", f->config,
-                       "JSON configuration file (default: the built-in memo configuration)");
-        sub.add_option("--candidate", f->candidate,
-                       "the variant to gate (default exact_dp, the memo's recommendation)");
+        non_empty(sub.add_option("--config", f->config,
+                                 "JSON configuration file (default: the built-in memo "
+                                 "configuration)")
+                      ->type_name("FILE"),
+                  "a readable JSON configuration file");
+        non_empty(sub.add_option("--candidate", f->candidate,
+                                 "the variant to gate (default exact_dp, the memo's "
+                                 "recommendation)")
+                      ->type_name("VARIANT"),
+                  "a variant name (dpcheck variants) or a test candidate from mutants/");
         add_output_flags(sub, f->output);
-        sub.add_option("--baseline", f->baseline,
-                       "results.json of a previous run: metric regressions fail the gate");
-        sub.add_option("--seed", f->seed, "run seed (default from the configuration, 19791001)");
-        sub.add_option("--cases", f->cases,
-                       "cases per property, variant and scalar (default 1000)");
-        sub.add_option("--jobs", f->jobs,
-                       "worker processes for properties and the mutant self-check (default: "
-                       "the cores available); the results are identical for every count");
-        sub.add_option("--shard", f->shard,
-                       "I/N: compute only this machine's share of the units and write "
-                       "DIR/shard-I-of-N.json for `dpcheck merge` (0 <= I < N)");
+        add_baseline_flag(sub, f->baseline);
+        non_empty(
+            sub.add_option("--seed", f->seed, "run seed (default from the configuration, 19791001)")
+                ->type_name("N"),
+            kSeedAccepted);
+        non_empty(sub.add_option("--cases", f->cases,
+                                 "cases per property, variant and scalar (default 1000)")
+                      ->type_name("N"),
+                  kCasesAccepted);
+        non_empty(sub.add_option("--mc-trials", f->mc_trials,
+                                 "debris Monte Carlo trials, overrides system.trials (default "
+                                 "from the configuration, 40000)")
+                      ->type_name("N"),
+                  kMcTrialsAccepted);
+        non_empty(sub.add_option("--jobs", f->jobs,
+                                 "worker processes for properties and the mutant self-check "
+                                 "(default: the cores available); the results are identical "
+                                 "for every count")
+                      ->type_name("N"),
+                  kJobsAccepted);
+        non_empty(sub.add_option("--shard", f->shard,
+                                 "I/N: compute only this machine's share of the units and write "
+                                 "DIR/shard-I-of-N.json for `dpcheck merge` (0 <= I < N)")
+                      ->type_name("I/N"),
+                  "I/N with integers 0 <= I < N");
         sub.add_flag("-q,--quiet", f->quiet, "no progress on stderr");
         return [f](Io& io) {
           const RunOutput output = check_output(f->output);

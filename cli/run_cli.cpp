@@ -46,8 +46,9 @@ int run_cli(const std::vector<std::string>& args, std::istream& in, std::ostream
             std::ostream& err) {
   CLI::App app{
       "dpcheck: verification harness for the Shuttle star-tracker DP-matrix memo "
-      "(JSC-16238). Exit status: 0 success, 2 bad input, 1 the oracle could not certify "
-      "a result.",
+      "(JSC-16238). Exit status: 0 success; 1 what each command's --help says (verify, "
+      "merge: a gate failed; oracle, eval: the oracle could not prove a value; replay: the "
+      "property still fails); 2 bad usage, bad input or an internal error.",
       "dpcheck"};
   app.set_version_flag("--version", std::string("dpcheck ") + DPCHECK_VERSION);
   // At most one subcommand; "none" is reported after parsing so that an unknown flag is
@@ -60,8 +61,18 @@ int run_cli(const std::vector<std::string>& args, std::istream& in, std::ostream
     actions.emplace_back(sub, c.attach(*sub));
   }
 
-  // CLI11 consumes arguments from the back.
-  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  // CLI11 consumes arguments from the back. "--flag=" is "--flag ''": CLI11 would take it
+  // for a flag given without its value (or take the next argument as the value); split, the
+  // option's own check refuses the empty value and says what is accepted.
+  std::vector<std::string> reversed;
+  for (auto a = args.rbegin(); a != args.rend(); ++a) {
+    if (a->size() > 3 && a->rfind("--", 0) == 0 && a->find('=') == a->size() - 1) {
+      reversed.emplace_back();
+      reversed.push_back(a->substr(0, a->size() - 1));
+    } else {
+      reversed.push_back(*a);
+    }
+  }
   try {
     app.parse(reversed);
   } catch (const CLI::ParseError& e) {
@@ -87,8 +98,9 @@ int run_cli(const std::vector<std::string>& args, std::istream& in, std::ostream
       err << prefix << one_line(e.what()) << '\n';
       return 1;
     } catch (const std::exception& e) {
+      // 2, not 1: to a CI system 1 means "the gate failed" (verify, merge).
       err << prefix << "internal error: " << one_line(e.what()) << '\n';
-      return 1;
+      return 2;
     }
   }
   std::string names;

@@ -9,6 +9,7 @@
 #include <ostream>
 
 #include "cli/pdf_print.hpp"
+#include "cli/shared_flags.hpp"
 #include "reports/report_dir.hpp"
 #include "reports/summary_document.hpp"
 #include "verify/baseline.hpp"
@@ -21,11 +22,15 @@ namespace dpcheck::cli {
 
 namespace {
 
+constexpr const char* kOutAccepted = "a directory path";
+constexpr const char* kSummaryAccepted =
+    "a writable file to append summary.md to (created if missing)";
+
 // --summary-to must be appendable before the run starts: a CI step that finds out after a
 // minute of work that $GITHUB_STEP_SUMMARY is unwritable has wasted the minute.
 void check_summary_target(const std::string& file) {
   namespace fs = std::filesystem;
-  const char* accepted = "a writable file to append summary.md to (created if missing)";
+  const char* accepted = kSummaryAccepted;
   if (file.empty()) throw UsageError(std::string("--summary-to: empty; accepted: ") + accepted);
   std::error_code ec;
   const auto st = fs::status(file, ec);
@@ -57,13 +62,25 @@ void append_summary(const std::string& file, const std::string& summary) {
 }  // namespace
 
 void add_output_flags(CLI::App& sub, OutputFlags& f) {
-  sub.add_option("--out", f.out, "report directory, replaced atomically (default dpcheck-out)");
-  f.summary_opt = sub.add_option("--summary-to", f.summary_to,
-                                 "also append summary.md to FILE (e.g. $GITHUB_STEP_SUMMARY)")
-                      ->type_name("FILE");
+  non_empty(
+      sub.add_option("--out", f.out, "report directory, replaced atomically (default dpcheck-out)")
+          ->type_name("DIR"),
+      kOutAccepted);
+  f.summary_opt = non_empty(sub.add_option("--summary-to", f.summary_to,
+                                           "also append summary.md to FILE (e.g. "
+                                           "$GITHUB_STEP_SUMMARY)")
+                                ->type_name("FILE"),
+                            kSummaryAccepted);
   sub.add_flag("--pdf", f.pdf,
                "also print report.html to DIR/report.pdf with headless Chromium (must be "
                "installed)");
+}
+
+void add_baseline_flag(CLI::App& sub, std::string& path) {
+  non_empty(sub.add_option("--baseline", path,
+                           "results.json of a previous run: metric regressions fail the gate")
+                ->type_name("FILE"),
+            "the results.json of an earlier dpcheck verify or merge run");
 }
 
 void load_baseline(const std::string& path, verify::VerifyOptions& o) {
@@ -77,7 +94,7 @@ void load_baseline(const std::string& path, verify::VerifyOptions& o) {
 }
 
 RunOutput check_output(const OutputFlags& f) {
-  if (f.out.empty()) throw UsageError("--out: empty; accepted: a directory path");
+  if (f.out.empty()) throw UsageError(std::string("--out: empty; accepted: ") + kOutAccepted);
   const std::optional<std::string> summary_to =
       f.summary_opt != nullptr && f.summary_opt->count() > 0
           ? std::optional<std::string>(f.summary_to)

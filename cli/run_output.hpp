@@ -30,6 +30,9 @@ struct OutputFlags {
 /// Declares --out, --summary-to and --pdf on sub, bound to f.
 void add_output_flags(CLI::App& sub, OutputFlags& f);
 
+/// Declares --baseline FILE on sub, bound to path.
+void add_baseline_flag(CLI::App& sub, std::string& path);
+
 /// Reads the --baseline file into o (UsageError naming the flag when it is not a record).
 void load_baseline(const std::string& path, verify::VerifyOptions& o);
 

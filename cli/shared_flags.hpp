@@ -21,6 +21,11 @@ const std::string& required_flag(const CLI::Option* opt, const std::string& valu
 /// The flag's value if it was given.
 std::optional<std::string> optional_flag(const CLI::Option* opt, const std::string& value);
 
+/// Refuses an empty value (`--shard ''`, `--seed=`) while the command line is parsed, before
+/// any work: "<flag>: empty value; accepted: <accepted>", exit 2. A flag whose empty value
+/// would otherwise mean "not given" must carry it.
+CLI::Option* non_empty(CLI::Option* opt, std::string accepted);
+
 /// The LOS-rate test tolerance and the precision: --tol12 | --lambda-ideal, --interval, --digits.
 struct ToleranceFlags {
   std::string tol12;

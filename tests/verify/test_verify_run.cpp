@@ -203,12 +203,28 @@ TEST_F(VerifyRun, SystemBadInputExitsTwoAndWritesNothing) {
     EXPECT_NE(r.err.find(mentions), std::string::npos) << text << ": " << r.err;
     EXPECT_FALSE(fs::exists(out)) << text;
   }
-  for (const char* bad : {"0", "-5", "1e6", "abc"}) {
+  // The message is the option's own refusal, not CLI11's "arguments were not expected"
+  // (which also names the flag, and let an unregistered --mc-trials pass this test).
+  for (const std::string bad : {"0", "-5", "1e6", "abc", "100000001"}) {
     const VerifyOutput r = verify_40({"--mc-trials", bad, "--out", out.string()});
     EXPECT_EQ(r.status, 2) << bad;
-    EXPECT_NE(r.err.find("--mc-trials"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err, "dpcheck verify: --mc-trials: '" + bad +
+                         "' is not accepted; accepted: an integer from 1 to 100000000\n");
     EXPECT_FALSE(fs::exists(out)) << bad;
   }
+}
+
+// A valid --mc-trials is accepted and is the trial count of the record (one case: the
+// Monte Carlo does not depend on it; the self-check then fails, exit 1).
+TEST_F(VerifyRun, McTrialsIsTheRecordsTrialCount) {
+  const fs::path out = dir() / "mc-trials";
+  const VerifyOutput r =
+      dpcheck::testing_support::run_verify({"--mc-trials", "1234", "--out", out.string()}, "1");
+  ASSERT_NE(r.status, 2) << r.err;
+  const auto record = dpcheck::reports::from_results_json(slurp(out / "results.json"));
+  EXPECT_EQ(record.system.trials, 1234u);
+  EXPECT_NE(record.provenance.command_line.find("--mc-trials 1234"), std::string::npos)
+      << record.provenance.command_line;
 }
 
 // The flight-geometry results reach the record and the report: λ per tracker, the
