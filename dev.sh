@@ -13,8 +13,8 @@ PACKAGES=(build-essential cmake ninja-build pkg-config git
   libssl-dev)
 # Only the test suite needs these: xmllint validates junit.xml against the Ant schema,
 # headless Chromium renders report.html (and prints it for verify --pdf), cmark-gfm
-# renders summary.md as GitHub would.
-TEST_PACKAGES=(libxml2-utils chromium cmark-gfm)
+# renders summary.md as GitHub would, python3-yaml parses the README's CI snippets.
+TEST_PACKAGES=(libxml2-utils chromium cmark-gfm python3-yaml)
 
 deps() {
   local missing=()

@@ -1,0 +1,337 @@
+#!/usr/bin/env python3
+"""Re-derives the figures README.md quotes from a run from the output of the command the
+README names for them, to the digits the README prints.
+
+    check_readme_figures.py --dpcheck EXE --readme README.md --work DIR
+        runs `dpcheck verify -q --cases 1` (the figures below do not depend on --cases; at
+        one case the self-check fails, which does not matter here) and checks against its
+        results.json: the memo table, the AP-101 lambda table, "In double approx_dp accepts
+        up to", the lambda-per-attitude figures; and that the debris Monte Carlo paragraph
+        names its command and the configuration's rate bins.
+    ... --evidence
+        also runs the Monte Carlo paragraph's own command (10^6 trials, about 15 s of CPU
+        more) and checks every figure of that paragraph. Label `readme-evidence`.
+
+A figure matches when the program's value, rounded (half even) at the README's last digit,
+equals the README's text. Exit 0 when every figure matches, 1 with one line per mismatch.
+"""
+import argparse
+import json
+import re
+import shlex
+import subprocess
+import sys
+from decimal import ROUND_CEILING, ROUND_HALF_EVEN, Decimal
+
+VARIANTS = ("approx_dp", "exact_dp", "unitized_endpoints", "cross_product")
+NUMBER = r"[+\-\u2212]?\d+(?:\.\d+)?(?:e[+\-]?\d+)?"
+
+
+def dec(text):
+    return Decimal(text.replace("\u2212", "-"))
+
+
+def matches(text, value):
+    """text (as the README prints it) is value rounded at text's last digit."""
+    want = dec(text)
+    got = value if isinstance(value, Decimal) else Decimal(repr(float(value)))
+    return got.quantize(Decimal(1).scaleb(want.as_tuple().exponent), ROUND_HALF_EVEN) == want
+
+
+class Checker:
+    def __init__(self):
+        self.problems = []
+        self.checked = 0
+
+    def figure(self, where, text, value):
+        self.checked += 1
+        if not matches(text, value):
+            self.problems.append(f"{where}: the README says {text}, the run gives {value}")
+
+    def bound(self, where, text, value):
+        """"within text": value <= text, and text is value rounded up at its last digit."""
+        self.checked += 1
+        want = dec(text)
+        got = Decimal(repr(float(value)))
+        if got.quantize(Decimal(1).scaleb(want.as_tuple().exponent), ROUND_CEILING) != want:
+            self.problems.append(f"{where}: the README says within {text}, the run gives {value}")
+
+    def fail(self, message):
+        self.problems.append(message)
+
+
+def section(readme, heading):
+    """The text from a heading line to the next heading of any level."""
+    start = readme.find("\n" + heading + "\n")
+    if start < 0:
+        return None
+    end = readme.find("\n#", start + len(heading) + 2)
+    return readme[start:end if end >= 0 else len(readme)]
+
+
+def table_rows(text, first_header):
+    """Rows (lists of cells) of the Markdown table whose header's first cell is first_header."""
+    lines = text.split("\n")
+    for i, line in enumerate(lines):
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if line.startswith("|") and cells[0] == first_header:
+            rows = [cells]
+            for row in lines[i + 2:]:
+                if not row.startswith("|"):
+                    break
+                rows.append([c.strip() for c in row.strip().strip("|").split("|")])
+            return rows
+    return None
+
+
+def paragraph_with(text, phrase):
+    """The paragraph (or list item, continuation lines included) holding phrase (matched
+    across line breaks), as one line."""
+    found = re.search(r"\s+".join(map(re.escape, phrase.split())), text)
+    if not found:
+        return None
+    i = found.start()
+    start = max(text.rfind("\n- ", 0, i), text.rfind("\n\n", 0, i))
+    ends = [e for e in (text.find("\n- ", i), text.find("\n\n", i)) if e >= 0]
+    return " ".join(text[start:min(ends) if ends else len(text)].split())
+
+
+def run_verify(exe, args, out):
+    cmd = [exe, "verify", *args, "-q", "--out", out]
+    r = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    if r.returncode not in (0, 1):
+        sys.exit(f"{' '.join(cmd)}: exit {r.returncode}: {r.stderr.strip()}")
+    with open(f"{out}/results.json", encoding="utf-8") as f:
+        return json.load(f)
+
+
+def check_memo_table(c, readme, rec):
+    text = section(readme, "## What the memo says, and what dpcheck measures")
+    rows = table_rows(text or "", "memo")
+    if not rows:
+        return c.fail("README: the memo table (first header cell 'memo') not found")
+    memo = rec["memo_values"]
+    # row (first cell starts with) -> the record's keys for its numbers, in the order quoted
+    keys = {"eq. (1)": ["memo.eps_direction_max_rad", "memo.eps_direction_max_arcsec"],
+            "eq. (3)": ["memo.eps_los_max_rad", "memo.eps_los_max_arcsec"],
+            "eq. (4)": ["memo.tol12"],
+            "eq. (5)": ["memo.lambda_approx_deg_s"],
+            '"59% greater"': ["memo.degradation"]}
+    for row in rows[1:]:
+        key = next((k for k in keys if row[0].startswith(k)), None)
+        if key is None:
+            c.fail(f"README memo table: row '{row[0]}' has no known source")
+            continue
+        numbers = re.findall(r"(?<![\w.])" + NUMBER, row[2])
+        if len(numbers) != len(keys[key]):
+            c.fail(f"README memo table, row {key}: {len(numbers)} numbers, expected "
+                   f"{len(keys[key])}")
+            continue
+        for n, k in zip(numbers, keys[key]):
+            value = Decimal(memo[k]["decimal"])
+            if k == "memo.degradation":
+                value *= 100  # quoted in %
+            c.figure(f"memo table, {key} ({k})", n, value)
+
+
+def lambda_sources(rec):
+    """(variant, column) -> (lambda, excess) from the record."""
+    ideal = rec["memo_values"]["memo.lambda_ideal_deg_s"]["value"]
+    out = {}
+    for a in rec["accuracy"]:
+        if a["scalar"] == "double":
+            out[(a["variant"], "double")] = (a["lambda_deg_s"], a["lambda_deg_s"] / ideal - 1)
+    column = {("hfp32", "guard-digit"): "hfp32, guard digit", ("hfp32", "wide"): "hfp32, wide add",
+              ("hfp64", "guard-digit"): "hfp64"}
+    for l in rec["flight_arithmetic"]["lambdas"]:
+        col = column.get((l["scalar"], l["add_policy"]))
+        if col:
+            out[(l["variant"], col)] = (l["lambda_deg_s"], l["excess"])
+    return out
+
+
+def check_cell(c, where, cell, source):
+    m = re.fullmatch(r"(" + NUMBER + r")(?: \((" + NUMBER + r") %\))?", cell)
+    if not m:
+        return c.fail(f"{where}: cell '{cell}' is not 'LAMBDA' or 'LAMBDA (EXCESS %)'")
+    lam, excess = source
+    c.figure(where, m.group(1), lam)
+    if m.group(2):
+        c.figure(where + " (excess %)", m.group(2), Decimal(repr(excess)) * 100)
+
+
+def check_flight_table(c, readme, rec):
+    text = section(readme, "### In the flight computer's arithmetic")
+    rows = table_rows(text or "", "variant")
+    if not rows:
+        return c.fail("README: the AP-101 lambda table (first header cell 'variant') not found")
+    src = lambda_sources(rec)
+    for row in rows[1:]:
+        for col, cell in zip(rows[0][1:], row[1:]):
+            if (row[0], col) not in src:
+                c.fail(f"README AP-101 table: no source for {row[0]}, column '{col}'")
+                continue
+            check_cell(c, f"AP-101 table, {row[0]}, {col}", cell, src[(row[0], col)])
+    para = paragraph_with(readme, "In double approx_dp accepts up to")
+    m = para and re.search(r"accepts up to (" + NUMBER + ") deg/s", para)
+    if not m:
+        return c.fail("README: 'In double approx_dp accepts up to N deg/s' not found")
+    c.figure("'In double approx_dp accepts up to'", m.group(1), src[("approx_dp", "double")][0])
+
+
+def check_attitude(c, readme, rec):
+    para = paragraph_with(readme, "Measured from approx_dp's decisions through the chain")
+    if not para:
+        return c.fail("README: 'Measured from approx_dp's decisions through the chain' not found")
+    lam = {(l["variant"], l["tracker"]): l for l in rec["system"]["lambdas"]}
+    y = lam[("approx_dp", "-Y")]
+    m = re.search(r"\((\d+)-point grid, within (" + NUMBER + r") of the derivation\)", para)
+    if not m:
+        return c.fail("README lambda per attitude: '(N-point grid, within E of the derivation)'")
+    steps = json.loads(rec["provenance"]["config_canonical"])["system"]["outer_roll_steps"]
+    if int(m.group(1)) != steps:
+        c.fail(f"README lambda per attitude: {m.group(1)}-point grid, the run has {steps}")
+    worst = max(l["max_rel_dev"] for l in rec["system"]["lambdas"] if l["variant"] == "approx_dp")
+    c.bound("lambda per attitude, deviation from the derivation", m.group(2), worst)
+    m = re.search(r"λ = (" + NUMBER + r") deg/s at outer roll 0° and (" + NUMBER +
+                  r") deg/s at 90°", para)
+    if not m:
+        return c.fail("README lambda per attitude: 'λ = A deg/s at outer roll 0° and B deg/s at 90°'")
+    c.figure("lambda per attitude, -Y at 0°", m.group(1), y["at0_deg_s"])
+    c.figure("lambda per attitude, -Y at 90°", m.group(2), y["at90_deg_s"])
+    m = re.search(r"mean over outer roll is (" + NUMBER + r") deg/s \((" + NUMBER + r") %\)", para)
+    if not m:
+        return c.fail("README lambda per attitude: 'mean over outer roll is M deg/s (E %)'")
+    ideal = rec["memo_values"]["memo.lambda_ideal_deg_s"]["value"]
+    c.figure("lambda per attitude, mean", m.group(1), y["mean_deg_s"])
+    c.figure("lambda per attitude, mean excess %", m.group(2),
+             Decimal(repr(y["mean_deg_s"] / ideal - 1)) * 100)
+
+
+MC_PHRASE = "the 50 % rates are"
+
+
+def mc_paragraph(c, readme):
+    para = paragraph_with(readme, MC_PHRASE)
+    if not para:
+        c.fail(f"README: the debris Monte Carlo paragraph ('{MC_PHRASE}') not found")
+        return None, None
+    m = re.search(r"`dpcheck verify ([^`]*)`", para)
+    if not m:
+        c.fail("README Monte Carlo paragraph: no `dpcheck verify ...` command")
+        return para, None
+    return para, shlex.split(m.group(1))
+
+
+def check_mc_config(c, para, args, rec):
+    """The paragraph's trials and bins are those of its command with the run's configuration."""
+    m = re.search(r"(\d+) rate bins", para)
+    bins = rec["system"]["rate_bins"]
+    if not m or int(m.group(1)) != bins:
+        c.fail(f"README Monte Carlo paragraph: '{m.group(0) if m else 'N rate bins'}', the "
+               f"configuration of its command has {bins}")
+    if "--mc-trials" not in args or re.search(r"With 10\^(\d+) trials", para) is None or \
+            10 ** int(re.search(r"With 10\^(\d+) trials", para).group(1)) != \
+            int(args[args.index("--mc-trials") + 1]):
+        c.fail("README Monte Carlo paragraph: 'With 10^N trials' and its command's --mc-trials "
+               "differ")
+
+
+def check_mc_figures(c, para, rec):
+    acc = {(a["variant"], a["arithmetic"]): a for a in rec["system"]["acceptance"]}
+    ideal = acc[("ideal", "oracle")]
+    if rec["system"]["trials"] != 10 ** 6:
+        c.fail(f"Monte Carlo evidence run: {rec['system']['trials']} trials, not 10^6")
+    m = re.search(r"rates are: ideal (" + NUMBER + ") deg/s", para)
+    if not m:
+        return c.fail("README Monte Carlo paragraph: 'rates are: ideal R deg/s'")
+    c.figure("Monte Carlo, ideal 50 % rate", m.group(1), ideal["rate50_deg_s"])
+    double_part, _, hfp_part = para.partition("In hfp32")
+    pattern = r"(approx_dp|exact_dp|unitized_endpoints|cross_product|the three fixes) (" + \
+        NUMBER + r") \((" + NUMBER + r") ×"
+    seen = set()
+    for arith, part in (("double", double_part), ("hfp32", hfp_part)):
+        for name, rate, ratio in re.findall(pattern, part):
+            names = ("exact_dp", "unitized_endpoints", "cross_product") \
+                if name == "the three fixes" else (name,)
+            for v in names:
+                seen.add((v, arith))
+                c.figure(f"Monte Carlo, {v} in {arith}, 50 % rate", rate, acc[(v, arith)]["rate50_deg_s"])
+                c.figure(f"Monte Carlo, {v} in {arith}, ratio", ratio, acc[(v, arith)]["ratio_to_ideal"])
+        trials = rec["system"]["trials"]
+        for names in re.findall(r"(\w+) and (\w+) with identical decisions", part):
+            for v in names:
+                a = acc[(v, arith)]
+                if a["excess_fraction"] != 0 or a["debris_fraction"] != ideal["debris_fraction"]:
+                    c.fail(f"Monte Carlo: {v} in {arith} does not decide as the ideal test")
+        for v, n in re.findall(r"(\w+) (\d+) trials? stricter", part):
+            a = acc[(v, arith)]
+            fewer = round((ideal["debris_fraction"] - a["debris_fraction"]) * trials)
+            c.checked += 1
+            if a["excess_fraction"] != 0 or fewer != int(n):
+                c.fail(f"Monte Carlo: {v} in {arith} rejects {fewer} trials the ideal test "
+                       f"accepts and accepts {a['excess_fraction'] * trials:.0f} it rejects; the "
+                       f"README says {n} stricter")
+    for v in VARIANTS:
+        for arith in ("double", "hfp32"):
+            if (v, arith) not in seen:
+                c.fail(f"README Monte Carlo paragraph: no 50 % rate for {v} in {arith}")
+    m = re.search(r"accepts (" + NUMBER + r") % of the debris \[(" + NUMBER + "), (" + NUMBER +
+                  r")\] against the ideal (" + NUMBER + r") % \[(" + NUMBER + "), (" + NUMBER +
+                  r")\], and (" + NUMBER + r") % of all debris that the ideal test rejects", para)
+    if not m:
+        return c.fail("README Monte Carlo paragraph: approx_dp's debris fractions not found")
+    a = acc[("approx_dp", "double")]
+    for i, (rec_, key) in enumerate([(a, "debris_fraction"), (a, "debris_lo"), (a, "debris_hi"),
+                                     (ideal, "debris_fraction"), (ideal, "debris_lo"),
+                                     (ideal, "debris_hi"), (a, "excess_fraction")]):
+        c.figure(f"Monte Carlo, {rec_['variant']} {key} %", m.group(i + 1),
+                 Decimal(repr(rec_[key])) * 100)
+    m = re.search(r"rejects\* star passes from (" + NUMBER + ") deg/s", para)
+    if m:
+        c.figure("Monte Carlo, exact_dp in hfp32 rejects from", m.group(1),
+                 acc[("exact_dp", "hfp32")]["rate50_deg_s"])
+
+
+def self_test():
+    """The comparison can fail: one unit in the last printed digit is a mismatch."""
+    assert matches("0.0542467", 0.05424668861389037)
+    assert not matches("0.0542468", 0.05424668861389037)
+    assert not matches("0.054247", 0.05424668861389037 + 1e-6)
+    assert matches("\u22123.45", Decimal("-3.4536"))
+    assert not matches("3.45", Decimal("-3.4536"))
+    assert matches("2.66666026668e-9", Decimal("2.66666026668495232e-09"))
+    assert not matches("2.66666026669e-9", Decimal("2.66666026668495232e-09"))
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--dpcheck", required=True)
+    p.add_argument("--readme", required=True)
+    p.add_argument("--work", required=True)
+    p.add_argument("--evidence", action="store_true")
+    a = p.parse_args()
+    self_test()
+    with open(a.readme, encoding="utf-8") as f:
+        readme = f.read()
+    c = Checker()
+    rec = run_verify(a.dpcheck, ["--cases", "1"], f"{a.work}/cases-1")
+    check_memo_table(c, readme, rec)
+    check_flight_table(c, readme, rec)
+    check_attitude(c, readme, rec)
+    para, args = mc_paragraph(c, readme)
+    if para and args is not None:
+        check_mc_config(c, para, args, rec)
+        if a.evidence:
+            if "--out" in args or "-q" in args:
+                c.fail("README Monte Carlo command: give it without --out and -q")
+            evidence = run_verify(a.dpcheck, args, f"{a.work}/evidence")
+            check_mc_figures(c, para, evidence)
+    for problem in c.problems:
+        print(f"{a.readme}: {problem}")
+    print(f"{a.readme}: {c.checked} figures compared, {len(c.problems)} problems")
+    return 1 if c.problems or c.checked == 0 else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
