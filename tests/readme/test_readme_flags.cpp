@@ -340,3 +340,31 @@ TEST(ReadmeFlags, VerifyAndMergeAcceptTheirFlagsAndTheValuesReachTheRecord) {
   if (!chromium) GTEST_SKIP() << "chromium not installed: merge --pdf NOT checked";
   EXPECT_TRUE(fs::exists(m / "report.pdf"));
 }
+
+// Each command's help states its own exit codes, and the top-level help no longer gives
+// one meaning of 1 for all (it said "the oracle could not certify", which for verify and
+// merge is wrong: there 1 is a failed gate). verify's agree with the README's list.
+TEST(ReadmeFlags, EachCommandsHelpStatesItsOwnExitCodes) {
+  const std::map<std::string, std::string> one = {{"variants", "Exit 0; 2: bad usage"},
+                                                  {"oracle", "1: a value could not be proven"},
+                                                  {"eval", "1: the oracle could not prove one"},
+                                                  {"verify", "1: a gate failed"},
+                                                  {"merge", "1: a gate failed"},
+                                                  {"replay", "1 fails"}};
+  for (const auto& [cmd, meaning] : one) {
+    const auto r = run({cmd, "--help"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string first = r.out.substr(0, r.out.find('\n'));
+    EXPECT_NE(first.find("Exit 0"), std::string::npos) << cmd << ": " << first;
+    EXPECT_NE(first.find(meaning), std::string::npos) << cmd << ": " << first;
+    EXPECT_NE(first.find("2"), std::string::npos) << cmd << ": " << first;
+  }
+  const auto top = run({"--help"});
+  EXPECT_EQ(top.out.find("1 the oracle could not certify a result"), std::string::npos) << top.out;
+  EXPECT_NE(top.out.find("verify, merge: a gate failed"), std::string::npos) << top.out;
+  const std::string text = readme();
+  const std::string codes = section(text, "## The main job: `dpcheck verify`");
+  EXPECT_NE(codes.find("- 1: a gate failed."), std::string::npos);
+  EXPECT_NE(codes.find("- 2: bad usage, bad configuration, or an internal error."),
+            std::string::npos);
+}
