@@ -165,8 +165,8 @@ Expectation expectation_in(const PropertyDef& def, const variants::Entry& e, Sca
   return x;
 }
 
-Outcome run_property(const PropertyDef& def, const variants::Entry& e, Scalar s,
-                     const RunSettings& settings, const Domain& domain) {
+Outcome outcome_header(const PropertyDef& def, const variants::Entry& e, Scalar s,
+                       const RunSettings& settings, const Domain& domain) {
   Outcome out;
   out.property_id = def.id;
   out.variant = std::string(e.name);
@@ -177,6 +177,12 @@ Outcome run_property(const PropertyDef& def, const variants::Entry& e, Scalar s,
   out.cases_requested = settings.cases;
   out.domain = domain.text;
   out.gating = domain.gates_in(s);
+  return out;
+}
+
+Outcome run_property(const PropertyDef& def, const variants::Entry& e, Scalar s,
+                     const RunSettings& settings, const Domain& domain) {
+  Outcome out = outcome_header(def, e, s, settings, domain);
 
   const auto property = rc::detail::toProperty([&] {
     const PassCase raw = *def.gen(domain);

@@ -26,6 +26,11 @@ RunSettings settings_from_environment();
 std::uint64_t derived_seed(std::uint64_t run_seed, const std::string& property_id,
                            const std::string& variant, Scalar scalar);
 
+/// The fields of run_property's outcome fixed before any case runs: property, variant,
+/// scalar, expectation (and its note), derived seed, cases requested, domain and gating.
+Outcome outcome_header(const PropertyDef& def, const variants::Entry& e, Scalar s,
+                       const RunSettings& settings, const Domain& domain);
+
 /// Runs def for e in scalar s with settings.cases cases, judged on domain: a case the
 /// domain does not contain, or a verdict the check marks outside it, is checked and counted
 /// (Outcome::outside, outside_failed) but never fails the run, so the shrunk counterexample

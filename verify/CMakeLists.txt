@@ -40,6 +40,8 @@ target_compile_definitions(dpcheck_verify PRIVATE
 target_sources(dpcheck_verify PRIVATE figures.cpp accuracy.cpp simulation.cpp)
 target_link_libraries(dpcheck_verify PUBLIC dpcheck::variants dpcheck::properties dpcheck::reports)
 target_link_libraries(dpcheck_verify PUBLIC dpcheck::mutants)
+# What dpcheck merge checks of a shard record: unit invariants, configuration differences.
+target_sources(dpcheck_verify PRIVATE unit_checks.cpp config_diff.cpp)
 # The flight geometry (issue 10).
 target_sources(dpcheck_verify PRIVATE check_system.cpp)
 target_link_libraries(dpcheck_verify PUBLIC dpcheck::analysis)

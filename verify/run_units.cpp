@@ -11,6 +11,7 @@
 #include "properties/property.hpp"
 #include "verify/evidence.hpp"
 #include "verify/system.hpp"
+#include "verify/unit_checks.hpp"
 
 namespace dpcheck::verify {
 
@@ -136,6 +137,16 @@ UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
     const PropertyUnit& r = u->runs.at(i - u->blocks.size());
     return properties::encode(properties::run_property(*r.def, r.entry, r.scalar, u->settings,
                                                        domain_of_check(u->reqs, r.def->id)));
+  };
+  plan.fault = [u](std::size_t i, const std::string& text) -> std::string {
+    if (i < u->candidates.size())
+      return mutant_unit_fault(text, u->candidates[i], u->mutant_settings.cases);
+    i -= u->candidates.size();
+    if (i < u->blocks.size())
+      return monte_carlo_unit_fault(text, u->mc, u->blocks[i].first, u->blocks[i].second);
+    const PropertyUnit& r = u->runs.at(i - u->blocks.size());
+    return property_unit_fault(text, *r.def, r.entry, r.scalar, u->settings,
+                               domain_of_check(u->reqs, r.def->id));
   };
   return plan;
 }

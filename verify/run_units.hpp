@@ -28,6 +28,9 @@ struct UnitPlan {
   std::vector<std::string> keys;
   /// Computes unit i of keys; the result is what check_properties/check_mutants decode.
   std::function<std::string(std::size_t)> compute;
+  /// What is wrong with text as unit i's result ("field ...: why"), empty when a run could
+  /// have computed it (verify/unit_checks.hpp): what dpcheck merge checks of every unit.
+  std::function<std::string(std::size_t, const std::string&)> fault;
 };
 
 std::string property_unit_key(const std::string& property_id, std::string_view variant,

@@ -22,22 +22,33 @@ struct ShardRecord {
   std::string command_line;       ///< the verify invocation, as an unsharded run records it
   std::size_t units_planned = 0;  ///< units of the whole run (every shard)
   UnitResults units;              ///< this shard's
+  std::string file;               ///< where it was read from (messages); not in the record
 };
 
 /// The file name inside a shard's --out directory: shard-I-of-N.json.
 std::string shard_file_name(const distribute::Shard& s);
 
 /// The record as JSON text, and back. decode throws std::invalid_argument naming file.
+/// The text carries the SHA-256 of every field and of every unit's result ("sha256"), and
+/// decode refuses a record whose content does not match them, naming the field or unit.
+/// The digests catch a record changed or corrupted after it was written, not a forger.
 std::string encode(const ShardRecord& r);
 ShardRecord decode_shard(const std::string& text, const std::string& file);
+
+/// Writes text to file atomically and durably: FILE.partial written, fsynced and renamed
+/// over file, its directory created first. Throws std::runtime_error naming the step and
+/// the system's reason (strerror), with the partial file removed.
+void write_shard_file(const std::filesystem::path& file, const std::string& text);
 
 /// Reads a shard record from a file, or from the one shard-*.json in a directory.
 ShardRecord read_shard(const std::filesystem::path& path);
 
 /// The shards of one run put together: their configuration and every unit. Throws
 /// std::invalid_argument (one line) when they are not exactly the N shards of one run of
-/// this build: different seeds, configurations, commits or counts, a shard missing or
-/// given twice, or a unit missing.
+/// this build: different configurations (naming the first field that differs, with both
+/// values), commits or counts, a shard missing or given twice, a unit missing, not of the
+/// run's plan or in the wrong shard, or a unit's result that no run could have computed
+/// (UnitPlan::fault: counts outside the trials, cases run not the cases configured, ...).
 struct MergedShards {
   Config config;
   std::string config_source;

@@ -2,14 +2,19 @@
 // the unsplit run's report directory byte for byte; shards that are not one run are refused.
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
+#include "properties/outcome_codec.hpp"
 #include "tests/verify/whole_run.hpp"
 #include "verify/run_units.hpp"
 #include "verify/run_verify.hpp"
+#include "verify/shard_record.hpp"
 #include "verify/system.hpp"
 
 namespace fs = std::filesystem;
@@ -112,8 +117,125 @@ TEST(ShardMerge, ShardsThatAreNotOneRunExitTwoAndWriteNothing) {
   const auto seeded = shards(s.dir, "seeded", 3, {"--seed", "7"}, "1");
   const Output r = merge({three[0], three[1], seeded[2]}, out);
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("different configurations"), std::string::npos) << r.err;
+  // The field that differs and both values, with the files they came from.
+  EXPECT_NE(r.err.find("different configurations: seed is 19791001 in " + three[0] +
+                       "/shard-0-of-3.json and 7 in " + seeded[2] + "/shard-2-of-3.json"),
+            std::string::npos)
+      << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+namespace {
+
+// Rewrites a shard file with one byte replaced: the first digit after `after`, found at or
+// after the text of `near` (the file's first occurrence when near is empty).
+void change_digit(const fs::path& file, const std::string& near, const std::string& after) {
+  std::string text = slurp(file);
+  const std::size_t from = near.empty() ? 0 : text.find(near);
+  ASSERT_NE(from, std::string::npos) << near;
+  const std::size_t at = text.find(after, from);
+  ASSERT_NE(at, std::string::npos) << after;
+  char& digit = text[at + after.size()];
+  ASSERT_TRUE(digit >= '0' && digit <= '9') << text.substr(at, 40);
+  digit = digit == '9' ? '8' : static_cast<char>(digit + 1);
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << text;
+}
+
+// The key of the first unit (in file order) whose result holds needle.
+std::string first_unit_holding(const fs::path& file, const std::string& needle) {
+  const auto r = dpcheck::verify::read_shard(file);
+  for (const auto& [key, result] : r.units)
+    if (result.find(needle) != std::string::npos) return key;
+  return "";
+}
+
+// Rewrites the shard as a forger would: a unit's result changed and the record written by
+// dpcheck's own encoder, so whatever digests it carries match.
+void forge(const fs::path& file, const std::string& key,
+           const std::function<std::string(const std::string&)>& change) {
+  auto r = dpcheck::verify::read_shard(file);
+  r.units.at(key) = change(r.units.at(key));
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << dpcheck::verify::encode(r);
+}
+
+}  // namespace
+
+TEST(ShardMerge, ATamperedOrCorruptedShardExitsTwoNamingTheFileAndTheField) {
+  ShardScratch s;
+  const fs::path clean = shards(s.dir, "clean", 1, {}, "3").front();
+  const fs::path file = clean / "shard-0-of-1.json";
+  const std::string original = slurp(file);
+  // The first unit whose result counts cases (the first the file holds), and a passed one.
+  const std::string first = first_unit_holding(file, "\"cases_run\":");
+  const std::string property = first_unit_holding(file, "\"status\":\"passed\"");
+  ASSERT_FALSE(first.empty());
+  ASSERT_FALSE(property.empty());
+  const fs::path out = s.dir / "merged";
+  const auto refused = [&](const std::string& says) {
+    const Output r = merge({clean.string()}, out);
+    EXPECT_EQ(r.status, 2) << says << ": " << r.out;
+    EXPECT_NE(r.err.find(file.string() + ": " + says), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << says;
+    fs::remove_all(out);
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << original;
+  };
+  // One digit changed inside a number: in a unit's result (cases run, Monte Carlo
+  // counts) and in a field of the record.
+  change_digit(file, "", "\\\"cases_run\\\":");
+  refused("unit '" + first + "' does not match its SHA-256 digest");
+  change_digit(file, "\"montecarlo/0-", "\\\"accepted\\\":[");
+  refused("unit 'montecarlo/0-");
+  change_digit(file, "", "\n \"units_planned\": ");  // the field, not its digest
+  refused("field 'units_planned' does not match its SHA-256 digest");
+  // Content the digests match, but no run computes: fewer cases run than configured (the
+  // candidate would pass on them), more accepts than trials (P(accept) above 1).
+  namespace dv = dpcheck::verify;
+  forge(file, property, [](const std::string& text) {
+    auto o = dpcheck::properties::decode_outcome(text);
+    o.cases_run = 1;
+    o.distribution = {{"untagged", 1}};
+    o.outside = 0;
+    return dpcheck::properties::encode(o);
+  });
+  refused("unit '" + property + "': cases_run is 1, but a passed run judged every case " +
+          "requested (3)");
+  const std::string block = dv::monte_carlo_unit_key(0, dv::kMonteCarloBlock);
+  forge(file, block, [](const std::string& text) {
+    auto c = dv::decode_counts(text);
+    c.accepted[3] = c.trials[3] + 1;
+    return dv::encode(c);
+  });
+  refused("unit '" + block + "': accepted[3] is ");
+  forge(file, property, [](const std::string& text) {
+    auto o = dpcheck::properties::decode_outcome(text);
+    o.cases_requested = 1;
+    o.cases_run = 1;
+    return dpcheck::properties::encode(o);
+  });
+  refused("unit '" + property + "': cases_requested is '1', this run's is '3'");
+  // The untouched shard merges (3 cases are too few for the self-check to pass: exit 1).
+  const Output r = merge({clean.string()}, out);
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_TRUE(fs::exists(out / "results.json"));
+}
+
+TEST(ShardMerge, AFullDiskDuringAShardWriteNamesTheSystemsReason) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  ShardScratch s;
+  // The shard's partial file leads to /dev/full, where every write fails with ENOSPC.
+  const fs::path dir = s.dir / "full";
+  fs::create_directories(dir);
+  fs::create_symlink("/dev/full", dir / "shard-0-of-2.json.partial");
+  const Output r = verify_30({"--shard", "0/2", "--out", dir.string()}, "1");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(
+      r.err.find("cannot write shard-0-of-2.json.partial: " + std::string(std::strerror(ENOSPC))),
+      std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "shard-0-of-2.json"));
+  EXPECT_FALSE(fs::is_symlink(dir / "shard-0-of-2.json.partial"));
 }
 
 TEST(ShardMerge, MalformedShardOrJobsFlagsExitTwoBeforeAnyWork) {

@@ -1,0 +1,185 @@
+#include "verify/unit_checks.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <exception>
+
+#include "mutants/judge.hpp"
+#include "properties/outcome_codec.hpp"
+#include "verify/run_units.hpp"
+
+namespace dpcheck::verify {
+
+namespace {
+
+namespace dp = properties;
+
+std::string cut(const std::string& s) { return s.size() > 60 ? s.substr(0, 57) + "..." : s; }
+
+template <class T>
+std::string is_not(const char* field, const T& got, const T& want) {
+  return fmt::format("{} is '{}', this run's is '{}'", field, cut(fmt::format("{}", got)),
+                     cut(fmt::format("{}", want)));
+}
+
+// "field is N, outside [lo, hi] (why)", or empty.
+std::string within(const std::string& field, std::int64_t v, std::int64_t lo, std::int64_t hi,
+                   const std::string& why) {
+  if (v >= lo && v <= hi) return "";
+  return fmt::format("{} is {}, outside [{}, {}] ({})", field, v, lo, hi, why);
+}
+
+}  // namespace
+
+std::string property_unit_fault(const std::string& result, const dp::PropertyDef& def,
+                                const variants::Entry& e, dp::Scalar s,
+                                const dp::RunSettings& settings, const dp::Domain& domain) {
+  dp::Outcome o;
+  try {
+    o = dp::decode_outcome(result);
+  } catch (const std::exception& ex) {
+    return ex.what();
+  }
+  const dp::Outcome want = dp::outcome_header(def, e, s, settings, domain);
+  if (o.property_id != want.property_id)
+    return is_not("property_id", o.property_id, want.property_id);
+  if (o.variant != want.variant) return is_not("variant", o.variant, want.variant);
+  if (o.scalar != want.scalar) return is_not("scalar", dp::name(o.scalar), dp::name(want.scalar));
+  if (o.expectation != want.expectation)
+    return is_not("expectation", dp::name(o.expectation), dp::name(want.expectation));
+  if (o.note != want.note) return is_not("note", o.note, want.note);
+  if (o.seed != want.seed) return is_not("seed", o.seed, want.seed);
+  if (o.cases_requested != want.cases_requested)
+    return is_not("cases_requested", o.cases_requested, want.cases_requested);
+  if (o.domain != want.domain) return is_not("domain", o.domain, want.domain);
+  if (o.gating != want.gating) return is_not("gating", o.gating, want.gating);
+
+  using S = dp::Outcome::Status;
+  const int n = o.cases_requested;
+  if (o.status == S::passed && o.cases_run != n)
+    return fmt::format("cases_run is {}, but a passed run judged every case requested ({})",
+                       o.cases_run, n);
+  std::string f = within(
+      "cases_run", o.cases_run, o.status == S::failed ? 1 : 0, o.status == S::error ? 0 : n,
+      "cases_requested " + std::to_string(n) + ", status " + std::string(dp::name(o.status)));
+  if (f.empty()) f = within("discards", o.discards, 0, INT32_MAX, "a count");
+  if (f.empty()) f = within("outside", o.outside, 0, o.cases_run, "within cases_run");
+  if (f.empty()) f = within("outside_failed", o.outside_failed, 0, o.outside, "within outside");
+  if (!f.empty()) return f;
+  // Every judged case is counted once, in its region (a case outside the domain too).
+  std::int64_t counted = 0;
+  for (const auto& [region, count] : o.distribution) {
+    if (count < 0)
+      return fmt::format("distribution '{}' is {}, a negative count", cut(region), count);
+    counted += count;
+  }
+  if (o.status != S::error && counted != o.cases_run)
+    return fmt::format("distribution counts {} cases, cases_run is {}", counted, o.cases_run);
+  const bool as_expected =
+      o.expectation == dp::Expectation::holds ? o.status == S::passed : o.status == S::failed;
+  if (o.as_expected != as_expected)
+    return fmt::format("as_expected is {}, but the status is {} and the expectation {}",
+                       o.as_expected, dp::name(o.status), dp::name(o.expectation));
+  if (o.counterexample.has_value() != (o.status == S::failed))
+    return fmt::format("counterexample {}, but the status is {}",
+                       o.counterexample ? "present" : "absent", dp::name(o.status));
+  return "";
+}
+
+std::string mutant_unit_fault(const std::string& result, const variants::Entry& candidate,
+                              int cases) {
+  std::vector<mutants::Row> rows;
+  try {
+    rows = mutants::deserialize(result);
+  } catch (const std::exception& ex) {
+    return std::string("row: not a serialized self-check row: ") + ex.what();
+  }
+  // The text is exactly what serialize writes for the row it holds: no line dropped.
+  if (rows.size() != 1 || mutants::serialize(rows.front()) != result)
+    return "row: not one serialized self-check row";
+  const mutants::Row& r = rows.front();
+  if (r.variant != candidate.name) return is_not("variant", r.variant, std::string(candidate.name));
+  if (r.role != candidate.role) return is_not("role", r.role, std::string(candidate.role));
+  const auto& props = dp::catalogue();
+  if (r.cells.size() != props.size())
+    return fmt::format("cells: {} cells, the catalogue has {} properties", r.cells.size(),
+                       props.size());
+  for (std::size_t i = 0; i < props.size(); ++i) {
+    const mutants::Cell& c = r.cells[i];
+    const dp::PropertyDef& def = props[i];
+    const std::string where = "cell " + def.id;
+    if (c.property_id != def.id) return is_not("cell property_id", c.property_id, def.id);
+    if (c.applies != def.applies(candidate))
+      return is_not((where + " applies").c_str(), c.applies, !c.applies);
+    const auto runs_in = [&](const std::string& scalar) {
+      return c.applies && std::any_of(def.scalars.begin(), def.scalars.end(),
+                                      [&](dp::Scalar s) { return dp::name(s) == scalar; });
+    };
+    for (const auto* list : {&c.caught_in, &c.inconclusive_in})
+      for (const std::string& scalar : *list)
+        if (!runs_in(scalar))
+          return fmt::format("{}: scalar '{}' is not one the property ran in", where, cut(scalar));
+    const std::string f =
+        within(where + " cases_to_catch", c.cases_to_catch, 0, c.caught_in.empty() ? 0 : cases,
+               "the self-check's cases, 0 when not caught");
+    if (!f.empty()) return f;
+  }
+  return "";
+}
+
+std::string monte_carlo_unit_fault(const std::string& result, const analysis::McConfig& mc,
+                                   std::int64_t begin, std::int64_t end) {
+  analysis::McCounts c;
+  try {
+    c = decode_counts(result);
+  } catch (const std::exception& ex) {
+    return ex.what();
+  }
+  const int variants = static_cast<int>(mc.variants.size());
+  const int arithmetics = static_cast<int>(mc.arithmetics.size());
+  if (c.bins != mc.rate_bins) return is_not("bins", c.bins, mc.rate_bins);
+  if (c.variants != variants) return is_not("variants", c.variants, variants);
+  if (c.arithmetics != arithmetics) return is_not("arithmetics", c.arithmetics, arithmetics);
+  const std::size_t bins = static_cast<std::size_t>(c.bins);
+  const std::size_t cells = bins * variants * arithmetics;
+  for (const auto& [field, v, size] :
+       {std::tuple<const char*, const std::vector<std::int64_t>*, std::size_t>{"trials", &c.trials,
+                                                                               bins},
+        {"ideal", &c.ideal, bins},
+        {"near_limit", &c.near_limit, bins},
+        {"accepted", &c.accepted, cells},
+        {"excess", &c.excess, cells}})
+    if (v->size() != size)
+      return fmt::format("{}: {} entries, the run has {}", field, v->size(), size);
+  // Trial i falls in bin i mod bins: the trials of [0, n) in bin b number ceil((n - b) / bins).
+  const auto before = [&](std::int64_t n, std::int64_t b) {
+    return n > b ? (n - b + c.bins - 1) / c.bins : 0;
+  };
+  for (std::size_t b = 0; b < bins; ++b) {
+    const std::int64_t t = c.trials[b];
+    const auto bin = static_cast<std::int64_t>(b);
+    const std::int64_t want = before(end, bin) - before(begin, bin);
+    if (t != want)
+      return fmt::format("trials[{}] is {}, trials {}-{} put {} in that bin", b, t, begin, end,
+                         want);
+    std::string f =
+        within(fmt::format("ideal[{}]", b), c.ideal[b], 0, t, "within the bin's trials");
+    if (f.empty())
+      f = within(fmt::format("near_limit[{}]", b), c.near_limit[b], 0, t,
+                 "within the bin's trials");
+    for (int a = 0; a < arithmetics && f.empty(); ++a)
+      for (int k = 0; k < variants && f.empty(); ++k) {
+        const std::size_t i = c.at(a, k, static_cast<int>(b));
+        f = within(fmt::format("accepted[{}]", i), c.accepted[i], 0, t, "within the bin's trials");
+        if (f.empty())
+          f = within(fmt::format("excess[{}]", i), c.excess[i], 0,
+                     std::min(c.accepted[i], t - c.ideal[b]),
+                     "within the accepts and the trials the ideal test rejected");
+      }
+    if (!f.empty()) return f;
+  }
+  return "";
+}
+
+}  // namespace dpcheck::verify
