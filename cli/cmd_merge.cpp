@@ -52,7 +52,7 @@ Command make_merge_command() {
           if (merged.config_source != "built-in default") o.config_path = merged.config_source;
           o.command_line = merged.command_line;
           o.units = &merged.units;
-          load_baseline(f->baseline, o);
+          load_baseline(f->baseline, merged.config, o);
           reports::RunRecord record;
           try {
             verify::Progress progress(std::cerr, verify::Progress::detect(f->quiet));

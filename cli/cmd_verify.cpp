@@ -123,7 +123,7 @@ Command make_verify_command() {
           } catch (const std::exception& e) {
             throw UsageError(e.what());
           }
-          load_baseline(f->baseline, o);
+          load_baseline(f->baseline, config, o);
           o.jobs = f->jobs.empty() ? distribute::available_cores() : parse_jobs(f->jobs);
           verify::Progress progress(std::cerr, verify::Progress::detect(f->quiet));
           if (!f->shard.empty()) {

@@ -66,10 +66,12 @@ void add_output_flags(CLI::App& sub, OutputFlags& f) {
                "installed)");
 }
 
-void load_baseline(const std::string& path, verify::VerifyOptions& o) {
+void load_baseline(const std::string& path, const verify::Config& config,
+                   verify::VerifyOptions& o) {
   if (path.empty()) return;
   try {
     o.baseline_record = verify::read_baseline(path);
+    verify::check_baseline_configuration(*o.baseline_record, path, config);
   } catch (const std::exception& e) {
     throw UsageError(std::string("--baseline: ") + e.what());
   }
@@ -143,24 +145,11 @@ int write_shard(const verify::Config& config, const verify::VerifyOptions& optio
   r.config_source = options.config_path ? options.config_path->string() : "built-in default";
   r.config_canonical = verify::canonical_json(config);
   r.command_line = options.command_line;
-  const fs::path dir(out);
-  const fs::path file = dir / verify::shard_file_name(shard);
-  const fs::path tmp = dir / (verify::shard_file_name(shard) + ".partial");
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << verify::encode(r);
-    f.close();
-    if (ec || !f) {
-      fs::remove(tmp, ec);
-      throw UsageError("--out: " + out + ": cannot write " + file.filename().string());
-    }
-  }
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw UsageError("--out: " + out + ": cannot write " + file.filename().string());
+  const fs::path file = fs::path(out) / verify::shard_file_name(shard);
+  try {
+    verify::write_shard_file(file, verify::encode(r));
+  } catch (const std::exception& e) {
+    throw UsageError("--out: " + out + ": " + e.what());
   }
   io.out << fmt::format("shard {}: {} of {} units in {}\n", shard.text(), r.units.size(),
                         r.units_planned, file.string());

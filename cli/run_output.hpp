@@ -30,8 +30,9 @@ struct OutputFlags {
 /// Declares --out, --summary-to and --pdf on sub, bound to f.
 void add_output_flags(CLI::App& sub, OutputFlags& f);
 
-/// Reads the --baseline file into o (UsageError naming the flag when it is not a record).
-void load_baseline(const std::string& path, verify::VerifyOptions& o);
+/// Reads the --baseline file into o (UsageError naming the flag when it is not a record,
+/// or a record of another configuration than config).
+void load_baseline(const std::string& path, const verify::Config& config, verify::VerifyOptions& o);
 
 /// Where a run's results go: --out, --pdf (the chromium found), --summary-to.
 struct RunOutput {

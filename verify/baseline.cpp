@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "reports/json_writer.hpp"
+#include "verify/config_diff.hpp"
 
 namespace dpcheck::verify {
 
@@ -42,17 +43,41 @@ std::vector<reports::BaselineComparison> compare_with_baseline(const reports::Ru
 }
 
 reports::RunRecord read_baseline(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error(path.string() +
+                             ": is a directory; accepted: a results.json file from a previous "
+                             "run (e.g. " +
+                             (path / "results.json").string() + ")");
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw std::runtime_error(path.string() +
                              ": cannot be read; give a results.json from a previous run");
   std::ostringstream ss;
   ss << in.rdbuf();
+  reports::RunRecord r;
   try {
-    return reports::from_results_json(ss.str());
+    r = reports::from_results_json(ss.str());
   } catch (const std::exception& e) {
     throw std::runtime_error(path.string() + ": not a dpcheck results.json: " + e.what());
   }
+  if (r.metrics.empty())
+    throw std::runtime_error(path.string() +
+                             ": holds no metrics, so it would pass any run; accepted: a "
+                             "results.json from a previous run, with its metrics");
+  return r;
+}
+
+void check_baseline_configuration(const reports::RunRecord& baseline,
+                                  const std::filesystem::path& path, const Config& config) {
+  const auto d = first_config_difference(baseline.provenance.config_canonical,
+                                         canonical_json(config), kBaselineFreeFields);
+  if (!d) return;
+  throw std::runtime_error(path.string() + ": recorded with " + d->field + " " + d->a +
+                           ", this run has " + d->field + " " + d->b +
+                           "; accepted: a results.json of a run with the same configuration "
+                           "(only case_name, change_request and baseline_rel_tolerance may "
+                           "differ)");
 }
 
 }  // namespace dpcheck::verify

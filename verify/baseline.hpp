@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "reports/run_record.hpp"
+#include "verify/config.hpp"
 
 namespace dpcheck::verify {
 
@@ -21,7 +22,20 @@ std::vector<reports::BaselineComparison> compare_with_baseline(const reports::Ru
                                                                const reports::RunRecord& current,
                                                                double configured_rel_tolerance);
 
-/// Reads a results.json; throws std::runtime_error naming the file on any problem.
+/// Reads a results.json; throws std::runtime_error naming the file on any problem: not a
+/// readable file (a directory is named as one), not a run record, or no metrics in it
+/// (a baseline that compares nothing would pass every run).
 reports::RunRecord read_baseline(const std::filesystem::path& path);
+
+/// The configuration fields a baseline may differ in: labels and the comparison's own
+/// tolerance, none of which moves a metric.
+inline const std::vector<std::string> kBaselineFreeFields = {"case_name", "change_request",
+                                                             "baseline_rel_tolerance"};
+
+/// Refuses (std::runtime_error naming path, the first field that differs and both values)
+/// a baseline recorded under another effective configuration than config's: another seed,
+/// case count, trial count, ... makes every metric move for no fault of the code.
+void check_baseline_configuration(const reports::RunRecord& baseline,
+                                  const std::filesystem::path& path, const Config& config);
 
 }  // namespace dpcheck::verify

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include "reports/run_record.hpp"
+#include "verify/baseline.hpp"
 #include "verify/config.hpp"
+#include "verify/config_diff.hpp"
 #include "verify/json_text.hpp"
 #include "verify/sha256.hpp"
 
@@ -130,4 +133,60 @@ TEST(Config, CanonicalJsonIsStableAndHashable) {
 
 TEST(Config, UnreadableFileIsAConfigError) {
   EXPECT_THROW(dv::load_config("/nonexistent/dpcheck.json"), dv::ConfigError);
+}
+
+TEST(ConfigDifference, NamesTheFirstFieldThatDiffersWithBothValues) {
+  const auto base = dv::default_config();
+  const auto with = [&](auto&& change) {
+    dv::Config c = base;
+    change(c);
+    return dv::first_config_difference(dv::canonical_json(base), dv::canonical_json(c));
+  };
+  EXPECT_FALSE(with([](dv::Config&) {}));
+  const auto seed = with([](dv::Config& c) { c.seed = 7; });
+  ASSERT_TRUE(seed);
+  EXPECT_EQ(seed->field, "seed");
+  EXPECT_EQ(seed->a, "19791001");
+  EXPECT_EQ(seed->b, "7");
+  const auto nested = with([](dv::Config& c) {
+    c.system.trials = 5000;
+    c.tol_cases[1].tol12 = "0.7";
+  });
+  ASSERT_TRUE(nested);  // in canonical order: the TOL12 cases come before the system
+  EXPECT_EQ(nested->field, "tol12_cases[1].tol12");
+  EXPECT_EQ(nested->b, "\"0.7\"");
+  const auto shorter = with([](dv::Config& c) { c.tol_cases.pop_back(); });
+  ASSERT_TRUE(shorter);
+  EXPECT_EQ(shorter->field, "tol12_cases");
+  EXPECT_EQ(shorter->b, std::to_string(base.tol_cases.size() - 1) + " entries");
+  // A text that is not a configuration differs as a whole, cut short and printable.
+  const auto garbage =
+      dv::first_config_difference(dv::canonical_json(base), std::string(200, '[') + "\n");
+  ASSERT_TRUE(garbage);
+  EXPECT_EQ(garbage->field, "configuration");
+  EXPECT_LE(garbage->b.size(), 60u);
+}
+
+TEST(Baseline, MayDifferOnlyInItsLabelsAndItsTolerance) {
+  dpcheck::reports::RunRecord base;
+  const auto cfg = dv::default_config();
+  base.provenance.config_canonical = dv::canonical_json(cfg);
+  dv::Config relabelled = cfg;
+  relabelled.case_name = "STS-2";
+  relabelled.change_request = "CR-7";
+  relabelled.baseline_rel_tolerance = "1e-6";
+  EXPECT_NO_THROW(dv::check_baseline_configuration(base, "b.json", relabelled));
+  dv::Config other = relabelled;
+  other.candidate = "approx_dp";
+  try {
+    dv::check_baseline_configuration(base, "b.json", other);
+    ADD_FAILURE() << "a baseline of another candidate was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(
+                  "b.json: recorded with candidate \"exact_dp\", this run has candidate "
+                  "\"approx_dp\"; accepted:",
+                  0),
+              0u)
+        << e.what();
+  }
 }

@@ -101,6 +101,47 @@ TEST_F(VerifyRun, BaselineRegressionFailsTheGate) {
   EXPECT_EQ(same.status, 0) << same.out << same.err;
 }
 
+TEST_F(VerifyRun, ABaselineWithoutMetricsOrOfAnotherConfigurationIsRefused) {
+  const fs::path results = dir() / "out" / "results.json";
+  auto base = dpcheck::reports::from_results_json(*results_);
+  base.metrics.clear();
+  const fs::path empty = dir() / "no-metrics.json";
+  std::ofstream(empty) << dpcheck::reports::to_results_json(base);
+  const fs::path trials = dir() / "trials.json";
+  std::ofstream(trials) << R"({"system": {"trials": 5000}})";
+  const fs::path out = dir() / "never";
+  struct Case {
+    std::vector<std::string> args;
+    std::string says;
+  };
+  const std::vector<Case> cases{
+      // It would compare nothing, and so pass any run.
+      {{"--baseline", empty.string()}, empty.string() + ": holds no metrics"},
+      // The suite's run is seed 19791001, 40 cases: this one differs in one field each.
+      {{"--baseline", results.string(), "--seed", "7"},
+       results.string() + ": recorded with seed 19791001, this run has seed 7"},
+      {{"--baseline", results.string(), "--cases", "41"},
+       results.string() + ": recorded with cases 40, this run has cases 41"},
+      {{"--baseline", results.string(), "--config", trials.string()},
+       results.string() + ": recorded with system.trials 40000, this run has system.trials 5000"},
+      {{"--baseline", (dir() / "out").string()},
+       (dir() / "out").string() + ": is a directory; accepted: a results.json file"},
+  };
+  for (const auto& c : cases) {
+    std::vector<std::string> args = c.args;
+    args.insert(args.end(), {"--out", out.string()});
+    std::vector<std::string> cli{"verify", "-q"};
+    if (std::find(args.begin(), args.end(), "--cases") == args.end())
+      cli.insert(cli.end(), {"--cases", "40"});
+    cli.insert(cli.end(), args.begin(), args.end());
+    const VerifyOutput r = dpcheck::testing_support::run_dpcheck(cli);
+    EXPECT_EQ(r.status, 2) << c.says << ": " << r.out;
+    EXPECT_NE(r.err.find("--baseline: " + c.says), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.says;
+  }
+}
+
 TEST_F(VerifyRun, BadInputExitsTwoAndWritesNothing) {
   const fs::path cfg = dir() / "bad.json";
   std::ofstream(cfg) << "{\n  \"cases\": 10,\n  \"colour\": \"red\"\n}\n";
