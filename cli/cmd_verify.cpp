@@ -159,7 +159,7 @@ Command make_verify_command() {
           } catch (const std::exception& e) {
             throw UsageError(e.what());
           }
-          load_baseline(f->baseline, o);
+          load_baseline(f->baseline, config, o);
           o.jobs = f->jobs.empty() ? distribute::available_cores() : parse_jobs(f->jobs);
           if (const char* stall = std::getenv("DPCHECK_STALL_SECONDS"))
             o.stall_timeout = parse_stall_seconds(stall);

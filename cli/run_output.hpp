@@ -33,8 +33,9 @@ void add_output_flags(CLI::App& sub, OutputFlags& f);
 /// Declares --baseline FILE on sub, bound to path.
 void add_baseline_flag(CLI::App& sub, std::string& path);
 
-/// Reads the --baseline file into o (UsageError naming the flag when it is not a record).
-void load_baseline(const std::string& path, verify::VerifyOptions& o);
+/// Reads the --baseline file into o (UsageError naming the flag when it is not a record,
+/// or a record of another configuration than config).
+void load_baseline(const std::string& path, const verify::Config& config, verify::VerifyOptions& o);
 
 /// Where a run's results go: --out, --pdf (the chromium found), --summary-to.
 struct RunOutput {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "reports/json_writer.hpp"
+#include "verify/config_diff.hpp"
 #include "verify/input_limits.hpp"
 
 namespace dpcheck::verify {
@@ -59,11 +60,29 @@ reports::RunRecord read_baseline(const std::filesystem::path& path) {
     throw refuse("line " + std::to_string(line) + ": arrays and objects nested deeper than " +
                  std::to_string(kMaxJsonDepth) + " levels; accepted: at most " +
                  std::to_string(kMaxJsonDepth));
+  reports::RunRecord r;
   try {
-    return reports::from_results_json(text);
+    r = reports::from_results_json(text);
   } catch (const std::exception& e) {
     throw refuse(e.what());
   }
+  if (r.metrics.empty())
+    throw std::runtime_error(path.string() +
+                             ": holds no metrics, so it would pass any run; accepted: a "
+                             "results.json from a previous run, with its metrics");
+  return r;
+}
+
+void check_baseline_configuration(const reports::RunRecord& baseline,
+                                  const std::filesystem::path& path, const Config& config) {
+  const auto d = first_config_difference(baseline.provenance.config_canonical,
+                                         canonical_json(config), kBaselineFreeFields);
+  if (!d) return;
+  throw std::runtime_error(path.string() + ": recorded with " + d->field + " " + d->a +
+                           ", this run has " + d->field + " " + d->b +
+                           "; accepted: a results.json of a run with the same configuration "
+                           "(only case_name, change_request and baseline_rel_tolerance may "
+                           "differ)");
 }
 
 }  // namespace dpcheck::verify
