@@ -16,6 +16,11 @@ std::string_view name(AddPolicy p) { return p == AddPolicy::wide ? "wide" : "gua
 std::string_view name(ConstantPolicy p) {
   return p == ConstantPolicy::round ? "round" : "truncate";
 }
+std::string_view name(SqrtModel m) {
+  return m == SqrtModel::as_coded ? "as-coded" : "exact-truncated";
+}
+std::string_view name(UnitModel m) { return m == UnitModel::as_coded ? "as-coded" : "vv6-dot"; }
+std::string_view name(CrossModel m) { return m == CrossModel::as_coded ? "as-coded" : "short-ops"; }
 
 namespace detail {
 

@@ -29,8 +29,12 @@
 // - Exponent underflow (mask off) and significance (zero fraction from add/subtract, mask
 //   off): a true zero is stored, and the event is counted (events()), never silent.
 // - Divide by zero: a program interrupt: DivideByZero is thrown.
-// - Square root (HAL/S run-time SQRT/DSQRT): modelled as the exact root truncated to D
-//   digits (assumption; the run-time routine is a seeded Newton iteration).
+// - Square root, short (HAL/S run-time SQRT): by default the routine as coded, instruction
+//   by instruction (flight/halsrt.hpp: a fixed-point hyperbolic seed, two Newton passes, a
+//   unit added to the last digit before the second); policy SqrtModel::exact_truncated
+//   instead gives the exact root truncated to 6 digits (the idealized alternative). Long
+//   (DSQRT): the exact root truncated to 14 digits (assumption; DSQRT, a quadratic seed in
+//   halfword fixed point and two Newton passes "to 31 bits", is not reproduced).
 // - Comparison: exact on normalized operands (a guard-digit subtraction of two distinct
 //   normalized values never yields zero).
 //
@@ -52,10 +56,24 @@ namespace dpcheck::flight {
 enum class AddPolicy { guard_digit, wide };
 /// How exact values (premission constants, inputs) enter the format.
 enum class ConstantPolicy { truncate, round };
+/// The short square root: the HAL/S run-time SQRT as coded (flight/halsrt.hpp), or the
+/// idealized exact root truncated to 6 digits. The long root is the exact root truncated
+/// under either (DSQRT is not emulated).
+enum class SqrtModel { as_coded, exact_truncated };
+/// HAL/S UNIT(V) of a short 3-vector: VV10S3 as coded (squares summed long in the order
+/// z, y, x, SQRT, each component divided by DER), or the idealized V / sqrt(V.V) with the
+/// dot product as VV6S3 (order x, y, z).
+enum class UnitModel { as_coded, vv6_dot };
+/// The cross product of short 3-vectors: VX6S3 as coded (exact ME products, a long SEDR
+/// difference, stored short), or the idealized short products and short subtract (MER, SER).
+enum class CrossModel { as_coded, short_ops };
 
 struct Policy {
   AddPolicy add = AddPolicy::guard_digit;
   ConstantPolicy constants = ConstantPolicy::truncate;
+  SqrtModel sqrt = SqrtModel::as_coded;
+  UnitModel unit = UnitModel::as_coded;
+  CrossModel cross = CrossModel::as_coded;
 };
 
 /// Counts of the events the machine signals but masks: each stores a true zero.
@@ -89,6 +107,9 @@ class PolicyScope {
 
 std::string_view name(AddPolicy p);
 std::string_view name(ConstantPolicy p);
+std::string_view name(SqrtModel m);   ///< "as-coded", "exact-truncated"
+std::string_view name(UnitModel m);   ///< "as-coded", "vv6-dot"
+std::string_view name(CrossModel m);  ///< "as-coded", "short-ops"
 
 struct ExponentOverflow : std::overflow_error {
   using std::overflow_error::overflow_error;
@@ -226,7 +247,7 @@ class Hfp {
   [[gnu::always_inline]] static Hfp mul(const Hfp& a, const Hfp& b);
   static Hfp div(const Hfp& a, const Hfp& b);
   template <int E>
-  friend Hfp<E> sqrt(const Hfp<E>& x);
+  friend Hfp<E> sqrt_exact_truncated(const Hfp<E>& x);
 };
 
 using hfp32 = Hfp<6>;
@@ -409,8 +430,9 @@ inline std::uint64_t isqrt48(std::uint64_t n) {
 }
 }  // namespace detail
 
+/// The idealized square root: the exact root truncated to E digits.
 template <int E>
-Hfp<E> sqrt(const Hfp<E>& x) {
+Hfp<E> sqrt_exact_truncated(const Hfp<E>& x) {
   using H = Hfp<E>;
   if (x.is_zero()) return H();
   if (x.negative()) throw InvalidOperand("Hfp: square root of a negative value");
@@ -426,6 +448,17 @@ Hfp<E> sqrt(const Hfp<E>& x) {
     return H::pack(false, exp, detail::isqrt48(static_cast<std::uint64_t>(n)), "sqrt");
   return H::pack(false, exp, detail::isqrt(n), "sqrt");
 }
+
+/// HAL/S SQRT as coded (flight/halsrt.cpp), with the AP-101 fixed-point divide read as
+/// truncating toward zero.
+hfp32 sqrt_as_coded(const hfp32& x);
+
+/// The short square root under the thread's SqrtModel (default: the run-time SQRT as coded).
+inline hfp32 sqrt(const hfp32& x) {
+  return policy().sqrt == SqrtModel::as_coded ? sqrt_as_coded(x) : sqrt_exact_truncated(x);
+}
+/// The long square root: the exact root truncated (DSQRT is not emulated).
+inline hfp64 sqrt(const hfp64& x) { return sqrt_exact_truncated(x); }
 
 /// The format has no infinities or NaNs: every bit pattern the emulator produces is finite.
 template <int D>

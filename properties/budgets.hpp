@@ -7,7 +7,10 @@
 //       (round to nearest; no FMA contraction: ISO mode, -ffp-contract=off, x86-64 SSE/x87).
 //       For the hexadecimal formats u is the truncation bound (16/15)·16^(1-D) (hfp32
 //       1.0e-6, hfp64 2.4e-16; properties/scalar_units.hpp), one-sided, and their sin, cos,
-//       asin, acos and sqrt are the exact value truncated, so lib = sq = u for them.
+//       asin, acos and long sqrt are the exact value truncated, so lib = sq = u for them.
+//       The short sqrt is the HAL/S run-time SQRT as coded (flight/halsrt.hpp), whose result
+//       is the exact root truncated or its successor (tests/flight/test_halsrt.cpp, over
+//       every argument): within one unit of the last digit either way, so sq = u holds.
 //   lib relative error of T's sin, cos, asin, acos. glibc does not round these correctly
 //       and documents its known maxima per function and format in its manual; assumption:
 //       at most 4 ulp = 8u. For Mp, Boost documents no bound: assumption 1024 ulp (as in

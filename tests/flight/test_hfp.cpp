@@ -75,8 +75,8 @@ TEST(HfpVectors, ExactCasesAndCarry) {
             0x42100000u);  // carry: (16 - 16^-5) + 16^-5
   EXPECT_EQ((hfp32(3) * hfp32(5)).bits(), hfp32(15).bits());
   EXPECT_EQ((hfp32(1) / hfp32(3)).bits(), 0x40555555u);
-  EXPECT_EQ(sqrt(hfp32(2)).bits(), 0x4116A09Eu);
-  EXPECT_EQ(sqrt(hfp32(16)).bits(), hfp32(4).bits());
+  EXPECT_EQ(sqrt_exact_truncated(hfp32(2)).bits(), 0x4116A09Eu);
+  EXPECT_EQ(sqrt_exact_truncated(hfp32(16)).bits(), hfp32(4).bits());
   EXPECT_EQ((-hfp32(1)).bits(), 0xC1100000u);
 }
 

@@ -360,7 +360,7 @@ void compare_sqrt(std::uint64_t seed) {
   for (long i = 0; i < kPairs; ++i) {
     const Word a = draw.sqrt_operand();
     const Result m = model.sqrt(a);
-    const Result e = observe([&] { return Word(sqrt(operand<H>(a)).bits()); });
+    const Result e = observe([&] { return Word(fl::sqrt_exact_truncated(operand<H>(a)).bits()); });
     t.check(e, m, [&] { return "a=" + hex(a, D); });
   }
   EXPECT_EQ(t.mismatches, 0);
@@ -706,8 +706,8 @@ class Directed {
     }
   }
   void root(Word a) {
-    t_.check(observe([&] { return Word(sqrt(operand<H>(a)).bits()); }), model_.sqrt(a),
-             [&] { return "sqrt a=" + hex(a, D); });
+    t_.check(observe([&] { return Word(fl::sqrt_exact_truncated(operand<H>(a)).bits()); }),
+             model_.sqrt(a), [&] { return "sqrt a=" + hex(a, D); });
   }
   void decimal(const std::string& text) {
     for (const ConstantPolicy policy : {ConstantPolicy::truncate, ConstantPolicy::round}) {
@@ -893,7 +893,7 @@ TEST(HfpModelDirected, FixedVectors) {
   dec32("1.41421356237309504880168872420969808", trunc, 0x4116A09E);
   dec32("0.999997378244306374181477265823049585", trunc, 0x40FFFFD4);  // TOL12(STS-1)
   s.vector("sqrt 2", s.model().sqrt(0x41200000),
-           observe([] { return Word(sqrt(hfp32(2)).bits()); }), 0x4116A09E);
+           observe([] { return Word(fl::sqrt_exact_truncated(hfp32(2)).bits()); }), 0x4116A09E);
   s.vector("1/3", s.model().divide(0x41100000, 0x41300000),
            observe([] { return Word((hfp32(1) / hfp32(3)).bits()); }), 0x40555555);
   // The guard-digit example: X'41100000' - X'3FFFFFFF'.

@@ -1,0 +1,88 @@
+#pragma once
+// The HAL/S run-time routines the variants' HAL/S form calls, emulated instruction by
+// instruction on the AP-101's arithmetic (flight/hfp.hpp). Written from a reading of the
+// run-time library's assembler sources (Virtual AGC, yaShuttle/Source Code/PASS.REL32V0/
+// RUNASM/: SQRT, VV9S3, VV10S3, VX6S3); no code is taken from them.
+//
+//   SQRT    x = 16^(2P-Q) M, 1/16 <= M < 1. A fixed-point seed y0 = 16^P 4^-Q (A - B/(C+M))
+//           formed in the general registers (LFXR, SLDL, SLL, SRA, A, L, DR, A, AR, LFLR;
+//           the Q = 1 constants are A/4 and B/4), then y1 = (x/y0 + y0) 0.5 (DER, AER, MER),
+//           q = x/y1 (DER), one unit of the last digit with y0's characteristic added to y1
+//           (NHI, A ROUND, LFLR, AER), and y2 = q + ((y1 + unit) - q) 0.5 (SER, MER, AER).
+//   VV9S3   ABVAL(V): x^2, y^2, z^2 by MER, summed short by AER in the order x, y, z, SQRT.
+//   VV10S3  UNIT(V): z^2, y^2, x^2 by MER, summed long by AEDR from a cleared F0 (SEDR), SQRT
+//           of the short part, then each component divided by the magnitude (DER, STE).
+//   VX6S3   U*V (cross product): each component a long difference (SEDR) of two exact ME
+//           products, stored short (STE).
+// The long routines (DSQRT, VV9D3, VV10D3, VX6D3) are not emulated: hfp64 keeps the
+// idealized forms (exact root truncated; V / sqrt(V.V); long products and subtract).
+//
+// The selections (flight::Policy: sqrt, unit, cross) keep the idealized forms available as
+// named alternatives; assumptions() lists what the emulation assumes where the sources
+// leave an instruction's AP-101 meaning open.
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "flight/hfp.hpp"
+#include "flight/hfp_eigen.hpp"
+
+namespace dpcheck::flight {
+
+/// The AP-101 fixed-point divide DR as SQRT uses it: a 32-bit fraction dividend (binary
+/// point after bit 0) over a 32-bit fraction divisor, the quotient a 32-bit fraction in the
+/// dividend's register. How the quotient's last bit is formed is not in the sources read.
+enum class FixedDivide {
+  toward_zero,  ///< truncated toward zero, as S/360 D/DR (default)
+  floor,        ///< toward minus infinity (a two's-complement quotient left uncorrected)
+  nearest,      ///< rounded to nearest, half away from zero
+};
+std::string_view name(FixedDivide d);  ///< "toward-zero", "floor", "nearest"
+
+/// SQRT's intermediate words, for tests and traces.
+struct SqrtSteps {
+  std::uint32_t seed = 0;    ///< y0, the word LFLR F1,R6 loads
+  std::uint32_t y1 = 0;      ///< after the first Newton pass (MER F0,F3, used short)
+  std::uint32_t q = 0;       ///< x / y1 (DER F2,F0)
+  std::uint32_t unit = 0;    ///< the ROUND word: y0's characteristic, fraction X'000001'
+  std::uint32_t result = 0;  ///< y2 (AER F0,F2)
+};
+
+/// HAL/S SQRT as coded, every intermediate word. x = 0 gives 0 (the routine's exit for a
+/// zero argument); a negative x throws InvalidOperand (the routine's AERROR 5).
+SqrtSteps sqrt_steps(const hfp32& x, FixedDivide divide = FixedDivide::toward_zero);
+/// HAL/S SQRT as coded with the fixed-point divide read as `divide`.
+hfp32 sqrt_as_coded(const hfp32& x, FixedDivide divide);
+
+using Vec3s = Eigen::Matrix<hfp32, 3, 1>;
+
+/// VV9S3, ABVAL(V) of a short 3-vector, with the thread's SqrtModel.
+hfp32 vv9s3_abval(const Vec3s& v);
+/// VV10S3, UNIT(V) of a short 3-vector, with the thread's SqrtModel. A zero magnitude
+/// throws DivideByZero (the routine's AERROR 28).
+Vec3s vv10s3_unit(const Vec3s& v);
+/// VX6S3, the cross product U*V of short 3-vectors.
+Vec3s vx6s3_cross(const Vec3s& u, const Vec3s& v);
+
+// The forms the variants call (found by argument-dependent lookup for hfp32 vectors; every
+// other scalar uses variants/building_blocks.hpp's generic forms). Each follows the thread's
+// Policy: the run-time routine as coded by default, the idealized form as the alternative.
+/// HAL/S UNIT(V): VV10S3, or V / sqrt(V.V) through VV6S3 (UnitModel::vv6_dot).
+Vec3s hal_unit(const Vec3s& v);
+/// HAL/S ABVAL(V): VV9S3 (its sum is the idealized form's, so only SqrtModel selects).
+hfp32 hal_abval(const Vec3s& v);
+/// HAL/S U*V: VX6S3, or short products and short subtract (CrossModel::short_ops).
+Vec3s hal_cross(const Vec3s& u, const Vec3s& v);
+
+/// One modelling assumption of the emulated routines, for the report's register.
+struct RuntimeAssumption {
+  std::string id;
+  std::string what;
+  std::string source;
+  std::string alternatives;
+};
+/// The assumptions the routines rest on (ids RT-...).
+std::vector<RuntimeAssumption> runtime_assumptions();
+
+}  // namespace dpcheck::flight
