@@ -4,6 +4,7 @@
 // mutant) reuses the exact arithmetic of the others except where it differs on purpose.
 #include <cmath>
 
+#include "flight/halsrt.hpp"
 #include "variants/types.hpp"
 
 namespace dpcheck::variants::blocks {
@@ -11,6 +12,25 @@ namespace dpcheck::variants::blocks {
 using std::cos;
 using std::sin;
 using std::sqrt;
+
+// HAL/S's UNIT(V), ABVAL(V) and U*V in every scalar but hfp32, where argument-dependent
+// lookup finds flight/halsrt.hpp's run-time routines (VV10S3, VV9S3, VX6S3 as coded, or
+// their idealized alternatives by flight::Policy). For the IEEE and multiprecision scalars
+// and hfp64 these are the forms the variants have always used.
+template <class T>
+Vec3<T> hal_unit(const Vec3<T>& r) {
+  return r / sqrt(r.dot(r));
+}
+/// |V|² as three scalars, x, y, z left to right: Eigen's packet dot() would load a
+/// just-stored vector as one packet, which stalls on store forwarding (1.6× slower in double).
+template <class T>
+T hal_abval(const Vec3<T>& c) {
+  return sqrt((c(0) * c(0) + c(1) * c(1)) + c(2) * c(2));
+}
+template <class T>
+Vec3<T> hal_cross(const Vec3<T>& u, const Vec3<T>& v) {
+  return u.cross(v);
+}
 
 /// Flight software as built: the small-angle form, which is not orthogonal.
 struct SmallAngleMatrix {
@@ -43,12 +63,12 @@ struct RawEndpoints {
   }
 };
 
-/// End points unitized after rotation, before the LOS test (memo fix 2).
+/// End points unitized after rotation, before the LOS test (memo fix 2), as HAL/S UNIT.
 struct UnitizedEndpoints {
   template <class T>
   static Vec3<T> endpoint(const Mat3<T>& dp, const Vec3<T>& v) {
     const Vec3<T> r = dp * v;
-    return r / sqrt(r.dot(r));
+    return hal_unit(r);
   }
 };
 
@@ -80,10 +100,7 @@ struct CrossProductTest {
   static constexpr LosKind kind = LosKind::sine;
   template <class T>
   static T los_value(const Vec3<T>& u, const Vec3<T>& v) {
-    const Vec3<T> c = u.cross(v);
-    // |U×V|² as three scalars: Eigen's packet dot() would load the just-stored cross
-    // product as one vector, which stalls on store forwarding (1.6× slower in double).
-    return sqrt((c(0) * c(0) + c(1) * c(1)) + c(2) * c(2));
+    return hal_abval(hal_cross(u, v));  // HAL/S ABVAL(U*V)
   }
   template <class T>
   static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {

@@ -38,9 +38,18 @@ std::vector<std::string> semantics() {
       "products exact and sums long for short operands, stored short (truncated). Matrix times "
       "vector as MV6S3: short products and short adds, left to right. Assumption: the flight "
       "code calls these routines (HAL/S-FC's code generation was not checked).",
-      "Square root, and the sin, cos, acos, asin of premission constants (SDP, CDP) and reported "
-      "angles: the exact value truncated. Assumption: the HAL/S run-time SQRT (a seeded "
-      "Newton iteration) is not reproduced bit for bit.",
+      "Short square root: the HAL/S run-time SQRT as coded, instruction by instruction "
+      "(flight/halsrt.hpp: fixed-point seed A - B/(C + M), two Newton passes, one unit of the "
+      "last digit added before the second, which in effect rounds; assumptions RT-SQRT, RT-DR, "
+      "RT-CC, RT-HALF). Alternative: the exact root truncated. Long square root: the exact root "
+      "truncated (assumption RT-LONG: DSQRT is not emulated).",
+      "HAL/S UNIT, ABVAL and the cross product of SCALAR 3-vectors as the run-time routines "
+      "VV10S3 (exact squares summed long in the order z, y, x; SQRT; DER per component), VV9S3 "
+      "(short squares and adds, x, y, z; SQRT) and VX6S3 (exact ME products, long SEDR, stored "
+      "short); assumptions RT-UNIT, RT-ABVAL, RT-CROSS. Alternatives: V / sqrt(V.V) through "
+      "VV6S3, short products and subtract. DOUBLE vectors use the idealized forms (RT-LONG).",
+      "sin, cos, acos, asin of premission constants (SDP, CDP) and reported angles: the exact "
+      "value truncated.",
       "Premission constants (TOL12, sin(acos TOL12), SDP, CDP) and inputs enter from the exact "
       "value by truncation; rounding (as LRER, half up in magnitude) is the alternative policy.",
       "Exponent overflow and divide by zero throw (program interrupt, nothing stored); "
@@ -48,10 +57,24 @@ std::vector<std::string> semantics() {
   };
 }
 
+/// The emulator's policy with add policy `add`: the run-time routines as coded, or (idealized)
+/// the exact root truncated, UNIT as V / sqrt(V.V) and the cross product in short operations.
+flight::Policy policy_of(flight::AddPolicy add, bool idealized) {
+  flight::Policy p;
+  p.add = add;
+  if (idealized) {
+    p.sqrt = flight::SqrtModel::exact_truncated;
+    p.unit = flight::UnitModel::vv6_dot;
+    p.cross = flight::CrossModel::short_ops;
+  }
+  return p;
+}
+
 template <class T>
 reports::FlightLambda measure(const variants::Entry& e, std::string_view role,
-                              const oracle::MemoAnswer& a, flight::AddPolicy policy) {
-  const flight::PolicyScope scope({policy, flight::ConstantPolicy::truncate});
+                              const oracle::MemoAnswer& a, flight::AddPolicy policy,
+                              bool idealized = false) {
+  const flight::PolicyScope scope(policy_of(policy, idealized));
   const auto m = properties::measure_lambda<T>(e, kMemoDelta, a.tol12.decimal, kMemoInterval);
   const auto w = properties::window_for<T>(role, kMemoDelta, a, kMemoInterval);
   reports::FlightLambda l;
@@ -136,6 +159,16 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
                                     l.add_policy, l.window_lo_deg_s, l.window_hi_deg_s, l.note);
         }
         f.lambdas.push_back(l);
+      }
+      // The same λ with the idealized run-time forms (exact root truncated, V / sqrt(V.V),
+      // short cross product), for the findings that rest on the routines as coded.
+      if (e.name == "unitized_endpoints" || e.name == "cross_product") {
+        const flight::Events counted = flight::events();  // the counts cover the table only
+        const auto l = measure<variants::hfp32>(e, role, a, policy, true);
+        flight::events() = counted;
+        const std::string suffix = l.variant + ".hfp32." + l.add_policy + ".idealized";
+        record.metrics["lambda." + suffix] = l.lambda_deg_s;
+        record.metrics["lambda_excess." + suffix] = l.excess;
       }
     }
     out.push_back(std::move(c));

@@ -184,6 +184,22 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
           text.empty() ? "" : "; ", v, *g * 100, *w * 100);
     }
     const auto ud = metric(r, "lambda_excess.unitized_endpoints.double");
+    const auto ig = metric(r, "lambda_excess.unitized_endpoints.hfp32.guard-digit.idealized");
+    const auto iw = metric(r, "lambda_excess.unitized_endpoints.hfp32.wide.idealized");
+    std::string why;
+    if (unitized && ud && ig && iw)
+      why = fmt::format(
+          " This rests on the HAL/S run-time routines as coded (flight/halsrt.hpp; assumptions "
+          "RT-SQRT, RT-UNIT): UNIT is VV10S3, and its SQRT adds one unit of the last digit "
+          "before the last Newton pass, so in effect it rounds (X'41100004' gives X'41100002', "
+          "where the exact root truncated is X'41100001'). With the idealized square root, the "
+          "exact root truncated, and UNIT as V/sqrt(V.V), unitized_endpoints accepts {:+.3g}% "
+          "(guard digit) / {:+.3g}% (wide add): unitized lengths sit near 1 + delta^2/2, just "
+          "above 1, where the short format's spacing is 2^-20 (16 times its spacing below 1), "
+          "and truncating r.r and its root leaves the end points longer than 1 by up to about "
+          "2^-19, the order of the stretch that unitizing was to remove (delta^2 = 4e-6 against "
+          "1 - TOL12 = 2.6e-6). In double the same code deviates by {:+.3g}%.",
+          *ig * 100, *iw * 100, *ud * 100);
     if (!text.empty())
       out.push_back(
           {"F-6", "In the AP-101's short format a memo fix does not restore the sensitivity",
@@ -191,18 +207,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
                "Measured from the variants' own decisions in hfp32 (System/360 hexadecimal, "
                "truncating; delta = 0.002, STS-1): {}, more than one step of the short format's "
                "cosine near TOL12 ({:.3g}% of lambda).{}",
-               text, step * 100,
-               unitized && ud
-                   ? fmt::format(
-                         " Unitized lengths sit near 1 + delta^2/2, just above 1, where the "
-                         "short format's spacing is 2^-20 (16 times its spacing below 1): "
-                         "truncating r.r and its root leaves the end points longer than 1 by up "
-                         "to about 2^-19, the order of the stretch that unitizing was to remove "
-                         "(delta^2 = 4e-6 against 1 - TOL12 = 2.6e-6). In double the same code "
-                         "deviates by {:+.3g}%. In the flight computer's arithmetic fix 2 needs "
-                         "another coding (e.g. the length in long precision), or fix 1 or 3.",
-                         *ud * 100)
-                   : std::string()),
+               text, step * 100, why),
            false});
   }
   // Unitizing restores lengths, not directions.

@@ -1,0 +1,93 @@
+// The variants' HAL/S form calls the run-time routines: in hfp32, unitized_endpoints' end
+// points are UNIT as VV10S3 computes it and cross_product's |U×V| is ABVAL (VV9S3) of the
+// VX6S3 cross product, each selectable against its idealized form (flight::Policy); in the
+// IEEE and multiprecision scalars (and hfp64) nothing changed.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "flight/halsrt.hpp"
+#include "variants/registry.hpp"
+
+namespace {
+
+namespace dv = dpcheck::variants;
+namespace fl = dpcheck::flight;
+
+template <class T>
+dv::Vec3<T> draw(std::mt19937_64& g) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  return dv::Vec3<T>(T(u(g)), T(u(g)), T(u(g)));
+}
+
+fl::Policy idealized() {
+  fl::Policy p;
+  p.sqrt = fl::SqrtModel::exact_truncated;
+  p.unit = fl::UnitModel::vv6_dot;
+  p.cross = fl::CrossModel::short_ops;
+  return p;
+}
+
+TEST(RuntimeRoutines, UnitizedEndpointsIsVv10s3InHfp32) {
+  const dv::Entry& e = *dv::registry().find("unitized_endpoints");
+  const auto& o = e.ops<dv::hfp32>();
+  std::mt19937_64 g(1919);
+  int differs = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const dv::hfp32 delta(0.002);
+    const dv::Mat3<dv::hfp32> m = o.dp(delta);
+    const dv::Vec3<dv::hfp32> v = draw<dv::hfp32>(g);
+    const dv::Vec3<dv::hfp32> r = m * v;
+    const dv::Vec3<dv::hfp32> coded = o.endpoint(m, v);
+    EXPECT_EQ(coded, fl::vv10s3_unit(r));
+    const fl::PolicyScope scope(idealized());
+    const dv::Vec3<dv::hfp32> ideal = o.endpoint(m, v);
+    EXPECT_EQ(ideal, dv::Vec3<dv::hfp32>(r / fl::sqrt_exact_truncated(r.dot(r))));
+    differs += ideal != coded ? 1 : 0;
+  }
+  EXPECT_GT(differs, 0);  // the selection reaches the variant
+}
+
+TEST(RuntimeRoutines, CrossProductMagnitudeIsVv9s3OfVx6s3InHfp32) {
+  const dv::Entry& e = *dv::registry().find("cross_product");
+  const auto& o = e.ops<dv::hfp32>();
+  std::mt19937_64 g(1920);
+  int differs = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const dv::Vec3<dv::hfp32> u = draw<dv::hfp32>(g), v = draw<dv::hfp32>(g);
+    const dv::hfp32 coded = o.los_value(u, v);
+    EXPECT_EQ(coded, fl::vv9s3_abval(fl::vx6s3_cross(u, v)));
+    const fl::PolicyScope scope(idealized());
+    const dv::Vec3<dv::hfp32> c = u.cross(v);
+    const dv::hfp32 ideal = o.los_value(u, v);
+    EXPECT_EQ(ideal, fl::sqrt_exact_truncated((c(0) * c(0) + c(1) * c(1)) + c(2) * c(2)));
+    differs += ideal != coded ? 1 : 0;
+  }
+  EXPECT_GT(differs, 0);
+}
+
+template <class T>
+void check_unchanged() {
+  using std::sqrt;
+  const dv::Entry& ue = *dv::registry().find("unitized_endpoints");
+  const dv::Entry& ce = *dv::registry().find("cross_product");
+  std::mt19937_64 g(1921);
+  for (int i = 0; i < 200; ++i) {
+    const dv::Mat3<T> m = ue.ops<T>().dp(T(0.002));
+    const dv::Vec3<T> v = draw<T>(g), w = draw<T>(g);
+    const dv::Vec3<T> r = m * v;
+    EXPECT_EQ(ue.ops<T>().endpoint(m, v), dv::Vec3<T>(r / sqrt(r.dot(r))));
+    const dv::Vec3<T> c = v.cross(w);
+    EXPECT_EQ(ce.ops<T>().los_value(v, w), T(sqrt((c(0) * c(0) + c(1) * c(1)) + c(2) * c(2))));
+  }
+}
+
+TEST(RuntimeRoutines, OtherScalarsUnchanged) {
+  check_unchanged<float>();
+  check_unchanged<double>();
+  check_unchanged<long double>();
+  check_unchanged<dv::Mp>();
+  check_unchanged<dv::hfp64>();
+}
+
+}  // namespace
