@@ -37,6 +37,13 @@ inline Cell verdict_cell(RequirementResult::Verdict v) {
   }
   return cell("?");
 }
+/// Assumption ids as the reports list them: "A-ADD, RT-SQRT".
+inline std::string join_ids(const std::vector<std::string>& ids) {
+  std::string out;
+  for (const auto& id : ids) out += (out.empty() ? "" : ", ") + id;
+  return out;
+}
+
 inline Cell pass_fail_cell(bool passed) {
   return passed ? cell("PASS", Tone::pass) : cell("FAIL", Tone::fail);
 }

@@ -157,6 +157,7 @@ void fields(is<FlightLambda> auto& l, auto&& f) {
   f("monotone", l.monotone);
   f("note", l.note);
   f("rests_on", l.rests_on);
+  f("idealized_lambda_deg_s", l.idealized_lambda_deg_s);
 }
 void fields(is<FlightArithmetic> auto& a, auto&& f) {
   f("semantics", a.semantics);
@@ -412,7 +413,7 @@ void from_json(const Json& j, const std::string& path, T& out) {
         // issue 19: the debris table's uncertainties and missed decisions, the register
         "rate50_se_deg_s", "ratio_se", "debris_stratified", "excess_stratified", "excess_trials",
         "missed_fraction", "missed_lo", "missed_hi", "missed_stratified", "missed_trials", "missed",
-        "assumption_register", "rests_on"};
+        "idealized_lambda_deg_s", "assumption_register", "rests_on"};
     if (it == j.end() && added.count(key)) return;
     if (it == j.end()) fail(path, std::string("missing key \"") + key + "\"");
     from_json(*it, path + "." + key, member);

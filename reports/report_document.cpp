@@ -245,23 +245,28 @@ doc::Section flight_arithmetic(const RunRecord& r) {
       {text("Every variant also runs in the AP-101's own arithmetic: System/360 hexadecimal "
             "floating point, emulated bit for bit (hfp32 = HAL/S SCALAR, short; hfp64 = "
             "DOUBLE, long). λ below is measured from each variant's accept decisions at the "
-            "memo's point (δ = 0.002 rad, STS-1), under both readings of the short add. TOL12 "
-            "is stored as "),
+            "memo's point (δ = 0.002 rad, STS-1), under both readings of the short add, and with "
+            "the "
+            "idealized run-time forms beside the routines as coded (the sensitivity to "
+            "RT-SQRT, RT-UNIT, RT-CROSS; ids: Assumption register). TOL12 is stored as "),
        code(f.tol12_word),
        text(fmt::format("; one step of the short format in cos ρ near TOL12 moves the limit "
                         "angle by {:.3g}% of λ_ideal.",
                         f.cosine_step_fraction * 100))}});
   doc::Table t{{"Variant", "Scalar", "Add policy", "λ (deg/s)", "λ/λ_ideal − 1",
-                "Derived window (deg/s)", "In window"},
+                "λ, idealized routines (deg/s)", "Derived window (deg/s)", "In window", "Rests on"},
                {}};
   for (const auto& l : f.lambdas) {
     t.rows.push_back(
         {code_cell(l.variant), cell(l.scalar), cell(l.add_policy), num_cell(l.lambda_deg_s, 7),
          cell(fmt::format("{:+.4g}%", l.excess * 100)),
+         l.idealized_lambda_deg_s > 0 ? num_cell(l.idealized_lambda_deg_s, 7)
+                                      : cell("—", Tone::muted),
          l.window_hi_deg_s > 0 ? cell(fmt::format("[{}, {}]", format_number(l.window_lo_deg_s, 6),
                                                   format_number(l.window_hi_deg_s, 6)))
                                : cell("none derived", Tone::muted),
-         l.window_hi_deg_s > 0 ? pass_fail_cell(l.inside_window) : cell("—", Tone::muted)});
+         l.window_hi_deg_s > 0 ? pass_fail_cell(l.inside_window) : cell("—", Tone::muted),
+         cell(doc::join_ids(l.rests_on))});
   }
   s.blocks.push_back(std::move(t));
   s.blocks.push_back(doc::Paragraph{{text(fmt::format(

@@ -181,6 +181,10 @@ struct FlightLambda {
   bool monotone = true;  ///< no non-monotone decision seen around the boundary
   std::string note;
   std::vector<std::string> rests_on;  ///< ids in the assumption register
+  /// hfp32: λ with the idealized run-time forms (exact root truncated, UNIT as V /
+  /// sqrt(V·V), the short cross product), the sensitivity to the routines as coded; 0: not
+  /// measured (hfp64, whose long routines are not emulated).
+  double idealized_lambda_deg_s = 0;
 };
 
 /// The AP-101 arithmetic section: what the emulator models, λ in it, and its events.

@@ -105,11 +105,9 @@ void findings(Section& s, const RunRecord& r, const Caps& c) {
            text(f.memo_agrees ? " (agrees with the memo): " : " (contradicts the memo): ")};
     for (auto& span : with_case_decimals(clip(f.text, c.finding, kCut)))
       p.push_back(std::move(span));
-    if (!f.rests_on.empty()) {
-      std::string ids;
-      for (const auto& id : f.rests_on) ids += (ids.empty() ? "" : ", ") + id;
-      p.push_back(text(" Rests on assumptions " + ids + " (register under Assumptions)."));
-    }
+    if (!f.rests_on.empty())
+      p.push_back(
+          text(" Rests on assumptions " + join_ids(f.rests_on) + " (register under Assumptions)."));
     s.blocks.push_back(Paragraph{std::move(p)});
   }
   if (r.findings.size() > c.rows)

@@ -37,12 +37,6 @@ std::string interval(double p, double lo, double hi) {
                      format_number(hi, 4));
 }
 
-std::string join(const std::vector<std::string>& ids) {
-  std::string out;
-  for (const auto& id : ids) out += (out.empty() ? "" : ", ") + id;
-  return out;
-}
-
 /// A rate or ratio with its standard error: "0.04098 ± 0.00002".
 std::string with_se(double v, double se) {
   return se > 0 ? fmt::format("{} ± {}", format_number(v, 5), format_number(se, 2))
@@ -173,7 +167,7 @@ doc::Section system_section(const RunRecord& r) {
                : cell(fraction(c.excess_fraction, c.excess_lo, c.excess_hi, c.excess_stratified)),
          ideal ? cell("—", Tone::muted)
                : cell(fraction(c.missed_fraction, c.missed_lo, c.missed_hi, c.missed_stratified)),
-         cell(join(c.rests_on))});
+         cell(doc::join_ids(c.rests_on))});
   }
   s.blocks.push_back(std::move(a));
   return s;

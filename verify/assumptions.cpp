@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "flight/halsrt.hpp"
 #include "geometry/conventions.hpp"
 #include "reports/number_format.hpp"
 
@@ -23,7 +24,7 @@ std::vector<reports::Assumption> assumption_register(const reports::RunRecord& r
     return reports::Assumption{std::string(id), std::move(what), std::move(source),
                                std::move(alternatives)};
   };
-  return {
+  std::vector<reports::Assumption> out{
       entry(a::add,
             "The AP-101's short and long add/subtract keep one guard digit (as S/360): the "
             "smaller operand shifted right to seven (fifteen) digits, normalized, truncated.",
@@ -31,19 +32,6 @@ std::vector<reports::Assumption> assumption_register(const reports::RunRecord& r
             "digits and a possible carry\"); Hercules float.c",
             "wide: the exact sum truncated once (other public AP-101S reconstructions). Every "
             "flight λ is computed under both."),
-      entry(a::sqrt,
-            "Square roots in the short format are the HAL/S run-time SQRT as coded (seeded "
-            "Newton iteration with a rounding unit before the last pass).",
-            "HAL/S run-time library, RUNASM/SQRT (Virtual AGC, PASS.REL32V0)",
-            "the exact root truncated (the idealized form dpcheck used before issue 19)"),
-      entry(a::unit,
-            "HAL/S UNIT(V) is the run-time routine VV10S3: squares in the order z, y, x summed "
-            "long, SQRT, each component divided (DER).",
-            "RUNASM/VV10S3", "V / sqrt(V·V) with the dot product as VV6S3"),
-      entry(a::cross,
-            "The cross product is the run-time routine VX6S3: exact ME products, long "
-            "subtract, stored short.",
-            "RUNASM/VX6S3", "short products and a short subtract"),
       entry(a::constants,
             "Premission constants (TOL12, sin(acos TOL12), δ, SDP, CDP) enter the short and "
             "long formats by truncation of the exact value.",
@@ -96,6 +84,9 @@ std::vector<reports::Assumption> assumption_register(const reports::RunRecord& r
             "error, as defined in Figure 2's caption.",
             "JSC-16238 does not describe its simulation", "other pair distributions"),
   };
+  for (const auto& rt : flight::runtime_assumptions())
+    out.push_back({rt.id, rt.what, rt.source, rt.alternatives});
+  return out;
 }
 
 }  // namespace dpcheck::verify

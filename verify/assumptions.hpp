@@ -14,9 +14,12 @@ namespace dpcheck::verify {
 /// Ids, so that code naming an assumption cannot misspell one (each is in the register).
 namespace assumption {
 inline constexpr std::string_view add = "A-ADD";
-inline constexpr std::string_view sqrt = "A-SQRT";
-inline constexpr std::string_view unit = "A-UNIT";
-inline constexpr std::string_view cross = "A-CROSS";
+// The run-time routines' own (flight::runtime_assumptions, written beside the emulation).
+inline constexpr std::string_view sqrt = "RT-SQRT";
+inline constexpr std::string_view unit = "RT-UNIT";
+inline constexpr std::string_view cross = "RT-CROSS";
+inline constexpr std::string_view abval = "RT-ABVAL";
+inline constexpr std::string_view runtime_long = "RT-LONG";
 inline constexpr std::string_view constants = "A-CONST";
 inline constexpr std::string_view routines = "A-ROUTINES";
 inline constexpr std::string_view long_ops = "A-LONG-OPS";

@@ -9,6 +9,7 @@
 #include "properties/sensitivity.hpp"
 #include "variants/decimal.hpp"
 #include "variants/registry.hpp"
+#include "verify/assumptions.hpp"
 #include "verify/evidence.hpp"
 
 namespace dpcheck::verify {
@@ -143,8 +144,28 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
                   ""};
     const std::string_view role = e.role;
     for (const auto policy : kPolicies) {
-      for (const auto& l : {measure<variants::hfp32>(e, role, a, policy),
-                            measure<variants::hfp64>(e, role, a, policy)}) {
+      // The same λ with the idealized run-time forms (exact root truncated, V / sqrt(V.V),
+      // short cross product): the sensitivity to RT-SQRT, RT-UNIT, RT-CROSS. A λ that moves
+      // with them rests on them; the others rest on the arithmetic's own assumptions only.
+      const flight::Events counted = flight::events();  // the counts cover the table only
+      const auto idealized = measure<variants::hfp32>(e, role, a, policy, true);
+      flight::events() = counted;
+      const std::string suffix =
+          idealized.variant + ".hfp32." + idealized.add_policy + ".idealized";
+      record.metrics["lambda." + suffix] = idealized.lambda_deg_s;
+      record.metrics["lambda_excess." + suffix] = idealized.excess;
+      namespace as = assumption;
+      for (auto l : {measure<variants::hfp32>(e, role, a, policy),
+                     measure<variants::hfp64>(e, role, a, policy)}) {
+        l.rests_on = ids({as::add, as::constants, as::routines, as::los_precision});
+        if (l.scalar == "hfp64") {
+          l.rests_on.emplace_back(as::long_ops);
+          l.rests_on.emplace_back(as::runtime_long);
+        } else {
+          l.idealized_lambda_deg_s = idealized.lambda_deg_s;
+          if (idealized.lambda_deg_s != l.lambda_deg_s)
+            for (auto id : {as::sqrt, as::unit, as::abval, as::cross}) l.rests_on.emplace_back(id);
+        }
         const std::string key = "lambda." + l.variant + "." + l.scalar + "." + l.add_policy;
         record.metrics[key] = l.lambda_deg_s;
         record.metrics["lambda_excess." + l.variant + "." + l.scalar + "." + l.add_policy] =
@@ -159,16 +180,6 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
                                     l.add_policy, l.window_lo_deg_s, l.window_hi_deg_s, l.note);
         }
         f.lambdas.push_back(l);
-      }
-      // The same λ with the idealized run-time forms (exact root truncated, V / sqrt(V.V),
-      // short cross product), for the findings that rest on the routines as coded.
-      if (e.name == "unitized_endpoints" || e.name == "cross_product") {
-        const flight::Events counted = flight::events();  // the counts cover the table only
-        const auto l = measure<variants::hfp32>(e, role, a, policy, true);
-        flight::events() = counted;
-        const std::string suffix = l.variant + ".hfp32." + l.add_policy + ".idealized";
-        record.metrics["lambda." + suffix] = l.lambda_deg_s;
-        record.metrics["lambda_excess." + suffix] = l.excess;
       }
     }
     out.push_back(std::move(c));

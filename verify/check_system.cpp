@@ -167,8 +167,8 @@ CheckResult record_monte_carlo(const Config& config, const variants::Registry& r
     auto& rests = sys.acceptance.back().rests_on;
     rests = ids({as::noise, as::debris, as::trackers, as::chain});
     if (c.arithmetic.starts_with("hfp"))
-      for (auto id : {as::add, as::constants, as::routines, as::sqrt, as::unit, as::cross,
-                      as::los_precision, as::chain_precision})
+      for (auto id : {as::add, as::constants, as::routines, as::sqrt, as::unit, as::abval,
+                      as::cross, as::los_precision, as::chain_precision})
         rests.emplace_back(id);
     const std::string key = "system.debris." + c.variant + "." + c.arithmetic;
     record.metrics[key + ".rate50_deg_s"] = c.rate50.rate_deg_s;

@@ -244,7 +244,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
     if (f.id == "M-1")  // its last sentence gives the degradation in hfp32 and hfp64
       f.rests_on = ids({a::add, a::constants, a::routines, a::los_precision});
     else if (f.id == "F-4")
-      f.rests_on = ids({a::add, a::constants, a::routines, a::cross, a::los_precision});
+      f.rests_on = ids({a::add, a::constants, a::routines, a::cross, a::abval, a::los_precision});
     else if (f.id == "F-6")
       f.rests_on = ids({a::add, a::sqrt, a::unit, a::constants, a::routines, a::los_precision});
   }

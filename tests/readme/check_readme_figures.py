@@ -258,19 +258,18 @@ def check_mc_figures(c, para, rec):
                 seen.add((v, arith))
                 c.figure(f"Monte Carlo, {v} in {arith}, 50 % rate", rate, acc[(v, arith)]["rate50_deg_s"])
                 c.figure(f"Monte Carlo, {v} in {arith}, ratio", ratio, acc[(v, arith)]["ratio_to_ideal"])
-        trials = rec["system"]["trials"]
         for names in re.findall(r"(\w+) and (\w+) with identical decisions", part):
             for v in names:
                 a = acc[(v, arith)]
-                if a["excess_fraction"] != 0 or a["debris_fraction"] != ideal["debris_fraction"]:
+                c.checked += 1
+                if a["excess_trials"] != 0 or a["missed_trials"] != 0:
                     c.fail(f"Monte Carlo: {v} in {arith} does not decide as the ideal test")
         for v, n in re.findall(r"(\w+) (\d+) trials? stricter", part):
             a = acc[(v, arith)]
-            fewer = round((ideal["debris_fraction"] - a["debris_fraction"]) * trials)
             c.checked += 1
-            if a["excess_fraction"] != 0 or fewer != int(n):
-                c.fail(f"Monte Carlo: {v} in {arith} rejects {fewer} trials the ideal test "
-                       f"accepts and accepts {a['excess_fraction'] * trials:.0f} it rejects; the "
+            if a["excess_trials"] != 0 or a["missed_trials"] != int(n):
+                c.fail(f"Monte Carlo: {v} in {arith} rejects {a['missed_trials']} trials the "
+                       f"ideal test accepts and accepts {a['excess_trials']} it rejects; the "
                        f"README says {n} stricter")
     for v in VARIANTS:
         for arith in ("double", "hfp32"):
