@@ -109,7 +109,7 @@ Command make_verify_command() {
                        "DIR/shard-I-of-N.json for `dpcheck merge` (0 <= I < N)");
         sub.add_flag("-q,--quiet", f->quiet, "no progress on stderr");
         return [f](Io& io) {
-          const RunOutput output = check_output(f->output);
+          const RunOutput output = check_output(f->output, !f->shard.empty());
           verify::VerifyOptions o;
           if (!f->config.empty()) o.config_path = f->config;
           if (!f->candidate.empty()) o.candidate = f->candidate;

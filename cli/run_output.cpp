@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -21,37 +22,44 @@ namespace dpcheck::cli {
 
 namespace {
 
-// --summary-to must be appendable before the run starts: a CI step that finds out after a
-// minute of work that $GITHUB_STEP_SUMMARY is unwritable has wasted the minute.
-void check_summary_target(const std::string& file) {
-  namespace fs = std::filesystem;
-  const char* accepted = "a writable file to append summary.md to (created if missing)";
-  if (file.empty()) throw UsageError(std::string("--summary-to: empty; accepted: ") + accepted);
+namespace fs = std::filesystem;
+
+// p absolute, its symlinks resolved as far as it exists, without a trailing slash.
+fs::path resolved(const fs::path& p) {
   std::error_code ec;
-  const auto st = fs::status(file, ec);
-  if (fs::exists(st)) {
-    if (fs::is_directory(st) || ::access(file.c_str(), W_OK) != 0)
-      throw UsageError("--summary-to: '" + file + "' is " +
-                       (fs::is_directory(st) ? "a directory" : "not writable") +
-                       "; accepted: " + accepted);
-    return;
-  }
-  fs::path parent = fs::path(file).parent_path();
-  if (parent.empty()) parent = ".";
-  if (!fs::is_directory(parent, ec) || ::access(parent.c_str(), W_OK) != 0)
-    throw UsageError("--summary-to: '" + file + "': directory '" + parent.string() +
-                     "' does not exist or is not writable; accepted: " + accepted);
+  fs::path r = fs::weakly_canonical(fs::absolute(p), ec);
+  if (ec) r = fs::absolute(p, ec);
+  r = r.lexically_normal();
+  return r.has_filename() ? r : r.parent_path();
 }
 
-void append_summary(const std::string& file, const std::string& summary) {
-  namespace fs = std::filesystem;
+// Whether `inner` is `outer` or lies inside it, symlinks resolved.
+bool inside(const fs::path& inner, const fs::path& outer) {
+  const fs::path i = resolved(inner), o = resolved(outer);
+  return std::mismatch(o.begin(), o.end(), i.begin(), i.end()).first == o.end();
+}
+
+// --summary-to must be appendable before the run starts: a CI step that finds out after a
+// minute of work that $GITHUB_STEP_SUMMARY is unwritable has wasted the minute. A file is
+// replaced by a copy written beside it, so its directory must be writable too.
+void check_summary_target(const std::string& file, const std::string& out) {
+  const char* accepted =
+      "a writable file outside --out to append summary.md to (created if missing)";
+  if (file.empty()) throw UsageError(std::string("--summary-to: empty; accepted: ") + accepted);
+  if (inside(file, out))
+    throw UsageError("--summary-to: '" + file + "' is inside the report directory --out '" + out +
+                     "', which the report replaces; accepted: " + accepted);
   std::error_code ec;
-  const bool had_text = fs::exists(file, ec) && fs::file_size(file, ec) > 0;
-  std::ofstream out(file, std::ios::binary | std::ios::app);
-  // A blank line first, so the summary does not continue a paragraph already there.
-  out << (had_text ? "\n" : "") << summary;
-  out.flush();
-  if (!out) throw UsageError("--summary-to: '" + file + "': write failed");
+  const auto st = fs::status(file, ec);
+  if (fs::is_directory(st) || (fs::exists(st) && ::access(file.c_str(), W_OK) != 0))
+    throw UsageError("--summary-to: '" + file + "' is " +
+                     (fs::is_directory(st) ? "a directory" : "not writable") +
+                     "; accepted: " + accepted);
+  if (fs::exists(st) && !fs::is_regular_file(st)) return;  // a device or FIFO: appended to
+  const fs::path dir = resolved(file).parent_path();
+  if (!fs::is_directory(dir, ec) || ::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw UsageError("--summary-to: '" + file + "': directory '" + dir.string() +
+                     "' does not exist or is not writable; accepted: " + accepted);
 }
 
 }  // namespace
@@ -76,8 +84,19 @@ void load_baseline(const std::string& path, verify::VerifyOptions& o) {
   o.baseline = path;
 }
 
-RunOutput check_output(const OutputFlags& f) {
+RunOutput check_output(const OutputFlags& f, bool shard) {
   if (f.out.empty()) throw UsageError("--out: empty; accepted: a directory path");
+  try {
+    if (shard)
+      reports::check_directory_target(f.out);
+    else
+      reports::check_report_target(f.out);
+  } catch (const std::exception& e) {
+    throw UsageError("--out: " + f.out + ": " + e.what() + "; accepted: " +
+                     (shard ? "a writable directory, or one that can be created"
+                            : "a new, empty or previous report's directory in a writable "
+                              "place"));
+  }
   const std::optional<std::string> summary_to =
       f.summary_opt != nullptr && f.summary_opt->count() > 0
           ? std::optional<std::string>(f.summary_to)
@@ -88,30 +107,62 @@ RunOutput check_output(const OutputFlags& f) {
     throw UsageError(
         "--pdf: chromium not found on PATH; accepted: --pdf with headless Chromium "
         "installed (Debian: apt-get install chromium), or no --pdf");
-  if (summary_to) check_summary_target(*summary_to);
+  if (summary_to) check_summary_target(*summary_to, f.out);
   o.summary_to = summary_to;
   return o;
 }
 
+// The order, so that exit 2 leaves the report directory and the summary file as they were:
+// 1. the new summary file (old content + summary.md) is staged beside it and fsynced: a full
+//    disk stops the run here, before anything is replaced;
+// 2. the report is built in its temporary directory (and the PDF printed there);
+// 3. the report is swapped in, then the staged summary renamed over the file (a device is
+//    appended to here); if that fails, the old report is swapped back.
 int write_run(const reports::RunRecord& record, const RunOutput& output, Io& io) {
-  namespace fs = std::filesystem;
   int pages = 0;
   std::string pdf_error;
+  std::string summary_error;
   try {
-    reports::write_report_dir(record, output.out, [&](const fs::path& tmp) {
-      if (!output.chromium) return;
+    std::optional<reports::StagedAppend> summary;
+    if (output.summary_to) {
+      const std::string text = reports::to_summary_markdown(record);
       try {
-        pages = print_pdf(*output.chromium, tmp / "report.html", tmp / "report.pdf");
+        // A blank line first, so the summary does not continue a paragraph already there.
+        summary.emplace(*output.summary_to, "\n", text);
       } catch (const std::exception& e) {
-        pdf_error = e.what();
+        summary_error = e.what();
         throw;
       }
-    });
+    }
+    reports::write_report_dir(
+        record, output.out,
+        [&](const fs::path& tmp) {
+          if (!output.chromium) return;
+          try {
+            pages = print_pdf(*output.chromium, tmp / "report.html", tmp / "report.pdf");
+          } catch (const std::exception& e) {
+            pdf_error = e.what();
+            throw;
+          }
+        },
+        [&] {
+          if (!summary) return;
+          try {
+            summary->commit();
+          } catch (const std::exception& e) {
+            summary_error = e.what();
+            throw;
+          }
+        });
   } catch (const std::exception& e) {
     if (!pdf_error.empty()) throw UsageError("--pdf: " + pdf_error + "; nothing written");
+    if (!summary_error.empty())
+      throw UsageError("--summary-to: " + std::string(e.what()) +
+                       (std::string(e.what()) == summary_error
+                            ? "; nothing written, the report directory left as it was"
+                            : ""));
     throw UsageError("--out: " + output.out + ": " + e.what());
   }
-  if (output.summary_to) append_summary(*output.summary_to, reports::to_summary_markdown(record));
   for (const auto& g : record.gates)
     io.out << fmt::format("{:<6} {}: {}\n", g.passed ? "PASS" : "FAIL", g.id, g.detail);
   io.out << fmt::format(

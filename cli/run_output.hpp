@@ -40,9 +40,10 @@ struct RunOutput {
   std::optional<std::string> summary_to;          ///< set: append summary.md there
 };
 
-/// Checks the output flags before any work: --out not empty, chromium on PATH for --pdf, a
-/// writable --summary-to. Throws UsageError.
-RunOutput check_output(const OutputFlags& f);
+/// Checks the output flags before any work: --out a place a report can be written to (for a
+/// shard: a directory its file can be written to), chromium on PATH for --pdf, a writable
+/// --summary-to outside --out. Throws UsageError.
+RunOutput check_output(const OutputFlags& f, bool shard = false);
 
 /// Writes record's report directory (and PDF), appends the summary, and prints the gate
 /// lines; returns the exit status (0 every gate passed, 1 one failed).
