@@ -12,6 +12,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -25,12 +26,29 @@ using dpcheck::testing_support::run_dpcheck;
 using dpcheck::testing_support::Scratch;
 using dpcheck::testing_support::slurp;
 
-// Without -q: stderr is not a terminal here, so each compute step would print a line of its
-// own. One line on stderr and none on stdout is a refusal before any work.
+// `dpcheck ARGS...` without -q, with file descriptor 2 sent to a file: the progress goes
+// to std::cerr, not to the run's error stream, and as that file is not a terminal each
+// compute step would print a line there. Those lines are appended to err, so one line on err
+// and none on stdout is a refusal before any work.
+CliOutput loud(const std::vector<std::string>& args) {
+  std::string name = (fs::temp_directory_path() / "dpcheck-fd2-XXXXXX").string();
+  const int fd = ::mkstemp(name.data());
+  std::cerr.flush();
+  const int saved = ::dup(2);
+  ::dup2(fd, 2);
+  CliOutput r = run_dpcheck(args);
+  std::cerr.flush();
+  ::dup2(saved, 2);
+  ::close(saved);
+  ::close(fd);
+  r.err += slurp(name);
+  fs::remove(name);
+  return r;
+}
+
 CliOutput verify_loud(std::vector<std::string> extra) {
-  std::vector<std::string> args{"verify", "--cases", "40"};
-  args.insert(args.end(), extra.begin(), extra.end());
-  return run_dpcheck(args);
+  extra.insert(extra.begin(), {"verify", "--cases", "40"});
+  return loud(extra);
 }
 
 ::testing::AssertionResult refused_before_work(const CliOutput& r, const std::string& mentions) {
@@ -79,7 +97,7 @@ TEST(OutputDisk, AnUnusableOutIsRefusedBeforeAnyWork) {
   no_place.push_back((s.dir / "home").string());
   for (const auto& out : no_place) {
     EXPECT_TRUE(refused_before_work(verify_loud({"--out", out}), "--out: " + out)) << out;
-    const CliOutput m = run_dpcheck({"merge", (s.dir / "no-shards").string(), "--out", out});
+    const CliOutput m = loud({"merge", (s.dir / "no-shards").string(), "--out", out});
     EXPECT_TRUE(refused_before_work(m, "--out: " + out)) << out;
   }
   EXPECT_EQ(tree(s.dir), before);
@@ -117,8 +135,8 @@ TEST(OutputDisk, ASummaryInsideOutIsRefused) {
     const CliOutput r = verify_loud({"--summary-to", summary.string(), "--out", out.string()});
     EXPECT_TRUE(refused_before_work(r, "--summary-to: '" + summary.string() + "' is inside"))
         << summary;
-    const CliOutput m = run_dpcheck({"merge", (s.dir / "no-shards").string(), "--summary-to",
-                                     summary.string(), "--out", out.string()});
+    const CliOutput m = loud({"merge", (s.dir / "no-shards").string(), "--summary-to",
+                              summary.string(), "--out", out.string()});
     EXPECT_TRUE(refused_before_work(m, "is inside")) << summary;
   }
   EXPECT_EQ(tree(s.dir), before);
