@@ -412,8 +412,8 @@ StagedAppend::StagedAppend(const fs::path& file, const std::string& separator,
         copied += static_cast<std::size_t>(n);
       }
     }
-    if (copied > 0) write_all(out.fd, separator.data(), separator.size(), file, "");
-    write_all(out.fd, text.data(), text.size(), file, "");
+    text_ = (copied > 0 ? separator : std::string()) + text;  // for a mount point, see commit()
+    write_all(out.fd, text_.data(), text_.size(), file, "");
     if (::fsync(out.fd) != 0) fail_errno("", "cannot fsync", file, errno);
     if (::close(out.fd) != 0) {
       out.fd = -1;
@@ -443,8 +443,24 @@ void StagedAppend::commit() {
     committed_ = true;
     return;
   }
-  if (std::rename(staged_.c_str(), target_.c_str()) != 0)
-    fail_errno("", "cannot rename over", target_, errno);
+  if (std::rename(staged_.c_str(), target_.c_str()) != 0) {
+    if (errno != EBUSY) fail_errno("", "cannot rename over", target_, errno);
+    // A mount point (a file bind-mounted into a container) cannot be renamed over: append
+    // in place, and cut what was written off again if the write fails.
+    Fd f{::open(target_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC)};
+    struct stat st {};
+    if (f.fd < 0 || ::fstat(f.fd, &st) != 0) fail_errno("", "cannot open", target_, errno);
+    try {
+      write_all(f.fd, text_.data(), text_.size(), target_, "");
+      if (::fsync(f.fd) != 0) fail_errno("", "cannot write", target_, errno);
+    } catch (...) {
+      if (::ftruncate(f.fd, st.st_size) != 0) {
+        // Nothing more can be done; the error thrown names the file.
+      }
+      throw;
+    }
+    remove_tracked(staged_);
+  }
   untrack(staged_);
   committed_ = true;
   // Best effort from here: the file is whole either way.

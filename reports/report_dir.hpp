@@ -63,7 +63,9 @@ void check_directory_target(const std::filesystem::path& dir);
 /// fsynced, and renamed over it by commit(); a symlink is resolved first, so its target is
 /// replaced. Anything else that is not a directory (a character device like /dev/stdout,
 /// a FIFO) cannot be replaced: commit() appends `text` to it (no separator), and a write
-/// error is thrown from there. The separator is written only when the file is not empty.
+/// error is thrown from there. A regular file that is a mount point (bind-mounted alone into
+/// a container; rename fails with EBUSY) is appended to in place by commit(), and cut back to
+/// its old size if that fails. The separator is written only when the file is not empty.
 /// Throws std::runtime_error naming the file and the errno. The destructor removes an
 /// uncommitted staged copy.
 class StagedAppend {
@@ -78,7 +80,7 @@ class StagedAppend {
  private:
   std::filesystem::path target_;  ///< the file replaced (symlinks resolved)
   std::filesystem::path staged_;  ///< empty: appended in place by commit()
-  std::string text_;              ///< what commit() appends in place
+  std::string text_;              ///< what commit() appends in place (when it must)
   bool committed_ = false;
 };
 

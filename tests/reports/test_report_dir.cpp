@@ -1,6 +1,7 @@
 // write_report_dir: every file, byte-identical across runs, atomic replacement of a previous
 // report, and nothing written or destroyed when it fails.
 #include <gtest/gtest.h>
+#include <sys/mount.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -244,6 +245,23 @@ TEST(StagedAppend, ADeviceIsAppendedToOnCommitAndItsErrorThrownThere) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full: NOT checked";
   StagedAppend s("/dev/full", "\n", "text");
   EXPECT_THROW(s.commit(), std::runtime_error);
+}
+
+TEST(StagedAppend, AFileBindMountedAloneIsAppendedToInPlace) {
+  testing::TempDir tmp;
+  const fs::path host = tmp.path() / "host.md", seen = tmp.path() / "seen.md";
+  std::ofstream(host) << "# earlier";
+  std::ofstream(seen) << "";
+  if (::mount(host.c_str(), seen.c_str(), nullptr, MS_BIND, nullptr) != 0)
+    GTEST_SKIP() << "no bind mount permitted: the EBUSY fallback NOT checked";
+  try {
+    StagedAppend(seen, "\n", "# summary\n").commit();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << e.what();
+  }
+  ::umount(seen.c_str());
+  EXPECT_EQ(testing::read_file(host), "# earlier\n# summary\n");
+  EXPECT_EQ(entries(tmp.path()), (std::vector<std::string>{"host.md", "seen.md"}));
 }
 
 TEST(StagedAppend, RemoveTemporariesRemovesWhatIsStaged) {
