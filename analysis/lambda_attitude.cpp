@@ -83,6 +83,7 @@ std::vector<LambdaAttitude> lambda_vs_outer_roll(const AttitudeConfig& c,
                                : ideal_rad;
         const double dr = derived.convert_to<double>();
         LambdaPoint p{deg, rho * to_rate, dr * to_rate, e / (dr * dr) + 0x1.0p-80 * 0.1 / dr};
+        if (std::isnan(rho)) ++la.not_measurable;
         if (la.checked) {
           const double dev = std::abs(rho / dr - 1);
           la.max_rel_dev = std::max(la.max_rel_dev, dev);
@@ -102,6 +103,8 @@ std::vector<LambdaAttitude> lambda_vs_outer_roll(const AttitudeConfig& c,
         la.points.push_back(p);
       }
       la.mean_deg_s = sum / c.outer_roll_steps;
+      if (la.not_measurable > 0)
+        la.worst_deg_s = la.worst_outer_roll_deg = la.mean_deg_s = std::nan("");
       la.derived_mean_deg_s = dsum / c.outer_roll_steps;
       out.push_back(std::move(la));
     }

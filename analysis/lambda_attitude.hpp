@@ -41,6 +41,10 @@ struct LambdaAttitude {
   double max_rel_dev = 0;  ///< max |measured/derived − 1| over the grid
   bool checked = false;    ///< derived value known for this variant (approx_dp, exact_dp)
   bool within_window = true;
+  /// Grid points where λ is NaN: the variant's decision does not bracket a boundary in
+  /// [0, 0.1] rad (a parallel pair rejected, or a pair 0.1 rad apart accepted). When any
+  /// is, the worst case and the mean over the grid are NaN too: not measurable.
+  int not_measurable = 0;
 };
 
 /// The largest separation (rad) of a pair symmetric about tracker t's boresight along the

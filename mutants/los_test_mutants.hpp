@@ -92,6 +92,17 @@ struct NoHemisphereCrossTest : vb::CrossProductTest {
   }
 };
 
+/// The inner-product test's threshold pasted into the cross-product test, and the U·V > 0
+/// guard dropped: |U×V| < TOL12 accepts every pair short of about 89.7° and every pair
+/// beyond 90.3°. Its λ through the chain cannot be measured (no rejected separation below
+/// 0.1 rad): a candidate whose measurements are not finite must fail the gate, not the run.
+struct Tol12NoGuardCrossTest : vb::CrossProductTest {
+  template <class T>
+  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
+    return los_value(u, v) < th.tol12;
+  }
+};
+
 }  // namespace blocks
 
 struct Tol12ComparedInFloat
@@ -163,5 +174,15 @@ struct NoHemisphereCheck
       "cross_product without the U.V > 0 guard: antiparallel pairs accepted";
 };
 DPCHECK_REGISTER_MUTANT(370, NoHemisphereCheck);
+
+struct CrossTol12NoGuard
+    : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, blocks::Tol12NoGuardCrossTest> {
+  static constexpr std::string_view name = "mut_cross_no_guard";
+  static constexpr std::string_view role = "cross_product";
+  static constexpr std::string_view summary =
+      "cross_product comparing |UxV| with TOL12 (not sin(acos TOL12)), without the U.V > 0 "
+      "guard: lambda not measurable";
+};
+DPCHECK_REGISTER_MUTANT(375, CrossTol12NoGuard);
 
 }  // namespace dpcheck::mutants

@@ -1,10 +1,13 @@
 #include <fmt/format.h>
 
+#include <limits>
+
 #include "properties/lambda_window.hpp"
 #include "properties/scalar.hpp"
 #include "properties/sensitivity.hpp"
 #include "variants/registry.hpp"
 #include "verify/evidence.hpp"
+#include "verify/system.hpp"
 
 namespace dpcheck::verify {
 
@@ -85,7 +88,10 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
   const TolCaseConfig& ref = config.tol_cases.front();
   const oracle::MemoAnswer a = memo_at(config.delta_rad, ref, config.interval_s);
   const Mp ideal(a.lambda_ideal_deg_s.decimal);
+  const std::vector<CheckResult> unmeasurable = check_measurable(config, reg);
   for (const variants::Entry& e : reg.entries()) {
+    for (const auto& m : unmeasurable)
+      if (m.variant == e.name) out.push_back(m);
     CheckResult c{"LAMBDA-MEASURED",
                   std::string(e.name),
                   true,
@@ -107,24 +113,34 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
                                                    config.interval_s);
       });
       const Mp allowance = ideal_window ? ideal_window->rel_halfwidth() : Mp(0);
-      const Mp excess = m.m.lambda_deg_s / ideal - 1;
-      const bool ok = m.m.ok && excess <= allowance;
-      c.passed = c.passed && ok;
       const std::string sn(properties::name(s));
+      c.tolerance += fmt::format("{}{}: {:.2g}", c.tolerance.empty() ? "" : "; ", sn,
+                                 allowance.convert_to<double>());
+      if (!m.m.ok) {  // no boundary found: nothing to compare, and the requirement is not met
+        c.passed = false;
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        record.metrics["lambda." + std::string(e.name) + "." + sn] = nan;
+        record.metrics["lambda_excess." + std::string(e.name) + "." + sn] = nan;
+        c.measured += fmt::format("{}{}: not measurable", c.measured.empty() ? "" : "; ", sn);
+        c.margin += fmt::format("{}{}: none", c.margin.empty() ? "" : "; ", sn);
+        c.detail += fmt::format("{}: {}: {}; ", sn, kNotMeasurable, m.m.note);
+        continue;
+      }
+      const Mp excess = m.m.lambda_deg_s / ideal - 1;
+      const bool ok = excess <= allowance;
+      c.passed = c.passed && ok;
       record.metrics["lambda." + std::string(e.name) + "." + sn] = m.m.lambda_deg_s_value;
       record.metrics["lambda_excess." + std::string(e.name) + "." + sn] =
           excess.convert_to<double>();
       c.measured += fmt::format("{}{}: {:.9g} deg/s ({:+.4g}%)", c.measured.empty() ? "" : "; ", sn,
                                 m.m.lambda_deg_s_value, (excess * 100).convert_to<double>());
-      c.tolerance += fmt::format("{}{}: {:.2g}", c.tolerance.empty() ? "" : "; ", sn,
-                                 allowance.convert_to<double>());
       c.margin += fmt::format("{}{}: {:+.3g}", c.margin.empty() ? "" : "; ", sn,
                               (allowance - excess).convert_to<double>());
       if (!ok)
         c.detail += fmt::format(
-            "{}: lambda {:.9g} deg/s exceeds lambda_ideal by {:.4g}% (allowed {:.2g}%){}; ", sn,
+            "{}: lambda {:.9g} deg/s exceeds lambda_ideal by {:.4g}% (allowed {:.2g}%); ", sn,
             m.m.lambda_deg_s_value, (excess * 100).convert_to<double>(),
-            (allowance * 100).convert_to<double>(), m.m.ok ? "" : " " + m.m.note);
+            (allowance * 100).convert_to<double>());
     }
     out.push_back(c);
   }

@@ -3,13 +3,16 @@
 // Monte Carlo (SYSTEM-MONTE-CARLO), both recorded in record.system with two figures.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "analysis/lambda_attitude.hpp"
 #include "analysis/monte_carlo.hpp"
 #include "geometry/conventions.hpp"
 #include "oracle/backends.hpp"
 #include "verify/evidence.hpp"
+#include "verify/figures.hpp"
 #include "verify/run_units.hpp"
 #include "verify/system.hpp"
 
@@ -28,9 +31,11 @@ reports::Figure lambda_figure(const std::vector<analysis::LambdaAttitude>& curve
   f.title = "LOS rate sensitivity versus outer roll angle, both star trackers";
   f.x_label = "outer roll angle (deg)";
   f.y_label = "lambda (deg/s)";
+  std::size_t unmeasurable = 0;
   for (const auto& c : curves) {
     reports::Series s{c.variant + " " + c.tracker, false, {}};
     for (const auto& p : c.points) s.points.emplace_back(p.outer_roll_deg, p.lambda_deg_s);
+    unmeasurable += omit_unmeasurable(s);
     f.series.push_back(std::move(s));
   }
   for (const auto& c : curves) {
@@ -48,6 +53,10 @@ reports::Figure lambda_figure(const std::vector<analysis::LambdaAttitude>& curve
       "only the outer roll acts before the DP matrix). Dashed: the derivation acos((TOL12 - "
       "delta^2 (g - 1)/2)/(1 + delta^2 (g + 1)/2))/interval with g = cos^2 (outer roll) for "
       "-Y and sin^2 for -Z; at g = 1 it is eq. (5).";
+  if (unmeasurable > 0)
+    f.caption += " " + std::to_string(unmeasurable) +
+                 " points omitted where a variant's lambda is not measurable (its decision "
+                 "does not bracket a boundary in [0, 0.1] rad); its legend says how many.";
   return f;
 }
 
@@ -176,6 +185,51 @@ CheckResult record_monte_carlo(const Config& config, const variants::Registry& r
       ""};
 }
 
+analysis::AttitudeConfig attitude_config(const Config& config) {
+  const oracle::MemoAnswer a =
+      memo_at(config.delta_rad, config.tol_cases.front(), config.interval_s);
+  analysis::AttitudeConfig ac;
+  ac.delta_rad = decimal(config.delta_rad);
+  ac.tol12_decimal = a.tol12.decimal;
+  ac.interval_s = decimal(config.interval_s);
+  ac.outer_roll_steps = config.system.outer_roll_steps;
+  return ac;
+}
+
+std::vector<CheckResult> measurability_checks(const std::vector<analysis::LambdaAttitude>& curves) {
+  std::vector<CheckResult> out;
+  for (const auto& c : curves) {
+    if (c.not_measurable == 0) continue;
+    auto it = std::find_if(out.begin(), out.end(),
+                           [&](const CheckResult& r) { return r.variant == c.variant; });
+    if (it == out.end()) {
+      out.push_back(CheckResult{
+          "LAMBDA-MEASURABLE", c.variant, false,
+          "lambda versus outer roll through TNB_CL measurable (finite) at every grid point of "
+          "both trackers",
+          "", "", "", ""});
+      it = std::prev(out.end());
+    }
+    const auto first = std::find_if(c.points.begin(), c.points.end(),
+                                    [](const auto& p) { return !std::isfinite(p.lambda_deg_s); });
+    it->measured +=
+        fmt::format("{}not measurable at {} of {} points of tracker {}",
+                    it->measured.empty() ? "" : "; ", c.not_measurable, c.points.size(), c.tracker);
+    it->detail += fmt::format(
+        "{}{}: lambda is NaN at outer roll {:g} deg, tracker {} (the accept "
+        "decision does not bracket a boundary in [0, 0.1] rad: a parallel pair rejected or a "
+        "pair 0.1 rad apart accepted)",
+        it->detail.empty() ? "" : "; ", kNotMeasurable, first->outer_roll_deg, c.tracker);
+  }
+  return out;
+}
+
+std::vector<CheckResult> check_measurable(const Config& config, const variants::Registry& reg) {
+  std::vector<const variants::Entry*> vs;
+  for (const auto& e : reg.entries()) vs.push_back(&e);
+  return measurability_checks(analysis::lambda_vs_outer_roll(attitude_config(config), vs));
+}
+
 std::vector<CheckResult> check_system(const Config& config, const variants::Registry& reg,
                                       Progress& progress, reports::RunRecord& record,
                                       const UnitResults* units) {
@@ -188,14 +242,9 @@ std::vector<CheckResult> check_system(const Config& config, const variants::Regi
                      std::string(geometry::kTrackerAssumption)};
 
   progress.begin("flight geometry: lambda versus outer roll", 1);
-  analysis::AttitudeConfig ac;
-  ac.delta_rad = decimal(config.delta_rad);
-  ac.tol12_decimal = a.tol12.decimal;
-  ac.interval_s = decimal(config.interval_s);
-  ac.outer_roll_steps = config.system.outer_roll_steps;
   std::vector<const variants::Entry*> vs;
   for (const auto& e : reg.entries()) vs.push_back(&e);
-  const auto curves = analysis::lambda_vs_outer_roll(ac, vs);
+  const auto curves = analysis::lambda_vs_outer_roll(attitude_config(config), vs);
   CheckResult lam{"SYSTEM-LAMBDA",
                   "harness",
                   true,

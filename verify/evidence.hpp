@@ -19,6 +19,10 @@ namespace dpcheck::verify {
 
 /// The memo's own point, where the self-checks compare with FACTS.md whatever the
 /// configuration says: δ = 0.002 rad, λ_ideal = 0.041 deg/s, 3.2 s.
+/// What the detail of a check says when a measurement of the variant is not finite; the
+/// candidate gate's line then names it beside the requirement.
+inline constexpr const char* kNotMeasurable = "not measurable";
+
 inline constexpr const char* kMemoDelta = "0.002";
 inline constexpr const char* kMemoLambdaIdeal = "0.041";
 inline constexpr const char* kMemoInterval = "3.2";
@@ -30,7 +34,8 @@ std::vector<CheckResult> check_memo(const std::vector<Requirement>& reqs,
 
 /// Step 2: λ measured from each variant's decisions in every scalar type, at the memo's
 /// point for approx_dp (ANOMALY-LAMBDA, check_anomaly_lambda) and at the configured δ and
-/// reference TOL12 for every variant of reg (LAMBDA-MEASURED, check_lambda).
+/// reference TOL12 for every variant of reg (LAMBDA-MEASURED, check_lambda), with
+/// LAMBDA-MEASURABLE before it for a variant whose λ versus outer roll is not finite.
 std::vector<CheckResult> check_anomaly_lambda();
 std::vector<CheckResult> check_lambda(const Config& config, const variants::Registry& reg,
                                       reports::RunRecord& record);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <boost/math/constants/constants.hpp>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "oracle/memo_equations.hpp"
@@ -183,6 +184,17 @@ Mp largest_angle_read_as_zero_hfp32(const variants::Entry& e, const std::string&
   return largest_angle_read_as_zero_in<variants::hfp32>(e, delta_decimal, g);
 }
 
+std::size_t omit_unmeasurable(reports::Series& s) {
+  const std::size_t all = s.points.size();
+  const std::size_t omitted = std::erase_if(s.points, [](const std::pair<double, double>& p) {
+    return !std::isfinite(p.first) || !std::isfinite(p.second);
+  });
+  if (omitted > 0)
+    s.label += " (not measurable at " + std::to_string(omitted) + " of " + std::to_string(all) +
+               " points, omitted)";
+  return omitted;
+}
+
 Figure1Result figure1(const Config& c, const AnalysisProgress& progress) {
   const auto grid = log_delta_grid(c.delta_max_rad, c.delta_points);
   const variants::Entry& approx = entry(kAsBuiltVariant);
@@ -360,6 +372,7 @@ Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
       if (e.kind == kind) total += static_cast<int>(grid.size());
   }
   std::string cases_text;
+  std::size_t unmeasurable = 0;                // points of a variant whose λ could not be measured
   std::vector<reports::Series> flight_series;  // drawn after every case's IEEE curves
   for (const TolCaseConfig& tc : c.tol_cases) {
     const std::string tol12 = tol12_decimal(tc, c.interval_s);
@@ -379,9 +392,12 @@ Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
       reports::Series s{case_label(tc) + ": " + curve.variant, curve.dashed, {}};
       for (std::size_t k = 0; k < grid.size(); ++k) {
         const auto m = properties::measure_lambda<double>(e, grid[k], tol12, c.interval_s);
-        if (!m.ok)
-          throw std::runtime_error("figure 3: measuring lambda of " + curve.variant + " at delta " +
-                                   grid[k] + ": " + m.note);
+        if (!m.ok) {  // not measurable here: omitted from the curve, counted in its label
+          s.points.emplace_back(variants::from_decimal<double>(grid[k]),
+                                std::numeric_limits<double>::quiet_NaN());
+          if (progress) progress("figure 3: LOS rate test sensitivity", ++done, total);
+          continue;
+        }
         LambdaPoint p;
         p.delta_decimal = grid[k];
         p.delta_rad = variants::from_decimal<double>(grid[k]);
@@ -401,6 +417,7 @@ Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
                       : curve.reference == "eq. (4)" ? r.max_abs_rel_dev_ideal
                                                      : r.max_abs_rel_dev_cross;
       if (!curve.reference.empty()) worst = std::max(worst, curve.max_abs_rel_dev);
+      unmeasurable += omit_unmeasurable(s);
       r.figure.series.push_back(std::move(s));
       r.curves.push_back(std::move(curve));
       // The flight computer's own arithmetic (hfp32, guard digit, truncation) for the
@@ -445,6 +462,11 @@ Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
       ", cross_product from asin(sin(acos TOL12)/(1 + δ²))/interval (not in the memo; below "
       "λ_ideal, the safe side) " +
       format_number(r.max_abs_rel_dev_cross, 3) + ".";
+  if (unmeasurable > 0)
+    r.figure.caption += " " + std::to_string(unmeasurable) +
+                        " points omitted where a variant's lambda is not measurable (its accept "
+                        "decision does not bracket a boundary in [0, pi/2]); its legend says how "
+                        "many.";
   return r;
 }
 

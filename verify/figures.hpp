@@ -150,6 +150,12 @@ struct FigureExtras {
   double eps_los_straddle_excess_rel = 0;
 };
 
+/// Removes s's points that are not finite (where a variant's measurement failed: its λ is
+/// not measurable there) and, when any were, says so in the label: "(not measurable at N of
+/// M points, omitted)". The SVG writer refuses non-finite points, so every figure filters
+/// them where its series are assembled. Returns the number removed.
+std::size_t omit_unmeasurable(reports::Series& s);
+
 /// Figures 1, 2 and 3 (ids figure-1, figure-2, figure-3); extras, when given, receives the
 /// comparisons behind them.
 std::vector<reports::Figure> make_figures(const Config& c, FigureExtras* extras = nullptr,

@@ -89,9 +89,13 @@ reports::Gate gate_of(const std::string& id, const std::vector<Requirement>& req
     if (r.verdict != reports::RequirementResult::Verdict::pass) {
       g.passed = false;
       g.detail += (g.detail.empty() ? "failed: " : ", ") + r.requirement_id;
-      // A failure is only as meaningful as the domain it was judged on: name it.
+      // A failure is only as meaningful as the domain it was judged on: name it, and say
+      // first when the variant could not even be measured.
+      std::string why = r.detail.find(kNotMeasurable) != std::string::npos ? kNotMeasurable : "";
       for (const auto& q : reqs)
-        if (q.id == r.requirement_id && q.domain) g.detail += " (judged on " + q.domain->text + ")";
+        if (q.id == r.requirement_id && q.domain)
+          why += (why.empty() ? "judged on " : "; judged on ") + q.domain->text;
+      if (!why.empty()) g.detail += " (" + why + ")";
     }
   }
   if (g.passed) g.detail = "every requirement met";

@@ -2,6 +2,7 @@
 // Step 6 of a verify run: the flight-geometry analyses (issue 10, analysis/).
 #include <vector>
 
+#include "analysis/lambda_attitude.hpp"
 #include "analysis/monte_carlo.hpp"
 #include "reports/run_record.hpp"
 #include "variants/registry.hpp"
@@ -23,6 +24,20 @@ analysis::McConfig monte_carlo_config(const Config& config, const variants::Regi
 CheckResult record_monte_carlo(const Config& config, const variants::Registry& reg,
                                const analysis::McCounts& counts, reports::RunRecord& record);
 analysis::McCounts system_counts_of(const reports::RunRecord& record);
+
+/// The λ-versus-outer-roll settings of a verify run: δ, the reference case's TOL12, the
+/// interval and the outer-roll grid of config.
+analysis::AttitudeConfig attitude_config(const Config& config);
+
+/// LAMBDA-MEASURABLE (requirement R-LOS-SENS): one failing check for each variant whose λ
+/// versus outer roll is NaN at some grid point, naming the first point and the counts; none
+/// for a variant measurable everywhere, so its requirement rows are unchanged.
+std::vector<CheckResult> measurability_checks(const std::vector<analysis::LambdaAttitude>& curves);
+
+/// measurability_checks for reg's variants, measured afresh (check_lambda calls it, so the
+/// evidence stands in R-LOS-SENS's row before LAMBDA-MEASURED's, in the full run and in
+/// gate_candidate alike).
+std::vector<CheckResult> check_measurable(const Config& config, const variants::Registry& reg);
 
 /// λ versus outer roll (SYSTEM-LAMBDA) and the debris Monte Carlo (SYSTEM-MONTE-CARLO);
 /// fills record.system, two figures (figure-4, figure-5) and the system.* metrics.

@@ -1,19 +1,24 @@
 // The candidate gate on the two lists of mutants/: every benign candidate (a correct
 // re-implementation) passes it, every mutant fails it. Running `dpcheck verify --candidate`
-// end to end for each of 39 candidates would cost ~40 min of CPU, so each is gated by
+// end to end for each of 40 candidates would cost ~40 min of CPU, so each is gated by
 // verify::gate_candidate: the checks behind the candidate-gated requirements alone, for
 // that candidate alone, through the functions run_verify uses, on the same domains. The
 // first tests pin that this is the gate of a full run: equal rows for the same
 // configuration, and the CLI path for one candidate of each list.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "mutants/registry.hpp"
 #include "reports/json_writer.hpp"
 #include "tests/verify/whole_run.hpp"
+#include "variants/building_blocks.hpp"
+#include "variants/registry.hpp"
 #include "verify/config.hpp"
+#include "verify/figures.hpp"
 #include "verify/run_verify.hpp"
 
 namespace dv = dpcheck::verify;
@@ -171,3 +176,117 @@ TEST_P(MutantFailsTheGate, SomeCandidateRequirementFails) {
 
 INSTANTIATE_TEST_SUITE_P(Mutants, MutantFailsTheGate, testing::ValuesIn(names(dm::registry())),
                          [](const auto& info) { return info.param; });
+
+// ---- a candidate whose measurements are not finite (issue 18, item 5) ----------------
+// Its λ cannot be measured: the gate fails on that, with the evidence in every report, and
+// the run exits 1. Exit 2 is bad usage, bad input or a harness fault, never the candidate.
+
+namespace {
+
+namespace vb = dpcheck::variants::blocks;
+
+/// A cross-product test with its comparison turned round and no U·V > 0 guard: a parallel
+/// pair is rejected and a perpendicular one accepted, so no λ exists anywhere (Figure 3,
+/// Figure 4, LAMBDA-MEASURED). It joins the production registry only inside one test.
+struct InvertedCrossTest : vb::CrossProductTest {
+  template <class T>
+  static bool accepts(const dpcheck::variants::Vec3<T>& u, const dpcheck::variants::Vec3<T>& v,
+                      const dpcheck::variants::Thresholds<T>& th) {
+    return los_value(u, v) > th.sin_tol;
+  }
+};
+struct LambdaNotMeasurable
+    : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, InvertedCrossTest> {
+  static constexpr std::string_view name = "test_lambda_nan";
+  static constexpr std::string_view role = "cross_product";
+  static constexpr std::string_view summary = "cross_product accepting |UxV| > sin_tol";
+};
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// The evidence LAMBDA-MEASURABLE gives for a variant not measurable at outer roll 0.
+constexpr const char* kNotMeasurable =
+    "not measurable: lambda is NaN at outer roll 0 deg, tracker -Y";
+
+}  // namespace
+
+TEST(CandidateNotMeasurable, FailsTheGateWithTheEvidenceInEveryReport) {
+  const dpcheck::testing_support::Scratch s("gate-not-measurable");
+  const auto out = s.dir / "out";
+  const auto r = dpcheck::testing_support::run_verify(
+      {"--candidate", "mut_cross_no_guard", "--jobs", "1", "--out", out.string()}, "20");
+  ASSERT_EQ(r.status, 1) << r.out << r.err;
+  // The gate's line names the reason first: a CI log shows it without opening the report.
+  EXPECT_TRUE(contains(r.out,
+                       "FAIL   candidate: mut_cross_no_guard: failed: R-LOS-SENS (not "
+                       "measurable; judged on TOL12 in [0.5, 1);"))
+      << r.out;
+  EXPECT_TRUE(contains(r.out, "PASS   self-check")) << r.out;
+
+  // results.json is JSON (no bare NaN: the writer spells non-finite numbers as strings) and
+  // loads back; the candidate's R-LOS-SENS row fails and names why.
+  const std::string json = dpcheck::testing_support::slurp(out / "results.json");
+  ASSERT_TRUE(nlohmann::json::accept(json));
+  const auto record = dpcheck::reports::from_results_json(json);
+  bool found = false;
+  for (const auto& q : record.requirements) {
+    if (q.variant != "mut_cross_no_guard" || q.requirement_id != "R-LOS-SENS") continue;
+    found = true;
+    EXPECT_EQ(q.verdict, Verdict::fail);
+    EXPECT_TRUE(q.gating);
+    EXPECT_TRUE(contains(q.detail, std::string("LAMBDA-MEASURABLE: ") + kNotMeasurable))
+        << q.detail;
+    EXPECT_TRUE(contains(q.measured, "not measurable at 73 of 73 points of tracker -Y"))
+        << q.measured;
+  }
+  EXPECT_TRUE(found);
+  for (const char* file : {"report.md", "report.html", "junit.xml"})
+    EXPECT_TRUE(contains(dpcheck::testing_support::slurp(out / file), kNotMeasurable)) << file;
+  EXPECT_TRUE(contains(dpcheck::testing_support::slurp(out / "summary.md"),
+                       "R-LOS-SENS (not measurable; judged on"));
+  // Figure 4 omits the points and says so; the other variants' curves are all there.
+  const std::string fig4 = dpcheck::testing_support::slurp(out / "figures" / "figure-4.svg");
+  EXPECT_TRUE(contains(fig4, "mut_cross_no_guard -Y (not measurable at 73 of 73 points,")) << fig4;
+  EXPECT_TRUE(contains(dpcheck::testing_support::slurp(out / "report.md"),
+                       "146 points omitted where a variant's lambda is not measurable"));
+  EXPECT_FALSE(contains(fig4, "approx_dp -Y (not measurable")) << fig4;
+}
+
+TEST(CandidateNotMeasurable, AVariantWithoutLambdaInTheRegistryDoesNotBreakOtherRuns) {
+  // Figures 3 and 4 plot every registered variant: one whose λ is NaN must leave a run that
+  // gates another candidate to its verdict (here: pass), not exit 2.
+  const dpcheck::variants::Registry saved = dpcheck::variants::registry();
+  dpcheck::variants::registry().add(990, dpcheck::variants::make_entry<LambdaNotMeasurable>());
+  const dpcheck::testing_support::Scratch s("registry-not-measurable");
+  const auto out = s.dir / "out";
+  const auto r = dpcheck::testing_support::run_verify(
+      {"--candidate", "exact_dp", "--jobs", "1", "--out", out.string()}, "20");
+  dpcheck::variants::registry() = saved;
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  const auto record =
+      dpcheck::reports::from_results_json(dpcheck::testing_support::slurp(out / "results.json"));
+  bool measured = false, measurable = false;
+  for (const auto& q : record.requirements)
+    if (q.variant == "test_lambda_nan" && q.requirement_id == "R-LOS-SENS") {
+      EXPECT_FALSE(q.gating);  // reported, not gated: it is not the candidate
+      measured = contains(q.detail, "LAMBDA-MEASURED: float: not measurable: bracket does not");
+      measurable = contains(q.detail, kNotMeasurable);
+    }
+  EXPECT_TRUE(measured && measurable);
+  const std::string fig3 = dpcheck::testing_support::slurp(out / "figures" / "figure-3.svg");
+  EXPECT_TRUE(contains(fig3, "test_lambda_nan (not measurable at")) << fig3;
+  const std::string fig4 = dpcheck::testing_support::slurp(out / "figures" / "figure-4.svg");
+  EXPECT_TRUE(contains(fig4, "test_lambda_nan -Y (not measurable at 73 of 73 points,")) << fig4;
+}
+
+TEST(CandidateNotMeasurable, FiguresOmitNonFinitePointsAndSaySo) {
+  dpcheck::reports::Series s{"v -Y", false, {{0, 1}, {5, std::nan("")}, {10, 2}, {15, INFINITY}}};
+  EXPECT_EQ(dv::omit_unmeasurable(s), 2u);
+  EXPECT_EQ(s.points, (std::vector<std::pair<double, double>>{{0, 1}, {10, 2}}));
+  EXPECT_EQ(s.label, "v -Y (not measurable at 2 of 4 points, omitted)");
+  dpcheck::reports::Series all{"w", false, {{0, 1}}};
+  EXPECT_EQ(dv::omit_unmeasurable(all), 0u);
+  EXPECT_EQ(all.label, "w");
+}
