@@ -84,7 +84,7 @@ std::vector<LambdaAttitude> lambda_vs_outer_roll(const AttitudeConfig& c,
         const double dr = derived.convert_to<double>();
         LambdaPoint p{deg, rho * to_rate, dr * to_rate, e / (dr * dr) + 0x1.0p-80 * 0.1 / dr};
         if (std::isnan(rho)) ++la.not_measurable;
-        if (la.checked) {
+        if (la.checked && !std::isnan(rho)) {  // a NaN point counts in not_measurable
           const double dev = std::abs(rho / dr - 1);
           la.max_rel_dev = std::max(la.max_rel_dev, dev);
           la.within_window = la.within_window && dev <= p.window_rel;

@@ -43,7 +43,8 @@ struct LambdaAttitude {
   bool within_window = true;
   /// Grid points where λ is NaN: the variant's decision does not bracket a boundary in
   /// [0, 0.1] rad (a parallel pair rejected, or a pair 0.1 rad apart accepted). When any
-  /// is, the worst case and the mean over the grid are NaN too: not measurable.
+  /// is, the worst case and the mean over the grid are NaN too: not measurable (such points
+  /// leave max_rel_dev and within_window alone: they judge the points that were measured).
   int not_measurable = 0;
 };
 

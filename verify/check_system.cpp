@@ -11,6 +11,7 @@
 #include "analysis/monte_carlo.hpp"
 #include "geometry/conventions.hpp"
 #include "oracle/backends.hpp"
+#include "variants/registry.hpp"
 #include "verify/evidence.hpp"
 #include "verify/figures.hpp"
 #include "verify/run_units.hpp"
@@ -266,6 +267,14 @@ std::vector<CheckResult> check_system(const Config& config, const variants::Regi
     record.metrics[key + ".worst_deg_s"] = c.worst_deg_s;
     record.metrics[key + ".mean_deg_s"] = c.mean_deg_s;
     if (!c.checked) continue;
+    // A checked production variant the harness cannot measure leaves the derivation
+    // unchecked: the harness's failure. Any other variant's is its own (LAMBDA-MEASURABLE,
+    // R-LOS-SENS), not the self-check's.
+    if (c.not_measurable > 0 && variants::registry().find(c.variant) != nullptr) {
+      lam.passed = false;
+      lam.detail += fmt::format("{} {}: {} at {} of {} points; ", c.variant, c.tracker,
+                                kNotMeasurable, c.not_measurable, c.points.size());
+    }
     worst_dev = std::max(worst_dev, c.max_rel_dev);
     if (!c.within_window) {
       lam.passed = false;

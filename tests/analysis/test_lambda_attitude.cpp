@@ -4,7 +4,10 @@
 // above λ_ideal (FACTS.md: 0.0651589 deg/s against 0.041).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "analysis/lambda_attitude.hpp"
+#include "variants/building_blocks.hpp"
 #include "variants/registry.hpp"
 
 namespace {
@@ -53,3 +56,40 @@ TEST(LambdaAttitude, TrackersSeeTheStretchAtOppositeOuterRolls) {
 }
 
 }  // namespace
+
+namespace {
+
+namespace vb = dpcheck::variants::blocks;
+
+/// exact_dp with its comparison turned round: a parallel pair is rejected, so no boundary
+/// exists in [0, 0.1] rad at any outer roll.
+struct RejectsParallelTest : vb::InnerProductTest {
+  template <class T>
+  static bool accepts(const dpcheck::variants::Vec3<T>& u, const dpcheck::variants::Vec3<T>& v,
+                      const dpcheck::variants::Thresholds<T>& th) {
+    return u.dot(v) < th.tol12;
+  }
+};
+struct NoLambda : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, RejectsParallelTest> {
+  static constexpr std::string_view name = "no_lambda";
+  static constexpr std::string_view role = "exact_dp";
+  static constexpr std::string_view summary = "exact_dp accepting U.V < TOL12";
+};
+
+}  // namespace
+
+TEST(LambdaAttitude, AVariantWithoutABoundaryIsNotMeasurableNotOutsideTheWindow) {
+  an::AttitudeConfig c;
+  c.tol12_decimal = "0.999997378244306";
+  c.outer_roll_steps = 24;
+  const auto e = dpcheck::variants::make_entry<NoLambda>();
+  const auto all = an::lambda_vs_outer_roll(c, {&e});
+  ASSERT_EQ(all.size(), 2u);
+  for (const auto& a : all) {
+    EXPECT_EQ(a.not_measurable, 25) << a.tracker;
+    EXPECT_TRUE(std::isnan(a.worst_deg_s) && std::isnan(a.mean_deg_s)) << a.tracker;
+    // Judged on the points measured (none): the harness's window check is not the place
+    // where a candidate's failure to measure shows (verify: LAMBDA-MEASURABLE).
+    EXPECT_TRUE(a.within_window) << a.tracker;
+  }
+}
