@@ -125,7 +125,7 @@ TEST_F(VerifyRun, ABaselineWithoutMetricsOrOfAnotherConfigurationIsRefused) {
       {{"--baseline", results.string(), "--config", trials.string()},
        results.string() + ": recorded with system.trials 40000, this run has system.trials 5000"},
       {{"--baseline", (dir() / "out").string()},
-       (dir() / "out").string() + ": is a directory; accepted: a results.json file"},
+       (dir() / "out").string() + ": is a directory; accepted: a results.json"},
   };
   for (const auto& c : cases) {
     std::vector<std::string> args = c.args;
@@ -178,10 +178,13 @@ TEST(VerifyOutputs, SummaryToAppendsAndPdfPrintsThePages) {
   EXPECT_EQ(slurp(step), "# earlier step\n\n" + summary);
   EXPECT_NE(r.out.find("summary appended to " + step.string()), std::string::npos) << r.out;
   // GitHub takes 65,536 characters in a comment; a reader takes a report that is not a
-  // megabyte of tables. (The default run, 1000 cases: summary.md 10 kB, report.md 147 kB.)
+  // megabyte of tables. (The default run, 1000 cases: summary.md 13 kB, report.md 161 kB;
+  // it was 147 kB before issue 19 added the assumption register, 8 kB, and the "rests on"
+  // columns of the flight and debris tables. The bound moved from 150 to 175 kB with them:
+  // it guards against the 1.07 MB report of issue 11, not against stating assumptions.)
   EXPECT_LE(summary.size(), 60000u);
   EXPECT_EQ(summary.rfind("# dpcheck summary: ", 0), 0u) << summary.substr(0, 80);
-  EXPECT_LT(slurp(s.dir / "pdf" / "report.md").size(), 150000u);
+  EXPECT_LT(slurp(s.dir / "pdf" / "report.md").size(), 175000u);
   // The full per-run detail is still in results.json: every run, with its distribution.
   const auto record = dpcheck::reports::from_results_json(slurp(s.dir / "pdf" / "results.json"));
   ASSERT_FALSE(record.properties.empty());
