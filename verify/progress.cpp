@@ -1,6 +1,7 @@
 #include "verify/progress.hpp"
 
 #include <fmt/format.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -61,13 +62,21 @@ std::string Progress::bar_line(const std::string& step, int done, int total,
   const int clamped = total > 0 ? std::clamp(done, 0, total) : 0;
   const int filled =
       total > 0 ? static_cast<int>(static_cast<long long>(clamped) * width / total) : width;
-  return step + " [" + std::string(static_cast<std::size_t>(filled), '#') +
+  // The bar and the count first: a narrow terminal cuts the names, never the count.
+  return "[" + std::string(static_cast<std::size_t>(filled), '#') +
          std::string(static_cast<std::size_t>(width - filled), ' ') + "] " + std::to_string(done) +
-         "/" + std::to_string(total) + " " + what.substr(0, 40);
+         "/" + std::to_string(total) + " " + step + (what.empty() ? "" : ": " + what.substr(0, 40));
 }
 
 void Progress::draw(const std::string& what) {
-  err_ << "\r\033[K" << bar_line(step_, done_, total_, what) << std::flush;
+  // One terminal row, never more: a line that wraps would leave a row behind at every
+  // redraw, since \r and erase-line act on the cursor's row only.
+  winsize ws{};
+  const std::size_t columns =
+      ::ioctl(STDERR_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 1 ? ws.ws_col : 80;
+  std::string line = bar_line(step_, done_, total_, what);
+  if (line.size() > columns - 1) line.resize(columns - 1);
+  err_ << "\r\033[K" << line << std::flush;
 }
 
 }  // namespace dpcheck::verify

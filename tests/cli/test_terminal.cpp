@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <filesystem>
 #include <fstream>
@@ -71,9 +72,27 @@ struct Dir {
   fs::path path;
 };
 
+// Every redraw of the bar fits one row of the 80-column terminal: a wrapped line would
+// leave a row behind at each redraw.
+void expect_rows_fit(const std::string& screen) {
+  std::size_t longest = 0;
+  for (std::size_t at = 0; at < screen.size();) {
+    const std::size_t next = screen.find_first_of("\r\n", at);
+    const std::size_t end = next == std::string::npos ? screen.size() : next;
+    std::string row = screen.substr(at, end - at);
+    if (row.rfind("\033[K", 0) == 0) row.erase(0, 3);
+    const bool bar = row.size() > 31 && row[0] == '[' && row[31] == ']';
+    if (bar) longest = std::max(longest, row.size());
+    at = end + 1;
+  }
+  EXPECT_GT(longest, 0u) << "no bar row found";
+  EXPECT_LT(longest, 80u) << "a progress row is wider than the terminal";
+}
+
 void expect_drawn_and_written(const TerminalRun& r, const fs::path& out) {
+  expect_rows_fit(r.screen);
   EXPECT_EQ(r.status, 0) << r.screen.substr(r.screen.size() > 2000 ? r.screen.size() - 2000 : 0);
-  EXPECT_NE(r.screen.find("] "), std::string::npos) << "no progress bar was drawn";
+  EXPECT_NE(r.screen.find("\033[K["), std::string::npos) << "no progress bar was drawn";
   EXPECT_NE(r.screen.find("\r\033[K"), std::string::npos) << "the bar was not redrawn in place";
   EXPECT_EQ(r.screen.find("internal error"), std::string::npos) << r.screen;
   std::ifstream f(out / "results.json");

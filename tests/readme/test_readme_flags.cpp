@@ -272,7 +272,7 @@ TEST(ReadmeFlags, VariantsOracleEvalReplayAcceptTheirFlagsAndShowTheValues) {
   {
     const std::string line =
         "P-COS-LE-1 exact_dp double delta=0x1.0624dd2f1a9fcp-9 tol12=0x1.ffffa8074a426p-1 "
-        "u=0x1p+0,0x0p+0,0x0p+0 v=0x1p+0,0x0p+0,0x0p+0";
+        "u=0x1p+0,0x0p+0,0x0p+0 v=0x1p+0,0x0p+0,0x0p+0;";
     const auto r = run({"replay", line});
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out, "holds\n");
@@ -311,11 +311,14 @@ TEST(ReadmeFlags, VerifyAndMergeAcceptTheirFlagsAndTheValuesReachTheRecord) {
   EXPECT_EQ(ja.at("candidate"), "approx_dp");
   EXPECT_EQ(slurp(s.dir / "a.md"), slurp(a / "summary.md"));
 
-  const auto rb = with({"--baseline", (a / "results.json").string(), "--out", b.string()});
+  // A baseline must come from the same configuration (the candidate included).
+  const auto rb = with({"--candidate", v.at("--candidate"), "--baseline",
+                        (a / "results.json").string(), "--out", b.string()});
   ASSERT_NE(rb.status, 2) << rb.err;
   EXPECT_NE(rb.out.find("baseline: " + (a / "results.json").string()), std::string::npos) << rb.out;
 
-  const auto rs = with({"--shard", v.at("--shard"), "--out", shards.string()});
+  const auto rs = with(
+      {"--candidate", v.at("--candidate"), "--shard", v.at("--shard"), "--out", shards.string()});
   ASSERT_EQ(rs.status, 0) << rs.err;
   EXPECT_TRUE(fs::exists(shards / "shard-0-of-1.json"));
 
@@ -365,6 +368,6 @@ TEST(ReadmeFlags, EachCommandsHelpStatesItsOwnExitCodes) {
   const std::string text = readme();
   const std::string codes = section(text, "## The main job: `dpcheck verify`");
   EXPECT_NE(codes.find("- 1: a gate failed."), std::string::npos);
-  EXPECT_NE(codes.find("- 2: bad usage, bad configuration, or an internal error."),
+  EXPECT_NE(codes.find("- 2: bad usage, bad configuration, or an internal error"),
             std::string::npos);
 }
