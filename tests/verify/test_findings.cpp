@@ -52,3 +52,47 @@ TEST(Findings, F6WithoutTheIdealizedMeasurementClaimsNoCause) {
 }
 
 }  // namespace
+
+namespace {
+
+dpcheck::reports::SystemAcceptance row(const std::string& v, const std::string& a, double ratio,
+                                       double se, double excess, double missed) {
+  dpcheck::reports::SystemAcceptance c;
+  c.variant = v;
+  c.arithmetic = a;
+  c.rate50_deg_s = 0.041 * ratio;
+  c.ratio_to_ideal = ratio;
+  c.ratio_se = se;
+  c.excess_fraction = excess;
+  c.missed_fraction = missed;
+  return c;
+}
+
+// F-7 (issue 19, item 5): a test that is a fix in double but whose 50 % rate in hfp32 lies
+// more than four standard errors below the ideal test's. It says first what it rests on.
+TEST(Findings, F7NamesAFixThatRejectsStarPassesInTheShortFormatAndOnlyThat) {
+  RunRecord r;
+  r.system.trials = 1000000;
+  r.system.acceptance = {row("ideal", "oracle", 1, 0, 0, 0),
+                         row("fix_a", "double", 1, 0.0012, 0, 0),
+                         row("fix_a", "hfp32", 0.8086, 0.0010, 0, 0.046),
+                         row("fix_b", "double", 1, 0.0012, 0, 1e-6),
+                         row("fix_b", "hfp32", 0.997, 0.0012, 0, 1e-4),  // within 4 se
+                         row("defect", "double", 1.33, 0.0023, 0.056, 0),
+                         row("defect", "hfp32", 0.90, 0.0023, 0.04, 0.008)};  // not a fix
+  const auto fs = dpcheck::verify::write_findings(r);
+  const Finding* f7 = finding_by_id(fs, "F-7");
+  ASSERT_NE(f7, nullptr);
+  EXPECT_EQ(f7->text.rfind("Holds only if TNB_CL is formed in SCALAR", 0), 0u) << f7->text;
+  EXPECT_NE(f7->text.find("fix_a in hfp32"), std::string::npos) << f7->text;
+  EXPECT_EQ(f7->text.find("fix_b"), std::string::npos) << f7->text;
+  EXPECT_EQ(f7->text.find("defect"), std::string::npos) << f7->text;
+  EXPECT_NE(std::find(f7->rests_on.begin(), f7->rests_on.end(), "A-TNBCL-PREC"),
+            f7->rests_on.end());
+  EXPECT_FALSE(f7->memo_agrees);
+  // Within the rounding of the ratio nothing is said.
+  r.system.acceptance[2] = row("fix_a", "hfp32", 0.999, 0.0012, 0, 1e-4);
+  EXPECT_EQ(finding_by_id(dpcheck::verify::write_findings(r), "F-7"), nullptr);
+}
+
+}  // namespace
