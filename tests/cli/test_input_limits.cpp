@@ -2,6 +2,7 @@
 // nested too deep, a file over its size limit, or a value too long to quote gives exit 2
 // and one short line; nothing is parsed that could overflow the stack.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -15,15 +16,38 @@ using dpcheck::cli::testing::run;
 using dpcheck::cli::testing::usage_error;
 namespace fs = std::filesystem;
 
+/// A directory of this process and this test: ctest runs the tests of this file in parallel
+/// processes, and two of them write a file of the same name (shard-0-of-1.json).
+fs::path scratch() {
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir =
+      fs::path(::testing::TempDir()) /
+      ("dpcheck-limits-" + std::to_string(::getpid()) + "-" + (test ? test->name() : "suite"));
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// Removes every scratch directory of this process when the tests are done.
+struct RemoveScratch : ::testing::Environment {
+  void TearDown() override {
+    std::error_code ec;
+    const std::string prefix = "dpcheck-limits-" + std::to_string(::getpid()) + "-";
+    for (const auto& d : fs::directory_iterator(::testing::TempDir(), ec))
+      if (d.path().filename().string().rfind(prefix, 0) == 0) fs::remove_all(d.path(), ec);
+  }
+};
+[[maybe_unused]] const auto* const kRemoveScratch =
+    ::testing::AddGlobalTestEnvironment(new RemoveScratch);
+
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = (scratch() / name).string();
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
 
 std::string deep(std::size_t depth) { return std::string(depth, '[') + std::string(depth, ']'); }
 
-std::string out_dir() { return ::testing::TempDir() + "dpcheck_limits_out"; }
+std::string out_dir() { return (scratch() / "out").string(); }
 
 /// Exit 2, one line, at most 400 bytes, mentioning what; and --out not created.
 ::testing::AssertionResult refused_short(const dpcheck::cli::testing::Run& r,
