@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -305,6 +306,19 @@ QuadraticFit fit_quadratic(const CellData& d, double x0, double half_width) {
   return q;
 }
 
+/// The root of beta0 - 0.5 + beta1 t + beta2 t² nearest 0, by Newton from the linear root;
+/// none where the curve stops falling on the way.
+std::optional<double> half_root(const QuadraticFit& q) {
+  const double g0 = q.beta[0] - 0.5;
+  double t = -g0 / q.beta[1];
+  for (int it = 0; it < 20; ++it) {
+    const double dg = q.beta[1] + 2 * q.beta[2] * t;
+    if (dg >= 0) return std::nullopt;
+    t -= (g0 + q.beta[1] * t + q.beta[2] * t * t) / dg;
+  }
+  return t;
+}
+
 }  // namespace
 
 Rate50 rate50_of(const McConfig& c, const std::int64_t* n, const std::int64_t* k) {
@@ -342,27 +356,18 @@ Rate50 rate50_of(const McConfig& c, const std::int64_t* n, const std::int64_t* k
     q = fit_quadratic(d, x0, half);
     if (!q.ok || q.beta[1] >= 0) return r;
     const double slope = q.beta[1];
-    // The root of beta0 - 0.5 + beta1 t + beta2 t² nearest 0, by Newton from the linear root.
-    t = -(q.beta[0] - 0.5) / slope;
-    for (int it = 0; it < 20; ++it) {
-      const double g = q.beta[0] - 0.5 + slope * t + q.beta[2] * t * t;
-      const double dg = slope + 2 * q.beta[2] * t;
-      if (dg >= 0) return r;
-      t -= g / dg;
-    }
+    const auto root = half_root(q);
+    if (!root) return r;
+    t = *root;
     if (std::abs(t) > half) return r;
     x0 += t;
     half = std::clamp(0.3 / -slope, 8 * cell_width, 8 * bin_width);
   }
   q = fit_quadratic(d, x0, half);
   if (!q.ok) return r;
-  const double g0 = q.beta[0] - 0.5;
-  t = -g0 / q.beta[1];
-  for (int it = 0; it < 20; ++it) {
-    const double dg = q.beta[1] + 2 * q.beta[2] * t;
-    if (dg >= 0) return r;
-    t -= (g0 + q.beta[1] * t + q.beta[2] * t * t) / dg;
-  }
+  const auto root = half_root(q);
+  if (!root) return r;
+  t = *root;
   // Delta method: dt/dbeta = -(1, t, t²) / (beta1 + 2 beta2 t).
   const double dg = q.beta[1] + 2 * q.beta[2] * t;
   const std::array<double, 3> jac{-1 / dg, -t / dg, -t * t / dg};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "verify/input_limits.hpp"
 #include "verify/json_text.hpp"
 
 namespace dpcheck::verify {
@@ -23,29 +24,9 @@ std::string excerpt(const Json& v) {
 // is not parsed (nlohmann's values recurse on destruction).
 constexpr int kMaxDepth = 8;
 
-bool shallow(std::string_view s) {
-  int depth = 0;
-  bool in_string = false;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const char c = s[i];
-    if (in_string) {
-      if (c == '\\')
-        ++i;
-      else if (c == '"')
-        in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '{' || c == '[') {
-      if (++depth > kMaxDepth) return false;
-    } else if (c == '}' || c == ']') {
-      --depth;
-    }
-  }
-  return true;
-}
-
 Json parsed(std::string_view s) {
-  return shallow(s) ? Json::parse(s, nullptr, false) : Json(Json::value_t::discarded);
+  return json_too_deep_line(s, kMaxDepth) == 0 ? Json::parse(s, nullptr, false)
+                                               : Json(Json::value_t::discarded);
 }
 
 std::optional<ConfigDifference> walk(const std::string& at, const Json& a, const Json& b,
