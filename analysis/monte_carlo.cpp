@@ -79,37 +79,75 @@ TrialGeometry draw(const McConfig& c, const std::vector<int>& used, std::int64_t
 /// the chain and every variant's decision.
 struct Arithmetic {
   virtual ~Arithmetic() = default;
-  virtual void run(const TrialGeometry& g, int arith, McCounts& out, bool ideal) const = 0;
+  virtual void run(const TrialGeometry& g, int arith, McCounts& out, bool ideal,
+                   bool far) const = 0;
 };
 
-template <class T>
+/// x stored in T: the same type unchanged; a long hex value in the short format truncated
+/// (the AP-101's STE of a long register).
+template <class T, class C>
+T stored_as(const C& x) {
+  if constexpr (std::is_same_v<T, C>)
+    return x;
+  else {
+    static_assert(std::is_same_v<T, variants::hfp32> && std::is_same_v<C, variants::hfp64>);
+    return variants::hfp32::from_scaled(x.negative(), x.fraction(), x.exp2(), false,
+                                        flight::ConstantPolicy::truncate);
+  }
+}
+
+template <class T, class C>
+variants::Mat3<T> stored_as(const variants::Mat3<C>& m) {
+  variants::Mat3<T> out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out(i, j) = stored_as<T>(m(i, j));
+  return out;
+}
+
+/// The chain (and each variant's DP matrix) formed in C, the LOS test in T.
+template <class T, class C = T>
 struct ArithmeticIn final : Arithmetic {
   const McConfig& config;
-  T delta;
+  flight::Policy policy;
+  C delta;
   variants::Thresholds<T> th;
-  std::vector<variants::Mat3<T>> dps;
+  std::vector<variants::Mat3<C>> dps;
 
-  explicit ArithmeticIn(const McConfig& c)
-      : config(c),
-        delta(static_cast<T>(c.delta_rad)),
-        th(variants::make_thresholds<T>(c.tol12_decimal)) {
-    for (const auto* e : c.variants) dps.push_back(e->ops<T>().dp(delta));
+  ArithmeticIn(const McConfig& c, flight::AddPolicy add)
+      : config(c), policy(policy_with(add)), delta(make_delta(c, policy)), th(make_th(c, policy)) {
+    const flight::PolicyScope scope(policy);
+    for (const auto* e : c.variants) dps.push_back(e->ops<C>().dp(delta));
+  }
+
+  static flight::Policy policy_with(flight::AddPolicy add) {
+    flight::Policy p = flight::policy();
+    p.add = add;
+    return p;
+  }
+  static C make_delta(const McConfig& c, const flight::Policy& p) {
+    const flight::PolicyScope scope(p);
+    return static_cast<C>(c.delta_rad);
+  }
+  static variants::Thresholds<T> make_th(const McConfig& c, const flight::Policy& p) {
+    const flight::PolicyScope scope(p);
+    return variants::make_thresholds<T>(c.tol12_decimal);
   }
 
   static variants::Vec3<T> in_t(const V3& a) {
     return {static_cast<T>(a[0]), static_cast<T>(a[1]), static_cast<T>(a[2])};
   }
 
-  void run(const TrialGeometry& g, int arith, McCounts& out, bool ideal) const override {
-    const auto r = geometry::resolvers(geometry::gimbals_in<T>(g.gimbals));
-    const variants::Mat3<T> inner = geometry::inner_gimbals(r);
-    const variants::Mat3<T> outer = geometry::rot_x(r.outer_roll);
+  void run(const TrialGeometry& g, int arith, McCounts& out, bool ideal, bool far) const override {
+    const flight::PolicyScope scope(policy);
+    const auto r = geometry::resolvers(geometry::gimbals_in<C>(g.gimbals));
+    const variants::Mat3<C> inner = geometry::inner_gimbals(r);
+    const variants::Mat3<C> outer = geometry::rot_x(r.outer_roll);
     for (std::size_t k = 0; k < config.variants.size(); ++k) {
       const variants::Entry& e = *config.variants[k];
       const auto& o = e.ops<T>();
       // The same association as geometry::tnb_cl: inner · (dp · outer).
-      const variants::Mat3<T> skewed = dps[k] * outer;
-      const variants::Mat3<T> chain = inner * skewed;
+      const variants::Mat3<C> skewed = dps[k] * outer;
+      const variants::Mat3<T> chain = stored_as<T>(variants::Mat3<C>(inner * skewed));
       const auto u = o.endpoint(chain, in_t(g.samples[e.first_sample]));
       const auto v = o.endpoint(chain, in_t(g.samples[e.last_sample]));
       const bool accepts = o.accepts(u, v, th);
@@ -117,14 +155,22 @@ struct ArithmeticIn final : Arithmetic {
       if (accepts != ideal) {
         const std::size_t at = out.at(arith, static_cast<int>(k), g.bin);
         ++(accepts ? out.excess : out.missed)[at];
+        if (far) ++(accepts ? out.far_excess : out.far_missed)[at];
       }
     }
   }
 };
 
-std::unique_ptr<Arithmetic> arithmetic_for(properties::Scalar s, const McConfig& c) {
-  return properties::dispatch(s, [&](auto t) -> std::unique_ptr<Arithmetic> {
-    return std::make_unique<ArithmeticIn<decltype(t)>>(c);
+std::unique_ptr<Arithmetic> arithmetic_for(const McArithmetic& a, const McConfig& c) {
+  using properties::Scalar;
+  if (a.los == Scalar::h32 && a.chain == Scalar::h64)
+    return std::make_unique<ArithmeticIn<variants::hfp32, variants::hfp64>>(c, a.add);
+  if (a.los != a.chain)
+    throw std::invalid_argument("Monte Carlo arithmetic '" + a.label +
+                                "': a chain in another scalar than the test is supported only "
+                                "as hfp64 for an hfp32 test");
+  return properties::dispatch(a.los, [&](auto t) -> std::unique_ptr<Arithmetic> {
+    return std::make_unique<ArithmeticIn<decltype(t)>>(c, a.add);
   });
 }
 
@@ -149,6 +195,8 @@ McCounts& McCounts::operator+=(const McCounts& o) {
   add(accepted, o.accepted);
   add(excess, o.excess);
   add(missed, o.missed);
+  add(far_excess, o.far_excess);
+  add(far_missed, o.far_missed);
   add(near_limit, o.near_limit);
   return *this;
 }
@@ -167,6 +215,8 @@ McCounts run_trials(const McConfig& c, std::int64_t begin, std::int64_t end) {
   out.accepted.assign(curves * out.cells(), 0);
   out.excess.assign(curves * out.bins, 0);
   out.missed.assign(curves * out.bins, 0);
+  out.far_excess.assign(curves * out.bins, 0);
+  out.far_missed.assign(curves * out.bins, 0);
   if (begin == end) return out;
 
   std::set<int> used_set;
@@ -174,7 +224,7 @@ McCounts run_trials(const McConfig& c, std::int64_t begin, std::int64_t end) {
   used_set.insert({0, kLastSample});  // the ideal test's end points, samples 1 and 21
   const std::vector<int> used(used_set.begin(), used_set.end());
   std::vector<std::unique_ptr<Arithmetic>> arith;
-  for (properties::Scalar s : c.arithmetics) arith.push_back(arithmetic_for(s, c));
+  for (const McArithmetic& a : c.arithmetics) arith.push_back(arithmetic_for(a, c));
   const Fine limit = ideal_limit(c.tol12_decimal);
   const double limit_d = limit.convert_to<double>();
 
@@ -198,8 +248,11 @@ McCounts run_trials(const McConfig& c, std::int64_t begin, std::int64_t end) {
     }
     ++out.trials[g.cell];
     if (ideal) ++out.ideal[g.cell];
+    // Outside the band the ideal decision is far from the limit; the double angle's error
+    // (5e-13 relative) is far below any band a configuration can set (one step, 1.1e-2).
+    const bool far = std::abs(theta - limit_d) > c.band_rel * limit_d;
     for (std::size_t k = 0; k < arith.size(); ++k)
-      arith[k]->run(g, static_cast<int>(k), out, ideal);
+      arith[k]->run(g, static_cast<int>(k), out, ideal, far);
   }
   return out;
 }
@@ -418,10 +471,16 @@ Fraction stratified_fraction(const std::vector<std::int64_t>& k,
 
 namespace {
 
+/// Per-bin counts of one curve: excess, missed, far excess, far missed (nullptr: the ideal).
+struct BinCounts {
+  const std::int64_t *excess = nullptr, *missed = nullptr, *far_excess = nullptr,
+                     *far_missed = nullptr;
+};
+
 AcceptanceCurve curve_of(const McConfig& c, const McCounts& n, const std::int64_t* accepted,
-                         const std::int64_t* excess, const std::int64_t* missed) {
+                         const BinCounts& d) {
   AcceptanceCurve cv;
-  std::vector<std::int64_t> bin_n, bin_k, bin_e, bin_m;
+  std::vector<std::int64_t> bin_n, bin_k, bin_e, bin_m, bin_fe, bin_fm;
   for (int b = 0; b < n.bins; ++b) {
     std::int64_t nb = 0, kb = 0;
     const int per_bin = cells_per_bin(n.bins);
@@ -433,13 +492,17 @@ AcceptanceCurve curve_of(const McConfig& c, const McCounts& n, const std::int64_
     cv.points.push_back({bin_centre_deg_s(c, b), nb, kb, p.p, p.lo, p.hi});
     bin_n.push_back(nb);
     bin_k.push_back(kb);
-    bin_e.push_back(excess ? excess[b] : 0);
-    bin_m.push_back(missed ? missed[b] : 0);
+    bin_e.push_back(d.excess ? d.excess[b] : 0);
+    bin_m.push_back(d.missed ? d.missed[b] : 0);
+    bin_fe.push_back(d.far_excess ? d.far_excess[b] : 0);
+    bin_fm.push_back(d.far_missed ? d.far_missed[b] : 0);
   }
   cv.rate50 = rate50_of(c, n.trials.data(), accepted);
   cv.debris = stratified_fraction(bin_k, bin_n);
   cv.excess = stratified_fraction(bin_e, bin_n);
   cv.missed = stratified_fraction(bin_m, bin_n);
+  cv.far_excess = stratified_fraction(bin_fe, bin_n);
+  cv.far_missed = stratified_fraction(bin_fm, bin_n);
   cv.differing = cv.excess.count + cv.missed.count;
   return cv;
 }
@@ -450,7 +513,7 @@ McSummary summarise(const McConfig& c, const McCounts& n) {
   McSummary s;
   for (int b = 0; b < n.bins; ++b) s.near_limit += n.near_limit[b];
   for (const std::int64_t t : n.trials) s.trials += t;
-  AcceptanceCurve ideal = curve_of(c, n, n.ideal.data(), nullptr, nullptr);
+  AcceptanceCurve ideal = curve_of(c, n, n.ideal.data(), {});
   ideal.variant = "ideal";
   ideal.arithmetic = "oracle";
   ideal.ratio_to_ideal = 1;
@@ -458,11 +521,12 @@ McSummary summarise(const McConfig& c, const McCounts& n) {
   const double r0 = ideal.rate50.rate_deg_s, s0 = ideal.rate50.se_deg_s;
   for (int a = 0; a < n.arithmetics; ++a)
     for (int v = 0; v < n.variants; ++v) {
-      AcceptanceCurve cv =
-          curve_of(c, n, n.accepted.data() + n.cell_at(a, v, 0), n.excess.data() + n.at(a, v, 0),
-                   n.missed.data() + n.at(a, v, 0));
+      const std::size_t at = n.at(a, v, 0);
+      AcceptanceCurve cv = curve_of(c, n, n.accepted.data() + n.cell_at(a, v, 0),
+                                    {n.excess.data() + at, n.missed.data() + at,
+                                     n.far_excess.data() + at, n.far_missed.data() + at});
       cv.variant = std::string(c.variants[v]->name);
-      cv.arithmetic = std::string(properties::name(c.arithmetics[a]));
+      cv.arithmetic = c.arithmetics[a].label;
       const double r1 = cv.rate50.rate_deg_s, s1 = cv.rate50.se_deg_s;
       if (r0 > 0 && r1 > 0) {
         cv.ratio_to_ideal = r1 / r0;

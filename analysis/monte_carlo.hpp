@@ -12,10 +12,29 @@
 #include <string>
 #include <vector>
 
+#include "flight/hfp.hpp"
 #include "properties/scalar.hpp"
 #include "variants/variant.hpp"
 
 namespace dpcheck::analysis {
+
+/// One arithmetic the trials run in: the LOS test's scalar, the scalar TNB_CL is formed in
+/// (when it differs, the chain is stored in the LOS test's scalar by truncation: only a
+/// DOUBLE chain for a SCALAR test, hfp64 to hfp32), and the short add/subtract's reading.
+struct McArithmetic {
+  std::string label;  ///< "double", "hfp32", or an arithmetic plan's id ("SCALAR")
+  properties::Scalar los = properties::Scalar::f64;
+  properties::Scalar chain = properties::Scalar::f64;
+  flight::AddPolicy add = flight::AddPolicy::guard_digit;
+
+  McArithmetic() = default;
+  /// The chain and the test in s, the default add policy, labelled with s's name.
+  McArithmetic(properties::Scalar s)  // NOLINT(google-explicit-constructor): a scalar is one
+      : label(properties::name(s)), los(s), chain(s) {}
+  McArithmetic(std::string l, properties::Scalar test, properties::Scalar tnb_cl,
+               flight::AddPolicy a)
+      : label(std::move(l)), los(test), chain(tnb_cl), add(a) {}
+};
 
 /// Everything a trial depends on. Decimals arrive as validated doubles (the configuration
 /// keeps the exact text; TOL12 is given as its decimal so each arithmetic rounds it itself).
@@ -31,7 +50,11 @@ struct McConfig {
   std::string tol12_decimal;  ///< the reference TOL12, exact decimal
   double interval_s = 3.2;
   std::vector<const variants::Entry*> variants;
-  std::vector<properties::Scalar> arithmetics{properties::Scalar::f64, properties::Scalar::h32};
+  std::vector<McArithmetic> arithmetics{properties::Scalar::f64, properties::Scalar::h32};
+  /// The tolerance band around the limit, relative: a decision that differs from the ideal
+  /// test's on a trial whose true angle lies more than band_rel * limit from the limit is
+  /// counted as far (far_excess, far_missed). 0: every differing decision is far.
+  double band_rel = 0;
 };
 
 /// Rate cells per bin: the 50 % rate is read on cells finer than the bins, about 1280 of
@@ -52,6 +75,8 @@ struct McCounts {
   std::vector<std::int64_t> accepted;    ///< [cell_at(arith, variant, cell)]
   std::vector<std::int64_t> excess;      ///< [at(arith, variant, bin)]: accepted, ideal rejected
   std::vector<std::int64_t> missed;      ///< same index: rejected, ideal accepted
+  std::vector<std::int64_t> far_excess;  ///< same index: excess outside the band (band_rel)
+  std::vector<std::int64_t> far_missed;  ///< same index: missed outside the band
   std::vector<std::int64_t> near_limit;  ///< [bin]: ideal decided at 30+ digits (filter)
 
   int cells() const { return bins * cells_per_bin(bins); }
@@ -109,6 +134,8 @@ struct AcceptanceCurve {
   /// it the ideal test rejects (excess), and the debris the ideal test accepts and this
   /// test rejects (missed).
   Fraction debris, excess, missed;
+  /// excess and missed counted only on trials outside the tolerance band (McConfig::band_rel).
+  Fraction far_excess, far_missed;
   /// Trials on which this test and the ideal test decide differently (excess + missed).
   std::int64_t differing = 0;
 };

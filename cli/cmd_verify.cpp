@@ -17,6 +17,7 @@
 #include "distribute/process_pool.hpp"
 #include "distribute/shard.hpp"
 #include "verify/baseline.hpp"
+#include "verify/plan.hpp"
 #include "verify/run_verify.hpp"
 
 namespace dpcheck::cli {
@@ -26,6 +27,7 @@ namespace {
 struct VerifyFlags {
   std::string config;
   std::string candidate;
+  std::string plan;
   OutputFlags output;
   std::string baseline;
   std::string seed;
@@ -90,6 +92,7 @@ std::string command_line(const VerifyFlags& f) {
   };
   add("--config", f.config);
   add("--candidate", f.candidate);
+  add("--plan", f.plan);
   add("--baseline", f.baseline);
   add("--seed", f.seed);
   add("--cases", f.cases);
@@ -113,10 +116,16 @@ Command make_verify_command() {
                       ->type_name("FILE"),
                   "a readable JSON configuration file");
         non_empty(sub.add_option("--candidate", f->candidate,
-                                 "the variant to gate (default exact_dp, the memo's "
-                                 "recommendation)")
+                                 "the variant to gate (default cross_product, the memo's fix "
+                                 "that meets every requirement in every plan)")
                       ->type_name("VARIANT"),
                   "a variant name (dpcheck variants) or a test candidate from mutants/");
+        non_empty(sub.add_option("--plan", f->plan,
+                                 "the arithmetic plan the candidate is gated in: SCALAR, DOUBLE, "
+                                 "MIXED, SCALAR-WIDE, DOUBLE-WIDE (default: the candidate's own, "
+                                 "SCALAR for the production variants)")
+                      ->type_name("PLAN"),
+                  "a plan name: " + verify::plan_names());
         add_output_flags(sub, f->output);
         add_baseline_flag(sub, f->baseline);
         non_empty(
@@ -149,6 +158,7 @@ Command make_verify_command() {
           verify::VerifyOptions o;
           if (!f->config.empty()) o.config_path = f->config;
           if (!f->candidate.empty()) o.candidate = f->candidate;
+          if (!f->plan.empty()) o.plan = f->plan;
           if (!f->seed.empty()) o.seed = parse_seed(f->seed);
           if (!f->cases.empty()) o.cases = parse_cases(f->cases);
           if (!f->mc_trials.empty()) o.mc_trials = parse_mc_trials(f->mc_trials);

@@ -207,6 +207,50 @@ void fields(is<SystemAcceptance> auto& a, auto&& f) {
   f("missed_stratified", a.missed_stratified);
   f("missed_trials", a.missed_trials);
   f("rests_on", a.rests_on);
+  f("far_excess_fraction", a.far_excess_fraction);
+  f("far_excess_hi", a.far_excess_hi);
+  f("far_excess_trials", a.far_excess_trials);
+  f("far_missed_fraction", a.far_missed_fraction);
+  f("far_missed_hi", a.far_missed_hi);
+  f("far_missed_trials", a.far_missed_trials);
+}
+void fields(is<PlanVerdict> auto& v, auto&& f) {
+  f("variant", v.variant);
+  f("plan", v.plan);
+  f("production", v.production);
+  f("gating", v.gating);
+  f("passed", v.passed);
+  f("failing", v.failing);
+  f("why", v.why);
+  f("lambda_measured", v.lambda_measured);
+  f("lambda_deg_s", v.lambda_deg_s);
+  f("lambda_excess", v.lambda_excess);
+  f("chain_measured", v.chain_measured);
+  f("ratio", v.ratio);
+  f("ratio_se", v.ratio_se);
+  f("far_excess", v.far_excess);
+  f("far_excess_hi", v.far_excess_hi);
+  f("far_excess_trials", v.far_excess_trials);
+  f("far_missed", v.far_missed);
+  f("far_missed_hi", v.far_missed_hi);
+  f("far_missed_trials", v.far_missed_trials);
+  f("margin", v.margin);
+  f("tol12_found", v.tol12_found);
+  f("tol12_word", v.tol12_word);
+  f("tol12_decimal", v.tol12_decimal);
+  f("tol12_note", v.tol12_note);
+  f("tol12_lambda_deg_s", v.tol12_lambda_deg_s);
+  f("tol12_excess", v.tol12_excess);
+  f("tol12_steps", v.tol12_steps);
+}
+void fields(is<PlanSection> auto& s, auto&& f) {
+  f("plans", s.plans);
+  f("candidate_plan", s.candidate_plan);
+  f("tolerance_steps", s.tolerance_steps);
+  f("step", s.step);
+  f("tolerance", s.tolerance);
+  f("derivation", s.derivation);
+  f("verdicts", s.verdicts);
 }
 void fields(is<SystemCounts> auto& c, auto&& f) {
   f("bins", c.bins);
@@ -218,6 +262,8 @@ void fields(is<SystemCounts> auto& c, auto&& f) {
   f("excess", c.excess);
   f("missed", c.missed);
   f("near_limit", c.near_limit);
+  f("far_excess", c.far_excess);
+  f("far_missed", c.far_missed);
 }
 void fields(is<SystemAnalysis> auto& a, auto&& f) {
   f("ran", a.ran);
@@ -249,6 +295,7 @@ void fields(is<RunRecord> auto& r, auto&& f) {
   f("accuracy", r.accuracy);
   f("flight_arithmetic", r.flight);
   f("system", r.system);
+  f("plans", r.plans);
   f("properties", r.properties);
   f("mutants", r.mutants);
   f("figures", r.figures);

@@ -236,15 +236,56 @@ struct SystemAcceptance {
   bool debris_stratified = false, excess_stratified = false, missed_stratified = false;
   std::uint64_t excess_trials = 0, missed_trials = 0;  ///< the counts behind the two fractions
   std::vector<std::string> rests_on;                   ///< ids in the assumption register
+  /// excess and missed on trials outside the tolerance band around the limit (the plans'
+  /// lambda tolerance): decisions a correct test within that tolerance never makes.
+  double far_excess_fraction = 0, far_excess_hi = 0, far_missed_fraction = 0, far_missed_hi = 0;
+  std::uint64_t far_excess_trials = 0, far_missed_trials = 0;
+};
+
+/// One variant judged in one arithmetic plan (issue 20): lambda at the memo's point in the
+/// plan's LOS arithmetic (R-LOS-SENS), the debris Monte Carlo through TNB_CL in the plan
+/// (R-LOS-CHAIN), the verdict, and what TOL12 would bring lambda to lambda_ideal there.
+struct PlanVerdict {
+  std::string variant;
+  std::string plan;
+  bool production = false;  ///< a production variant (false: the run's test candidate)
+  bool gating = false;      ///< the candidate in its plan: the candidate gate judges this row
+  bool passed = false;
+  std::vector<std::string> failing;  ///< requirement ids not met in this plan
+  std::string why;                   ///< the failing measurements and their tolerances
+  bool lambda_measured = false;
+  double lambda_deg_s = 0, lambda_excess = 0;  ///< excess: lambda / lambda_ideal - 1
+  bool chain_measured = false;
+  double ratio = 0, ratio_se = 0;  ///< 50 % rate through TNB_CL / the ideal test's
+  double far_excess = 0, far_excess_hi = 0, far_missed = 0, far_missed_hi = 0;
+  std::uint64_t far_excess_trials = 0, far_missed_trials = 0;
+  double margin = 0;  ///< the smallest of the requirement margins, relative (negative: failed)
+  bool tol12_found = false;
+  std::string tol12_word, tol12_decimal, tol12_note;
+  double tol12_lambda_deg_s = 0, tol12_excess = 0;
+  double tol12_steps = 0;  ///< the word less the reference TOL12's, in last-digit units
+};
+
+/// The arithmetic plans a run judged in, the tolerance, and every variant × plan verdict.
+struct PlanSection {
+  std::vector<std::string> plans;  ///< "SCALAR: LOS test and TNB_CL in SCALAR ..."
+  std::string candidate_plan;
+  int tolerance_steps = 0;
+  double step = 0;       ///< one step of the short format's cosine at TOL12, relative in lambda
+  double tolerance = 0;  ///< tolerance_steps * step
+  std::string derivation;
+  std::vector<PlanVerdict> verdicts;
 };
 
 /// The Monte Carlo's raw counts (analysis::McCounts as stored): what shards carry, so a
 /// merge sums them and summarises once. trials and ideal per rate cell (bin ·
 /// analysis::cells_per_bin(bins) + cell), accepted per (arith · variants + variant) · cells +
-/// cell, excess and missed per (arith · variants + variant) · bins + bin, near_limit per bin.
+/// cell, excess and missed (and their parts outside the tolerance band, far_excess and
+/// far_missed) per (arith · variants + variant) · bins + bin, near_limit per bin.
 struct SystemCounts {
   int bins = 0, variants = 0, arithmetics = 0;
   std::vector<std::uint64_t> trials, ideal, accepted, excess, missed, near_limit;
+  std::vector<std::uint64_t> far_excess, far_missed;  ///< as excess and missed, outside the band
 };
 
 /// The flight-geometry analyses: the chain, the trackers, λ per attitude, the debris Monte
@@ -279,6 +320,7 @@ struct RunRecord {
   std::vector<AccuracyStats> accuracy;
   FlightArithmetic flight;
   SystemAnalysis system;  ///< issue 10: the four-gimbal chain, trackers, debris acceptance
+  PlanSection plans;      ///< issue 20: every variant judged in each arithmetic plan
   std::vector<PropertyRun> properties;
   std::vector<MutantRun> mutants;
   std::vector<Figure> figures;

@@ -36,6 +36,9 @@ struct Entry {
   LosKind kind;
   int first_sample;  ///< 0-based index of U in the 21-sample pass
   int last_sample;   ///< 0-based index of V in the 21-sample pass
+  /// The arithmetic plan it is judged in by default (verify/plan.hpp): the HAL/S
+  /// precision its code declares. Production variants: "SCALAR" (assumption A-PLAN).
+  std::string_view plan;
   std::tuple<Ops<float>, Ops<double>, Ops<long double>, Ops<Mp>, Ops<hfp32>, Ops<hfp64>>
       ops_by_scalar;
 
@@ -52,6 +55,14 @@ Ops<T> make_ops() {
 }
 
 template <class V>
+constexpr std::string_view plan_of() {
+  if constexpr (requires { V::plan; })
+    return V::plan;
+  else
+    return "SCALAR";
+}
+
+template <class V>
 constexpr std::string_view role_of() {
   if constexpr (requires { V::role; })
     return V::role;
@@ -60,7 +71,7 @@ constexpr std::string_view role_of() {
 }
 
 /// Instantiates variant struct V (static members name, summary, kind, dp, endpoint,
-/// los_value, accepts, alignment, first_sample, last_sample; optional role) for every
+/// los_value, accepts, alignment, first_sample, last_sample; optional role and plan) for every
 /// scalar type.
 template <class V>
 Entry make_entry() {
@@ -70,6 +81,7 @@ Entry make_entry() {
                V::kind,
                V::first_sample,
                V::last_sample,
+               plan_of<V>(),
                {make_ops<V, float>(), make_ops<V, double>(), make_ops<V, long double>(),
                 make_ops<V, Mp>(), make_ops<V, hfp32>(), make_ops<V, hfp64>()}};
 }

@@ -127,21 +127,24 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
                    ok ? "exact" : "differs", "bit for bit", ""});
   }
 
-  // FLIGHT-LAMBDA: each variant's λ in hfp32 and hfp64 inside its derived truncation window,
-  // under both add policies (the windows count the guard digit's extra loss, which bounds
-  // the wide policy too).
-  // The masked events (true zeros stored) are counted over these measurements.
+  // FLIGHT-LAMBDA: each production variant's λ in hfp32 and hfp64 inside its derived
+  // truncation window, under both add policies (the windows count the guard digit's extra
+  // loss, which bounds the wide policy too). The window is as wide as the truncations it
+  // counts, so it judges the emulator's self-consistency (self-check), never a variant
+  // (PLAN-LAMBDA does): one harness check over the production registry, whatever the
+  // candidate. The masked events (true zeros stored) are counted over these measurements.
   flight::events() = {};
+  CheckResult c{"FLIGHT-LAMBDA",
+                "harness",
+                true,
+                "each production variant's lambda inside its derived truncation window "
+                "(properties/lambda_window.hpp) in hfp32 and hfp64 under both add policies, at "
+                "delta = 0.002 rad, STS-1",
+                "",
+                "",
+                "window of the accept decision, hexadecimal budgets",
+                ""};
   for (const variants::Entry& e : variants::registry().entries()) {
-    CheckResult c{"FLIGHT-LAMBDA",
-                  std::string(e.name),
-                  true,
-                  "lambda inside the derived truncation window (properties/lambda_window.hpp) "
-                  "in hfp32 and hfp64 under both add policies, at delta = 0.002 rad, STS-1",
-                  "",
-                  "",
-                  "window of the accept decision, hexadecimal budgets",
-                  ""};
     const std::string_view role = e.role;
     for (const auto policy : kPolicies) {
       // The same λ with the idealized run-time forms (exact root truncated, V / sqrt(V.V),
@@ -171,19 +174,20 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
         record.metrics["lambda_excess." + l.variant + "." + l.scalar + "." + l.add_policy] =
             l.excess;
         c.measured +=
-            fmt::format("{}{} {}: {:.9g} deg/s ({:+.4g}%)", c.measured.empty() ? "" : "; ",
-                        l.scalar, l.add_policy, l.lambda_deg_s, l.excess * 100);
+            fmt::format("{}{} {} {}: {:.9g} deg/s ({:+.4g}%)", c.measured.empty() ? "" : "; ",
+                        l.variant, l.scalar, l.add_policy, l.lambda_deg_s, l.excess * 100);
         if (l.window_hi_deg_s > 0) {
           c.passed = c.passed && l.inside_window;
           if (!l.inside_window)
-            c.detail += fmt::format("{} {}: outside [{:.9g}, {:.9g}] deg/s {}; ", l.scalar,
-                                    l.add_policy, l.window_lo_deg_s, l.window_hi_deg_s, l.note);
+            c.detail +=
+                fmt::format("{} {} {}: outside [{:.9g}, {:.9g}] deg/s {}; ", l.variant, l.scalar,
+                            l.add_policy, l.window_lo_deg_s, l.window_hi_deg_s, l.note);
         }
         f.lambdas.push_back(l);
       }
     }
-    out.push_back(std::move(c));
   }
+  out.push_back(std::move(c));
   f.underflows = flight::events().underflow;
   f.significance = flight::events().significance;
   return out;

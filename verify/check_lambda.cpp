@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "properties/lambda_window.hpp"
@@ -7,6 +8,7 @@
 #include "properties/sensitivity.hpp"
 #include "variants/registry.hpp"
 #include "verify/evidence.hpp"
+#include "verify/plan.hpp"
 #include "verify/system.hpp"
 
 namespace dpcheck::verify {
@@ -88,6 +90,7 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
   const TolCaseConfig& ref = config.tol_cases.front();
   const oracle::MemoAnswer a = memo_at(config.delta_rad, ref, config.interval_s);
   const Mp ideal(a.lambda_ideal_deg_s.decimal);
+  const FlightTolerance tol = flight_tolerance(config);
   const std::vector<CheckResult> unmeasurable = check_measurable(config, reg);
   for (const variants::Entry& e : reg.entries()) {
     for (const auto& m : unmeasurable)
@@ -95,8 +98,11 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
     CheckResult c{"LAMBDA-MEASURED",
                   std::string(e.name),
                   true,
-                  fmt::format("lambda <= lambda_ideal = {:.9g} deg/s ({}, delta = {} rad)",
-                              a.lambda_ideal_deg_s.value, ref.name, config.delta_rad),
+                  fmt::format("lambda / lambda_ideal - 1 at most the scalar's rounding "
+                              "allowance above, the flight tolerance ({} steps, {:.3g} %) below; "
+                              "lambda_ideal = {:.9g} deg/s ({}, delta = {} rad)",
+                              tol.steps, tol.rel() * 100, a.lambda_ideal_deg_s.value, ref.name,
+                              config.delta_rad),
                   "",
                   "",
                   "",
@@ -127,7 +133,12 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
         continue;
       }
       const Mp excess = m.m.lambda_deg_s / ideal - 1;
-      const bool ok = excess <= allowance;
+      // Two-sided (issue 20): above lambda_ideal (accepting debris) by no more than the
+      // scalar's rounding; below it (rejecting real star passes) by no more than the flight
+      // tolerance, the engineering limit every arithmetic is held to (the cross-product
+      // test's own delta^2 term, -4e-6, is far inside it), or the rounding if that is wider.
+      const Mp below = allowance > Mp(tol.rel()) ? allowance : Mp(tol.rel());
+      const bool ok = excess <= allowance && excess >= -below;
       c.passed = c.passed && ok;
       record.metrics["lambda." + std::string(e.name) + "." + sn] = m.m.lambda_deg_s_value;
       record.metrics["lambda_excess." + std::string(e.name) + "." + sn] =
@@ -135,12 +146,14 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
       c.measured += fmt::format("{}{}: {:.9g} deg/s ({:+.4g}%)", c.measured.empty() ? "" : "; ", sn,
                                 m.m.lambda_deg_s_value, (excess * 100).convert_to<double>());
       c.margin += fmt::format("{}{}: {:+.3g}", c.margin.empty() ? "" : "; ", sn,
-                              (allowance - excess).convert_to<double>());
+                              std::min((allowance - excess).convert_to<double>(),
+                                       (excess + below).convert_to<double>()));
       if (!ok)
         c.detail += fmt::format(
-            "{}: lambda {:.9g} deg/s exceeds lambda_ideal by {:.4g}% (allowed {:.2g}%); ", sn,
-            m.m.lambda_deg_s_value, (excess * 100).convert_to<double>(),
-            (allowance * 100).convert_to<double>());
+            "{}: lambda {:.9g} deg/s differs from lambda_ideal by {:+.4g}% (allowed -{:.3g}% to "
+            "+{:.2g}%); ",
+            sn, m.m.lambda_deg_s_value, (excess * 100).convert_to<double>(),
+            (below * 100).convert_to<double>(), (allowance * 100).convert_to<double>());
     }
     out.push_back(c);
   }

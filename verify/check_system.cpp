@@ -15,6 +15,7 @@
 #include "verify/assumptions.hpp"
 #include "verify/evidence.hpp"
 #include "verify/figures.hpp"
+#include "verify/plan.hpp"
 #include "verify/run_units.hpp"
 #include "verify/system.hpp"
 
@@ -115,6 +116,12 @@ reports::SystemAcceptance acceptance_of(const analysis::AcceptanceCurve& c) {
   put(c.missed, a.missed_fraction, a.missed_lo, a.missed_hi, a.missed_stratified);
   a.excess_trials = static_cast<std::uint64_t>(c.excess.count);
   a.missed_trials = static_cast<std::uint64_t>(c.missed.count);
+  a.far_excess_fraction = c.far_excess.p;
+  a.far_excess_hi = c.far_excess.hi;
+  a.far_excess_trials = static_cast<std::uint64_t>(c.far_excess.count);
+  a.far_missed_fraction = c.far_missed.p;
+  a.far_missed_hi = c.far_missed.hi;
+  a.far_missed_trials = static_cast<std::uint64_t>(c.far_missed.count);
   return a;
 }
 
@@ -135,6 +142,12 @@ analysis::McConfig monte_carlo_config(const Config& config, const variants::Regi
   mc.tol12_decimal = a.tol12.decimal;
   mc.interval_s = decimal(config.interval_s);
   for (const auto& e : reg.entries()) mc.variants.push_back(&e);
+  // Double, then every judged plan: the chain and the test in the plan's precisions and
+  // add policy (issue 20). The band is the plan's lambda tolerance (R-LOS-CHAIN).
+  mc.arithmetics = {properties::Scalar::f64};
+  for (const Plan* p : judged_plans(config))
+    mc.arithmetics.emplace_back(std::string(p->id), p->los, p->tnb_cl, p->add);
+  mc.band_rel = flight_tolerance(config).rel();
   return mc;
 }
 
@@ -153,6 +166,8 @@ analysis::McCounts system_counts_of(const reports::RunRecord& record) {
   n.excess = in(c.excess);
   n.missed = in(c.missed);
   n.near_limit = in(c.near_limit);
+  n.far_excess = in(c.far_excess);
+  n.far_missed = in(c.far_missed);
   return n;
 }
 
@@ -187,9 +202,10 @@ CheckResult record_monte_carlo(const Config& config, const variants::Registry& r
   auto out = [](const std::vector<std::int64_t>& v) {
     return std::vector<std::uint64_t>(v.begin(), v.end());
   };
-  sys.counts = {counts.bins,        counts.variants,    counts.arithmetics,
-                out(counts.trials), out(counts.ideal),  out(counts.accepted),
-                out(counts.excess), out(counts.missed), out(counts.near_limit)};
+  sys.counts = {counts.bins,        counts.variants,          counts.arithmetics,
+                out(counts.trials), out(counts.ideal),        out(counts.accepted),
+                out(counts.excess), out(counts.missed),       out(counts.near_limit),
+                out(counts.far_excess), out(counts.far_missed)};
   std::erase_if(record.figures, [](const reports::Figure& f) { return f.id == "figure-5"; });
   record.figures.push_back(acceptance_figure(s, config.system));
   return CheckResult{

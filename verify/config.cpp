@@ -10,6 +10,7 @@
 #include "oracle/exact.hpp"
 #include "verify/input_limits.hpp"
 #include "verify/json_text.hpp"
+#include "verify/plan.hpp"
 
 namespace dpcheck::verify {
 
@@ -225,10 +226,11 @@ Config parse_config(std::string_view text, const std::string& file) {
   }
   ck.check_utf8(root, "");
   ck.require_type(root, JsonValue::Type::object, "(top level)", "an object");
-  ck.check_keys(root, "",
-                {"case_name", "change_request", "candidate", "interval_s", "delta_rad",
-                 "delta_max_rad", "delta_points", "tol12_cases", "cases", "seed",
-                 "simulation_pairs", "baseline_rel_tolerance", "system"});
+  ck.check_keys(
+      root, "",
+      {"case_name", "change_request", "candidate", "interval_s", "delta_rad", "delta_max_rad",
+       "delta_points", "tol12_cases", "cases", "seed", "simulation_pairs", "baseline_rel_tolerance",
+       "system", "plans", "plan", "lambda_tolerance_steps"});
   Config c = default_config();
   const JsonValue* tol_cases = nullptr;
   for (const auto& [k, m] : root.members) {
@@ -280,6 +282,28 @@ Config parse_config(std::string_view text, const std::string& file) {
       tol_cases = &m;
     else if (k == "system")
       read_system(ck, m, c.system);
+    else if (k == "plan") {
+      c.plan = ck.string(m, k);
+      if (!find_plan(c.plan))
+        ck.fail(m.line, k, "'" + excerpt(c.plan) + "' is not a plan; accepted: " + plan_names());
+    } else if (k == "plans") {
+      ck.require_type(m, JsonValue::Type::array, k, "an array of plan names");
+      if (m.items.empty() || m.items.size() > known_plans().size())
+        ck.fail(m.line, k,
+                "accepted: 1 to " + std::to_string(known_plans().size()) + " of " + plan_names());
+      c.plans.clear();
+      for (std::size_t i = 0; i < m.items.size(); ++i) {
+        const std::string key = "plans[" + std::to_string(i) + "]";
+        const std::string id = ck.string(m.items[i], key);
+        if (!find_plan(id))
+          ck.fail(m.items[i].line, key,
+                  "'" + excerpt(id) + "' is not a plan; accepted: " + plan_names());
+        for (const auto& other : c.plans)
+          if (other == id) ck.fail(m.items[i].line, key, "duplicate plan '" + id + "'");
+        c.plans.push_back(id);
+      }
+    } else if (k == "lambda_tolerance_steps")
+      c.lambda_tolerance_steps = static_cast<int>(ck.integer(m, k, 1, 1000));
   }
   if (tol_cases) {
     ck.require_type(*tol_cases, JsonValue::Type::array, "tol12_cases", "an array of objects");
@@ -343,6 +367,9 @@ std::string canonical_json(const Config& c) {
   sys["inner_roll_max_deg"] = c.system.inner_roll_max_deg;
   sys["outer_roll_steps"] = c.system.outer_roll_steps;
   j["system"] = sys;
+  j["plans"] = c.plans;
+  j["plan"] = c.plan;
+  j["lambda_tolerance_steps"] = c.lambda_tolerance_steps;
   return j.dump();
 }
 

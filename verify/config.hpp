@@ -35,7 +35,11 @@ struct SystemConfig {
 struct Config {
   std::string case_name = "STS-1 star tracker LOS rate test, roll/pitch DP matrix";
   std::string change_request = "unassigned";
-  std::string candidate = "exact_dp";
+  /// The change the evidence supports: the cross-product test (the memo's fix 3) meets every
+  /// requirement in every plan; the exact matrix (the memo's recommendation) rejects real star
+  /// passes through TNB_CL in SCALAR and MIXED, the unitized end points decide otherwise than
+  /// the ideal test far from the limit there (issue 20; the report's plan table).
+  std::string candidate = "cross_product";
   std::string interval_s = "3.2";
   std::string delta_rad = "0.002";      ///< δ at which requirements are evaluated
   std::string delta_max_rad = "0.002";  ///< figures sweep δ over [0, delta_max]
@@ -46,6 +50,14 @@ struct Config {
   int simulation_pairs = 2000;  ///< Figure 2's simulated mean: pairs per δ
   std::string baseline_rel_tolerance = "1e-9";
   SystemConfig system;
+  /// The arithmetic plans (verify/plan.hpp) every production variant is judged in.
+  std::vector<std::string> plans{"SCALAR", "DOUBLE", "MIXED"};
+  /// The candidate's plan; empty: the candidate's own default (variants::Entry::plan).
+  std::string plan;
+  /// The flight-arithmetic sensitivity tolerance in steps of the short format's cosine at
+  /// the reference TOL12 (one step, 16^-6 in cos rho, moves lambda by about 1.14 %):
+  /// |lambda / lambda_ideal - 1| <= steps * step in every plan (requirements.json, R-LOS-SENS).
+  int lambda_tolerance_steps = 5;
 };
 
 /// The built-in configuration (memo values; the two extra TOL12 cases are assumptions).

@@ -46,6 +46,8 @@ std::string encode(const analysis::McCounts& c) {
   j["excess"] = c.excess;
   j["missed"] = c.missed;
   j["near_limit"] = c.near_limit;
+  j["far_excess"] = c.far_excess;
+  j["far_missed"] = c.far_missed;
   return j.dump();
 }
 
@@ -62,6 +64,8 @@ analysis::McCounts decode_counts(const std::string& text) {
     c.excess = j.at("excess").get<std::vector<std::int64_t>>();
     c.missed = j.at("missed").get<std::vector<std::int64_t>>();
     c.near_limit = j.at("near_limit").get<std::vector<std::int64_t>>();
+    c.far_excess = j.at("far_excess").get<std::vector<std::int64_t>>();
+    c.far_missed = j.at("far_missed").get<std::vector<std::int64_t>>();
     return c;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("encoded Monte Carlo counts: ") + e.what());

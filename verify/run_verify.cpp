@@ -11,6 +11,7 @@
 #include "verify/baseline.hpp"
 #include "verify/evidence.hpp"
 #include "verify/findings.hpp"
+#include "verify/plan.hpp"
 #include "verify/provenance.hpp"
 #include "verify/requirements.hpp"
 #include "verify/sha256.hpp"
@@ -21,6 +22,12 @@ namespace dpcheck::verify {
 Config resolve_config(const VerifyOptions& options) {
   Config c = options.config_path ? load_config(*options.config_path) : default_config();
   if (options.candidate) c.candidate = *options.candidate;
+  if (options.plan) {
+    if (!find_plan(*options.plan))
+      throw VerifyUsageError("--plan: '" + *options.plan +
+                             "' is not a plan; accepted: " + plan_names());
+    c.plan = *options.plan;
+  }
   if (options.seed) c.seed = *options.seed;
   if (options.cases) c.cases = *options.cases;
   if (options.mc_trials) c.system.trials = *options.mc_trials;
@@ -103,6 +110,24 @@ reports::Gate gate_of(const std::string& id, const std::vector<Requirement>& req
   return g;
 }
 
+/// The candidate gate's line names where it was judged (issue 20, item 4): the IEEE types and
+/// the candidate's plan with its tolerance, and what failed in the plan.
+void name_plan(reports::Gate& g, const reports::PlanSection& s, const std::string& candidate) {
+  const reports::PlanVerdict* v = nullptr;
+  for (const auto& x : s.verdicts)
+    if (x.variant == candidate && x.gating) v = &x;
+  std::string where = fmt::format(
+      "judged in float, double, long double, mp50 and the plan {} (tolerance +-{} steps = "
+      "{:.3g} % of lambda_ideal)",
+      s.candidate_plan, s.tolerance_steps, s.tolerance * 100);
+  if (g.passed)
+    g.detail = "every requirement met, " + where;
+  else if (v != nullptr && !v->passed)
+    g.detail += "; in the plan " + v->plan + ": " + v->why + "; " + where;
+  else
+    g.detail += "; " + where;
+}
+
 }  // namespace
 
 reports::RunRecord run_verify(const Config& config, const VerifyOptions& options,
@@ -142,6 +167,9 @@ reports::RunRecord run_verify(const Config& config, const VerifyOptions& options
   add(check_mutants(mutant_settings, reqs, progress, r, units));
   add(run_analyses(config, reg, progress, r));
   add(check_system(config, reg, progress, r, units));
+  progress.begin("arithmetic plans: lambda, TOL12 design", 1);
+  add(check_plans(config, reg, r));
+  progress.end();
 
   std::vector<std::string> names;
   for (const auto& e : reg.entries()) names.emplace_back(e.name);
@@ -156,6 +184,7 @@ reports::RunRecord run_verify(const Config& config, const VerifyOptions& options
   r.gates.push_back(
       gate_of("candidate: " + config.candidate, reqs, r.requirements,
               [&](const reports::RequirementResult& q) { return q.variant == config.candidate; }));
+  name_plan(r.gates.back(), r.plans, config.candidate);
   if (options.baseline_record) {
     const reports::RunRecord& base = *options.baseline_record;
     const double rel = oracle::Exact::parse_decimal(config.baseline_rel_tolerance)
@@ -201,11 +230,16 @@ CandidateGate gate_candidate(const Config& config, const variants::Entry& candid
   for (auto& c : check_properties(settings, all, reg, progress, scratch, &checks))
     results.push_back(std::move(c));
   for (auto& c : check_accuracy(config, reg, progress, scratch)) results.push_back(std::move(c));
+  // The plans' checks read the Monte Carlo through TNB_CL in the candidate's plans.
+  // (its own checks are the self-check's, or LAMBDA-MEASURABLE, which check_lambda gave).
+  check_system(config, reg, progress, scratch, nullptr);
+  for (auto& c : check_plans(config, reg, scratch)) results.push_back(std::move(c));
   const std::string name(candidate.name);
   Traceability t = trace(gating, results, {name}, name);
   CandidateGate out;
   out.gate = gate_of("candidate: " + name, all, t.rows,
                      [&](const reports::RequirementResult& q) { return q.variant == name; });
+  name_plan(out.gate, scratch.plans, name);
   out.rows = std::move(t.rows);
   out.properties = std::move(scratch.properties);
   return out;

@@ -20,6 +20,7 @@ namespace dpcheck::verify {
 struct VerifyOptions {
   std::optional<std::filesystem::path> config_path;
   std::optional<std::string> candidate;           ///< overrides the configuration's
+  std::optional<std::string> plan;                ///< --plan: overrides the configuration's
   std::optional<std::uint64_t> seed;              ///< overrides the configuration's
   std::optional<int> cases;                       ///< overrides the configuration's
   std::optional<long long> mc_trials;             ///< overrides system.trials

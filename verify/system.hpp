@@ -43,6 +43,13 @@ std::vector<CheckResult> check_measurable(const Config& config, const variants::
 /// fills record.system, two figures (figure-4, figure-5) and the system.* metrics.
 /// The Monte Carlo's counts come from units when given (the run's blocks, computed in
 /// worker processes or merged from shards), else are computed here in one piece.
+/// Every variant of reg judged in every plan of judged_plans(config) (issue 20): PLAN-LAMBDA
+/// (R-LOS-SENS) and PLAN-CHAIN (R-LOS-CHAIN) per variant, reporting the candidate's plan for
+/// the candidate and each other variant's default; every verdict in record.plans. Reads the
+/// Monte Carlo rows check_system recorded.
+std::vector<CheckResult> check_plans(const Config& config, const variants::Registry& reg,
+                                     reports::RunRecord& record);
+
 std::vector<CheckResult> check_system(const Config& config, const variants::Registry& reg,
                                       Progress& progress, reports::RunRecord& record,
                                       const UnitResults* units = nullptr);

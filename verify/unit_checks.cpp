@@ -152,7 +152,9 @@ std::string monte_carlo_unit_fault(const std::string& result, const analysis::Mc
         {"near_limit", &c.near_limit, bins},
         {"accepted", &c.accepted, curves * cells},
         {"excess", &c.excess, curves * bins},
-        {"missed", &c.missed, curves * bins}})
+        {"missed", &c.missed, curves * bins},
+        {"far_excess", &c.far_excess, curves * bins},
+        {"far_missed", &c.far_missed, curves * bins}})
     if (v->size() != size)
       return fmt::format("{}: {} entries, the run has {}", field, v->size(), size);
   // Trial i falls in bin i mod bins: the trials of [0, n) in bin b number ceil((n - b) / bins).
@@ -193,6 +195,12 @@ std::string monte_carlo_unit_fault(const std::string& result, const analysis::Mc
         if (f.empty())
           f = within(fmt::format("missed[{}]", i), c.missed[i], 0, std::min(t - acc, ideal),
                      "within the rejects and the trials the ideal test accepted");
+        if (f.empty())
+          f = within(fmt::format("far_excess[{}]", i), c.far_excess[i], 0, c.excess[i],
+                     "within the bin's excess");
+        if (f.empty())
+          f = within(fmt::format("far_missed[{}]", i), c.far_missed[i], 0, c.missed[i],
+                     "within the bin's missed");
         // Every trial is decided by both tests: the variant's accepts, less those the ideal
         // test rejected, plus the ideal test's accepts it rejected, are the ideal's accepts.
         if (f.empty() && acc - c.excess[i] + c.missed[i] != ideal)

@@ -1,0 +1,54 @@
+#pragma once
+// The arithmetic a change request flies in (issue 20, item 1): the HAL/S precision of the
+// LOS test (end points and inner or cross product: SCALAR = the short format, hfp32;
+// DOUBLE = the long, hfp64), the precision TNB_CL is formed in (stored in the LOS test's
+// precision, by truncation), and the reading of the short add/subtract. A variant declares
+// its default plan (variants::Entry::plan); the configuration's `plan` or --plan overrides
+// the candidate's, and `plans` lists the plans every production variant is judged in.
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "flight/hfp.hpp"
+#include "properties/scalar.hpp"
+
+namespace dpcheck::verify {
+
+struct Plan {
+  std::string_view id;  ///< "SCALAR", "DOUBLE", ...
+  properties::Scalar los;
+  properties::Scalar tnb_cl;
+  flight::AddPolicy add;
+  std::string_view summary;  ///< one line for the reader
+};
+
+/// Every plan the harness can judge in, the production default first.
+std::span<const Plan> known_plans();
+/// nullptr if id names none.
+const Plan* find_plan(std::string_view id);
+/// "SCALAR, DOUBLE, ..." for messages.
+std::string plan_names();
+
+/// The plan a candidate is judged in: the configuration's override if set, else the
+/// variant's own default.
+std::string_view candidate_plan(std::string_view variant_default, const std::string& override_id);
+
+struct Config;
+/// The candidate's plan for config (its --plan or `plan`, else the candidate's default).
+const Plan& candidate_plan(const Config& config);
+/// The plans a run judges in: the configuration's `plans`, then the candidate's plan if
+/// it is not among them.
+std::vector<const Plan*> judged_plans(const Config& config);
+
+/// The flight-arithmetic tolerance on lambda (R-LOS-SENS in a plan, R-LOS-CHAIN's band):
+/// `steps` steps of the short format's cosine at the reference TOL12. One step, 16^-6 in
+/// cos rho, moves rho by 16^-6 / sin rho; as a fraction of rho: `step`.
+struct FlightTolerance {
+  int steps = 0;
+  double step = 0;  ///< 16^-6 / (sin rho rho) at the reference TOL12
+  double rel() const { return steps * step; }
+};
+FlightTolerance flight_tolerance(const Config& config);
+
+}  // namespace dpcheck::verify
