@@ -83,6 +83,15 @@ std::vector<reports::Assumption> assumption_register(const reports::RunRecord& r
             "Figure 2's ε_mean: the mean over random star pairs of the equivalent LOS angle "
             "error, as defined in Figure 2's caption.",
             "JSC-16238 does not describe its simulation", "other pair distributions"),
+      entry(a::plan,
+            "The production variants are coded in SCALAR throughout: the LOS test's end "
+            "points and inner (or cross) product in the short format, TNB_CL formed in SCALAR, "
+            "the guard-digit add (plan SCALAR, the candidate gate's default).",
+            "JSC-16238 sec. 2.2 (\"single-precision\" inner product); the flight code's "
+            "declarations are not public",
+            "DOUBLE (hfp64 throughout), MIXED (TNB_CL formed in DOUBLE), the wide add: every "
+            "production variant is judged in each configured plan (the summary's first "
+            "table); --plan or the configuration's plan gates the candidate in another"),
   };
   for (const auto& rt : flight::runtime_assumptions())
     out.push_back({rt.id, rt.what, rt.source, rt.alternatives});

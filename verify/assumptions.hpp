@@ -31,6 +31,7 @@ inline constexpr std::string_view noise = "A-NOISE";
 inline constexpr std::string_view debris = "A-DEBRIS";
 inline constexpr std::string_view tol12_cases = "A-TOL12";
 inline constexpr std::string_view figure2_simulation = "A-FIG2-SIM";
+inline constexpr std::string_view plan = "A-PLAN";
 }  // namespace assumption
 
 /// The register for a run: the fixed entries, with the configured values (σ, the debris

@@ -2,6 +2,9 @@
 // add/subtract, at the memo's point; the emulator's policy example as a self-check.
 #include <fmt/format.h>
 
+#include <cmath>
+#include <limits>
+
 #include <boost/math/constants/constants.hpp>
 
 #include "flight/hfp.hpp"
@@ -82,7 +85,7 @@ reports::FlightLambda measure(const variants::Entry& e, std::string_view role,
   l.variant = std::string(e.name);
   l.scalar = std::is_same_v<T, variants::hfp32> ? "hfp32" : "hfp64";
   l.add_policy = std::string(flight::name(policy));
-  l.lambda_deg_s = m.lambda_deg_s_value;
+  l.lambda_deg_s = m.ok ? m.lambda_deg_s_value : std::numeric_limits<double>::quiet_NaN();
   l.excess = static_cast<double>(m.lambda_deg_s / Mp(a.lambda_ideal_deg_s.decimal) - 1);
   l.monotone = m.monotone();
   l.note = m.note;
@@ -176,7 +179,9 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
         c.measured +=
             fmt::format("{}{} {} {}: {:.9g} deg/s ({:+.4g}%)", c.measured.empty() ? "" : "; ",
                         l.variant, l.scalar, l.add_policy, l.lambda_deg_s, l.excess * 100);
-        if (l.window_hi_deg_s > 0) {
+        // A variant whose lambda cannot be measured fails its own R-LOS-SENS
+        // (LAMBDA-MEASURABLE); the emulator's consistency is judged on the others.
+        if (l.window_hi_deg_s > 0 && std::isfinite(l.lambda_deg_s)) {
           c.passed = c.passed && l.inside_window;
           if (!l.inside_window)
             c.detail +=

@@ -283,9 +283,12 @@ Config parse_config(std::string_view text, const std::string& file) {
     else if (k == "system")
       read_system(ck, m, c.system);
     else if (k == "plan") {
-      c.plan = ck.string(m, k);
-      if (!find_plan(c.plan))
-        ck.fail(m.line, k, "'" + excerpt(c.plan) + "' is not a plan; accepted: " + plan_names());
+      // Empty: the candidate's own default plan (what canonical_json writes for it).
+      c.plan = ck.string(m, k, true);
+      if (!c.plan.empty() && !find_plan(c.plan))
+        ck.fail(m.line, k,
+                "'" + excerpt(c.plan) + "' is not a plan; accepted: " + plan_names() +
+                    ", or empty for the candidate's own");
     } else if (k == "plans") {
       ck.require_type(m, JsonValue::Type::array, k, "an array of plan names");
       if (m.items.empty() || m.items.size() > known_plans().size())

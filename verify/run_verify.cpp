@@ -232,8 +232,11 @@ CandidateGate gate_candidate(const Config& config, const variants::Entry& candid
   for (auto& c : check_accuracy(config, reg, progress, scratch)) results.push_back(std::move(c));
   // The plans' checks read the Monte Carlo through TNB_CL in the candidate's plans.
   // (its own checks are the self-check's, or LAMBDA-MEASURABLE, which check_lambda gave).
-  check_system(config, reg, progress, scratch, nullptr);
-  for (auto& c : check_plans(config, reg, scratch)) results.push_back(std::move(c));
+  // The plans are the candidate's (judged_plans, candidate_plan read config.candidate).
+  Config as_candidate = config;
+  as_candidate.candidate = std::string(candidate.name);
+  check_system(as_candidate, reg, progress, scratch, nullptr);
+  for (auto& c : check_plans(as_candidate, reg, scratch)) results.push_back(std::move(c));
   const std::string name(candidate.name);
   Traceability t = trace(gating, results, {name}, name);
   CandidateGate out;

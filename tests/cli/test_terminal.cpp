@@ -108,13 +108,14 @@ TEST(Terminal, DefaultConfigurationDrawsTheBarAndWritesTheReport) {
 }
 
 // Step sizes other than the default's: an odd number of delta points (Figures 1-3 are
-// drawn on that grid) and a few Monte Carlo trials, so every sub-step has another count.
+// drawn on that grid) and an odd number of Monte Carlo trials (enough that the candidate's
+// 50 % rate through TNB_CL can be measured), so every sub-step has another count.
 TEST(Terminal, OddStepCountsDrawTheBarAndWriteTheReport) {
   Dir d("odd");
   for (const int points : {7}) {
     const fs::path config = d.path / ("c" + std::to_string(points) + ".json");
     std::ofstream(config) << "{\"delta_points\": " << points
-                          << ", \"simulation_pairs\": 30, \"system\": {\"trials\": 7}}";
+                          << ", \"simulation_pairs\": 30, \"system\": {\"trials\": 4007}}";
     const fs::path out = d.path / ("r" + std::to_string(points));
     const auto r = run_in_terminal(
         {"verify", "--cases", "40", "--config", config.string(), "--out", out.string()});

@@ -202,6 +202,7 @@ const std::map<std::string, std::string>& valid_values() {
       {"--jobs", "1"},
       {"--shard", "0/1"},
       {"--candidate", "approx_dp"},
+      {"--plan", "DOUBLE"},
   };
   return v;
 }

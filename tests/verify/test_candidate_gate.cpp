@@ -91,7 +91,8 @@ CliRun verify_cli(const std::string& candidate) {
 class CandidateCli : public testing::Test {
  protected:
   static void SetUpTestSuite() {
-    ok_ = new CliRun(verify_cli("ok_exact_versine"));
+    // A benign rewrite of the change that passes in its plan (SCALAR): the cross product.
+    ok_ = new CliRun(verify_cli("ok_cross_by_hand"));
     bad_ = new CliRun(verify_cli("mut_versine_le"));
   }
   static void TearDownTestSuite() {
@@ -106,7 +107,7 @@ CliRun* CandidateCli::bad_ = nullptr;
 
 TEST_F(CandidateCli, SelectsTestCandidatesAndNamesTheDomainOfAFailure) {
   EXPECT_EQ(ok_->status, 0) << ok_->out;
-  EXPECT_NE(ok_->out.find("PASS   candidate: ok_exact_versine"), std::string::npos) << ok_->out;
+  EXPECT_NE(ok_->out.find("PASS   candidate: ok_cross_by_hand"), std::string::npos) << ok_->out;
   EXPECT_EQ(bad_->status, 1) << bad_->out;
   EXPECT_NE(bad_->out.find("R-LOS-DECIDE (judged on TOL12 in [0.5, 1); separation in [0, pi] "
                            "rad; |delta| <= 0.01 rad; scalars float, double, long-double, mp50)"),
@@ -262,7 +263,7 @@ TEST(CandidateNotMeasurable, AVariantWithoutLambdaInTheRegistryDoesNotBreakOther
   const dpcheck::testing_support::Scratch s("registry-not-measurable");
   const auto out = s.dir / "out";
   const auto r = dpcheck::testing_support::run_verify(
-      {"--candidate", "exact_dp", "--jobs", "1", "--out", out.string()}, "20");
+      {"--candidate", "cross_product", "--jobs", "1", "--out", out.string()}, "20");
   dpcheck::variants::registry() = saved;
   EXPECT_EQ(r.status, 0) << r.out << r.err;
   const auto record =

@@ -183,7 +183,7 @@ TEST(Baseline, MayDifferOnlyInItsLabelsAndItsTolerance) {
     ADD_FAILURE() << "a baseline of another candidate was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()).rfind(
-                  "b.json: recorded with candidate \"exact_dp\", this run has candidate "
+                  "b.json: recorded with candidate \"cross_product\", this run has candidate "
                   "\"approx_dp\"; accepted:",
                   0),
               0u)

@@ -2,13 +2,16 @@
 // directory, byte-identical reruns, bad input writing nothing, and baseline regression.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <map>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "reports/json_writer.hpp"
 #include "tests/verify/whole_run.hpp"
+#include "verify/requirements.hpp"
 
 namespace fs = std::filesystem;
 
@@ -53,17 +56,27 @@ VerifyOutput* VerifyRun::first_ = nullptr;
 std::string* VerifyRun::results_ = nullptr;
 std::string* VerifyRun::report_ = nullptr;
 
-TEST_F(VerifyRun, RecommendedFixPassesEveryGate) {
+// The default candidate is the change the evidence supports (issue 20, item 4): the
+// cross-product test meets every requirement in every plan; its gate line names where.
+TEST_F(VerifyRun, TheChangeTheEvidenceSupportsPassesEveryGate) {
   EXPECT_EQ(first_->status, 0) << first_->out << first_->err;
   EXPECT_NE(first_->out.find("PASS   self-check"), std::string::npos) << first_->out;
-  EXPECT_NE(first_->out.find("PASS   candidate: exact_dp"), std::string::npos) << first_->out;
+  EXPECT_NE(first_->out.find("PASS   candidate: cross_product: every requirement met, judged in "
+                             "float, double, long double, mp50 and the plan SCALAR (tolerance "
+                             "+-5 steps = 5.68 % of lambda_ideal)"),
+            std::string::npos)
+      << first_->out;
   for (const char* f : {"summary.md", "report.md", "report.html", "results.json", "junit.xml",
                         "figures/figure-1.svg", "figures/figure-2.svg", "figures/figure-3.svg",
                         "figures/figure-4.svg", "figures/figure-5.svg"})
     EXPECT_TRUE(fs::exists(dir() / "out" / f)) << f;
   const auto record = dpcheck::reports::from_results_json(*results_);
   EXPECT_TRUE(record.passed);
-  EXPECT_EQ(record.candidate, "exact_dp");
+  EXPECT_EQ(record.candidate, "cross_product");
+  // Every production variant in every default plan, the candidate's row the gated one.
+  EXPECT_EQ(record.plans.verdicts.size(), 4u * 3u);
+  for (const auto& v : record.plans.verdicts)
+    EXPECT_EQ(v.gating, v.variant == "cross_product" && v.plan == "SCALAR") << v.variant << v.plan;
   EXPECT_EQ(record.provenance.date_utc, "1979-10-01T00:00:00");
   EXPECT_FALSE(record.mutants.empty());
 }
@@ -73,6 +86,36 @@ TEST_F(VerifyRun, SameInputsAndSeedGiveByteIdenticalReports) {
   ASSERT_EQ(again.status, first_->status);
   EXPECT_EQ(slurp(dir() / "out" / "results.json"), *results_);
   EXPECT_EQ(slurp(dir() / "out" / "report.md"), *report_);
+}
+
+// The memo's recommendation rejects real star passes through TNB_CL in SCALAR (its 50 %
+// rate 0.81 of the ideal test's): exit 1 naming the requirement and the plan; in DOUBLE it
+// passes, and the verdict line says it was judged there.
+TEST_F(VerifyRun, TheExactMatrixFailsInScalarAndPassesInDouble) {
+  const VerifyOutput scalar =
+      verify_40({"--candidate", "exact_dp", "--out", (dir() / "exact").string()});
+  EXPECT_EQ(scalar.status, 1) << scalar.out << scalar.err;
+  EXPECT_NE(scalar.out.find("FAIL   candidate: exact_dp: failed: R-LOS-CHAIN"), std::string::npos)
+      << scalar.out;
+  EXPECT_NE(scalar.out.find("in the plan SCALAR: 50 % rate 0.8"), std::string::npos) << scalar.out;
+  EXPECT_NE(scalar.out.find("PASS   self-check"), std::string::npos) << scalar.out;
+  const VerifyOutput dbl = verify_40(
+      {"--candidate", "exact_dp", "--plan", "DOUBLE", "--out", (dir() / "exact-d").string()});
+  EXPECT_EQ(dbl.status, 0) << dbl.out << dbl.err;
+  EXPECT_NE(dbl.out.find("PASS   candidate: exact_dp: every requirement met, judged in float, "
+                         "double, long double, mp50 and the plan DOUBLE"),
+            std::string::npos)
+      << dbl.out;
+}
+
+TEST_F(VerifyRun, AnUnknownPlanIsBadUsage) {
+  const VerifyOutput r = verify_40({"--plan", "QUAD", "--out", (dir() / "quad").string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--plan: 'QUAD' is not a plan; accepted: SCALAR, DOUBLE, MIXED, "
+                       "SCALAR-WIDE, DOUBLE-WIDE"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "quad"));
 }
 
 TEST_F(VerifyRun, FlightSoftwareAsBuiltFailsTheSensitivityRequirement) {
@@ -196,7 +239,9 @@ TEST(VerifyOutputs, SummaryToAppendsAndPdfPrintsThePages) {
   ASSERT_NE(at, std::string::npos) << r.out;
   const int pages = std::stoi(r.out.substr(at + 12));
   EXPECT_GT(pages, 5);
-  EXPECT_LT(pages, 40);  // the target for the default run (measured there: 37)
+  // The target for the default run (measured there: 37 before issue 20's two plan tables,
+  // 41 with them).
+  EXPECT_LT(pages, 45);
 }
 
 TEST(VerifyOutputs, PdfWithoutChromiumAndAnUnwritableSummaryExitTwoBeforeAnyWork) {
@@ -279,7 +324,8 @@ TEST_F(VerifyRun, FlightGeometryIsInTheRecordAndTheReport) {
   EXPECT_EQ(record.system.lambdas.size(), 8u);  // 4 variants x 2 trackers
   ASSERT_FALSE(record.system.acceptance.empty());
   EXPECT_EQ(record.system.acceptance.front().variant, "ideal");
-  EXPECT_EQ(record.system.acceptance.size(), 1u + 4u * 2u);  // ideal + variants x {double, hfp32}
+  // ideal + variants x {double, SCALAR, DOUBLE, MIXED}
+  EXPECT_EQ(record.system.acceptance.size(), 1u + 4u * 4u);
   EXPECT_EQ(record.system.trials, 40000u);
   EXPECT_NE(report_->find("## Flight geometry"), std::string::npos);
   EXPECT_NE(report_->find("figures/figure-4.svg"), std::string::npos);
@@ -289,4 +335,46 @@ TEST_F(VerifyRun, FlightGeometryIsInTheRecordAndTheReport) {
       EXPECT_TRUE(l.within_window) << l.variant << " " << l.tracker;
     }
   }
+}
+
+// No gated check passes with a window as wide as the error it judges (issue 20, "done
+// when"): for every candidate-gated requirement, the known defect approx_dp fails it in the
+// default run, or the requirement does not bear on approx_dp's defect (the stretched end
+// points of the LOS test) and a mutant of the catalogue is caught by one of its checks.
+TEST_F(VerifyRun, TheKnownDefectFailsEveryGatedRequirementThatBearsOnIt) {
+  const auto record = dpcheck::reports::from_results_json(*results_);
+  // Requirements approx_dp's defect does not touch, and why.
+  const std::map<std::string, std::string> not_its_defect{
+      {"R-ALIGN-UNIT", "the alignment vector is unitized in approx_dp too: its defect is in "
+                       "the LOS test's end points, not the aberration correction"},
+      {"R-ALIGN-DIR", "as R-ALIGN-UNIT: approx_dp's alignment direction error is the "
+                      "small-angle matrix's own, delta^2/4, which the bound is"},
+      {"R-LOS-ERR", "judged against each role's own true worst-case bound (approx_dp's is "
+                    "finding F-2's), so it tests the LOS angle's rounding, not the defect"},
+  };
+  const auto& reqs = dpcheck::verify::requirements();
+  int judged = 0;
+  for (const auto& q : reqs) {
+    if (q.gate != "candidate") continue;
+    const auto row = std::find_if(record.requirements.begin(), record.requirements.end(),
+                                  [&](const auto& r) {
+                                    return r.requirement_id == q.id && r.variant == "approx_dp";
+                                  });
+    ASSERT_NE(row, record.requirements.end()) << q.id;
+    if (not_its_defect.count(q.id) != 0) {
+      // Not approx_dp's defect: then a mutant must be caught by one of its checks.
+      bool caught = false;
+      for (const auto& m : record.mutants)
+        for (const auto& p : m.caught_by)
+          caught = caught || (!m.benign && std::find(q.checks.begin(), q.checks.end(), p) !=
+                                               q.checks.end());
+      EXPECT_TRUE(caught) << q.id << ": no mutant is caught by its checks ("
+                          << not_its_defect.at(q.id) << ")";
+      continue;
+    }
+    ++judged;
+    EXPECT_EQ(row->verdict, dpcheck::reports::RequirementResult::Verdict::fail)
+        << q.id << ": approx_dp, the known defect, passes it: " << row->measured;
+  }
+  EXPECT_GE(judged, 5);  // R-LOS-NORM, -COS, -SENS, -CHAIN, -DECIDE
 }
