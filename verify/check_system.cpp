@@ -63,7 +63,8 @@ reports::Figure lambda_figure(const std::vector<analysis::LambdaAttitude>& curve
   return f;
 }
 
-reports::Figure acceptance_figure(const analysis::McSummary& s, const SystemConfig& sc) {
+reports::Figure acceptance_figure(const analysis::McSummary& s, const SystemConfig& sc,
+                                  std::string_view plan) {
   reports::Figure f;
   f.id = "figure-5";
   f.title = "Debris acceptance P(accept | rate) through TNB_CL";
@@ -71,6 +72,8 @@ reports::Figure acceptance_figure(const analysis::McSummary& s, const SystemConf
   f.y_label = "P(accept)";
   f.log_x = true;
   for (const auto& c : s.curves) {
+    // Double and the candidate's plan: every plan's numbers are in the plan table.
+    if (c.variant != "ideal" && c.arithmetic != "double" && c.arithmetic != plan) continue;
     reports::Series ser{
         c.variant == "ideal" ? "ideal test (oracle's true angle)" : c.variant + " " + c.arithmetic,
         c.variant == "ideal",
@@ -85,9 +88,10 @@ reports::Figure acceptance_figure(const analysis::McSummary& s, const SystemConf
       "the interval in a random direction wholly inside the 10 x 10 deg field, per-sample "
       "Gaussian noise sigma = {} arcsec per field axis (assumption). The ideal test decides on "
       "the oracle's true angle between the same noisy end points. Each point is a bin's "
-      "proportion; its 95 % Wilson interval is in results.json.",
+      "proportion; its 95 % Wilson interval is in results.json. Drawn: double and the "
+      "candidate's plan, {}; every plan's 50 % rates are in the plan table.",
       s.trials, sc.rate_bins, sc.debris_rate_min_deg_s, sc.debris_rate_max_deg_s,
-      sc.inner_roll_max_deg, sc.noise_arcsec);
+      sc.inner_roll_max_deg, sc.noise_arcsec, plan);
   return f;
 }
 
@@ -207,12 +211,12 @@ CheckResult record_monte_carlo(const Config& config, const variants::Registry& r
                 out(counts.excess), out(counts.missed),       out(counts.near_limit),
                 out(counts.far_excess), out(counts.far_missed)};
   std::erase_if(record.figures, [](const reports::Figure& f) { return f.id == "figure-5"; });
-  record.figures.push_back(acceptance_figure(s, config.system));
+  record.figures.push_back(acceptance_figure(s, config.system, candidate_plan(config).id));
   return CheckResult{
       "SYSTEM-MONTE-CARLO",
       "harness",
       s.trials == mc.trials,
-      fmt::format("{} trials run through every variant in double and hfp32", mc.trials),
+      fmt::format("{} trials run through every variant in double and every judged plan", mc.trials),
       fmt::format("{} trials; ideal test's 50 % rate {:.5g} deg/s", s.trials,
                   s.curves.front().rate50.rate_deg_s),
       "",

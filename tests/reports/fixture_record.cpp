@@ -364,6 +364,50 @@ RunRecord fixture_record() {
   r.assumption_register = {
       {"A-ADD", "One guard digit <as S/360> & \"cited\".", "A22-6821", "wide add"},
       {"A-SQRT", "SQRT as coded.", "RUNASM/SQRT", "exact root truncated"}};
+  // Two plans, a passing and a failing verdict with a TOL12 design and one without.
+  r.plans.plans = {"SCALAR: LOS test and TNB_CL in SCALAR (hfp32), guard-digit add",
+                   "DOUBLE: LOS test and TNB_CL in DOUBLE (hfp64), guard-digit add"};
+  r.plans.candidate_plan = "SCALAR";
+  r.plans.tolerance_steps = 5;
+  r.plans.step = 0.011367319801220094;
+  r.plans.tolerance = 5 * 0.011367319801220094;
+  r.plans.derivation = "5 steps <of> 16^-6 & \"cos\"";
+  {
+    PlanVerdict a;
+    a.variant = "exact_dp";
+    a.plan = "SCALAR";
+    a.production = true;
+    a.gating = true;
+    a.failing = {"R-LOS-CHAIN"};
+    a.why = "50 % rate 0.8095 +- 0.0049 of the ideal test's";
+    a.lambda_measured = a.chain_measured = true;
+    a.lambda_deg_s = 0.03958400390109418;
+    a.lambda_excess = -0.03453649021721517;
+    a.ratio = 0.8095203088835852;
+    a.ratio_se = 0.004851453881271272;
+    a.far_missed = 0.033;
+    a.far_missed_hi = 0.035;
+    a.far_missed_trials = 1323;
+    a.margin = -0.12;
+    a.tol12_found = true;
+    a.tol12_word = "X'40FFFFD1'";
+    a.tol12_decimal = "0.99999701976776123046875";
+    a.tol12_lambda_deg_s = 0.0411;
+    a.tol12_excess = 0.00296;
+    a.tol12_steps = -3;
+    PlanVerdict b = a;
+    b.plan = "DOUBLE";
+    b.gating = false;
+    b.failing.clear();
+    b.why.clear();
+    b.passed = true;
+    b.ratio = 1;
+    b.far_missed = b.far_missed_hi = 0;
+    b.far_missed_trials = 0;
+    b.tol12_found = false;
+    b.tol12_note = "lambda stays <above> lambda_ideal";
+    r.plans.verdicts = {a, b};
+  }
   r.baseline = {{"accuracy.exact_dp.f32.max_err_ulps", 0.5, 0.75, 0.1, true},
                 {"lambda.approx_dp.sts1", 0.0651589, 0.0651589, 1e-7, false}};
   r.metrics = {{"accuracy.exact_dp.f32.max_err_ulps", 0.75},
