@@ -166,6 +166,18 @@ Expectation expectation_in(const PropertyDef& def, const variants::Entry& e, Sca
   return x;
 }
 
+std::string unresolved_reason(const PropertyDef& def, Scalar s, int judged, int discards) {
+  for (Scalar u : def.unresolved_in)
+    if (u == s)
+      return "the allowance is at least the effect the property is built to detect (" +
+             def.unresolved_why + ")";
+  if (def.unresolved_why.empty() && discards > judged)
+    return std::to_string(discards) + " of the " + std::to_string(discards + judged) +
+           " generated cases were discarded, more than the " + std::to_string(judged) +
+           " judged: most cases fell where the check cannot judge";
+  return "";
+}
+
 Outcome outcome_header(const PropertyDef& def, const variants::Entry& e, Scalar s,
                        const RunSettings& settings, const Domain& domain) {
   Outcome out;
@@ -227,6 +239,8 @@ Outcome run_property(const PropertyDef& def, const variants::Entry& e, Scalar s,
   if (result.match(success)) {
     out.status = Outcome::Status::passed;
     out.cases_run = success.numSuccess;
+    out.unresolved = unresolved_reason(def, s, out.cases_run, out.discards);
+    if (!out.unresolved.empty()) out.status = Outcome::Status::not_resolvable;
   } else if (result.match(failure)) {
     out.status = Outcome::Status::failed;
     out.cases_run = failure.numSuccess + 1;
@@ -266,8 +280,7 @@ Outcome run_property(const PropertyDef& def, const variants::Entry& e, Scalar s,
     out.status = Outcome::Status::error;
     out.error = error.description;
   }
-  out.as_expected = out.expectation == Expectation::holds ? out.status == Outcome::Status::passed
-                                                          : out.status == Outcome::Status::failed;
+  out.as_expected = expected_status(out.expectation, out.status);
   return out;
 }
 

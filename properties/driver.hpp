@@ -31,10 +31,25 @@ std::uint64_t derived_seed(std::uint64_t run_seed, const std::string& property_i
 Outcome outcome_header(const PropertyDef& def, const variants::Entry& e, Scalar s,
                        const RunSettings& settings, const Domain& domain);
 
+/// Why def cannot resolve what it tests in scalar s, for a run that judged `judged` cases
+/// and discarded `discards` while failing none; "" when it can. Two rules:
+/// (a) s is in def.unresolved_in: the allowance in s is at least the effect the property
+///     is built to detect (def.unresolved_why states both);
+/// (b) def states no effect (unresolved_why empty) and the run discarded more cases than it
+///     judged. Discards are cases the check could not judge (inside its margin, truth not
+///     certified); when they are most of what the generator drew, which is weighted to where
+///     the effect lives (pairs straddling the limit, ...), the judged cases are the minority
+///     the generator did not aim at, and a pass shows little. Where a property states its
+///     effect, (a) decides and the discards are reported only: P-DECIDE-ORACLE discards 57 %
+///     of its float cases (its pairs straddle the limit down to offsets of 1e-12, meant for
+///     the wider types) yet resolves its effect there (approx_dp fails it in float).
+std::string unresolved_reason(const PropertyDef& def, Scalar s, int judged, int discards);
+
 /// Runs def for e in scalar s with settings.cases cases, judged on domain: a case the
 /// domain does not contain, or a verdict the check marks outside it, is checked and counted
 /// (Outcome::outside, outside_failed) but never fails the run, so the shrunk counterexample
-/// of a failed run always lies inside the domain.
+/// of a failed run always lies inside the domain. A run that would pass is not_resolvable
+/// when unresolved_reason says so.
 Outcome run_property(const PropertyDef& def, const variants::Entry& e, Scalar s,
                      const RunSettings& settings, const Domain& domain = Domain::unrestricted());
 

@@ -19,7 +19,8 @@ E enum_named(const std::string& text, const E (&values)[N], const char* what) {
 constexpr Expectation kExpectations[] = {Expectation::holds, Expectation::anomaly_expected,
                                          Expectation::finding};
 constexpr Outcome::Status kStatuses[] = {Outcome::Status::passed, Outcome::Status::failed,
-                                         Outcome::Status::gave_up, Outcome::Status::error};
+                                         Outcome::Status::gave_up, Outcome::Status::error,
+                                         Outcome::Status::not_resolvable};
 
 }  // namespace
 
@@ -49,6 +50,7 @@ std::string encode(const Outcome& o) {
   }
   j["error"] = o.error;
   j["note"] = o.note;
+  j["unresolved"] = o.unresolved;
   return j.dump();
 }
 
@@ -84,6 +86,7 @@ Outcome decode_outcome(const std::string& text) {
     }
     o.error = j.at("error").get<std::string>();
     o.note = j.at("note").get<std::string>();
+    o.unresolved = j.at("unresolved").get<std::string>();
     return o;
   } catch (const json::exception& e) {
     throw std::invalid_argument(std::string("encoded outcome: ") + e.what());

@@ -103,10 +103,14 @@ struct PropertyDef {
   CaseGenerator gen;
   /// The check of one case, already rounded into the scalar type.
   CaseCheck check;
-  /// Scalars whose derived allowance is wider than the effect an anomaly_expected or
-  /// finding expectation looks for, so no counterexample can exist there: in these the
-  /// property is held to `holds` (the claim within the allowance), and `unresolved_why`
-  /// says so in the report.
+  /// Scalars whose derived allowance is at least the effect the property is built to
+  /// detect (the anomaly or finding it exposes), so no counterexample of that effect can
+  /// exist there. A run in one of them that fails nothing is reported not resolvable (never
+  /// passed), for every variant: a pass there cannot tell the fix from the defect. A
+  /// variant whose expectation is anomaly_expected or finding is held to `holds` there (a
+  /// failure beyond the allowance is still a real failure). `unresolved_why` states the
+  /// allowance and the effect in these scalars; a property that gives it has compared the
+  /// two in every scalar it runs in (driver.hpp, unresolved_reason).
   std::vector<Scalar> unresolved_in{};
   std::string unresolved_why{};
 };

@@ -192,6 +192,36 @@ Verdict check_decision(const Entry& e, const PassCase& c) {
 
 bool has_gimbals(const PassCase& c) { return c.gimbals.has_value(); }
 
+/// Derives where def cannot resolve its effect (PropertyDef::unresolved_in): the scalars in
+/// which the chain's allowance `allowance(T{})`, taken at the largest |delta| generated
+/// (gen::kDeltaMax) in the units of the effect, is at least the largest effect the property
+/// is built to detect, so no case can show it; unresolved_why gives both with their values.
+template <class Allowance>
+void unresolved_where(PropertyDef& def, const std::string& allowance_name,
+                      const std::string& effect_name, const Hi& effect, Allowance allowance) {
+  std::string values;
+  for (Scalar sc : def.scalars) {
+    const Hi a = dispatch(sc, [&](auto t) { return allowance(t); });
+    if (a < effect) continue;
+    def.unresolved_in.push_back(sc);
+    values += (values.empty() ? "" : ", ") + truth::str(a, 2) + " in " + std::string(name(sc));
+  }
+  if (!values.empty())
+    def.unresolved_why = "the chain's rounding allowance " + allowance_name + " (" + values +
+                         ") is at least " + effect_name + " = " + truth::str(effect, 2);
+}
+
+/// The largest |delta| generated, and the two delta^2 effects at it.
+Hi delta_max() { return Hi(gen::kDeltaMax); }
+/// The end point's relative stretch sqrt(1 + delta^2 (w1^2 + w2^2)) - 1, at most this.
+Hi stretch_effect() { return sqrt(1 + delta_max() * delta_max()) - 1; }
+/// The cosine's stretch delta^2 (wU1 wV1 + wU2 wV2) (memo eq. (2)), at most delta^2 |U||V|.
+Hi cosine_effect() { return delta_max() * delta_max(); }
+template <class T>
+Hi chain_cosine_allowance() {
+  return budget::chain_dot<T>(delta_max()) * (1 + delta_max() * delta_max());
+}
+
 }  // namespace
 
 void add_geometry_properties(std::vector<PropertyDef>& out) {
@@ -218,6 +248,10 @@ void add_geometry_properties(std::vector<PropertyDef>& out) {
         if (!has_gimbals(c)) return Verdict::discard("not a flight-geometry case");
         return check_stretch<decltype(t)>(e, c);
       })});
+  unresolved_where(out.back(), "chain_vector at |delta| = 0.002",
+                   "the largest stretch the property checks, sqrt(1 + delta^2) - 1 relative",
+                   stretch_effect(),
+                   [](auto t) { return budget::chain_vector<decltype(t)>(delta_max()); });
   out.push_back(PropertyDef{
       "P-GEO-LOS-VALUE", "the LOS value through TNB_CL is memo eq. (2) in the DP matrix's frame",
       "U.V through the chain with the small-angle matrix is U.V + delta^2 (wU1 wV1 + wU2 wV2), "
@@ -236,6 +270,9 @@ void add_geometry_properties(std::vector<PropertyDef>& out) {
         if (!has_gimbals(c)) return Verdict::discard("not a flight-geometry case");
         return check_los_value<decltype(t)>(e, c);
       })});
+  unresolved_where(out.back(), "chain_dot (1 + delta^2) at |delta| = 0.002, of |U||V|",
+                   "the largest stretch of memo eq. (2), delta^2 |U||V|", cosine_effect(),
+                   [](auto t) { return chain_cosine_allowance<decltype(t)>(); });
   out.push_back(PropertyDef{
       "P-GEO-DECIDE-ORACLE",
       "through TNB_CL every fixed variant decides as the ideal test, away from the limit",
@@ -259,13 +296,10 @@ void add_geometry_properties(std::vector<PropertyDef>& out) {
         if (!has_gimbals(c)) return Verdict::discard("not a flight-geometry case");
         return check_decision<decltype(t)>(e, c);
       })});
-  // In float and hfp32 the chain's allowance swamps the stretch (see unresolved_why).
-  out.back().unresolved_in = {Scalar::f32, Scalar::h32};
-  out.back().unresolved_why =
-      "float and hfp32: the chain's rounding allowance in the cosine (chain_dot: 1111u = 6.7e-5 "
-      "in float, u = 6.0e-8 and lib = 8u; 271u = 2.7e-4 in hfp32, u = 1.0e-6 truncation) "
-      "exceeds the cosine stretch delta^2 = 4e-6 that makes approx_dp decide differently, so "
-      "its anomaly is not resolved there";
+  // Where the chain's allowance swamps the stretch that makes approx_dp decide differently.
+  unresolved_where(out.back(), "in the cosine, chain_dot (1 + delta^2) at |delta| = 0.002",
+                   "the cosine stretch delta^2 that makes approx_dp decide differently",
+                   cosine_effect(), [](auto t) { return chain_cosine_allowance<decltype(t)>(); });
 }
 
 }  // namespace dpcheck::properties::detail

@@ -102,6 +102,7 @@ void fields(is<PropertyRun> auto& p, auto&& f) {
   f("outside", p.outside);
   f("outside_failed", p.outside_failed);
   f("outside_example", p.outside_example);
+  f("unresolved", p.unresolved);
 }
 void fields(is<MutantRun> auto& m, auto&& f) {
   f("mutant", m.mutant);
@@ -413,7 +414,9 @@ void from_json(const Json& j, const std::string& path, T& out) {
         // issue 19: the debris table's uncertainties and missed decisions, the register
         "rate50_se_deg_s", "ratio_se", "debris_stratified", "excess_stratified", "excess_trials",
         "missed_fraction", "missed_lo", "missed_hi", "missed_stratified", "missed_trials", "missed",
-        "idealized_lambda_deg_s", "assumption_register", "rests_on"};
+        "idealized_lambda_deg_s", "assumption_register", "rests_on",
+        // issue 20: a property run that could not resolve what it tests
+        "unresolved"};
     if (it == j.end() && added.count(key)) return;
     if (it == j.end()) fail(path, std::string("missing key \"") + key + "\"");
     from_json(*it, path + "." + key, member);

@@ -76,7 +76,10 @@ Case requirement_case(const RequirementResult& q, std::vector<std::string>& out_
       break;
     case Verdict::not_evaluated:
       c.kind = Case::Kind::skipped;
-      c.message = "not evaluated" + (q.detail.empty() ? "" : ": " + q.detail);
+      // "not shown in hfp32: ..." (the row's evidence there was not resolvable) says itself.
+      c.message = q.detail.rfind("not shown", 0) == 0
+                      ? q.detail
+                      : "not evaluated" + (q.detail.empty() ? "" : ": " + q.detail);
       break;
   }
   return c;
@@ -165,6 +168,13 @@ std::string to_junit_xml(const RunRecord& r) {
     auto& suite = q.gating ? gated : evaluated;
     suite.cases.push_back(requirement_case(q, suite.out_lines));
   }
+  // A property run that could not resolve what it tests is no pass inside a passing row: it
+  // is skipped with its reason (in a gated scalar its row is "not shown" as well).
+  for (const auto& p : r.properties)
+    if (p.status == "not-resolvable")
+      evaluated.cases.push_back(Case{token(p.property_id + " " + p.scalar, "(no id)"),
+                                     token(p.variant, "(no variant)"), Case::Kind::skipped,
+                                     p.unresolved, ""});
   const std::string props = properties_xml(r);
   return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n" +
          render_suite(gates, 0, props, ts) + render_suite(gated, 1, props, ts) +

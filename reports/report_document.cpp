@@ -160,7 +160,11 @@ doc::Section traceability(const RunRecord& r) {
              : cell(clipped(q.expected, kCellMax) +
                     (q.tolerance.empty() ? "" : "\ntolerance: " + clipped(q.tolerance, kCellMax)));
     m.rows.push_back({cell(q.requirement_id), code_cell(q.variant), cell(q.check), expected,
-                      cell(clipped(q.measured, kCellMax)), cell(q.margin), verdict_cell(q.verdict),
+                      cell(clipped(q.measured, kCellMax)), cell(q.margin),
+                      // a row whose evidence in a gated scalar showed nothing is not met
+                      q.verdict == Verdict::not_evaluated && q.detail.rfind("not shown", 0) == 0
+                          ? cell("NOT SHOWN", Tone::fail)
+                          : verdict_cell(q.verdict),
                       cell(q.gating ? "yes" : "no")});
   }
   table_or(s, m, "No requirement was evaluated.");
@@ -283,7 +287,16 @@ struct Outcome {
   Tone tone;
 };
 
+/// What a not-resolvable run gives as its reason ("" otherwise): its `unresolved` text
+/// after "not resolvable in <scalar>: ".
+std::string unresolved_why(const PropertyRun& p) {
+  const auto colon = p.unresolved.find(": ");
+  return colon == std::string::npos ? p.unresolved : p.unresolved.substr(colon + 2);
+}
+
 Outcome outcome(const PropertyRun& p) {
+  // Nothing shown in this scalar: never "passed", whatever the expectation.
+  if (p.status == "not-resolvable") return {"not resolvable", Tone::muted};
   if (!p.as_expected) return {"UNEXPECTED: " + p.status, Tone::fail};
   if (p.status == "passed") return {"passed", Tone::pass};
   if (p.expectation == "finding") return {"finding", Tone::finding};
@@ -359,8 +372,11 @@ doc::Section property_results(const RunRecord& r) {
       {text("One row per property, one column per variant; each cell gives the outcome per "
             "scalar type: passed; counterexample expected (the property is known not to hold "
             "for this variant, and the run found one); finding (a claim of the memo that does "
-            "not hold, reported as a finding); UNEXPECTED (a failed gate); not applicable "
-            "(not run). Every run with its seed, its counterexample and its replay command is "
+            "not hold, reported as a finding); not resolvable (no case failed, but the property "
+            "cannot resolve what it tests in this scalar: its allowance is at least the effect "
+            "it looks for, or most cases were discarded; the reason is in the appendix); "
+            "UNEXPECTED (a failed gate); not applicable (not run). Every run with its seed, its "
+            "counterexample and its replay command is "
             "in the "),
        link(kAppendixTitle, "#" + heading_anchor(kAppendixTitle)),
        text(", and in results.json.")}});
@@ -423,15 +439,51 @@ doc::Section property_results(const RunRecord& r) {
   return s;
 }
 
+/// Each reason a property could not resolve what it tests, once, with the scalars and
+/// variants it was given for: "not resolvable in float, hfp32 (approx_dp, exact_dp): <why>".
+void unresolved_list(doc::Section& s, const RunRecord& r) {
+  struct Reason {
+    std::string property, why;
+    std::vector<std::string> scalars, variants;
+  };
+  std::vector<Reason> reasons;
+  auto add = [](std::vector<std::string>& v, const std::string& x) {
+    if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+  };
+  for (const auto& p : r.properties) {
+    if (p.status != "not-resolvable") continue;
+    const std::string why = unresolved_why(p);
+    auto at = std::find_if(reasons.begin(), reasons.end(), [&](const Reason& x) {
+      return x.property == p.property_id && x.why == why;
+    });
+    if (at == reasons.end()) at = reasons.insert(reasons.end(), Reason{p.property_id, why, {}, {}});
+    add(at->scalars, p.scalar);
+    add(at->variants, p.variant);
+  }
+  if (reasons.empty()) return;
+  s.blocks.push_back(Heading{"Not resolvable: nothing shown"});
+  s.blocks.push_back(Paragraph{
+      {text("No case of these runs failed, but they cannot show what the property is built to "
+            "detect in these scalar types; a requirement row whose only evidence in a gated "
+            "scalar type is such a run is not shown (NOT SHOWN in the traceability matrix).")}});
+  List l;
+  for (const Reason& x : reasons)
+    l.items.push_back({strong(x.property), text(" not resolvable in " + join_ids(x.scalars) + " (" +
+                                                join_ids(x.variants) + "): " + x.why)});
+  s.blocks.push_back(std::move(l));
+}
+
 doc::Section property_appendix(const RunRecord& r) {
   auto s = section(kAppendixTitle);
-  s.blocks.push_back(Paragraph{
-      {text("Every property run: its outcome and the cases judged (with how many of them lay "
-            "outside the requirement's operating domain and how many were discarded, when any). "
-            "The scalar types of one property and variant with the same outcome and count share "
-            "a row. Each run's seed is derived from the run seed and the property, variant and "
-            "scalar names, so the run seed replays every run; results.json lists each run's "
-            "seed and its distribution over generator regions.")}});
+  s.blocks.push_back(Paragraph{{text(
+      "Every property run: its outcome and the cases judged (with how many of them lay "
+      "outside the requirement's operating domain and how many were discarded, when any; "
+      "\"most\" when the discarded cases outnumber the judged ones). A not-resolvable "
+      "run showed nothing, whatever its expectation: its reason is listed after the "
+      "table. The scalar types of one property and variant with the same outcome and count share "
+      "a row. Each run's seed is derived from the run seed and the property, variant and "
+      "scalar names, so the run seed replays every run; results.json lists each run's "
+      "seed and its distribution over generator regions.")}});
   Table t{{"Property", "Variant", "Scalars", "Outcome", "Cases"}, {}, {20, 18, 27, 17, 18}};
   // Consecutive runs of one property and variant, grouped by (outcome, cases).
   for (std::size_t i = 0; i < r.properties.size();) {
@@ -446,7 +498,10 @@ doc::Section property_appendix(const RunRecord& r) {
       const PropertyRun& p = r.properties[k];
       const Outcome o = outcome(p);
       std::string cases = std::to_string(p.cases_run);
-      if (p.outside > 0 || p.discards > 0)
+      if (p.discards > p.cases_run)  // mostly discarded: say so with the counts
+        cases += fmt::format(" ({} outside, {} of {} discarded: most)", p.outside, p.discards,
+                             p.discards + p.cases_run);
+      else if (p.outside > 0 || p.discards > 0)
         cases += fmt::format(" ({} outside, {} discarded)", p.outside, p.discards);
       const std::pair<std::string, std::string> key{o.word, cases};
       const auto at = std::find(keys.begin(), keys.end(), key);
@@ -458,12 +513,18 @@ doc::Section property_appendix(const RunRecord& r) {
         scalars[static_cast<std::size_t>(at - keys.begin())] += ", " + p.scalar;
       }
     }
-    for (std::size_t k = 0; k < keys.size(); ++k)
-      t.rows.push_back({cell(r.properties[i].property_id), code_cell(r.properties[i].variant),
-                        cell(scalars[k]), cell(keys[k].first, tones[k]), cell(keys[k].second)});
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      // "not resolvable in float, hfp32": the reason follows the table.
+      const bool unresolved = tones[k] == Tone::muted && keys[k].first == "not resolvable";
+      t.rows.push_back(
+          {cell(r.properties[i].property_id), code_cell(r.properties[i].variant), cell(scalars[k]),
+           cell(unresolved ? keys[k].first + " in " + scalars[k] : keys[k].first, tones[k]),
+           cell(keys[k].second)});
+    }
     i = j;
   }
   table_or(s, t, "No properties were run.");
+  unresolved_list(s, r);
 
   bool any = false;
   for (const auto& p : r.properties) {

@@ -62,6 +62,9 @@ struct RequirementResult {
   std::string measured;   ///< measured value with units, as text
   std::string margin;     ///< how far inside (+) or outside (−) the criterion
   std::string tolerance;  ///< the tolerance and its derivation, short
+  /// not_evaluated also stands for "not shown": every property run behind the row in one of
+  /// its gated scalars was not resolvable there (detail: "not shown in <scalar>: ..."), so
+  /// the row is not met; a gate it belongs to does not pass.
   enum class Verdict { pass, fail, finding, not_evaluated } verdict = Verdict::not_evaluated;
   std::string detail;   ///< failure message / counterexample / replay command
   bool gating = false;  ///< this row decides a gate (candidate or self-check)
@@ -96,7 +99,7 @@ struct PropertyRun {
   std::string variant;
   std::string scalar;
   std::string expectation;  ///< holds | anomaly-expected | finding
-  std::string status;       ///< passed | failed | gave-up | error
+  std::string status;       ///< passed | failed | gave-up | error | not-resolvable
   bool as_expected = false;
   std::uint64_t seed = 0;
   int cases_run = 0;
@@ -110,6 +113,8 @@ struct PropertyRun {
   int outside = 0;       ///< judged cases outside the domain (information, never a failure)
   int outside_failed = 0;
   std::string outside_example{};  ///< the first failing one: "<case> | <message>"
+  /// status not-resolvable: "not resolvable in <scalar>: <why>" (else ""): nothing was shown.
+  std::string unresolved{};
 };
 
 /// A mutant of the self-check and the properties that caught it.

@@ -28,6 +28,7 @@ reports::PropertyRun flatten(const properties::PropertyDef& def, const propertie
   r.outside = o.outside;
   r.outside_failed = o.outside_failed;
   r.outside_example = o.outside_example;
+  r.unresolved = properties::unresolved_text(o);
   if (o.counterexample) {
     r.counterexample = o.counterexample->fields;
     r.message = o.counterexample->message;
@@ -38,11 +39,15 @@ reports::PropertyRun flatten(const properties::PropertyDef& def, const propertie
   return r;
 }
 
-/// "; 87 of them outside the domain (information), 3 failing there: <example>".
+/// ", 87 outside the domain (3 failing there: information)", and a run whose generated
+/// cases were mostly discarded says so with the counts.
 std::string outside_note(const properties::Outcome& o) {
-  if (o.outside == 0) return "";
-  std::string s = fmt::format(", {} outside the domain", o.outside);
+  std::string s;
+  if (o.outside > 0) s += fmt::format(", {} outside the domain", o.outside);
   if (o.outside_failed > 0) s += fmt::format(" ({} failing there: information)", o.outside_failed);
+  if (o.discards > o.cases_run)
+    s += fmt::format("; {} of the {} generated discarded: most", o.discards,
+                     o.discards + o.cases_run);
   return s;
 }
 
@@ -85,14 +90,24 @@ std::vector<CheckResult> check_properties(const properties::RunSettings& setting
                              : properties::run_property(def, e, s, settings, domain);
         progress.tick(def.id + " " + std::string(e.name) + " " + std::string(properties::name(s)));
         record.properties.push_back(flatten(def, o));
-        const bool passed = o.status == properties::Outcome::Status::passed;
+        using Status = properties::Outcome::Status;
+        const bool unresolved = o.status == Status::not_resolvable;
+        // Not resolvable fails nothing, but shows nothing either: trace() makes a row whose
+        // only evidence in a gated scalar it is "not shown".
+        const bool passed = o.status == Status::passed || unresolved;
         if (o.status == properties::Outcome::Status::gave_up ||
             o.status == properties::Outcome::Status::error) {
           all_ran = false;
           not_ran += fmt::format("{} {} {}: {}; ", def.id, e.name, properties::name(s), o.error);
         }
         // A scalar the domain does not list is run and reported, never gated.
-        if (o.gating) c.passed = c.passed && passed;
+        if (o.gating) {
+          c.passed = c.passed && passed;
+          if (unresolved)
+            c.unresolved_in[std::string(properties::name(s))] = properties::unresolved_text(o);
+          else if (o.status == Status::passed || o.status == Status::failed)
+            c.resolved_in.insert(std::string(properties::name(s)));
+        }
         c.measured += fmt::format("{}{}: {} ({} cases{}){}", c.measured.empty() ? "" : "; ",
                                   properties::name(s), properties::name(o.status), o.cases_run,
                                   outside_note(o), o.gating ? "" : " (not gated: information)");

@@ -69,6 +69,27 @@ const properties::Domain& domain_of_check(const std::vector<Requirement>& reqs,
   return first ? *first->domain : properties::Domain::unrestricted();
 }
 
+namespace {
+
+/// "not shown in hfp32: P-X not resolvable in hfp32: <why>; ..." for each gated scalar in
+/// which the checks' property runs were all not resolvable, or "".
+std::string not_shown_in(const std::vector<const CheckResult*>& checks) {
+  std::map<std::string, std::string> unresolved;  // scalar → what the runs there said
+  for (const CheckResult* c : checks)
+    for (const auto& [scalar, why] : c->unresolved_in)
+      unresolved[scalar] += (unresolved[scalar].empty() ? "" : "; ") + c->check + " " + why;
+  std::string out;
+  for (const auto& [scalar, why] : unresolved) {
+    const bool resolved = std::any_of(checks.begin(), checks.end(), [&](const CheckResult* c) {
+      return c->resolved_in.count(scalar) > 0;
+    });
+    if (!resolved) out += (out.empty() ? "" : "; ") + ("not shown in " + scalar + ": " + why);
+  }
+  return out;
+}
+
+}  // namespace
+
 Traceability trace(const std::vector<Requirement>& reqs, const std::vector<CheckResult>& results,
                    const std::vector<std::string>& variants, const std::string& candidate) {
   using V = reports::RequirementResult::Verdict;
@@ -113,6 +134,10 @@ Traceability trace(const std::vector<Requirement>& reqs, const std::vector<Check
         if (!c->passed) join(row.detail, c->check + ": " + c->detail);
       }
       row.verdict = all_passed ? V::pass : (q.finding_on_fail ? V::finding : V::fail);
+      if (all_passed) {
+        const std::string not_shown = not_shown_in(mine);
+        if (!not_shown.empty()) row.verdict = V::not_evaluated, row.detail = not_shown;
+      }
       if (!all_passed && q.domain) row.detail = "judged on " + q.domain->text + ": " + row.detail;
       if (row.verdict == V::finding) row.gating = false;
       t.rows.push_back(std::move(row));

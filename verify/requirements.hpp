@@ -1,7 +1,9 @@
 #pragma once
 // The requirements catalogue (requirements/requirements.json, compiled into the binary)
 // and its evaluation against the checks a run produced: the traceability matrix.
+#include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -53,6 +55,10 @@ struct CheckResult {
   std::string margin;
   std::string tolerance;
   std::string detail;
+  /// Property checks, per gated scalar: where a run resolved what it tests (passed or
+  /// failed), and where it was not resolvable, with "not resolvable in <scalar>: <why>".
+  std::set<std::string> resolved_in{};
+  std::map<std::string, std::string> unresolved_in{};
 };
 
 struct Traceability {
@@ -62,7 +68,9 @@ struct Traceability {
 };
 
 /// Builds the matrix: one row per requirement and variant ("harness" rows for self-checks).
-/// candidate is the variant whose rows gate.
+/// candidate is the variant whose rows gate. A row none of whose checks failed is "not
+/// shown" (Verdict::not_evaluated) when, in some gated scalar, its property checks ran there
+/// and none resolved what it tests: its only evidence in that scalar showed nothing.
 Traceability trace(const std::vector<Requirement>& reqs, const std::vector<CheckResult>& results,
                    const std::vector<std::string>& variants, const std::string& candidate);
 

@@ -57,9 +57,17 @@ std::string property_unit_fault(const std::string& result, const dp::PropertyDef
 
   using S = dp::Outcome::Status;
   const int n = o.cases_requested;
-  if (o.status == S::passed && o.cases_run != n)
-    return fmt::format("cases_run is {}, but a passed run judged every case requested ({})",
-                       o.cases_run, n);
+  if ((o.status == S::passed || o.status == S::not_resolvable) && o.cases_run != n)
+    return fmt::format("cases_run is {}, but a {} run judged every case requested ({})",
+                       o.cases_run, dp::name(o.status), n);
+  // Whether the run resolved what it tests follows from the property and the counts.
+  const std::string unresolved = dp::unresolved_reason(def, s, o.cases_run, o.discards);
+  if ((o.status == S::passed && !unresolved.empty()) ||
+      (o.status == S::not_resolvable && o.unresolved != unresolved))
+    return fmt::format("status {} with unresolved '{}', but the property and counts give '{}'",
+                       dp::name(o.status), cut(o.unresolved), cut(unresolved));
+  if (o.status != S::not_resolvable && !o.unresolved.empty())
+    return is_not("unresolved", o.unresolved, std::string());
   std::string f = within(
       "cases_run", o.cases_run, o.status == S::failed ? 1 : 0, o.status == S::error ? 0 : n,
       "cases_requested " + std::to_string(n) + ", status " + std::string(dp::name(o.status)));
@@ -76,8 +84,7 @@ std::string property_unit_fault(const std::string& result, const dp::PropertyDef
   }
   if (o.status != S::error && counted != o.cases_run)
     return fmt::format("distribution counts {} cases, cases_run is {}", counted, o.cases_run);
-  const bool as_expected =
-      o.expectation == dp::Expectation::holds ? o.status == S::passed : o.status == S::failed;
+  const bool as_expected = dp::expected_status(o.expectation, o.status);
   if (o.as_expected != as_expected)
     return fmt::format("as_expected is {}, but the status is {} and the expectation {}",
                        o.as_expected, dp::name(o.status), dp::name(o.expectation));

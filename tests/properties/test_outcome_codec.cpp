@@ -54,8 +54,9 @@ TEST(OutcomeCodec, APassingRunAndEveryStatusRoundTrip) {
   o.seed = 18446744073709551615ull;
   o.distribution = {{"a,b", 3}, {"untagged", 1}};
   o.outside_example = std::string("nul\0byte", 8);
-  for (auto st : {dp::Outcome::Status::passed, dp::Outcome::Status::failed,
-                  dp::Outcome::Status::gave_up, dp::Outcome::Status::error}) {
+  for (auto st :
+       {dp::Outcome::Status::passed, dp::Outcome::Status::failed, dp::Outcome::Status::gave_up,
+        dp::Outcome::Status::error, dp::Outcome::Status::not_resolvable}) {
     o.status = st;
     expect_round_trip(o);
   }

@@ -100,8 +100,13 @@ TEST_P(Property, RunsAsExpected) {
   RecordProperty("discards", o.discards);
   RecordProperty("outcome", std::string(dp::name(o.status)));
   if (o.expectation == dp::Expectation::holds) {
-    EXPECT_EQ(o.status, dp::Outcome::Status::passed)
-        << c.def->id << " must hold for " << c.entry->name;
+    // Where the property cannot resolve what it tests, a run that fails nothing says so
+    // (issue 20): never "passed".
+    const std::string unresolved = dp::unresolved_reason(*c.def, c.scalar, o.cases_run, o.discards);
+    EXPECT_EQ(o.status, unresolved.empty() ? dp::Outcome::Status::passed
+                                           : dp::Outcome::Status::not_resolvable)
+        << c.def->id << " must hold for " << c.entry->name << " " << unresolved;
+    EXPECT_EQ(o.unresolved, unresolved);
     EXPECT_GE(o.cases_run, settings.cases);
   } else {
     ASSERT_EQ(o.status, dp::Outcome::Status::failed)

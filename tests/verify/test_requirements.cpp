@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <set>
 
+#include "variants/registry.hpp"
+#include "verify/evidence.hpp"
 #include "verify/requirements.hpp"
 
 namespace dv = dpcheck::verify;
@@ -134,4 +137,77 @@ TEST(Requirements, ParsesADomainAndRejectsBadOnes) {
       R"("delta_rad":{"max_abs":"0.01"},"scalars":["quad"]})");
   bad(R"({"tol12":{"min":"0.5","max":"1"},"separation_rad":{"min":"0","max":"pi"},)"
       R"("delta_rad":{"max_abs":"0.01"},"scalars":[]})");
+}
+
+// Issue 20: a row whose only evidence in a gated scalar is "not resolvable" is not met: it is
+// "not shown" (Verdict::not_evaluated, detail "not shown in <scalar>: ..."). Evidence that
+// resolved in that scalar, or a failure, decides as before.
+TEST(Requirements, ARowWhoseOnlyEvidenceInAGatedScalarIsNotResolvableIsNotShown) {
+  const auto reqs = dv::parse_requirements(R"({"schema":"dpcheck-requirements/1","requirements":[
+    {"id":"R-V","statement":"s","source":"m","method":"property test","applies_to":"variants","gate":"candidate","checks":["P-1","P-2"],
+     "domain":{"tol12":{"min":"0.5","max":"1"},"separation_rad":{"min":"0","max":"pi"},"delta_rad":{"max_abs":"0.01"},"scalars":["double","hfp32"]}}]})");
+  const std::string why = "not resolvable in hfp32: the allowance is at least the effect";
+  dv::CheckResult p1{"P-1", "v", true, "holds", "hfp32: not-resolvable", "", "", ""};
+  p1.resolved_in = {"double"};
+  p1.unresolved_in = {{"hfp32", why}};
+  dv::CheckResult p2{"P-2", "v", true, "holds", "hfp32: passed", "", "", ""};
+  // P-2 did not run in hfp32: P-1's run is the row's only evidence there.
+  p2.resolved_in = {"double"};
+  auto row = [&](const std::vector<dv::CheckResult>& results) {
+    const auto t = dv::trace(reqs, results, {"v"}, "v");
+    EXPECT_EQ(t.rows.size(), 1u);
+    return t.rows.at(0);
+  };
+  const auto shown = row({p1, p2});
+  EXPECT_EQ(shown.verdict, Verdict::not_evaluated);
+  EXPECT_TRUE(shown.gating);
+  EXPECT_EQ(shown.detail, "not shown in hfp32: P-1 " + why);
+  // Another check that resolved in hfp32 is evidence there: the row is met.
+  p2.resolved_in.insert("hfp32");
+  EXPECT_EQ(row({p1, p2}).verdict, Verdict::pass);
+  // A failure is a failure, whatever else showed nothing.
+  p2.passed = false;
+  EXPECT_EQ(row({p1, p2}).verdict, Verdict::fail);
+}
+
+namespace {
+
+/// P-GEO-STRETCH for exact_dp, 30 cases, judged on a domain gating `scalars`, traced.
+dpcheck::reports::RequirementResult stretch_row(const std::string& scalars) {
+  const auto reqs = dv::parse_requirements(
+      R"({"schema":"dpcheck-requirements/1","requirements":[
+    {"id":"R-GEO","statement":"s","source":"m","method":"property test","applies_to":"variants","gate":"candidate","checks":["P-GEO-STRETCH"],
+     "domain":{"tol12":{"min":"0.5","max":"1"},"separation_rad":{"min":"0","max":"pi"},"delta_rad":{"max_abs":"0.01"},"scalars":[)" +
+      scalars + "]}}]}");
+  dpcheck::variants::Registry reg;
+  reg.add(0, *dpcheck::variants::registry().find("exact_dp"));
+  dv::Progress quiet(std::cerr, dv::Progress::Mode::quiet);
+  dpcheck::reports::RunRecord record;
+  const std::set<std::string> only{"P-GEO-STRETCH"};
+  const auto results = dv::check_properties(dpcheck::properties::RunSettings{19791001, 30}, reqs,
+                                            reg, quiet, record, &only);
+  const auto t = dv::trace(reqs, results, {"exact_dp"}, "exact_dp");
+  EXPECT_EQ(t.rows.size(), 1u);
+  return t.rows.at(0);
+}
+
+}  // namespace
+
+// Through check_properties: P-GEO-STRETCH cannot resolve the delta^2 stretch in float or
+// hfp32. Gated there, the candidate's row is not shown (and so fails its gate); gated only
+// in double, those runs are information and the row is met.
+TEST(Requirements, NotResolvableRunsMakeARowNotShownOnlyInGatedScalars) {
+  const auto gated = stretch_row(R"("double","hfp32")");
+  EXPECT_EQ(gated.verdict, Verdict::not_evaluated);
+  EXPECT_TRUE(gated.gating);
+  EXPECT_EQ(gated.detail.rfind("not shown in hfp32: P-GEO-STRETCH not resolvable in hfp32: ", 0),
+            0u)
+      << gated.detail;
+  EXPECT_NE(gated.measured.find("hfp32: not-resolvable (30 cases)"), std::string::npos)
+      << gated.measured;
+  const auto information = stretch_row(R"("double")");
+  EXPECT_EQ(information.verdict, Verdict::pass) << information.detail;
+  EXPECT_NE(information.measured.find("hfp32: not-resolvable (30 cases) (not gated: information)"),
+            std::string::npos)
+      << information.measured;
 }
