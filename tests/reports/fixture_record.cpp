@@ -76,6 +76,10 @@ std::vector<Figure> figures() {
   return {f1, f2, f3};
 }
 
+constexpr const char* kGeoUnresolved =
+    "not resolvable in hfp32: the allowance is at least the effect the property is built to "
+    "detect (chain_vector 1.37e-04 in hfp32 is at least the stretch 2.00e-06)";
+
 RequirementResult req(std::string id, std::string variant, RequirementResult::Verdict v,
                       bool gating) {
   RequirementResult r;
@@ -159,6 +163,17 @@ std::vector<RequirementResult> requirements() {
   norm.detail = "scalar mp skipped: --cases 0 for the 50-digit type";
   out.push_back(norm);
 
+  // Issue 20: the candidate's only evidence in a gated scalar showed nothing.
+  auto geo = req("R-GEO-1", "exact_dp", V::not_evaluated, true);
+  geo.statement = "Through the gimbal chain the end points stretch as memo eq. (2) says";
+  geo.source = "§2.2";
+  geo.method = "property test";
+  geo.check = "prop.geo_stretch";
+  geo.expected = "holds on every generated case inside the domain";
+  geo.measured = "double: passed (200 cases); hfp32: not-resolvable (200 cases)";
+  geo.detail = std::string("not shown in hfp32: prop.geo_stretch ") + kGeoUnresolved;
+  out.push_back(geo);
+
   auto cfg = req(std::string("R-CFG-1 ") + kHostile, "exact_dp", V::pass, true);
   cfg.statement = std::string("Config-sourced text: ") + kHostile;
   cfg.source = kHostile, cfg.method = "analysis", cfg.check = kHostile;
@@ -231,7 +246,12 @@ std::vector<PropertyRun> properties() {
   bad.outside = 87;
   bad.outside_failed = 3;
   bad.outside_example = std::string("delta=0x0p+0 | rejects past ") + kHostile;
-  return {ok, bad, gave_up};
+  // Issue 20: no case failed, but the allowance swamps the effect in hfp32.
+  PropertyRun unresolved = ok;
+  unresolved.property_id = "prop.geo_stretch", unresolved.title = "stretch through the chain";
+  unresolved.scalar = "hfp32", unresolved.status = "not-resolvable", unresolved.discards = 0;
+  unresolved.unresolved = kGeoUnresolved;
+  return {ok, bad, gave_up, unresolved};
 }
 
 std::vector<MutantRun> mutants() {

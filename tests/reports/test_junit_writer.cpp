@@ -56,15 +56,16 @@ TEST(Junit, GatesAndFailuresAreCountedPerSuite) {
       suite_line(xml, "dpcheck.gates").find(R"(tests="5" failures="1" errors="0" skipped="0")"),
       std::string::npos)
       << suite_line(xml, "dpcheck.gates");
-  // gated: 3 memo rows, exact_dp LOS, exact_dp cosine, R-REGRESS-1 (failed), R-CFG-1.
+  // gated: 3 memo rows, exact_dp LOS, exact_dp cosine, R-REGRESS-1 (failed), R-GEO-1 (not
+  // shown: skipped), R-CFG-1.
   EXPECT_NE(
-      suite_line(xml, "dpcheck.gated").find(R"(tests="7" failures="1" errors="0" skipped="0")"),
+      suite_line(xml, "dpcheck.gated").find(R"(tests="8" failures="1" errors="0" skipped="1")"),
       std::string::npos)
       << suite_line(xml, "dpcheck.gated");
   // evaluated: approx_dp LOS and cosine fail (skipped, not gated), unitized LOS passes,
-  // R-NORM-1 not evaluated (skipped).
+  // R-NORM-1 not evaluated (skipped), the not-resolvable property run (skipped).
   EXPECT_NE(
-      suite_line(xml, "dpcheck.evaluated").find(R"(tests="4" failures="0" errors="0" skipped="3")"),
+      suite_line(xml, "dpcheck.evaluated").find(R"(tests="5" failures="0" errors="0" skipped="4")"),
       std::string::npos)
       << suite_line(xml, "dpcheck.evaluated");
 }
@@ -85,6 +86,20 @@ TEST(Junit, TestcasesNameTheRequirementAndVariant) {
             std::string::npos);
   EXPECT_NE(xml.find("FINDING R-MEMO-1 [oracle]"), std::string::npos);
   EXPECT_NE(xml.find("FINDING F-1 Eq. (1) is not the direction-error maximum"), std::string::npos);
+}
+
+// Issue 20: a property run that could not resolve what it tests is skipped with its reason,
+// never a pass, and a row whose only evidence in a gated scalar it was says "not shown".
+TEST(Junit, NotResolvableIsSkippedWithItsReason) {
+  const std::string xml = to_junit_xml(testing::fixture_record());
+  const auto run = xml.find(R"(<testcase name="prop.geo_stretch hfp32" classname="exact_dp")");
+  ASSERT_NE(run, std::string::npos) << xml;
+  EXPECT_EQ(xml.find("<skipped message=\"not resolvable in hfp32: the allowance is at least", run),
+            xml.find("<skipped", run));
+  const auto row = xml.find(R"(<testcase name="R-GEO-1 prop.geo_stretch" classname="exact_dp")");
+  ASSERT_NE(row, std::string::npos);
+  EXPECT_EQ(xml.find("<skipped message=\"not shown in hfp32: prop.geo_stretch not resolvable", row),
+            xml.find("<skipped", row));
 }
 
 TEST(Junit, PropertiesCarrySeedCommitAndDeterministicHeader) {
