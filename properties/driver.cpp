@@ -168,9 +168,7 @@ Expectation expectation_in(const PropertyDef& def, const variants::Entry& e, Sca
 
 std::string unresolved_reason(const PropertyDef& def, Scalar s, int judged, int discards) {
   for (Scalar u : def.unresolved_in)
-    if (u == s)
-      return "the allowance is at least the effect the property is built to detect (" +
-             def.unresolved_why + ")";
+    if (u == s) return "allowance at least the effect sought (" + def.unresolved_why + ")";
   if (def.unresolved_why.empty() && discards > judged)
     return std::to_string(discards) + " of the " + std::to_string(discards + judged) +
            " generated cases were discarded, more than the " + std::to_string(judged) +

@@ -372,9 +372,8 @@ doc::Section property_results(const RunRecord& r) {
       {text("One row per property, one column per variant; each cell gives the outcome per "
             "scalar type: passed; counterexample expected (the property is known not to hold "
             "for this variant, and the run found one); finding (a claim of the memo that does "
-            "not hold, reported as a finding); not resolvable (no case failed, but the property "
-            "cannot resolve what it tests in this scalar: its allowance is at least the effect "
-            "it looks for, or most cases were discarded; the reason is in the appendix); "
+            "not hold, reported as a finding); not resolvable (nothing failed, nothing shown: "
+            "see the appendix); "
             "UNEXPECTED (a failed gate); not applicable (not run). Every run with its seed, its "
             "counterexample and its replay command is "
             "in the "),
@@ -463,9 +462,8 @@ void unresolved_list(doc::Section& s, const RunRecord& r) {
   if (reasons.empty()) return;
   s.blocks.push_back(Heading{"Not resolvable: nothing shown"});
   s.blocks.push_back(Paragraph{
-      {text("No case of these runs failed, but they cannot show what the property is built to "
-            "detect in these scalar types; a requirement row whose only evidence in a gated "
-            "scalar type is such a run is not shown (NOT SHOWN in the traceability matrix).")}});
+      {text("These runs cannot show what the property detects; a row whose only evidence in a "
+            "gated scalar is one of them is NOT SHOWN.")}});
   List l;
   for (const Reason& x : reasons)
     l.items.push_back({strong(x.property), text(" not resolvable in " + join_ids(x.scalars) + " (" +
@@ -475,15 +473,15 @@ void unresolved_list(doc::Section& s, const RunRecord& r) {
 
 doc::Section property_appendix(const RunRecord& r) {
   auto s = section(kAppendixTitle);
-  s.blocks.push_back(Paragraph{{text(
-      "Every property run: its outcome and the cases judged (with how many of them lay "
-      "outside the requirement's operating domain and how many were discarded, when any; "
-      "\"most\" when the discarded cases outnumber the judged ones). A not-resolvable "
-      "run showed nothing, whatever its expectation: its reason is listed after the "
-      "table. The scalar types of one property and variant with the same outcome and count share "
-      "a row. Each run's seed is derived from the run seed and the property, variant and "
-      "scalar names, so the run seed replays every run; results.json lists each run's "
-      "seed and its distribution over generator regions.")}});
+  s.blocks.push_back(Paragraph{
+      {text("Every property run: its outcome and the cases judged (with how many of them lay "
+            "outside the requirement's operating domain and how many were discarded, when any; "
+            "\"most\" when they outnumber the judged ones; the reasons for \"not resolvable\" "
+            "follow the table). The scalar types of one property and variant with the same outcome "
+            "and count share "
+            "a row. Each run's seed is derived from the run seed and the property, variant and "
+            "scalar names, so the run seed replays every run; results.json lists each run's "
+            "seed and its distribution over generator regions.")}});
   Table t{{"Property", "Variant", "Scalars", "Outcome", "Cases"}, {}, {20, 18, 27, 17, 18}};
   // Consecutive runs of one property and variant, grouped by (outcome, cases).
   for (std::size_t i = 0; i < r.properties.size();) {
@@ -514,12 +512,8 @@ doc::Section property_appendix(const RunRecord& r) {
       }
     }
     for (std::size_t k = 0; k < keys.size(); ++k) {
-      // "not resolvable in float, hfp32": the reason follows the table.
-      const bool unresolved = tones[k] == Tone::muted && keys[k].first == "not resolvable";
-      t.rows.push_back(
-          {cell(r.properties[i].property_id), code_cell(r.properties[i].variant), cell(scalars[k]),
-           cell(unresolved ? keys[k].first + " in " + scalars[k] : keys[k].first, tones[k]),
-           cell(keys[k].second)});
+      t.rows.push_back({cell(r.properties[i].property_id), code_cell(r.properties[i].variant),
+                        cell(scalars[k]), cell(keys[k].first, tones[k]), cell(keys[k].second)});
     }
     i = j;
   }

@@ -77,8 +77,8 @@ std::vector<Figure> figures() {
 }
 
 constexpr const char* kGeoUnresolved =
-    "not resolvable in hfp32: the allowance is at least the effect the property is built to "
-    "detect (chain_vector 1.37e-04 in hfp32 is at least the stretch 2.00e-06)";
+    "not resolvable in hfp32: allowance at least the effect sought (chain_vector 1.37e-04 in "
+    "hfp32 is at least the stretch 2.00e-06)";
 
 RequirementResult req(std::string id, std::string variant, RequirementResult::Verdict v,
                       bool gating) {

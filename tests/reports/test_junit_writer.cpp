@@ -94,8 +94,9 @@ TEST(Junit, NotResolvableIsSkippedWithItsReason) {
   const std::string xml = to_junit_xml(testing::fixture_record());
   const auto run = xml.find(R"(<testcase name="prop.geo_stretch hfp32" classname="exact_dp")");
   ASSERT_NE(run, std::string::npos) << xml;
-  EXPECT_EQ(xml.find("<skipped message=\"not resolvable in hfp32: the allowance is at least", run),
-            xml.find("<skipped", run));
+  EXPECT_EQ(
+      xml.find("<skipped message=\"not resolvable in hfp32: allowance at least the effect", run),
+      xml.find("<skipped", run));
   const auto row = xml.find(R"(<testcase name="R-GEO-1 prop.geo_stretch" classname="exact_dp")");
   ASSERT_NE(row, std::string::npos);
   EXPECT_EQ(xml.find("<skipped message=\"not shown in hfp32: prop.geo_stretch not resolvable", row),

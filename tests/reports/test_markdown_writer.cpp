@@ -43,14 +43,15 @@ TEST(Markdown, HasEverySectionAndFigureLinks) {
   EXPECT_NE(md.find("(#traceability-matrix)"), std::string::npos);
 }
 
-// Issue 20: a not-resolvable run reads "not resolvable in hfp32" with its reason, never
-// "passed", and a row whose only evidence in a gated scalar it was reads NOT SHOWN.
+// Issue 20: a not-resolvable run reads "not resolvable" (in its scalars, with its reason
+// under the table), never "passed", and a row whose only evidence in a gated scalar it was reads
+// NOT SHOWN.
 TEST(Markdown, NotResolvableRunsAndNotShownRowsSaySo) {
   const std::string md = to_markdown(testing::fixture_record());
-  EXPECT_NE(md.find("| prop.geo\\_stretch | `exact_dp` | hfp32 | not resolvable in hfp32 | 200 |"),
+  EXPECT_NE(md.find("| prop.geo\\_stretch | `exact_dp` | hfp32 | not resolvable | 200 |"),
             std::string::npos);
-  EXPECT_NE(md.find("- **prop.geo\\_stretch** not resolvable in hfp32 (exact\\_dp): the allowance "
-                    "is at least the effect"),
+  EXPECT_NE(md.find("- **prop.geo\\_stretch** not resolvable in hfp32 (exact\\_dp): allowance at "
+                    "least the effect sought"),
             std::string::npos);
   EXPECT_NE(md.find("not resolvable: hfp32"), std::string::npos);  // the property matrix
   const auto row = md.find("| R-GEO-1 | `exact_dp` |");

@@ -146,7 +146,7 @@ TEST(Requirements, ARowWhoseOnlyEvidenceInAGatedScalarIsNotResolvableIsNotShown)
   const auto reqs = dv::parse_requirements(R"({"schema":"dpcheck-requirements/1","requirements":[
     {"id":"R-V","statement":"s","source":"m","method":"property test","applies_to":"variants","gate":"candidate","checks":["P-1","P-2"],
      "domain":{"tol12":{"min":"0.5","max":"1"},"separation_rad":{"min":"0","max":"pi"},"delta_rad":{"max_abs":"0.01"},"scalars":["double","hfp32"]}}]})");
-  const std::string why = "not resolvable in hfp32: the allowance is at least the effect";
+  const std::string why = "not resolvable in hfp32: allowance at least the effect sought";
   dv::CheckResult p1{"P-1", "v", true, "holds", "hfp32: not-resolvable", "", "", ""};
   p1.resolved_in = {"double"};
   p1.unresolved_in = {{"hfp32", why}};

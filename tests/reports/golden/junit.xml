@@ -54,7 +54,7 @@ method: analysis
 1 of 2 metrics regressed: accuracy.exact_dp.f32.max_err_ulps</failure>
     </testcase>
     <testcase name="R-GEO-1 prop.geo_stretch" classname="exact_dp" time="0">
-      <skipped message="not shown in hfp32: prop.geo_stretch not resolvable in hfp32: the allowance is at least the effect the property is built to detect (chain_vector 1.37e-04 in hfp32 is at least the stretch 2.00e-06)"/>
+      <skipped message="not shown in hfp32: prop.geo_stretch not resolvable in hfp32: allowance at least the effect sought (chain_vector 1.37e-04 in hfp32 is at least the stretch 2.00e-06)"/>
     </testcase>
     <testcase name="R-CFG-1 &lt;script&gt;alert(1)&lt;/script&gt; | a &amp; b &quot;q&quot; &#39;a&#39; `t` δ ε &lt;script&gt;alert(1)&lt;/script&gt; | a &amp; b &quot;q&quot; &#39;a&#39; `t` δ ε" classname="exact_dp" time="0"/>
     <system-out>FINDING R-MEMO-1 [oracle]: expected: ε(V) ≤ eq. (1) for all unit V; measured: ε = 2.6667e-9 rad at V3 = 0.31; margin: −1.2e-15 rad; tolerance: half a unit in the memo&#39;s last printed digit — F-1: the maximum is not at V3 = 0; see Findings.
@@ -87,7 +87,7 @@ method: analysis
       <skipped message="not evaluated: scalar mp skipped: --cases 0 for the 50-digit type"/>
     </testcase>
     <testcase name="prop.geo_stretch hfp32" classname="exact_dp" time="0">
-      <skipped message="not resolvable in hfp32: the allowance is at least the effect the property is built to detect (chain_vector 1.37e-04 in hfp32 is at least the stretch 2.00e-06)"/>
+      <skipped message="not resolvable in hfp32: allowance at least the effect sought (chain_vector 1.37e-04 in hfp32 is at least the stretch 2.00e-06)"/>
     </testcase>
     <system-out></system-out>
     <system-err></system-err>
