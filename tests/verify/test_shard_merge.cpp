@@ -214,6 +214,17 @@ TEST(ShardMerge, ATamperedOrCorruptedShardExitsTwoNamingTheFileAndTheField) {
     return dpcheck::properties::encode(o);
   });
   refused("unit '" + property + "': cases_requested is '1', this run's is '3'");
+  // A run that could not resolve what it tests is not passed off as passed (issue 20).
+  const std::string unresolved = first_unit_holding(file, "\"status\":\"not-resolvable\"");
+  ASSERT_FALSE(unresolved.empty());
+  forge(file, unresolved, [](const std::string& text) {
+    auto o = dpcheck::properties::decode_outcome(text);
+    o.status = dpcheck::properties::Outcome::Status::passed;
+    o.unresolved.clear();
+    return dpcheck::properties::encode(o);
+  });
+  refused("unit '" + unresolved + "': status passed with unresolved '', but the property " +
+          "and counts give 'allowance at least the effect sought (");
   // The untouched shard merges (3 cases are too few for the self-check to pass: exit 1).
   const Output r = merge({clean.string()}, out);
   EXPECT_TRUE(r.err.empty()) << r.err;
