@@ -161,9 +161,10 @@ doc::Section traceability(const RunRecord& r) {
                     (q.tolerance.empty() ? "" : "\ntolerance: " + clipped(q.tolerance, kCellMax)));
     m.rows.push_back({cell(q.requirement_id), code_cell(q.variant), cell(q.check), expected,
                       cell(clipped(q.measured, kCellMax)), cell(q.margin),
-                      // a row whose evidence in a gated scalar showed nothing is not met
+                      // a row whose evidence in a gated scalar showed nothing is not met (two
+                      // lines: a verdict cell does not wrap, and the column is FINDING-wide)
                       q.verdict == Verdict::not_evaluated && q.detail.rfind("not shown", 0) == 0
-                          ? cell("NOT SHOWN", Tone::fail)
+                          ? cell("NOT\nSHOWN", Tone::fail)
                           : verdict_cell(q.verdict),
                       cell(q.gating ? "yes" : "no")});
   }

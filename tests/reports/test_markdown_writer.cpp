@@ -57,7 +57,7 @@ TEST(Markdown, NotResolvableRunsAndNotShownRowsSaySo) {
   const auto row = md.find("| R-GEO-1 | `exact_dp` |");
   ASSERT_NE(row, std::string::npos);
   const std::string line = md.substr(row, md.find('\n', row) - row);
-  EXPECT_NE(line.find("| **NOT SHOWN** |"), std::string::npos) << line;
+  EXPECT_NE(line.find("| **NOT<br>SHOWN** |"), std::string::npos) << line;
 }
 
 TEST(Markdown, EveryTableRowHasTheHeaderCellCount) {
