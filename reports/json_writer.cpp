@@ -220,6 +220,7 @@ void fields(is<PlanVerdict> auto& v, auto&& f) {
   f("plan", v.plan);
   f("production", v.production);
   f("gating", v.gating);
+  f("reported", v.reported);
   f("passed", v.passed);
   f("failing", v.failing);
   f("why", v.why);

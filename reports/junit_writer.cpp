@@ -164,9 +164,32 @@ std::string to_junit_xml(const RunRecord& r) {
         "FINDING " + f.id + " " + f.title +
         (f.memo_agrees ? " (agrees with the memo): " : " (contradicts the memo): ") + f.text);
   }
+  // Each requirement row names the plan it was judged in (issue 20): the IEEE types and the
+  // variant's reported plan; the other plans follow as information cases of their own.
+  auto plan_of = [&](const std::string& variant) {
+    for (const auto& v : r.plans.verdicts)
+      if (v.variant == variant && v.reported) return v.plan;
+    return std::string();
+  };
   for (const auto& q : r.requirements) {
     auto& suite = q.gating ? gated : evaluated;
-    suite.cases.push_back(requirement_case(q, suite.out_lines));
+    Case c = requirement_case(q, suite.out_lines);
+    if (const std::string p = plan_of(q.variant); !p.empty()) c.name += " [plan " + p + "]";
+    suite.cases.push_back(std::move(c));
+  }
+  for (const auto& v : r.plans.verdicts) {
+    if (v.reported) continue;
+    Case c{"plan " + token(v.plan, "(no plan)") + ": R-LOS-SENS, R-LOS-CHAIN",
+           token(v.variant, "(no variant)"), Case::Kind::pass, "", ""};
+    if (!v.passed) {
+      c.kind = Case::Kind::skipped;
+      c.message = "evaluated in plan " + v.plan + ", not gated: fails " + [&] {
+        std::string s;
+        for (const auto& id : v.failing) s += (s.empty() ? "" : ", ") + id;
+        return s;
+      }() + ": " + v.why;
+    }
+    evaluated.cases.push_back(std::move(c));
   }
   // A property run that could not resolve what it tests is no pass inside a passing row: it
   // is skipped with its reason (in a gated scalar its row is "not shown" as well).

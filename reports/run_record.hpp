@@ -255,6 +255,7 @@ struct PlanVerdict {
   std::string plan;
   bool production = false;  ///< a production variant (false: the run's test candidate)
   bool gating = false;      ///< the candidate in its plan: the candidate gate judges this row
+  bool reported = false;    ///< the plan the variant's requirement rows report (its own)
   bool passed = false;
   std::vector<std::string> failing;  ///< requirement ids not met in this plan
   std::string why;                   ///< the failing measurements and their tolerances

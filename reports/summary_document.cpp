@@ -57,82 +57,47 @@ void gates(Section& s, const RunRecord& r, const Caps& c) {
     s.blocks.push_back(Paragraph{{text(more_rows(c.rows, r.gates.size(), "gates"))}});
 }
 
-std::vector<std::string> plans_in(const PlanSection& p) {
-  std::vector<std::string> out;
-  for (const auto& v : p.verdicts)
-    if (std::find(out.begin(), out.end(), v.plan) == out.end()) out.push_back(v.plan);
-  return out;
-}
-
-std::string plan_cell_text(const PlanVerdict& v) {
-  std::string t = v.passed ? "PASS" : "FAIL " + join_ids(v.failing);
-  t += fmt::format(" (λ {:+.3g} %", v.lambda_excess * 100);
-  if (v.chain_measured) t += fmt::format(", 50 % rate {:.3f}×", v.ratio);
-  const auto far = v.far_excess_trials + v.far_missed_trials;
-  if (far > 0) t += fmt::format(", {} far", far);
-  return t + ")";
-}
-
-// The first table a board reads (issue 20, item 4): which fix works in which arithmetic.
+// The first table a board reads (issue 20, item 4): which fix works in which arithmetic,
+// one row per variant and plan, with the TOL12 that would bring lambda to lambda_ideal there.
 void plan_verdicts(Section& s, const RunRecord& r, const Caps& c) {
   const PlanSection& p = r.plans;
   if (p.verdicts.empty()) return;
-  const auto plans = plans_in(p);
-  std::vector<std::string> header{"Variant"};
-  std::vector<int> widths{16};
-  for (const auto& id : plans) {
-    header.push_back(id);
-    widths.push_back(static_cast<int>(84 / plans.size()));
-  }
-  Table t{header, {}, widths};
-  std::vector<std::string> variants;
-  for (const auto& v : p.verdicts)
-    if (std::find(variants.begin(), variants.end(), v.variant) == variants.end())
-      variants.push_back(v.variant);
-  for (std::size_t i = 0; i < variants.size() && i < c.rows; ++i) {
-    std::vector<Cell> row{code_cell(clip(variants[i], c.field, kCut))};
-    for (const auto& id : plans) {
-      const auto it = std::find_if(p.verdicts.begin(), p.verdicts.end(), [&](const PlanVerdict& v) {
-        return v.variant == variants[i] && v.plan == id;
-      });
-      if (it == p.verdicts.end()) {
-        row.push_back(cell("not judged", Tone::muted));
-        continue;
-      }
-      row.push_back(cell(plan_cell_text(*it) + (it->gating ? " (gated)" : ""),
-                         it->passed ? Tone::pass : Tone::fail));
-    }
-    t.rows.push_back(std::move(row));
+  Table t{{"Variant", "Plan", "Verdict", "λ vs ideal", "50 % rate (TNB_CL)", "Far decisions",
+           "TOL12 for λ_ideal"},
+          {},
+          {17, 10, 17, 11, 14, 11, 20}};
+  for (const auto& v : p.verdicts) {
+    if (t.rows.size() >= c.rows) break;
+    const auto far = v.far_excess_trials + v.far_missed_trials;
+    t.rows.push_back(
+        {code_cell(clip(v.variant, c.field, kCut)), cell(v.plan + (v.gating ? " (gated)" : "")),
+         cell(v.passed ? "PASS" : "FAIL " + join_ids(v.failing),
+              v.passed ? Tone::pass : Tone::fail),
+         cell(v.lambda_measured ? fmt::format("{:+.3g} %", v.lambda_excess * 100)
+                                : "not measurable"),
+         cell(v.chain_measured ? fmt::format("{:.3f} ± {:.3f}", v.ratio, v.ratio_se)
+                               : "not measured"),
+         cell(
+             fmt::format("{} ({} above, {} below)", far, v.far_excess_trials, v.far_missed_trials)),
+         v.tol12_found ? cell(fmt::format("{} ({:+.0f} steps, λ {:+.2g} %)", v.tol12_word,
+                                          v.tol12_steps, v.tol12_excess * 100))
+                       : cell("none below 1", Tone::muted)});
   }
   s.blocks.push_back(Heading{"Which fix works in which arithmetic"});
+  std::string plans;
+  for (const auto& line : p.plans) plans += (plans.empty() ? "" : " ") + line + ".";
   s.blocks.push_back(Paragraph{{text(fmt::format(
-      "Each variant judged in each arithmetic plan: lambda at the memo's point in the plan's LOS "
-      "arithmetic (R-LOS-SENS) and the debris Monte Carlo through TNB_CL in the plan "
-      "(R-LOS-CHAIN: the 50 % rate's ratio to the ideal test's, and decisions that differ from "
-      "the ideal test's more than the tolerance from the limit, \"far\"). Tolerance: +-{} steps "
-      "of the short format's cosine at TOL12 = {:.3g} % of lambda_ideal. The candidate is gated "
-      "in its plan, {}.",
-      p.tolerance_steps, p.tolerance * 100, p.candidate_plan))}});
-  for (const auto& line : p.plans) s.blocks.push_back(Paragraph{{text(line)}});
+      "Each variant judged in each arithmetic plan. {} Verdict: lambda at the memo's point in "
+      "the plan's LOS arithmetic (R-LOS-SENS) and the debris Monte Carlo through TNB_CL in the "
+      "plan (R-LOS-CHAIN: the 50 % rate's ratio to the ideal test's, and decisions that differ "
+      "from the ideal test's more than the tolerance from the limit, \"far\"), each within "
+      "+-{} steps of the short format's cosine at TOL12 = {:.3g} % of lambda_ideal. The "
+      "candidate is gated in its plan, {}. The last column is design information: the TOL12 "
+      "word that brings lambda to lambda_ideal at the memo's worst case (U3 = V3 = 0), for a "
+      "change request such as \"exact matrix, SCALAR, TOL12 = X'...'\", which is then judged "
+      "like any other candidate.",
+      plans, p.tolerance_steps, p.tolerance * 100, p.candidate_plan))}});
   s.blocks.push_back(std::move(t));
-  // What TOL12 would make each work there: design information, at the memo's point.
-  Table d{{"Variant", "Plan", "TOL12 closest to lambda_ideal", "Steps from STS-1's", "lambda then"},
-          {},
-          {18, 12, 34, 16, 20}};
-  for (const auto& v : p.verdicts) {
-    if (d.rows.size() >= c.rows) break;
-    d.rows.push_back({code_cell(clip(v.variant, c.field, kCut)), cell(v.plan),
-                      v.tol12_found ? code_cell(v.tol12_word)
-                                    : cell(clip(v.tol12_note, c.field, kCut), Tone::muted),
-                      cell(v.tol12_found ? fmt::format("{:+.0f}", v.tol12_steps) : "none"),
-                      cell(v.tol12_found ? fmt::format("{:+.3g} %", v.tol12_excess * 100) : "")});
-  }
-  s.blocks.push_back(Paragraph{{text(
-      "What TOL12 would bring lambda to lambda_ideal in each plan, at the memo's worst case "
-      "(U3 = V3 = 0): design information for a change request such as \"exact matrix, SCALAR, "
-      "TOL12 = X'...'\", which is then judged like any other candidate (through TNB_CL other "
-      "attitudes differ).")}});
-  s.blocks.push_back(std::move(d));
 }
 
 void variant_verdicts(Section& s, const RunRecord& r, const Caps& c, const std::string& report) {
@@ -151,7 +116,9 @@ void variant_verdicts(Section& s, const RunRecord& r, const Caps& c, const std::
       if (q.variant != v) continue;
       ++counts[static_cast<int>(q.verdict)];
       gating = gating || q.gating;
-      if (q.verdict == Verdict::fail) failed += (failed.empty() ? "" : ", ") + q.requirement_id;
+      // A gating row not shown (its only evidence not resolvable) fails its gate too.
+      if (q.verdict == Verdict::fail || (q.gating && q.verdict == Verdict::not_evaluated))
+        failed += (failed.empty() ? "" : ", ") + q.requirement_id;
     }
     const std::string role = v == r.candidate ? "candidate (gated)"
                              : gating         ? "self-check (gated)"
@@ -159,7 +126,7 @@ void variant_verdicts(Section& s, const RunRecord& r, const Caps& c, const std::
     t.rows.push_back({code_cell(clip(v, c.field, kCut)), cell(role),
                       cell(std::to_string(counts[0])), cell(std::to_string(counts[1])),
                       cell(std::to_string(counts[2])), cell(std::to_string(counts[3])),
-                      pass_fail_cell(counts[static_cast<int>(Verdict::fail)] == 0),
+                      pass_fail_cell(failed.empty()),
                       cell(failed.empty() ? "none" : clip(failed, c.id_list, kCut),
                            failed.empty() ? Tone::muted : Tone::none)});
   }
@@ -272,12 +239,14 @@ void headline_lambda(Section& s, const RunRecord& r, const Caps& c) {
 void headline(Section& s, const RunRecord& r, const Caps& c, const std::string& report) {
   s.blocks.push_back(Heading{"Headline numbers"});
   headline_lambda(s, r, c);
-  int passed = 0, expected = 0, found = 0, unexpected = 0;
+  int passed = 0, expected = 0, found = 0, unexpected = 0, unresolved = 0;
   for (const auto& p : r.properties) {
     if (!p.as_expected)
       ++unexpected;
     else if (p.status == "passed")
       ++passed;
+    else if (p.status == "not-resolvable")
+      ++unresolved;
     else if (p.expectation == "finding")
       ++found;
     else
@@ -291,9 +260,10 @@ void headline(Section& s, const RunRecord& r, const Caps& c, const std::string& 
   List l;
   l.items.push_back(
       {text(fmt::format("Property runs: {} ({} cases each): {} passed, {} found the expected "
-                        "counterexample, {} findings, {} not as expected. ",
+                        "counterexample, {} findings, {} not resolvable in their scalar, {} not "
+                        "as expected. ",
                         r.properties.size(), r.provenance.cases, passed, expected, found,
-                        unexpected)),
+                        unresolved, unexpected)),
        link("Property results", report + "#property-results")});
   l.items.push_back({text(fmt::format("Mutant self-check: {} of {} mutants caught; {} of {} benign "
                                       "candidates caught (false positives). ",

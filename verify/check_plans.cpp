@@ -205,6 +205,7 @@ std::vector<CheckResult> check_plans(const Config& config, const variants::Regis
       v.plan = std::string(p->id);
       v.production = variants::registry().find(name) != nullptr;
       v.gating = is_candidate && p == &cand;
+      v.reported = p->id == own;
       judge(v, curve(record, name, p->id), tol);
       v.passed = v.failing.empty();
       const bool reported = p->id == own;

@@ -206,10 +206,17 @@ CheckResult record_monte_carlo(const Config& config, const variants::Registry& r
   auto out = [](const std::vector<std::int64_t>& v) {
     return std::vector<std::uint64_t>(v.begin(), v.end());
   };
-  sys.counts = {counts.bins,        counts.variants,          counts.arithmetics,
-                out(counts.trials), out(counts.ideal),        out(counts.accepted),
-                out(counts.excess), out(counts.missed),       out(counts.near_limit),
-                out(counts.far_excess), out(counts.far_missed)};
+  sys.counts = {counts.bins,
+                counts.variants,
+                counts.arithmetics,
+                out(counts.trials),
+                out(counts.ideal),
+                out(counts.accepted),
+                out(counts.excess),
+                out(counts.missed),
+                out(counts.near_limit),
+                out(counts.far_excess),
+                out(counts.far_missed)};
   std::erase_if(record.figures, [](const reports::Figure& f) { return f.id == "figure-5"; });
   record.figures.push_back(acceptance_figure(s, config.system, candidate_plan(config).id));
   return CheckResult{

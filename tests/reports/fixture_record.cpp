@@ -398,6 +398,7 @@ RunRecord fixture_record() {
     a.plan = "SCALAR";
     a.production = true;
     a.gating = true;
+    a.reported = true;
     a.failing = {"R-LOS-CHAIN"};
     a.why = "50 % rate 0.8095 +- 0.0049 of the ideal test's";
     a.lambda_measured = a.chain_measured = true;
@@ -418,6 +419,7 @@ RunRecord fixture_record() {
     PlanVerdict b = a;
     b.plan = "DOUBLE";
     b.gating = false;
+    b.reported = false;
     b.failing.clear();
     b.why.clear();
     b.passed = true;

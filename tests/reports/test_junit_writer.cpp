@@ -63,19 +63,36 @@ TEST(Junit, GatesAndFailuresAreCountedPerSuite) {
       std::string::npos)
       << suite_line(xml, "dpcheck.gated");
   // evaluated: approx_dp LOS and cosine fail (skipped, not gated), unitized LOS passes,
-  // R-NORM-1 not evaluated (skipped), the not-resolvable property run (skipped).
+  // R-NORM-1 not evaluated (skipped), the not-resolvable property run (skipped), exact_dp's
+  // verdict in the plan DOUBLE (information, passed).
   EXPECT_NE(
-      suite_line(xml, "dpcheck.evaluated").find(R"(tests="5" failures="0" errors="0" skipped="4")"),
+      suite_line(xml, "dpcheck.evaluated").find(R"(tests="6" failures="0" errors="0" skipped="4")"),
       std::string::npos)
       << suite_line(xml, "dpcheck.evaluated");
+}
+
+// Issue 20: every requirement testcase of a variant judged in a plan names the plan, and the
+// variant's other plans follow as information cases.
+TEST(Junit, TestcasesNameThePlanTheyWereJudgedIn) {
+  const std::string xml = to_junit_xml(testing::fixture_record());
+  EXPECT_NE(xml.find(R"(<testcase name="R-REGRESS-1 baseline.compare [plan SCALAR]")"),
+            std::string::npos);
+  EXPECT_NE(
+      xml.find(
+          R"(<testcase name="plan DOUBLE: R-LOS-SENS, R-LOS-CHAIN" classname="exact_dp" time="0"/>)"),
+      std::string::npos)
+      << xml;
+  // A variant without plan verdicts keeps its plain name.
+  EXPECT_NE(xml.find(R"(<testcase name="R-LOS-SENS-1 prop.los_sensitivity" classname="approx_dp")"),
+            std::string::npos);
 }
 
 TEST(Junit, TestcasesNameTheRequirementAndVariant) {
   const std::string xml = to_junit_xml(testing::fixture_record());
   EXPECT_NE(xml.find(R"(<testcase name="R-LOS-SENS-1 prop.los_sensitivity" classname="approx_dp")"),
             std::string::npos);
-  const auto fail =
-      xml.find(R"(<testcase name="R-REGRESS-1 baseline.compare" classname="exact_dp")");
+  const auto fail = xml.find(
+      R"(<testcase name="R-REGRESS-1 baseline.compare [plan SCALAR]" classname="exact_dp")");
   ASSERT_NE(fail, std::string::npos);
   const std::string failure = xml.substr(fail, xml.find("</testcase>", fail) - fail);
   for (const char* part : {"expected: |current − baseline|", "measured: accuracy.exact_dp.f32",
@@ -97,7 +114,8 @@ TEST(Junit, NotResolvableIsSkippedWithItsReason) {
   EXPECT_EQ(
       xml.find("<skipped message=\"not resolvable in hfp32: allowance at least the effect", run),
       xml.find("<skipped", run));
-  const auto row = xml.find(R"(<testcase name="R-GEO-1 prop.geo_stretch" classname="exact_dp")");
+  const auto row =
+      xml.find(R"(<testcase name="R-GEO-1 prop.geo_stretch [plan SCALAR]" classname="exact_dp")");
   ASSERT_NE(row, std::string::npos);
   EXPECT_EQ(xml.find("<skipped message=\"not shown in hfp32: prop.geo_stretch not resolvable", row),
             xml.find("<skipped", row));

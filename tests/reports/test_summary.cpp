@@ -180,9 +180,21 @@ TEST_F(SummaryCmark, EveryTableRendersWithItsCellsIntact) {
   for (const RunRecord& r : {testing::fixture_record(), hostile, worst_case(200, 200)}) {
     const std::string html = render(to_summary_markdown(r));
     const auto tables = rendered_tables(html);
-    // Gates, variants, the memo's figures, λ: each a table, not a paragraph of pipes.
-    ASSERT_EQ(tables.size(), 4u) << html.substr(0, 2000);
-    const auto& gates = tables[0];
+    // With plan verdicts, first the variant x plan table and the TOL12 design (issue 20);
+    // then gates, variants, the memo's figures, λ: each a table, not a paragraph of pipes.
+    const std::size_t first = r.plans.verdicts.empty() ? 0 : 1;
+    ASSERT_EQ(tables.size(), first + 4u) << html.substr(0, 2000);
+    if (first > 0) {
+      const auto& plans = tables[0];
+      ASSERT_EQ(plans.size(), 3u);  // exact_dp in SCALAR and in DOUBLE
+      EXPECT_EQ(plans[1],
+                (std::vector<std::string>{"exact_dp", "SCALAR (gated)", "FAIL R-LOS-CHAIN",
+                                          "-3.45 %", "0.810 ± 0.005", "1323 (0 above, 1323 below)",
+                                          "X'40FFFFD1' (-3 steps, λ +0.3 %)"}));
+      EXPECT_EQ(plans[2][2], "PASS");
+      EXPECT_EQ(plans[2][6], "none below 1");
+    }
+    const auto& gates = tables[first];
     ASSERT_GE(gates.size(), 2u);
     EXPECT_EQ(gates[0], (std::vector<std::string>{"Gate", "Verdict", "Detail"}));
     for (std::size_t i = 1; i < gates.size(); ++i) {
@@ -196,7 +208,7 @@ TEST_F(SummaryCmark, EveryTableRendersWithItsCellsIntact) {
     for (const auto& q : r.requirements)
       if (std::find(names.begin(), names.end(), q.variant) == names.end())
         names.push_back(q.variant);
-    const auto& variants = tables[1];
+    const auto& variants = tables[first + 1];
     ASSERT_GE(variants.size(), 2u);
     for (std::size_t i = 1; i < variants.size(); ++i) {
       ASSERT_EQ(variants[i].size(), variants[0].size());

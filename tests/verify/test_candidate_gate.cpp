@@ -41,12 +41,17 @@ dv::Config config() {
   return c;
 }
 
-dv::CandidateGate gate(const std::string& name) {
+// Benign rewrites and mutants are gated in DOUBLE, the plan in which every production fix
+// they copy passes: in SCALAR a rewrite of exact_dp fails as exact_dp does (R-LOS-CHAIN), and
+// a mutant of it would fail whether or not its mutation were seen.
+dv::CandidateGate gate(const std::string& name, const std::string& plan = "DOUBLE") {
   const dpcheck::variants::Entry* e = dv::find_candidate(name);
   EXPECT_NE(e, nullptr) << name;
   std::ostringstream sink;
   dv::Progress quiet(sink, dv::Progress::Mode::quiet);
-  return dv::gate_candidate(config(), *e, quiet);
+  dv::Config c = config();
+  c.plan = plan;
+  return dv::gate_candidate(c, *e, quiet);
 }
 
 std::string failures(const dv::CandidateGate& g) {

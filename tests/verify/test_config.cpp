@@ -81,7 +81,30 @@ TEST(Config, DefaultHasTheMemoReferenceCaseFirst) {
   EXPECT_TRUE(c.tol_cases[1].assumption);
   EXPECT_TRUE(c.tol_cases[2].assumption);
   EXPECT_EQ(c.interval_s, "3.2");
-  EXPECT_EQ(c.candidate, "exact_dp");
+  EXPECT_EQ(c.candidate, "cross_product");  // the change the evidence supports (issue 20)
+  EXPECT_EQ(c.plans, (std::vector<std::string>{"SCALAR", "DOUBLE", "MIXED"}));
+  EXPECT_EQ(c.plan, "");
+  EXPECT_EQ(c.lambda_tolerance_steps, 5);
+}
+
+TEST(Config, PlansAreReadAndCheckedWithTheirAccepted) {
+  const auto c = dv::parse_config(
+      R"({"plans": ["DOUBLE", "SCALAR-WIDE"], "plan": "MIXED", "lambda_tolerance_steps": 3})",
+      "cfg.json");
+  EXPECT_EQ(c.plans, (std::vector<std::string>{"DOUBLE", "SCALAR-WIDE"}));
+  EXPECT_EQ(c.plan, "MIXED");
+  EXPECT_EQ(c.lambda_tolerance_steps, 3);
+  EXPECT_EQ(error_of(R"({"plan": "QUAD"})"),
+            "cfg.json:1: plan: 'QUAD' is not a plan; accepted: SCALAR, DOUBLE, MIXED, "
+            "SCALAR-WIDE, DOUBLE-WIDE, or empty for the candidate's own");
+  EXPECT_EQ(error_of(R"({"plans": ["SCALAR", "SCALAR"]})"),
+            "cfg.json:1: plans[1]: duplicate plan 'SCALAR'");
+  EXPECT_EQ(error_of(R"({"plans": []})"),
+            "cfg.json:1: plans: accepted: 1 to 5 of SCALAR, DOUBLE, MIXED, SCALAR-WIDE, "
+            "DOUBLE-WIDE");
+  EXPECT_EQ(error_of(R"({"lambda_tolerance_steps": 0})"),
+            "cfg.json:1: lambda_tolerance_steps: '0' is out of range; accepted: an integer from "
+            "1 to 1000");
 }
 
 TEST(Config, ParsesEveryKey) {
@@ -105,7 +128,8 @@ TEST(Config, ErrorsNameFileLineKeyAndWhatIsAccepted) {
   EXPECT_EQ(error_of("{\n \"cases\": 10,\n \"colour\": 1}"),
             "cfg.json:3: colour: unknown key; accepted keys: case_name, change_request, candidate, "
             "interval_s, delta_rad, delta_max_rad, delta_points, tol12_cases, cases, seed, "
-            "simulation_pairs, baseline_rel_tolerance, system");
+            "simulation_pairs, baseline_rel_tolerance, system, plans, plan, "
+            "lambda_tolerance_steps");
   EXPECT_EQ(error_of("{\"cases\": \"many\"}"),
             "cfg.json:1: cases: expected an integer from 1 to 10000000, got string");
   EXPECT_EQ(error_of("{\"delta_rad\": 0.0100000000000000000000001}"),

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <map>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "reports/json_writer.hpp"
@@ -345,29 +345,31 @@ TEST_F(VerifyRun, TheKnownDefectFailsEveryGatedRequirementThatBearsOnIt) {
   const auto record = dpcheck::reports::from_results_json(*results_);
   // Requirements approx_dp's defect does not touch, and why.
   const std::map<std::string, std::string> not_its_defect{
-      {"R-ALIGN-UNIT", "the alignment vector is unitized in approx_dp too: its defect is in "
-                       "the LOS test's end points, not the aberration correction"},
-      {"R-ALIGN-DIR", "as R-ALIGN-UNIT: approx_dp's alignment direction error is the "
-                      "small-angle matrix's own, delta^2/4, which the bound is"},
-      {"R-LOS-ERR", "judged against each role's own true worst-case bound (approx_dp's is "
-                    "finding F-2's), so it tests the LOS angle's rounding, not the defect"},
+      {"R-ALIGN-UNIT",
+       "the alignment vector is unitized in approx_dp too: its defect is in "
+       "the LOS test's end points, not the aberration correction"},
+      {"R-ALIGN-DIR",
+       "as R-ALIGN-UNIT: approx_dp's alignment direction error is the "
+       "small-angle matrix's own, delta^2/4, which the bound is"},
+      {"R-LOS-ERR",
+       "judged against each role's own true worst-case bound (approx_dp's is "
+       "finding F-2's), so it tests the LOS angle's rounding, not the defect"},
   };
   const auto& reqs = dpcheck::verify::requirements();
   int judged = 0;
   for (const auto& q : reqs) {
     if (q.gate != "candidate") continue;
-    const auto row = std::find_if(record.requirements.begin(), record.requirements.end(),
-                                  [&](const auto& r) {
-                                    return r.requirement_id == q.id && r.variant == "approx_dp";
-                                  });
+    const auto row = std::find_if(
+        record.requirements.begin(), record.requirements.end(),
+        [&](const auto& r) { return r.requirement_id == q.id && r.variant == "approx_dp"; });
     ASSERT_NE(row, record.requirements.end()) << q.id;
     if (not_its_defect.count(q.id) != 0) {
       // Not approx_dp's defect: then a mutant must be caught by one of its checks.
       bool caught = false;
       for (const auto& m : record.mutants)
         for (const auto& p : m.caught_by)
-          caught = caught || (!m.benign && std::find(q.checks.begin(), q.checks.end(), p) !=
-                                               q.checks.end());
+          caught = caught ||
+                   (!m.benign && std::find(q.checks.begin(), q.checks.end(), p) != q.checks.end());
       EXPECT_TRUE(caught) << q.id << ": no mutant is caught by its checks ("
                           << not_its_defect.at(q.id) << ")";
       continue;

@@ -45,23 +45,23 @@ FINDING F-2 approx_dp makes the LOS rate test 58.9% less sensitive (agrees with 
     <testcase name="R-MEMO-3 memo.eq3" classname="oracle" time="0"/>
     <testcase name="R-MEMO-5 memo.eq5" classname="oracle" time="0"/>
     <testcase name="R-MEMO-1 prop.direction_error_max" classname="oracle" time="0"/>
-    <testcase name="R-LOS-SENS-1 prop.los_sensitivity" classname="exact_dp" time="0"/>
-    <testcase name="R-COS-1 prop.cosine_le_one" classname="exact_dp" time="0"/>
-    <testcase name="R-REGRESS-1 baseline.compare" classname="exact_dp" time="0">
+    <testcase name="R-LOS-SENS-1 prop.los_sensitivity [plan SCALAR]" classname="exact_dp" time="0"/>
+    <testcase name="R-COS-1 prop.cosine_le_one [plan SCALAR]" classname="exact_dp" time="0"/>
+    <testcase name="R-REGRESS-1 baseline.compare [plan SCALAR]" classname="exact_dp" time="0">
       <failure message="expected: |current − baseline| ≤ per-metric tolerance; measured: accuracy.exact_dp.f32.max_err_ulps: 0.5 → 0.75; margin: −0.15 ulps; tolerance: 0.1 ulps (half the rounding of one operation)" type="requirement-failed">No metric regresses against the baseline run
 source: issue: baseline regression
 method: analysis
 1 of 2 metrics regressed: accuracy.exact_dp.f32.max_err_ulps</failure>
     </testcase>
-    <testcase name="R-GEO-1 prop.geo_stretch" classname="exact_dp" time="0">
+    <testcase name="R-GEO-1 prop.geo_stretch [plan SCALAR]" classname="exact_dp" time="0">
       <skipped message="not shown in hfp32: prop.geo_stretch not resolvable in hfp32: allowance at least the effect sought (chain_vector 1.37e-04 in hfp32 is at least the stretch 2.00e-06)"/>
     </testcase>
-    <testcase name="R-CFG-1 &lt;script&gt;alert(1)&lt;/script&gt; | a &amp; b &quot;q&quot; &#39;a&#39; `t` δ ε &lt;script&gt;alert(1)&lt;/script&gt; | a &amp; b &quot;q&quot; &#39;a&#39; `t` δ ε" classname="exact_dp" time="0"/>
+    <testcase name="R-CFG-1 &lt;script&gt;alert(1)&lt;/script&gt; | a &amp; b &quot;q&quot; &#39;a&#39; `t` δ ε &lt;script&gt;alert(1)&lt;/script&gt; | a &amp; b &quot;q&quot; &#39;a&#39; `t` δ ε [plan SCALAR]" classname="exact_dp" time="0"/>
     <system-out>FINDING R-MEMO-1 [oracle]: expected: ε(V) ≤ eq. (1) for all unit V; measured: ε = 2.6667e-9 rad at V3 = 0.31; margin: −1.2e-15 rad; tolerance: half a unit in the memo&#39;s last printed digit — F-1: the maximum is not at V3 = 0; see Findings.
 </system-out>
     <system-err></system-err>
   </testsuite>
-  <testsuite name="dpcheck.evaluated" package="dpcheck" id="2" timestamp="2024-09-17T12:00:00" hostname="dpcheck" tests="5" failures="0" errors="0" skipped="4" time="0">
+  <testsuite name="dpcheck.evaluated" package="dpcheck" id="2" timestamp="2024-09-17T12:00:00" hostname="dpcheck" tests="6" failures="0" errors="0" skipped="4" time="0">
     <properties>
       <property name="seed" value="20240917"/>
       <property name="commit" value="e980f1b6c2d3a4b5c6d7e8f90123456789abcdef"/>
@@ -86,6 +86,7 @@ method: analysis
     <testcase name="R-NORM-1 prop.unit_norm" classname="unitized_endpoints" time="0">
       <skipped message="not evaluated: scalar mp skipped: --cases 0 for the 50-digit type"/>
     </testcase>
+    <testcase name="plan DOUBLE: R-LOS-SENS, R-LOS-CHAIN" classname="exact_dp" time="0"/>
     <testcase name="prop.geo_stretch hfp32" classname="exact_dp" time="0">
       <skipped message="not resolvable in hfp32: allowance at least the effect sought (chain_vector 1.37e-04 in hfp32 is at least the stretch 2.00e-06)"/>
     </testcase>
