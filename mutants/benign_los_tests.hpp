@@ -2,9 +2,11 @@
 // Benign candidates of the LOS rate test: the same decision written another way. Each is
 // exact where the test operates (TOL12 in the requirements' domain, [1/2, 1)) or differs
 // from the production test only by the rounding of U·V, inside its derived budget.
+#include <array>
 #include <cmath>
 #include <type_traits>
 
+#include "mutants/los_test_mutants.hpp"  // blocks::BiasedInnerProductTest
 #include "mutants/registry.hpp"
 #include "variants/building_blocks.hpp"
 
@@ -82,6 +84,25 @@ struct VersineTest : vb::InnerProductTest {
   template <class T>
   static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
     return T(1) - u.dot(v) < T(1) - th.tol12;
+  }
+};
+
+/// >= where the memo says >: the same decision except when U.V equals TOL12 exactly, a tie
+/// within one unit of rounding at the limit. Which way a tie goes has no engineering effect
+/// (lambda moves by less than one step of T); it was the mutant mut_threshold_ge until
+/// P-DECIDE-RULE judged at the last unit (issue 20, item 6).
+struct GreaterEqualTest : vb::InnerProductTest {
+  template <class T>
+  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
+    return u.dot(v) >= th.tol12;
+  }
+};
+
+/// The versine form with <=: the tie 1 - U.V = 1 - TOL12 accepted, as GreaterEqualTest.
+struct VersineLessEqualTest : vb::InnerProductTest {
+  template <class T>
+  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
+    return T(1) - u.dot(v) <= T(1) - th.tol12;
   }
 };
 
@@ -167,6 +188,42 @@ struct OkVersine : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::Vers
       "exact_dp accepting when 1 - U.V < 1 - TOL12 (exact for TOL12 in [1/2, 1))";
 };
 DPCHECK_REGISTER_BENIGN(250, OkVersine);
+
+struct OkGreaterEqual : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::GreaterEqualTest> {
+  static constexpr std::string_view name = "ok_exact_threshold_ge";
+  static constexpr std::string_view role = "exact_dp";
+  static constexpr std::string_view summary =
+      "exact_dp accepting when U.V >= TOL12 (not >): differs only at a tie, within one unit at "
+      "the limit (was mut_threshold_ge)";
+};
+DPCHECK_REGISTER_BENIGN(252, OkGreaterEqual);
+
+struct OkVersineLessEqual
+    : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::VersineLessEqualTest> {
+  static constexpr std::string_view name = "ok_exact_versine_le";
+  static constexpr std::string_view role = "exact_dp";
+  static constexpr std::string_view summary =
+      "exact_dp accepting when 1 - U.V <= 1 - TOL12: the versine form breaking ties the other "
+      "way (was mut_versine_le)";
+};
+DPCHECK_REGISTER_BENIGN(254, OkVersineLessEqual);
+
+struct OkThresholdBias4
+    : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::BiasedInnerProductTest<4>> {
+  static constexpr std::string_view name = "ok_exact_threshold_4ulp_low";
+  static constexpr std::string_view role = "exact_dp";
+  static constexpr std::string_view summary =
+      "exact_dp with TOL12 lowered by 4 ulps of T: inside the rounding margin of U.V (~26 "
+      "ulps), lambda moves by < 1e-9 relative (was mut_threshold_4ulp_low)";
+  static constexpr std::array judged_in{properties::Scalar::f64, properties::Scalar::f80,
+                                        properties::Scalar::mp, properties::Scalar::h64};
+  static constexpr std::string_view not_judged_why =
+      "float and hfp32: 4 ulps of T there are 4 and 32 steps of the format at TOL12 (F-4: one "
+      "step is 1.14% of lambda at STS-1), an engineering effect, yet inside the rounding margin "
+      "the decision properties derive, so neither benign nor caught there: R-LOS-SENS's lambda "
+      "tolerance judges it";
+};
+DPCHECK_REGISTER_BENIGN(256, OkThresholdBias4);
 
 struct OkGuarded
     : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::GuardedInnerProductTest> {

@@ -56,6 +56,8 @@ struct UnitizationDropped
   static constexpr std::string_view role = "unitized_endpoints";
   static constexpr std::string_view summary =
       "unitized_endpoints without the unitizing: U and V used as rotated";
+  static constexpr auto judged_in = arithmetics::all_but_hfp32;
+  static constexpr std::string_view not_judged_why = kStretchBelowHfp32;
 };
 DPCHECK_REGISTER_MUTANT(210, UnitizationDropped);
 
@@ -65,6 +67,8 @@ struct OnlyUUnitized
   static constexpr std::string_view role = "unitized_endpoints";
   static constexpr std::string_view summary =
       "unitized_endpoints with only U unitized; V enters the dot product stretched";
+  static constexpr auto judged_in = arithmetics::all_but_hfp32;
+  static constexpr std::string_view not_judged_why = kStretchBelowHfp32;
 };
 DPCHECK_REGISTER_MUTANT(220, OnlyUUnitized);
 
@@ -74,6 +78,8 @@ struct UnitizeBySquaredNorm
   static constexpr std::string_view role = "unitized_endpoints";
   static constexpr std::string_view summary =
       "unitized_endpoints dividing by r.r instead of sqrt(r.r)";
+  static constexpr auto judged_in = arithmetics::all_but_hfp32;
+  static constexpr std::string_view not_judged_why = kStretchBelowHfp32;
 };
 DPCHECK_REGISTER_MUTANT(230, UnitizeBySquaredNorm);
 
@@ -83,6 +89,8 @@ struct AlignmentNotUnitized : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoin
   static constexpr std::string_view role = "approx_dp";
   static constexpr std::string_view summary =
       "approx_dp whose alignment vector skips the aberration-correction unitization";
+  static constexpr auto judged_in = arithmetics::all_but_hfp32;
+  static constexpr std::string_view not_judged_why = kStretchBelowHfp32;
 };
 DPCHECK_REGISTER_MUTANT(240, AlignmentNotUnitized);
 
@@ -95,6 +103,12 @@ struct LastSampleTwenty : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, vb::I
   static constexpr std::string_view role = "exact_dp";
   static constexpr std::string_view summary =
       "exact_dp taking its end points from samples 1 and 20 instead of 1 and 21";
+  static constexpr auto judged_in = arithmetics::all_but_hfp32;
+  static constexpr std::string_view not_judged_why =
+      "hfp32: the angle it decides on is 1/20 short (lambda +5.3%, 4.6 steps of the short "
+      "format at TOL12), which exceeds hfp32's decision margin (~9u in the cosine) only for "
+      "limits above ~0.24 deg/s: the properties resolve it in few of the flight cases (at 200 "
+      "cases P-DECIDE-ORACLE did); lambda's tolerance (R-LOS-SENS) is what judges it";
 };
 DPCHECK_REGISTER_MUTANT(250, LastSampleTwenty);
 

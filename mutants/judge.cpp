@@ -1,5 +1,6 @@
 #include "mutants/judge.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -85,9 +86,25 @@ bool Row::caught() const {
   return false;
 }
 
+bool Row::caught_in(const std::string& scalar) const {
+  for (const Cell& c : cells)
+    for (const auto& s : c.caught_in)
+      if (s == scalar) return true;
+  return false;
+}
+
 Row judge_variant(const variants::Entry& e, const dp::RunSettings& settings,
-                  const DomainOf& domain_of) {
-  Row row{std::string(e.name), std::string(e.role), std::string(e.summary), {}};
+                  const DomainOf& domain_of, const std::vector<dp::Scalar>* only) {
+  const JudgedIn& j = judged_in(e.name);
+  const std::vector<dp::Scalar>& judged = only != nullptr ? *only : j.scalars;
+  auto is_judged = [&](dp::Scalar s) {
+    return std::find(judged.begin(), judged.end(), s) != judged.end();
+  };
+  Row row{std::string(e.name), std::string(e.role), std::string(e.summary), {}, {}, j.why_not};
+  for (dp::Scalar s : dp::kAllScalars)
+    if (is_judged(s)) row.judged_in.emplace_back(dp::name(s));
+  dp::RunSettings flight = settings;
+  flight.cases = std::min(settings.cases, kFlightMutantCases);
   for (const dp::PropertyDef& def : dp::catalogue()) {
     Cell cell;
     cell.property_id = def.id;
@@ -95,8 +112,9 @@ Row judge_variant(const variants::Entry& e, const dp::RunSettings& settings,
     const dp::Domain& domain = domain_of ? domain_of(def.id) : dp::Domain::unrestricted();
     if (cell.applies) {
       for (dp::Scalar s : def.scalars) {
-        if (!domain.gates_in(s)) continue;
-        const dp::Outcome o = dp::run_property(def, e, s, settings, domain);
+        const bool hfp = s == dp::Scalar::h32 || s == dp::Scalar::h64;
+        if (!is_judged(s) || !(hfp || domain.gates_in(s))) continue;
+        const dp::Outcome o = dp::run_property(def, e, s, hfp ? flight : settings, domain);
         const Judged j = judge(o);
         const std::string scalar(dp::name(s));
         if (j.judgement == Judgement::caught) {
@@ -122,8 +140,9 @@ Row judge_variant(const variants::Entry& e, const dp::RunSettings& settings,
 }
 
 std::string serialize(const Row& r) {
-  std::string out =
-      "row\t" + one_line(r.variant) + "\t" + one_line(r.role) + "\t" + one_line(r.summary) + "\n";
+  std::string out = "row\t" + one_line(r.variant) + "\t" + one_line(r.role) + "\t" +
+                    one_line(r.summary) + "\t" + join(r.judged_in, ",") + "\t" +
+                    one_line(r.not_judged_why) + "\n";
   for (const Cell& c : r.cells)
     out += "cell\t" + one_line(c.property_id) + "\t" + (c.applies ? "1" : "0") + "\t" +
            join(c.caught_in, ",") + "\t" + join(c.inconclusive_in, ",") + "\t" +
@@ -137,8 +156,9 @@ std::vector<Row> deserialize(const std::string& text) {
   std::string line;
   while (std::getline(in, line)) {
     const auto f = split(line, '\t');
-    if (f[0] == "row" && f.size() == 4) {
-      rows.push_back({f[1], f[2], f[3], {}});
+    if (f[0] == "row" && f.size() == 6) {
+      rows.push_back({f[1], f[2], f[3], {}, {}, f[5]});
+      if (!f[4].empty()) rows.back().judged_in = split(f[4], ',');
     } else if (f[0] == "cell" && f.size() == 7 && !rows.empty()) {
       Cell c;
       c.property_id = f[1];

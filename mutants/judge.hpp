@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "mutants/registry.hpp"
 #include "properties/driver.hpp"
 #include "properties/outcome.hpp"
 
@@ -48,7 +49,12 @@ struct Row {
   std::string role;
   std::string summary;
   std::vector<Cell> cells;  ///< in catalogue order, one per property
+  /// The arithmetics it was judged in (scalar names, kAllScalars order) and why not the rest.
+  std::vector<std::string> judged_in;
+  std::string not_judged_why;
   bool caught() const;
+  /// Whether some property caught it in arithmetic `scalar` (a name as properties::name).
+  bool caught_in(const std::string& scalar) const;
 };
 
 /// Cases per (property, variant, scalar) for mutant and control runs unless
@@ -67,11 +73,22 @@ properties::RunSettings mutant_settings();
 /// requirements catalogue's); empty: every property unrestricted.
 using DomainOf = std::function<const properties::Domain&(const std::string& property_id)>;
 
-/// Runs every property of the catalogue that applies to e, in each of its scalars, with
-/// the given settings, on each property's domain, and judges each outcome. An outcome in a
-/// scalar the domain does not gate in is not judged (it cannot catch).
+/// Cases per (property, variant, scalar) in the flight arithmetics (hfp32, hfp64), at most
+/// the run's own count: emulated, a case there costs about what three cost in IEEE, and 200
+/// in both would add ~50 s of CPU to `dpcheck verify`. Measured at the default seed: every
+/// catch there needs at most 8 cases (the table's @N, tests/mutants).
+inline constexpr int kFlightMutantCases = 40;
+
+/// Runs every property of the catalogue that applies to e, in each of its scalars that e
+/// is judged in (judged_in(e.name), or `only` when given), with the given settings (the
+/// flight arithmetics with at most kFlightMutantCases), on each property's domain, and
+/// judges each outcome. An outcome in an IEEE or mp50 scalar the domain does not gate in is
+/// not judged (it cannot catch); the flight arithmetics are judged on the domain's TOL12,
+/// separation and delta whatever its scalar list says, since a candidate's arithmetic plan
+/// puts every candidate-gated requirement there (issue 20, item 2).
 Row judge_variant(const variants::Entry& e, const properties::RunSettings& settings,
-                  const DomainOf& domain_of = {});
+                  const DomainOf& domain_of = {},
+                  const std::vector<properties::Scalar>* only = nullptr);
 
 /// Row as lines of tab-separated text, and back (for collecting rows across processes).
 std::string serialize(const Row& r);

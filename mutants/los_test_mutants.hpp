@@ -1,6 +1,7 @@
 #pragma once
 // Mutants of the LOS rate test itself: the comparison, its precision, its threshold and
 // the product it is computed from.
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -22,17 +23,6 @@ struct FloatCompareInnerProductTest : vb::InnerProductTest {
   template <class T>
   static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
     return static_cast<float>(u.dot(v)) > static_cast<float>(th.tol12);
-  }
-};
-
-/// ≥ where the requirement says >: differs only when U·V equals TOL12 exactly. In float
-/// such ties are common near the limit (one float ulp of the cosine spans ~1% of the limit
-/// angle) but lie inside any oracle comparison's rounding margin; only a check of the rule
-/// on the variant's own LOS value (P-DECIDE-RULE) can see them.
-struct GreaterEqualInnerProductTest : vb::InnerProductTest {
-  template <class T>
-  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
-    return u.dot(v) >= th.tol12;
   }
 };
 
@@ -111,34 +101,28 @@ struct Tol12ComparedInFloat
   static constexpr std::string_view role = "exact_dp";
   static constexpr std::string_view summary =
       "exact_dp comparing U.V with TOL12 after casting both to float";
+  static constexpr auto judged_in = arithmetics::all_but_float_and_hfp32;
+  static constexpr std::string_view not_judged_why =
+      "float: it is the production test; hfp32: float holds every hfp32 value exactly (24 "
+      "bits), so the casts change nothing";
 };
 DPCHECK_REGISTER_MUTANT(310, Tol12ComparedInFloat);
 
-struct GreaterEqual
-    : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::GreaterEqualInnerProductTest> {
-  static constexpr std::string_view name = "mut_threshold_ge";
-  static constexpr std::string_view role = "exact_dp";
-  static constexpr std::string_view summary = "exact_dp accepting when U.V >= TOL12 (not >)";
-};
-DPCHECK_REGISTER_MUTANT(320, GreaterEqual);
-
-// Four ulps lies inside a correct exact_dp's own rounding budget for U.V (~23 ulps,
-// budgets.hpp exact_dot), which every oracle comparison must leave as margin: only a check
-// of the rule on the variant's own LOS value (P-DECIDE-RULE) can see it. 64 ulps is beyond
-// that budget, so the oracle comparisons (P-DECIDE-ORACLE, P-DEGRADATION) see it too.
-struct ThresholdBias4
-    : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::BiasedInnerProductTest<4>> {
-  static constexpr std::string_view name = "mut_threshold_4ulp_low";
-  static constexpr std::string_view role = "exact_dp";
-  static constexpr std::string_view summary = "exact_dp with TOL12 lowered by 4 ulps";
-};
-DPCHECK_REGISTER_MUTANT(330, ThresholdBias4);
-
+// 64 ulps of T lie beyond a correct exact_dp's rounding margin for U.V (~26 ulps: the
+// lengths and budgets.hpp exact_dot), so P-DECIDE-RULE, P-DECIDE-ORACLE and P-DEGRADATION
+// see it. Smaller biases lie inside the margin and moved to the benign list (issue 20,
+// item 6): mut_threshold_4ulp_low is ok_exact_threshold_4ulp_low there; 1 ulp was dropped.
 struct ThresholdBias64
     : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::BiasedInnerProductTest<64>> {
   static constexpr std::string_view name = "mut_threshold_64ulp_low";
   static constexpr std::string_view role = "exact_dp";
   static constexpr std::string_view summary = "exact_dp with TOL12 lowered by 64 ulps";
+  static constexpr std::array judged_in{properties::Scalar::f32, properties::Scalar::f64,
+                                        properties::Scalar::f80, properties::Scalar::h32,
+                                        properties::Scalar::h64};
+  static constexpr std::string_view not_judged_why =
+      "mp50: 64 ulps of Mp (1e-48) lie inside its rounding margin (the library allowance is "
+      "2048 u), and move lambda by nothing an engineer could see";
 };
 DPCHECK_REGISTER_MUTANT(335, ThresholdBias64);
 

@@ -133,6 +133,10 @@ struct FloatCalibration
   static constexpr std::string_view role = "exact_dp";
   static constexpr std::string_view summary =
       "exact_dp with SDP and CDP computed in float, then widened (no-op in float)";
+  static constexpr auto judged_in = arithmetics::all_but_float_and_hfp32;
+  static constexpr std::string_view not_judged_why =
+      "float: SDP and CDP are float's own there (the production code); hfp32: float's sin and "
+      "cos (2^-24) are finer than hfp32's own step (u = 1.0e-6), inside its rounding";
 };
 DPCHECK_REGISTER_MUTANT(160, FloatCalibration);
 

@@ -18,14 +18,6 @@ using variants::Vec3;
 
 namespace blocks {
 
-/// The versine form with <= : accepts the tie 1 − U·V = 1 − TOL12 inside the domain.
-struct VersineLessEqualTest : vb::InnerProductTest {
-  template <class T>
-  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
-    return T(1) - u.dot(v) <= T(1) - th.tol12;
-  }
-};
-
 /// A sanity guard hard-coded for limits near STS-1's: U·V > 0.9 and U·V > TOL12. Right for
 /// TOL12 >= 0.9, wrong for a mission limit in [1/2, 0.9).
 struct GuardAt09Test : vb::InnerProductTest {
@@ -87,14 +79,6 @@ struct FloatReciprocalRootEndpoints {
 
 }  // namespace blocks
 
-struct VersineLessEqual
-    : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::VersineLessEqualTest> {
-  static constexpr std::string_view name = "mut_versine_le";
-  static constexpr std::string_view role = "exact_dp";
-  static constexpr std::string_view summary = "exact_dp accepting when 1 - U.V <= 1 - TOL12";
-};
-DPCHECK_REGISTER_MUTANT(410, VersineLessEqual);
-
 struct GuardAt09 : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::GuardAt09Test> {
   static constexpr std::string_view name = "mut_guard_cos_0_9";
   static constexpr std::string_view role = "exact_dp";
@@ -102,14 +86,6 @@ struct GuardAt09 : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::Guar
       "exact_dp accepting only when U.V > 0.9 as well: wrong for mission limits below 0.9";
 };
 DPCHECK_REGISTER_MUTANT(420, GuardAt09);
-
-struct ThresholdBias1
-    : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::BiasedInnerProductTest<1>> {
-  static constexpr std::string_view name = "mut_threshold_1ulp_low";
-  static constexpr std::string_view role = "exact_dp";
-  static constexpr std::string_view summary = "exact_dp with TOL12 lowered by 1 ulp";
-};
-DPCHECK_REGISTER_MUTANT(430, ThresholdBias1);
 
 struct SquaredSine
     : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, blocks::SquaredSineCrossTest> {
@@ -145,6 +121,10 @@ struct FloatReciprocalRoot
   static constexpr std::string_view role = "unitized_endpoints";
   static constexpr std::string_view summary =
       "unitized_endpoints multiplying by 1/sqrt(r.r) computed in float (no-op in float)";
+  static constexpr auto judged_in = arithmetics::all_but_float_and_hfp32;
+  static constexpr std::string_view not_judged_why =
+      "float: it is the production code; hfp32: a float root (2^-24) is finer than hfp32's "
+      "own step (u = 1.0e-6), inside its rounding";
 };
 DPCHECK_REGISTER_MUTANT(470, FloatReciprocalRoot);
 

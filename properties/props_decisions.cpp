@@ -164,16 +164,21 @@ Verdict check_eq5(const Entry& e, const PassCase& c, bool memo_bound) {
   return Verdict::ok();
 }
 
-/// The accept rule itself, on the variant's own computed LOS value x: a cosine test accepts
-/// iff x > TOL12, a sine test iff x < sin_tol (and U·V > 0). Judged at the tie (the limit
-/// set to x: must reject) and one step of T past it (must accept), so no rounding margin is
-/// needed: both answers are exact consequences of the rule.
+/// The accept rule itself, on the variant's own computed LOS value x, judged by its
+/// engineering effect: a cosine test must accept whenever the limit lies below x by more
+/// than the rounding margin e of the compared quantity (the same e P-DECIDE-ORACLE derives
+/// for the role: cosine_margin/sine_margin's rounding), and reject whenever it lies above x
+/// by more than e; a sine test the other way round (and U.V > 0). Two correct evaluations
+/// of U.V differ by up to that much, so how a rewrite decides a limit within e of its own
+/// value (a tie broken with >= rather than >, a limit a few units off) is no defect: it is
+/// not judged (issue 20, item 6). The two limits are placed just outside e, where the
+/// generated pairs of P-DECIDE-ORACLE rarely fall.
 ///
 /// Each of the two substituted limits is a TOL12 (or its sine) a mission would have to
-/// configure; it gates only if it lies in the operating domain. A limit of 0 or −0.995 (a
-/// pair 90° or 180° apart) is no LOS rate test anyone runs, and a rewrite exact for every
-/// limit in the domain, say 1 − U·V < 1 − TOL12 (exact by Sterbenz for TOL12 >= 1/2), is
-/// correct: such limits are still checked and reported, as information.
+/// configure; it gates only if it lies in the operating domain. A limit of 0 or -0.995 (a
+/// pair 90 deg or 180 deg apart) is no LOS rate test anyone runs, and a rewrite exact for
+/// every limit in the domain, say 1 - U.V < 1 - TOL12 (exact by Sterbenz for TOL12 >= 1/2),
+/// is correct: such limits are still checked and reported, as information.
 template <class T>
 Verdict check_rule(const Entry& e, const PassCase& c, const Domain& d) {
   const auto pt = truth::pair(c);
@@ -185,36 +190,40 @@ Verdict check_rule(const Entry& e, const PassCase& c, const Domain& d) {
   const T x = o.los_value(a, b);
   using std::isfinite;
   if (!isfinite(x)) return Verdict::discard("LOS value not finite");
-  variants::Thresholds<T> tie = in.th, past = in.th;
-  bool tie_in = true, past_in = true;
-  if (e.kind == variants::LosKind::cosine) {
-    tie.tol12 = x;
-    past.tol12 = step_down(x);
-    tie_in = d.tol12_in(tie.tol12);
-    past_in = d.tol12_in(past.tol12);
-  } else {
-    // The sine test also needs U·V > 0: judged only on pairs well inside the hemisphere.
-    if (pt->theta > 1) return Verdict::discard("rho_bar > 1 rad: U.V > 0 not certain");
-    tie.sin_tol = x;
-    past.sin_tol = step_up(x);
-    tie_in = d.sin_tol_in(tie.sin_tol);
-    past_in = d.sin_tol_in(past.sin_tol);
-  }
-  const std::string value = truth::str(truth::widen(x), 20);
-  const bool tie_fails = o.accepts(a, b, tie);
-  const bool past_fails = !o.accepts(a, b, past);
-  const std::string tie_msg =
-      "accepts with the limit equal to its own LOS value " + value + " (the rule is strict)";
-  const std::string past_msg =
-      "rejects with the limit one step of the scalar past its own LOS value " + value;
-  if (tie_fails && tie_in) return Verdict::fail(tie_msg);
-  if (past_fails && past_in) return Verdict::fail(past_msg);
+  const bool cosine = e.kind == variants::LosKind::cosine;
+  // The sine test also needs U.V > 0: judged only on pairs well inside the hemisphere.
+  if (!cosine && pt->theta > 1) return Verdict::discard("rho_bar > 1 rad: U.V > 0 not certain");
+  const Hi margin =
+      (cosine ? cosine_margin<T>(e.role, *pt).rounding : sine_margin<T>(*pt).rounding) +
+      truth_error();
+  // x -/+ the margin, rounded in T and stepped outward until strictly beyond it.
+  const T guess = static_cast<T>(static_cast<double>(margin) * 1.0625);
+  const Hi wx = truth::widen(x);
+  T below = x - guess, above = x + guess;
+  while (!(wx - truth::widen(below) > margin)) below = step_down(below);
+  while (!(truth::widen(above) - wx > margin)) above = step_up(above);
+  // Cosine: accept with the limit below x, reject above; sine: accept above, reject below.
+  const T acc_limit = cosine ? below : above, rej_limit = cosine ? above : below;
+  variants::Thresholds<T> acc = in.th, rej = in.th;
+  (cosine ? acc.tol12 : acc.sin_tol) = acc_limit;
+  (cosine ? rej.tol12 : rej.sin_tol) = rej_limit;
+  const bool acc_in = cosine ? d.tol12_in(acc_limit) : d.sin_tol_in(acc_limit);
+  const bool rej_in = cosine ? d.tol12_in(rej_limit) : d.sin_tol_in(rej_limit);
+  const std::string value = truth::str(wx, 20), by = " by more than the margin " + s(margin);
+  const bool acc_fails = !o.accepts(a, b, acc);
+  const bool rej_fails = o.accepts(a, b, rej);
+  const std::string acc_msg = "rejects with the limit " + truth::str(truth::widen(acc_limit), 20) +
+                              " on the accepting side of its own LOS value " + value + by;
+  const std::string rej_msg = "accepts with the limit " + truth::str(truth::widen(rej_limit), 20) +
+                              " on the rejecting side of its own LOS value " + value + by;
+  if (acc_fails && acc_in) return Verdict::fail(acc_msg);
+  if (rej_fails && rej_in) return Verdict::fail(rej_msg);
   Verdict v = Verdict::ok();
-  if (tie_fails || past_fails)
-    v = Verdict::fail((tie_fails ? tie_msg : past_msg) + "; that limit lies outside the domain (" +
+  if (acc_fails || rej_fails)
+    v = Verdict::fail((acc_fails ? acc_msg : rej_msg) + "; that limit lies outside the domain (" +
                       d.text + ")");
-  // Inside when every limit that broke the rule... none did inside, and one was judged there.
-  v.outside = tie_fails || past_fails || !(tie_in || past_in);
+  // Inside when no limit broke the rule and at least one was judged there.
+  v.outside = acc_fails || rej_fails || !(acc_in || rej_in);
   return v;
 }
 
@@ -253,19 +262,25 @@ void add_decision_properties(std::vector<PropertyDef>& out) {
       "cosine) exceeds the cosine stretch delta^2 = 4e-6 that makes approx_dp decide "
       "differently, so its anomaly is not resolved there";
   out.push_back(PropertyDef{
-      "P-DECIDE-RULE", "the LOS test accepts iff its computed value is strictly past the limit",
+      "P-DECIDE-RULE",
+      "the LOS test accepts iff its computed value is past the limit beyond rounding",
       "measurement data are accepted whenever U.V > TOL12 (strict), the cross-product test "
       "whenever |U x V| < sin(acos TOL12) (and U.V > 0): the decision is the comparison of the "
-      "test's own LOS value with the limit as held in the scalar type, nothing else",
+      "test's own LOS value with the limit as held in the scalar type, nothing else, wherever "
+      "the limit lies beyond the rounding of that value",
       "memo 2.2 ('Measurement data are accepted whenever U.V > TOL12'); 3.0 (cross product)",
       "21-sample passes of every separation and orientation, the variant's own samples, "
       "weighted to close pairs and to pairs straddling the domain's smallest TOL12 (its largest "
-      "lambda); the limit replaced by the variant's computed LOS value x (a tie) and by the "
-      "adjacent value of T past it; each substituted limit gates only inside the requirement's "
+      "lambda); the limit replaced by values of T just beyond the rounding margin either side "
+      "of the variant's computed LOS value x; each substituted limit gates only inside the "
+      "requirement's "
       "TOL12 domain (outside: reported as information); sine tests on pairs below 1 rad only; "
       "every role",
-      "none needed: at the tie the strict rule must reject and one step of T past it must "
-      "accept, whatever rounding produced x",
+      "the limit placed just outside x -/+ e, e the rounding margin of the compared quantity "
+      "P-DECIDE-ORACLE derives for the role (exact_dp: ||U||V| - 1| + (2(lib + (2 + |delta|)u) "
+      "+ 3u)|U||V|; sine tests: the cross budget + (u + Mp's) sin_tol): there the decision "
+      "must follow the rule; within e either answer is right (a tie broken by >=, a limit a "
+      "few units off: no engineering effect)",
       kEveryScalar, [](const Entry&) { return true; },
       [](const Entry&) { return Expectation::holds; },
       [](const Domain& d) { return gen::pass_case(rule_weights(), d); },

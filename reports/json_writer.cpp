@@ -109,6 +109,18 @@ void fields(is<MutantRun> auto& m, auto&& f) {
   f("summary", m.summary);
   f("caught_by", m.caught_by);
   f("benign", m.benign);
+  f("judged_in", m.judged_in);
+  f("not_judged_why", m.not_judged_why);
+  f("caught_in", m.caught_in);
+}
+void fields(is<MutantRate> auto& m, auto&& f) {
+  f("arithmetic", m.arithmetic);
+  f("mutants", m.mutants);
+  f("mutants_caught", m.mutants_caught);
+  f("benign", m.benign);
+  f("benign_caught", m.benign_caught);
+  f("catch_rate", m.catch_rate);
+  f("false_positive_rate", m.false_positive_rate);
 }
 void fields(is<Series> auto& s, auto&& f) {
   f("label", s.label);
@@ -251,6 +263,7 @@ void fields(is<RunRecord> auto& r, auto&& f) {
   f("system", r.system);
   f("properties", r.properties);
   f("mutants", r.mutants);
+  f("mutant_rates", r.mutant_rates);
   f("figures", r.figures);
   f("findings", r.findings);
   f("assumption_register", r.assumption_register);

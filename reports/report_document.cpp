@@ -505,10 +505,15 @@ doc::Section property_appendix(const RunRecord& r) {
 
 doc::Section mutants(const RunRecord& r) {
   auto s = section("Mutant self-check");
+  // A mutant counts as caught when caught in every arithmetic it is judged in; a benign
+  // candidate as a false positive when caught in any.
+  auto everywhere = [](const MutantRun& m) {
+    return !m.judged_in.empty() && m.caught_in.size() == m.judged_in.size();
+  };
   int harmful = 0, caught = 0, benign = 0, flagged = 0;
   for (const auto& m : r.mutants) {
     (m.benign ? benign : harmful) += 1;
-    if (!m.caught_by.empty()) (m.benign ? flagged : caught) += 1;
+    if (m.benign ? !m.caught_in.empty() : everywhere(m)) (m.benign ? flagged : caught) += 1;
   }
   auto rate = [](int k, int n) {
     return n == 0 ? std::string("n/a") : fmt::format("{:.1f}%", 100.0 * k / n);
@@ -518,26 +523,54 @@ doc::Section mutants(const RunRecord& r) {
             "or its passing verdicts mean nothing. Each benign candidate is a correct "
             "re-implementation of a production variant; the harness must catch none, or it "
             "blocks correct change requests. Both are judged on the requirements' operating "
-            "domains.")}});
+            "domains, each in the arithmetics it is meant for (a mutant where it is meant to "
+            "be harmful, a benign candidate where it is meant to be correct), the AP-101's "
+            "hfp32 and hfp64 included, and counted per arithmetic.")}});
   s.blocks.push_back(doc::Paragraph{{text(fmt::format(
-      "Catch rate: {} of {} mutants caught ({}). False-positive rate: {} of "
-      "{} benign candidates caught ({}).",
+      "Catch rate: {} of {} mutants caught in every arithmetic they are judged in ({}). "
+      "False-positive rate: {} of {} benign candidates caught in some arithmetic ({}).",
       caught, harmful, rate(caught, harmful), flagged, benign, rate(flagged, benign)))}});
-  doc::Table t{{"Mutant", "Impersonates", "What it breaks", "Caught by", "Verdict"}, {}};
-  doc::Table b{{"Benign candidate", "Re-implements", "How", "Caught by", "Verdict"}, {}};
+  doc::Table rates{{"Arithmetic", "Mutants caught", "Catch rate", "Benign caught",
+                    "False-positive rate", "Verdict"},
+                   {}};
+  for (const auto& x : r.mutant_rates) {
+    const bool ok = x.mutants_caught == x.mutants && x.benign_caught == 0;
+    rates.rows.push_back({cell(x.arithmetic),
+                          cell(fmt::format("{} of {}", x.mutants_caught, x.mutants)),
+                          cell(rate(x.mutants_caught, x.mutants)),
+                          cell(fmt::format("{} of {}", x.benign_caught, x.benign)),
+                          cell(rate(x.benign_caught, x.benign)),
+                          ok ? cell("PASS", Tone::pass) : cell("FAIL", Tone::fail)});
+  }
+  table_or(s, rates, "No rates per arithmetic were recorded.");
+  auto join = [](const std::vector<std::string>& xs) {
+    std::string out;
+    for (const auto& x : xs) out += (out.empty() ? "" : ", ") + x;
+    return out;
+  };
+  auto judged = [&](const MutantRun& m) {
+    std::string t = m.judged_in.empty() ? "n/a" : join(m.judged_in);
+    if (!m.not_judged_why.empty()) t += " (not " + m.not_judged_why + ")";
+    return t;
+  };
+  doc::Table t{{"Mutant", "Impersonates", "What it breaks", "Judged in", "Caught in", "Caught by",
+                "Verdict"},
+               {}};
+  doc::Table b{{"Benign candidate", "Re-implements", "How", "Judged in", "Caught in", "Caught by",
+                "Verdict"},
+               {}};
   for (const auto& m : r.mutants) {
-    std::string by;
-    for (const auto& c : m.caught_by) by += (by.empty() ? "" : ", ") + c;
+    const std::string by = join(m.caught_by), in = join(m.caught_in);
     if (m.benign) {
-      b.rows.push_back({code_cell(m.mutant), code_cell(m.role), cell(m.summary),
-                        cell(by.empty() ? "nothing" : by),
-                        m.caught_by.empty() ? cell("NOT CAUGHT", Tone::pass)
+      b.rows.push_back({code_cell(m.mutant), code_cell(m.role), cell(m.summary), cell(judged(m)),
+                        cell(in.empty() ? "nowhere" : in), cell(by.empty() ? "nothing" : by),
+                        m.caught_in.empty() ? cell("NOT CAUGHT", Tone::pass)
                                             : cell("FALSE POSITIVE", Tone::fail)});
       continue;
     }
-    t.rows.push_back(
-        {code_cell(m.mutant), code_cell(m.role), cell(m.summary), cell(by.empty() ? "nothing" : by),
-         m.caught_by.empty() ? cell("NOT CAUGHT", Tone::fail) : cell("CAUGHT", Tone::pass)});
+    t.rows.push_back({code_cell(m.mutant), code_cell(m.role), cell(m.summary), cell(judged(m)),
+                      cell(in.empty() ? "nowhere" : in), cell(by.empty() ? "nothing" : by),
+                      everywhere(m) ? cell("CAUGHT", Tone::pass) : cell("NOT CAUGHT", Tone::fail)});
   }
   table_or(s, t, "No mutants were run.");
   table_or(s, b, "No benign candidates were run.");

@@ -121,6 +121,23 @@ struct MutantRun {
   /// A benign candidate (a correct rewrite, the "must not be caught" list): being caught is
   /// a false positive of the harness.
   bool benign = false;
+  /// The arithmetics (scalar names) it is judged in: where a mutant is meant to be harmful,
+  /// a benign candidate meant to be correct; and why not in the others.
+  std::vector<std::string> judged_in;
+  std::string not_judged_why;
+  /// The arithmetics of judged_in some property caught it in.
+  std::vector<std::string> caught_in;
+};
+
+/// The self-check's rates in one arithmetic, over the entries judged in it.
+struct MutantRate {
+  std::string arithmetic;  ///< a scalar name: float, double, long-double, mp50, hfp32, hfp64
+  int mutants = 0;         ///< mutants judged in it
+  int mutants_caught = 0;
+  int benign = 0;  ///< benign candidates judged in it
+  int benign_caught = 0;
+  double catch_rate = 0;           ///< mutants_caught / mutants (NaN when none)
+  double false_positive_rate = 0;  ///< benign_caught / benign (NaN when none)
 };
 
 /// A figure as data; the SVG writer draws it. Points are (x, y) in the axis units.
@@ -281,6 +298,7 @@ struct RunRecord {
   SystemAnalysis system;  ///< issue 10: the four-gimbal chain, trackers, debris acceptance
   std::vector<PropertyRun> properties;
   std::vector<MutantRun> mutants;
+  std::vector<MutantRate> mutant_rates;  ///< one per arithmetic, in kAllScalars order
   std::vector<Figure> figures;
   std::vector<Finding> findings;
   std::vector<Assumption> assumption_register;  ///< every modelling assumption (verify/assumptions)

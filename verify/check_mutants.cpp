@@ -1,8 +1,13 @@
 // Step 4: the mutant catalogue and the benign candidates. A harness that cannot tell a
 // broken variant from a good one proves nothing about the good one, so every mutant must
 // be caught; one that flags a correct rewrite would block a correct change request, so no
-// benign candidate may be. Both are judged on the requirements' operating domains.
+// benign candidate may be. Both are judged on the requirements' operating domains, in each
+// arithmetic the entry is meant for (mutants/registry.hpp, JudgedIn), the flight ones
+// (hfp32, hfp64) included; the rates are counted per arithmetic.
 #include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
 
 #include "mutants/judge.hpp"
 #include "mutants/registry.hpp"
@@ -26,46 +31,87 @@ std::vector<CheckResult> check_mutants(const properties::RunSettings& settings,
     return domain_of_check(reqs, id);
   };
   progress.begin("mutant self-check", static_cast<int>(harmful.size() + benign.size()));
+  // Per arithmetic, over the entries judged in it: a mutant must be caught in every
+  // arithmetic it is meant to be harmful in, a benign candidate in none it is meant to be
+  // correct in.
+  std::vector<reports::MutantRate> rates;
+  for (properties::Scalar s : properties::kAllScalars)
+    rates.push_back({std::string(properties::name(s))});
+  std::vector<std::string> missed(rates.size()), flagged(rates.size());
   int not_caught = 0, false_positives = 0;
-  std::string missed, flagged;
   auto run = [&](const variants::Entry& e, bool is_benign) {
     const mutants::Row row =
         units != nullptr ? mutants::deserialize(unit_result(*units, mutant_unit_key(e.name))).at(0)
                          : mutants::judge_variant(e, settings, domain_of);
     progress.tick(std::string(e.name));
-    reports::MutantRun m{row.variant, row.role, row.summary, {}, is_benign};
+    reports::MutantRun m{row.variant, row.role,      row.summary,        {},
+                         is_benign,   row.judged_in, row.not_judged_why, {}};
     for (const auto& cell : row.cells)
       if (!cell.caught_in.empty()) m.caught_by.push_back(cell.property_id);
-    if (!is_benign && m.caught_by.empty()) {
-      ++not_caught;
-      missed += (missed.empty() ? "" : ", ") + m.mutant;
+    bool wrong = false;
+    for (std::size_t i = 0; i < rates.size(); ++i) {
+      reports::MutantRate& r = rates[i];
+      if (std::find(m.judged_in.begin(), m.judged_in.end(), r.arithmetic) == m.judged_in.end())
+        continue;
+      const bool caught = row.caught_in(r.arithmetic);
+      if (caught) m.caught_in.push_back(r.arithmetic);
+      ++(is_benign ? r.benign : r.mutants);
+      if (caught) ++(is_benign ? r.benign_caught : r.mutants_caught);
+      if (caught == is_benign) {
+        std::string& list = is_benign ? flagged[i] : missed[i];
+        list += (list.empty() ? "" : ", ") + m.mutant;
+        wrong = true;
+      }
     }
-    if (is_benign && !m.caught_by.empty()) {
-      ++false_positives;
-      flagged += (flagged.empty() ? "" : ", ") + m.mutant;
-    }
+    if (wrong) ++(is_benign ? false_positives : not_caught);
     record.mutants.push_back(std::move(m));
   };
   for (const variants::Entry& e : harmful) run(e, false);
   for (const variants::Entry& e : benign) run(e, true);
   progress.end();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::string caught_text, flagged_text, missed_detail, flagged_detail;
+  for (std::size_t i = 0; i < rates.size(); ++i) {
+    reports::MutantRate& r = rates[i];
+    r.catch_rate = r.mutants == 0 ? nan : static_cast<double>(r.mutants_caught) / r.mutants;
+    r.false_positive_rate = r.benign == 0 ? nan : static_cast<double>(r.benign_caught) / r.benign;
+    const std::string sep = i == 0 ? "" : "; ";
+    caught_text += sep + fmt::format("{} {}/{} ({})", r.arithmetic, r.mutants_caught, r.mutants,
+                                     percent(r.mutants_caught, r.mutants));
+    flagged_text += sep + fmt::format("{} {}/{} ({})", r.arithmetic, r.benign_caught, r.benign,
+                                      percent(r.benign_caught, r.benign));
+    if (!missed[i].empty())
+      missed_detail += (missed_detail.empty() ? "" : "; ") + r.arithmetic + ": " + missed[i];
+    if (!flagged[i].empty())
+      flagged_detail += (flagged_detail.empty() ? "" : "; ") + r.arithmetic + ": " + flagged[i];
+    const std::string key = "." + r.arithmetic + ".";
+    record.metrics["mutants" + key + "judged"] = r.mutants;
+    record.metrics["mutants" + key + "not_caught"] = r.mutants - r.mutants_caught;
+    record.metrics["benign" + key + "judged"] = r.benign;
+    record.metrics["benign" + key + "caught"] = r.benign_caught;
+  }
+  record.mutant_rates = rates;
   const int n = static_cast<int>(harmful.size()), b = static_cast<int>(benign.size());
   record.metrics["mutants.total"] = n;
   record.metrics["mutants.not_caught"] = not_caught;
   record.metrics["benign.total"] = b;
   record.metrics["benign.caught"] = false_positives;
   return {CheckResult{"MUTANTS-CAUGHT", "harness", not_caught == 0 && n > 0,
-                      "every mutant caught by at least one property",
-                      fmt::format("{} of {} mutants caught (catch rate {})", n - not_caught, n,
-                                  percent(n - not_caught, n)),
+                      "every mutant caught by at least one property in every arithmetic it is "
+                      "meant to be harmful in",
+                      fmt::format("{} of {} mutants caught wherever judged; caught per "
+                                  "arithmetic: {}",
+                                  n - not_caught, n, caught_text),
                       fmt::format("{} not caught", not_caught), "",
-                      missed.empty() ? "" : "not caught: " + missed},
+                      missed_detail.empty() ? "" : "not caught: " + missed_detail},
           CheckResult{"BENIGN-NOT-CAUGHT", "harness", false_positives == 0 && b > 0,
-                      "no benign candidate (a correct rewrite) caught by any property",
-                      fmt::format("{} of {} benign candidates caught (false-positive rate {})",
-                                  false_positives, b, percent(false_positives, b)),
+                      "no benign candidate (a correct rewrite) caught by any property in any "
+                      "arithmetic it is meant to be correct in",
+                      fmt::format("{} of {} benign candidates caught somewhere; false positives "
+                                  "per arithmetic: {}",
+                                  false_positives, b, flagged_text),
                       fmt::format("{} caught", false_positives), "",
-                      flagged.empty() ? "" : "caught (false positives): " + flagged}};
+                      flagged_detail.empty() ? "" : "caught (false positives): " + flagged_detail}};
 }
 
 }  // namespace dpcheck::verify

@@ -39,7 +39,8 @@ TEST(Judge, CatchesOnlyDefiniteVerdictsAgainstTheRolesExpectation) {
 }
 
 TEST(Judge, RowsSurviveTheirTextRecord) {
-  dm::Row r{"mut_x", "exact_dp", "tabs\tand\nnewlines flattened", {}};
+  dm::Row r{"mut_x", "exact_dp",          "tabs\tand\nnewlines flattened",
+            {},      {"double", "hfp32"}, "float:\tthe production code there"};
   dm::Cell a;
   a.property_id = "P-A";
   a.applies = true;
@@ -54,6 +55,8 @@ TEST(Judge, RowsSurviveTheirTextRecord) {
   ASSERT_EQ(back.size(), 1u);
   EXPECT_EQ(back[0].variant, "mut_x");
   EXPECT_EQ(back[0].summary, "tabs and newlines flattened");
+  EXPECT_EQ(back[0].judged_in, r.judged_in);
+  EXPECT_EQ(back[0].not_judged_why, "float: the production code there");
   ASSERT_EQ(back[0].cells.size(), 2u);
   EXPECT_EQ(back[0].cells[0].caught_in, a.caught_in);
   EXPECT_EQ(back[0].cells[0].cases_to_catch, 3);
@@ -61,6 +64,8 @@ TEST(Judge, RowsSurviveTheirTextRecord) {
   EXPECT_FALSE(back[0].cells[1].applies);
   EXPECT_EQ(back[0].cells[1].inconclusive_in, b.inconclusive_in);
   EXPECT_TRUE(back[0].caught());
+  EXPECT_TRUE(back[0].caught_in("mp50"));
+  EXPECT_FALSE(back[0].caught_in("double"));
 }
 
 TEST(Judge, MutantCasesComeFromTheEnvironmentOrTheDefault) {

@@ -106,6 +106,13 @@ TEST_P(MutantCaught, ByAtLeastOneProperty) {
   const dm::Row row = run_and_record(*e);
   EXPECT_TRUE(row.caught()) << e->name << " (" << e->summary << ") passes every property of "
                             << e->role;
+  // In every arithmetic it is meant to be harmful in, not just in one of them.
+  EXPECT_FALSE(row.judged_in.empty());
+  for (const std::string& s : row.judged_in)
+    EXPECT_TRUE(row.caught_in(s)) << e->name << " (" << e->summary << ") passes every property of "
+                                  << e->role << " in " << s;
+  EXPECT_EQ(row.judged_in.size() == dp::kAllScalars.size(), row.not_judged_why.empty())
+      << e->name << ": a mutant judged in some arithmetics only must say why not in the rest";
   write_table_if_complete(dm::registry().entries(), "mutant-table");
 }
 
@@ -156,4 +163,47 @@ TEST(BenignList, AtLeastEightRewritesNoneAProductionVariantOrAMutant) {
     EXPECT_EQ(dm::registry().find(e.name), nullptr) << e.name;
     EXPECT_NE(dv::registry().find(e.role), nullptr) << e.name << " re-implements " << e.role;
   }
+}
+
+// The flight-only mutants are wrong in the AP-101 arithmetic and nowhere else: caught in
+// hfp32 and hfp64, and not caught in double (there they are the production code). Judged
+// here in double too, on purpose, to show the IEEE gate alone passes them.
+TEST(FlightOnlyMutants, CaughtInHfpAndNotInDouble) {
+  const std::vector<dp::Scalar> both{dp::Scalar::f64, dp::Scalar::h32, dp::Scalar::h64};
+  for (const char* name : {"mut_flight_root_estimate", "mut_flight_compare_2_digits_short"}) {
+    SCOPED_TRACE(name);
+    const dv::Entry* e = dm::registry().find(name);
+    ASSERT_NE(e, nullptr);
+    const dm::Row row = dm::judge_variant(*e, dm::mutant_settings(), domain_of, &both);
+    EXPECT_TRUE(row.caught_in("hfp32"));
+    EXPECT_TRUE(row.caught_in("hfp64"));
+    EXPECT_FALSE(row.caught_in("double"));
+  }
+}
+
+// Issue 20, item 6: a rewrite whose rule differs from U.V > TOL12 only in how it breaks a
+// tie (>=, or the versine form with <=) or by a threshold a few units off, inside the
+// rounding margin of U.V, passes P-DECIDE-RULE on the requirement's domain, in every
+// arithmetic it is judged in; a threshold 64 ulps low, beyond the margin, still fails it.
+TEST(DecideRule, JudgesByEngineeringEffectNotByTheLastUnit) {
+  const dp::PropertyDef* rule = dp::find_property("P-DECIDE-RULE");
+  ASSERT_NE(rule, nullptr);
+  const dp::Domain& domain = domain_of("P-DECIDE-RULE");
+  for (const char* name :
+       {"ok_exact_threshold_ge", "ok_exact_versine_le", "ok_exact_threshold_4ulp_low"}) {
+    const dv::Entry* e = dm::benign_registry().find(name);
+    ASSERT_NE(e, nullptr) << name;
+    for (dp::Scalar s : dm::judged_in(name).scalars) {
+      const dp::Outcome o = dp::run_property(*rule, *e, s, dm::mutant_settings(), domain);
+      EXPECT_EQ(o.status, dp::Outcome::Status::passed)
+          << name << " in " << dp::name(s) << ": "
+          << (o.counterexample ? o.counterexample->message : o.error);
+    }
+  }
+  const dv::Entry* low = dm::registry().find("mut_threshold_64ulp_low");
+  ASSERT_NE(low, nullptr);
+  for (dp::Scalar s : dm::judged_in(low->name).scalars)
+    EXPECT_EQ(dp::run_property(*rule, *low, s, dm::mutant_settings(), domain).status,
+              dp::Outcome::Status::failed)
+        << dp::name(s);
 }

@@ -6,8 +6,8 @@
 #include <set>
 #include <sstream>
 
-#include "tests/mutants/probes.hpp"
 #include "mutants/registry.hpp"
+#include "tests/mutants/probes.hpp"
 #include "variants/thresholds.hpp"
 
 namespace dv = dpcheck::variants;
@@ -59,6 +59,8 @@ std::string difference_in_any_scalar(const dv::Entry& mutant, const dv::Entry& r
   if (auto d = first_difference<long double>(mutant, role, ps); !d.empty())
     return "long double: " + d;
   if (auto d = first_difference<dv::Mp>(mutant, role, ps); !d.empty()) return "mp50: " + d;
+  if (auto d = first_difference<dv::hfp32>(mutant, role, ps); !d.empty()) return "hfp32: " + d;
+  if (auto d = first_difference<dv::hfp64>(mutant, role, ps); !d.empty()) return "hfp64: " + d;
   return {};
 }
 
@@ -102,3 +104,37 @@ TEST_P(MutantDiffers, FromItsRoleOnSomeProbe) {
 
 INSTANTIATE_TEST_SUITE_P(Mutants, MutantDiffers, testing::ValuesIn(mutant_names()),
                          [](const auto& info) { return info.param; });
+
+// The flight-only mutants differ from their role in the AP-101 arithmetic alone: in the
+// IEEE types they are the production code, which is why they are judged in hfp only.
+TEST(FlightMutants, DifferFromTheirRoleOnlyInTheFlightArithmetic) {
+  const auto ps = dm::probes();
+  for (const char* name : {"mut_flight_root_estimate", "mut_flight_compare_2_digits_short"}) {
+    SCOPED_TRACE(name);
+    const dv::Entry* m = dm::registry().find(name);
+    ASSERT_NE(m, nullptr);
+    const dv::Entry& role = *dv::registry().find(m->role);
+    EXPECT_EQ(first_difference<float>(*m, role, ps), "");
+    EXPECT_EQ(first_difference<double>(*m, role, ps), "");
+    EXPECT_EQ(first_difference<long double>(*m, role, ps), "");
+    EXPECT_EQ(first_difference<dv::Mp>(*m, role, ps), "");
+    const auto& j = dm::judged_in(name);
+    EXPECT_EQ(j.scalars, (std::vector<dpcheck::properties::Scalar>{
+                             dpcheck::properties::Scalar::h32, dpcheck::properties::Scalar::h64}));
+    EXPECT_FALSE(j.why_not.empty());
+  }
+}
+
+// The benign flight rewrites are exact in the AP-101 arithmetic: bit for bit what their role
+// computes there, on every probe (the end points, the LOS value, the decision).
+TEST(BenignFlightRewrites, AreBitIdenticalToTheirRoleInHfp32AndHfp64) {
+  const auto ps = dm::probes();
+  for (const char* name : {"ok_exact_dot_by_components", "ok_exact_rotation_by_components"}) {
+    SCOPED_TRACE(name);
+    const dv::Entry* b = dm::benign_registry().find(name);
+    ASSERT_NE(b, nullptr);
+    const dv::Entry& role = *dv::registry().find(b->role);
+    EXPECT_EQ(first_difference<dv::hfp32>(*b, role, ps), "");
+    EXPECT_EQ(first_difference<dv::hfp64>(*b, role, ps), "");
+  }
+}

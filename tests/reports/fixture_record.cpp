@@ -235,21 +235,44 @@ std::vector<PropertyRun> properties() {
 }
 
 std::vector<MutantRun> mutants() {
+  const std::vector<std::string> every{"float", "double", "long-double", "mp50", "hfp32", "hfp64"};
   return {{"mut_sign_flip",
            "exact_dp",
            "sin δ with the wrong sign",
-           {"prop.los_sensitivity", "prop.direction_error_max"}},
-          {"mut_drop_unitize", "unitized_endpoints", "unitizes U only", {"prop.unit_norm"}},
+           {"prop.los_sensitivity", "prop.direction_error_max"},
+           false,
+           every,
+           "",
+           every},
+          {"mut_drop_unitize",
+           "unitized_endpoints",
+           "unitizes U only",
+           {"prop.unit_norm"},
+           false,
+           {"double", "hfp32"},
+           std::string("float: the production code ") + kHostile,
+           {"double"}},
           {"mut_cross_abs",
            "cross_product",
            std::string("drops the |·| ") + kHostile,
-           {"prop.cosine_le_one"}},
-          {"ok_versine", "exact_dp", "1 - U.V < 1 - TOL12", {}, true},
+           {"prop.cosine_le_one"},
+           false,
+           {"double"},
+           "the rest: not meant",
+           {"double"}},
+          {"ok_versine", "exact_dp", "1 - U.V < 1 - TOL12", {}, true, every, "", {}},
           {"ok_flagged",
            "exact_dp",
            std::string("a correct rewrite flagged ") + kHostile,
            {"prop.rule"},
-           true}};
+           true,
+           {"hfp32"},
+           "IEEE: not meant",
+           {"hfp32"}}};
+}
+
+std::vector<MutantRate> mutant_rates() {
+  return {{"double", 3, 3, 1, 0, 1.0, 0.0}, {"hfp32", 2, 1, 2, 1, 0.5, 0.5}};
 }
 
 }  // namespace
@@ -348,6 +371,7 @@ RunRecord fixture_record() {
   r.flight.significance = 8535;
   r.properties = properties();
   r.mutants = mutants();
+  r.mutant_rates = mutant_rates();
   r.figures = figures();
   r.findings = {
       {"F-1", "Eq. (1) is not the direction-error maximum",
