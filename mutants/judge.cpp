@@ -80,6 +80,17 @@ Judged judge(const dp::Outcome& o) {
   return {};
 }
 
+int self_check_cases(dp::Scalar s, int cases) {
+  if (s == dp::Scalar::h32 || s == dp::Scalar::h64) return kFlightMutantCases;
+  return std::max(cases, kMinMutantCases);
+}
+
+int most_self_check_cases(int cases) {
+  int most = 0;
+  for (dp::Scalar s : dp::kAllScalars) most = std::max(most, self_check_cases(s, cases));
+  return most;
+}
+
 bool Row::caught() const {
   for (const Cell& c : cells)
     if (!c.caught_in.empty()) return true;
@@ -103,8 +114,6 @@ Row judge_variant(const variants::Entry& e, const dp::RunSettings& settings,
   Row row{std::string(e.name), std::string(e.role), std::string(e.summary), {}, {}, j.why_not};
   for (dp::Scalar s : dp::kAllScalars)
     if (is_judged(s)) row.judged_in.emplace_back(dp::name(s));
-  dp::RunSettings flight = settings;
-  flight.cases = std::min(settings.cases, kFlightMutantCases);
   for (const dp::PropertyDef& def : dp::catalogue()) {
     Cell cell;
     cell.property_id = def.id;
@@ -114,7 +123,9 @@ Row judge_variant(const variants::Entry& e, const dp::RunSettings& settings,
       for (dp::Scalar s : def.scalars) {
         const bool hfp = s == dp::Scalar::h32 || s == dp::Scalar::h64;
         if (!is_judged(s) || !(hfp || domain.gates_in(s))) continue;
-        const dp::Outcome o = dp::run_property(def, e, s, hfp ? flight : settings, domain);
+        dp::RunSettings run = settings;
+        run.cases = self_check_cases(s, settings.cases);
+        const dp::Outcome o = dp::run_property(def, e, s, run, domain);
         const Judged j = judge(o);
         const std::string scalar(dp::name(s));
         if (j.judgement == Judgement::caught) {

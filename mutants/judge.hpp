@@ -73,15 +73,27 @@ properties::RunSettings mutant_settings();
 /// requirements catalogue's); empty: every property unrestricted.
 using DomainOf = std::function<const properties::Domain&(const std::string& property_id)>;
 
-/// Cases per (property, variant, scalar) in the flight arithmetics (hfp32, hfp64), at most
-/// the run's own count: emulated, a case there costs about what three cost in IEEE, and 200
-/// in both would add ~50 s of CPU to `dpcheck verify`. Measured at the default seed: every
-/// catch there needs at most 8 cases (the table's @N, tests/mutants).
-inline constexpr int kFlightMutantCases = 40;
+/// The self-check's cases per (property, variant, scalar) in the IEEE types and mp50: the
+/// run's count, but at least kMinMutantCases. Judged per arithmetic, a mutant must be caught
+/// in each: at the default seed two need more than 40 in float (mut_no_hemisphere_check,
+/// mut_guard_cos_0_9), and 60 catches every one; a run of fewer cases (a quick check) still
+/// gets a self-check that means something.
+inline constexpr int kMinMutantCases = 60;
+
+/// The self-check's cases per (property, variant, scalar) in the flight arithmetics (hfp32,
+/// hfp64), whatever the run's count: emulated, a case there costs several IEEE cases.
+/// Measured single-threaded under a load of 8: every entry judged in hfp32 and hfp64 at 25
+/// cases took 13.4 s, in the IEEE types and mp50 at 200 cases 30.9 s. At the default seed
+/// every catch there needs at most 8 cases (the table's @N, tests/mutants).
+inline constexpr int kFlightMutantCases = 25;
+
+/// The cases judge_variant runs in scalar s for a run of `cases`, and the most in any.
+int self_check_cases(properties::Scalar s, int cases);
+int most_self_check_cases(int cases);
 
 /// Runs every property of the catalogue that applies to e, in each of its scalars that e
-/// is judged in (judged_in(e.name), or `only` when given), with the given settings (the
-/// flight arithmetics with at most kFlightMutantCases), on each property's domain, and
+/// is judged in (judged_in(e.name), or `only` when given), with the given seed and
+/// self_check_cases(s, settings.cases) cases, on each property's domain, and
 /// judges each outcome. An outcome in an IEEE or mp50 scalar the domain does not gate in is
 /// not judged (it cannot catch); the flight arithmetics are judged on the domain's TOL12,
 /// separation and delta whatever its scalar list says, since a candidate's arithmetic plan

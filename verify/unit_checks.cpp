@@ -101,6 +101,15 @@ std::string mutant_unit_fault(const std::string& result, const variants::Entry& 
   const mutants::Row& r = rows.front();
   if (r.variant != candidate.name) return is_not("variant", r.variant, std::string(candidate.name));
   if (r.role != candidate.role) return is_not("role", r.role, std::string(candidate.role));
+  // Judged in the arithmetics the catalogue declares for it, in kAllScalars order.
+  const auto& declared = mutants::judged_in(candidate.name).scalars;
+  std::vector<std::string> judged;
+  for (dp::Scalar s : dp::kAllScalars)
+    if (std::find(declared.begin(), declared.end(), s) != declared.end())
+      judged.emplace_back(dp::name(s));
+  if (r.judged_in != judged)
+    return std::string("judged_in: not the arithmetics declared for ") +
+           std::string(candidate.name);
   const auto& props = dp::catalogue();
   if (r.cells.size() != props.size())
     return fmt::format("cells: {} cells, the catalogue has {} properties", r.cells.size(),
@@ -120,9 +129,9 @@ std::string mutant_unit_fault(const std::string& result, const variants::Entry& 
       for (const std::string& scalar : *list)
         if (!runs_in(scalar))
           return fmt::format("{}: scalar '{}' is not one the property ran in", where, cut(scalar));
-    const std::string f =
-        within(where + " cases_to_catch", c.cases_to_catch, 0, c.caught_in.empty() ? 0 : cases,
-               "the self-check's cases, 0 when not caught");
+    const std::string f = within(where + " cases_to_catch", c.cases_to_catch, 0,
+                                 c.caught_in.empty() ? 0 : mutants::most_self_check_cases(cases),
+                                 "the self-check's cases, 0 when not caught");
     if (!f.empty()) return f;
   }
   return "";

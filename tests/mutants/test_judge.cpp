@@ -86,3 +86,12 @@ TEST(Judge, MutantCasesComeFromTheEnvironmentOrTheDefault) {
   else
     ::unsetenv("DPCHECK_MUTANT_CASES");
 }
+
+TEST(Judge, SelfCheckCasesHaveAFloorAndAFixedFlightCount) {
+  EXPECT_EQ(dm::self_check_cases(dp::Scalar::f32, 20), dm::kMinMutantCases);
+  EXPECT_EQ(dm::self_check_cases(dp::Scalar::mp, 200), 200);
+  EXPECT_EQ(dm::self_check_cases(dp::Scalar::h32, 200), dm::kFlightMutantCases);
+  EXPECT_EQ(dm::self_check_cases(dp::Scalar::h64, 1), dm::kFlightMutantCases);
+  EXPECT_EQ(dm::most_self_check_cases(20), dm::kMinMutantCases);
+  EXPECT_EQ(dm::most_self_check_cases(200), 200);
+}

@@ -1,8 +1,10 @@
 // The operating domain (properties/domain.hpp) in the driver: cases and substituted limits
 // outside it are checked and reported as information, never as a failure; inside it a
-// broken accept rule still fails. The versine rewrite 1 - U.V < 1 - TOL12 is exact for
-// every TOL12 in [1/2, 1) and wrong only for limits no LOS rate test uses: the domain is
-// what separates it from the rule slip 1 - U.V <= 1 - TOL12.
+// broken accept rule still fails. A guard U.V > 0 copied into the inner-product test is
+// exact for every TOL12 >= 0 and wrong only for limits no LOS rate test uses (pairs 90 deg
+// or more apart): the domain is what separates it from a guard U.V > 0.9, wrong for
+// mission limits in [1/2, 0.9). (P-DECIDE-RULE judges outside the rounding margin of U.V,
+// so the versine forms, which differ from U.V > TOL12 only within it, pass everywhere.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,27 +21,23 @@ namespace vb = dpcheck::variants::blocks;
 
 namespace {
 
-struct VersineTest : vb::InnerProductTest {
+template <int kGuardTenths>
+struct GuardedTest : vb::InnerProductTest {
   template <class T>
   static bool accepts(const dv::Vec3<T>& u, const dv::Vec3<T>& v, const dv::Thresholds<T>& th) {
-    return T(1) - u.dot(v) < T(1) - th.tol12;
+    const T x = u.dot(v);
+    return x > T(kGuardTenths) / T(10) && x > th.tol12;
   }
 };
-struct VersineLeTest : vb::InnerProductTest {
-  template <class T>
-  static bool accepts(const dv::Vec3<T>& u, const dv::Vec3<T>& v, const dv::Thresholds<T>& th) {
-    return T(1) - u.dot(v) <= T(1) - th.tol12;
-  }
-};
-struct Versine : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, VersineTest> {
-  static constexpr std::string_view name = "versine";
+struct Guarded : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, GuardedTest<0>> {
+  static constexpr std::string_view name = "guarded";
   static constexpr std::string_view role = "exact_dp";
-  static constexpr std::string_view summary = "test: versine accept rule";
+  static constexpr std::string_view summary = "test: U.V > 0 and U.V > TOL12";
 };
-struct VersineLe : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, VersineLeTest> {
-  static constexpr std::string_view name = "versine_le";
+struct Guarded09 : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, GuardedTest<9>> {
+  static constexpr std::string_view name = "guarded_0_9";
   static constexpr std::string_view role = "exact_dp";
-  static constexpr std::string_view summary = "test: versine accept rule with <=";
+  static constexpr std::string_view summary = "test: U.V > 0.9 and U.V > TOL12";
 };
 
 dp::Domain los_domain() {
@@ -101,16 +99,15 @@ TEST(Domain, LimitsAndCases) {
   EXPECT_TRUE(doubles.gates_in(dp::Scalar::f64));
 }
 
-TEST(Domain, TheVersineRewriteFailsOnlyOutsideTheDomain) {
-  const dv::Entry e = dv::make_entry<Versine>();
+TEST(Domain, TheGuardedRewriteFailsOnlyOutsideTheDomain) {
+  const dv::Entry e = dv::make_entry<Guarded>();
   for (dp::Scalar s : {dp::Scalar::f32, dp::Scalar::f64}) {
-    // Unrestricted, its ties at limits of 0 or below (pairs 90 deg or more apart) break
-    // the strict rule: 1 - x rounds there. This is the false FAIL the domain removes.
+    // Unrestricted, limits below 0 (pairs more than 90 deg apart) break the rule: the guard
+    // rejects every U.V <= 0. This is the false FAIL the domain removes.
     const dp::Outcome wide = dp::run_property(rule(), e, s, settings());
     EXPECT_EQ(wide.status, dp::Outcome::Status::failed) << dp::name(s);
     ASSERT_TRUE(wide.counterexample) << dp::name(s);
-    EXPECT_NE(wide.counterexample->message.find("rejects with the limit one step"),
-              std::string::npos)
+    EXPECT_NE(wide.counterexample->message.find("rejects with the limit"), std::string::npos)
         << wide.counterexample->message;
     // On the domain it passes, and what it broke outside is still counted and shown.
     const dp::Outcome in = dp::run_property(rule(), e, s, settings(), los_domain());
@@ -129,7 +126,7 @@ TEST(Domain, TheVersineRewriteFailsOnlyOutsideTheDomain) {
 }
 
 TEST(Domain, ABrokenRuleStillFailsInsideTheDomain) {
-  const dv::Entry e = dv::make_entry<VersineLe>();
+  const dv::Entry e = dv::make_entry<Guarded09>();
   for (dp::Scalar s : {dp::Scalar::f32, dp::Scalar::f64}) {
     const dp::Outcome o = dp::run_property(rule(), e, s, settings(), los_domain());
     ASSERT_EQ(o.status, dp::Outcome::Status::failed) << dp::name(s);

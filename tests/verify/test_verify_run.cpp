@@ -290,3 +290,44 @@ TEST_F(VerifyRun, FlightGeometryIsInTheRecordAndTheReport) {
     }
   }
 }
+
+// Issue 20, item 5: the self-check runs in the flight arithmetics too, and its catch and
+// false-positive rates are in results.json and the report per arithmetic.
+TEST_F(VerifyRun, MutantRatesPerArithmeticAreInTheRecordAndTheReport) {
+  const auto record = dpcheck::reports::from_results_json(*results_);
+  const std::vector<std::string> arithmetics{"float", "double", "long-double",
+                                             "mp50",  "hfp32",  "hfp64"};
+  ASSERT_EQ(record.mutant_rates.size(), arithmetics.size());
+  for (std::size_t i = 0; i < arithmetics.size(); ++i) {
+    const auto& r = record.mutant_rates[i];
+    SCOPED_TRACE(r.arithmetic);
+    EXPECT_EQ(r.arithmetic, arithmetics[i]);
+    EXPECT_GT(r.mutants, 0);
+    EXPECT_GT(r.benign, 0);
+    EXPECT_EQ(r.mutants_caught, r.mutants);
+    EXPECT_EQ(r.benign_caught, 0);
+    EXPECT_EQ(r.catch_rate, 1.0);
+    EXPECT_EQ(r.false_positive_rate, 0.0);
+  }
+  auto find = [&](const std::string& name) -> const dpcheck::reports::MutantRun* {
+    for (const auto& m : record.mutants)
+      if (m.mutant == name) return &m;
+    return nullptr;
+  };
+  const std::vector<std::string> flight{"hfp32", "hfp64"};
+  const auto* root = find("mut_flight_root_estimate");
+  ASSERT_NE(root, nullptr);
+  EXPECT_EQ(root->judged_in, flight);
+  EXPECT_EQ(root->caught_in, flight);
+  EXPECT_FALSE(root->not_judged_why.empty());
+  const auto* ge = find("ok_exact_threshold_ge");
+  ASSERT_NE(ge, nullptr);
+  EXPECT_TRUE(ge->benign);
+  EXPECT_TRUE(ge->caught_in.empty());
+  EXPECT_EQ(ge->judged_in, arithmetics);
+  EXPECT_NE(results_->find("\"mutant_rates\""), std::string::npos);
+  EXPECT_NE(report_->find("| Arithmetic | Mutants caught | Catch rate | Benign caught | "
+                          "False-positive rate | Verdict |"),
+            std::string::npos);
+  EXPECT_NE(report_->find("| hfp32 |"), std::string::npos);
+}
