@@ -223,7 +223,9 @@ std::string markdown(const std::vector<Row>& rows, const std::vector<std::string
   if (any) {
     md << "\n### What caught each row\n\n";
     for (const Row& r : rows) {
-      md << "- **" << r.variant << "** (" << md_escape(r.summary) << ")";
+      md << "- **" << r.variant << "** (" << md_escape(r.summary) << "; judged in "
+         << join(r.judged_in, ", ")
+         << (r.not_judged_why.empty() ? "" : ", not " + md_escape(r.not_judged_why)) << ")";
       bool first = true;
       for (const Cell& c : r.cells) {
         if (c.detail.empty()) continue;

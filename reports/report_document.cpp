@@ -548,10 +548,24 @@ doc::Section mutants(const RunRecord& r) {
     for (const auto& x : xs) out += (out.empty() ? "" : ", ") + x;
     return out;
   };
+  // Six names in nearly every row would say nothing: "all" for every arithmetic, and each
+  // reason for leaving some out once, below the tables, with the entries it applies to.
+  const std::size_t arithmetics = r.mutant_rates.empty() ? 6 : r.mutant_rates.size();
+  std::vector<std::pair<std::string, std::vector<std::string>>> reasons;
   auto judged = [&](const MutantRun& m) {
-    std::string t = m.judged_in.empty() ? "n/a" : join(m.judged_in);
-    if (!m.not_judged_why.empty()) t += " (not " + m.not_judged_why + ")";
-    return t;
+    if (m.judged_in.empty()) return std::string("n/a");
+    if (m.judged_in.size() >= arithmetics && m.not_judged_why.empty()) return std::string("all");
+    std::size_t k = 0;
+    while (k < reasons.size() && reasons[k].first != m.not_judged_why) ++k;
+    if (k == reasons.size()) reasons.push_back({m.not_judged_why, {}});
+    reasons[k].second.push_back(m.mutant);
+    return join(m.judged_in) + " (note " + std::to_string(k + 1) + ")";
+  };
+  auto caught_in = [&](const MutantRun& m) {
+    if (m.caught_in.empty()) return std::string("nowhere");
+    if (m.caught_in == m.judged_in)
+      return std::string(m.benign ? "every one judged" : "all judged");
+    return join(m.caught_in);
   };
   doc::Table t{{"Mutant", "Impersonates", "What it breaks", "Judged in", "Caught in", "Caught by",
                 "Verdict"},
@@ -560,20 +574,24 @@ doc::Section mutants(const RunRecord& r) {
                 "Verdict"},
                {}};
   for (const auto& m : r.mutants) {
-    const std::string by = join(m.caught_by), in = join(m.caught_in);
+    const std::string by = join(m.caught_by);
     if (m.benign) {
       b.rows.push_back({code_cell(m.mutant), code_cell(m.role), cell(m.summary), cell(judged(m)),
-                        cell(in.empty() ? "nowhere" : in), cell(by.empty() ? "nothing" : by),
+                        cell(caught_in(m)), cell(by.empty() ? "nothing" : by),
                         m.caught_in.empty() ? cell("NOT CAUGHT", Tone::pass)
                                             : cell("FALSE POSITIVE", Tone::fail)});
       continue;
     }
     t.rows.push_back({code_cell(m.mutant), code_cell(m.role), cell(m.summary), cell(judged(m)),
-                      cell(in.empty() ? "nowhere" : in), cell(by.empty() ? "nothing" : by),
+                      cell(caught_in(m)), cell(by.empty() ? "nothing" : by),
                       everywhere(m) ? cell("CAUGHT", Tone::pass) : cell("NOT CAUGHT", Tone::fail)});
   }
   table_or(s, t, "No mutants were run.");
   table_or(s, b, "No benign candidates were run.");
+  for (std::size_t k = 0; k < reasons.size(); ++k)
+    s.blocks.push_back(
+        doc::Paragraph{{text(fmt::format("Note {}: not judged in ", k + 1) + reasons[k].first +
+                             " (" + join(reasons[k].second) + ").")}});
   return s;
 }
 
