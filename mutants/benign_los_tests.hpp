@@ -2,11 +2,9 @@
 // Benign candidates of the LOS rate test: the same decision written another way. Each is
 // exact where the test operates (TOL12 in the requirements' domain, [1/2, 1)) or differs
 // from the production test only by the rounding of U·V, inside its derived budget.
-#include <array>
 #include <cmath>
 #include <type_traits>
 
-#include "mutants/los_test_mutants.hpp"  // blocks::BiasedInnerProductTest
 #include "mutants/registry.hpp"
 #include "variants/building_blocks.hpp"
 
@@ -207,23 +205,6 @@ struct OkVersineLessEqual
       "way (was mut_versine_le)";
 };
 DPCHECK_REGISTER_BENIGN(254, OkVersineLessEqual);
-
-struct OkThresholdBias4
-    : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::BiasedInnerProductTest<4>> {
-  static constexpr std::string_view name = "ok_exact_threshold_4ulp_low";
-  static constexpr std::string_view role = "exact_dp";
-  static constexpr std::string_view summary =
-      "exact_dp with TOL12 lowered by 4 ulps of T: inside the rounding margin of U.V (~26 "
-      "ulps), lambda moves by < 1e-9 relative (was mut_threshold_4ulp_low)";
-  static constexpr std::array judged_in{properties::Scalar::f64, properties::Scalar::f80,
-                                        properties::Scalar::mp, properties::Scalar::h64};
-  static constexpr std::string_view not_judged_why =
-      "float and hfp32: 4 ulps of T there are 4 and 32 steps of the format at TOL12 (F-4: one "
-      "step is 1.14% of lambda at STS-1), an engineering effect, yet inside the rounding margin "
-      "the decision properties derive, so neither benign nor caught there: R-LOS-SENS's lambda "
-      "tolerance judges it";
-};
-DPCHECK_REGISTER_BENIGN(256, OkThresholdBias4);
 
 struct OkGuarded
     : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::GuardedInnerProductTest> {

@@ -110,8 +110,9 @@ DPCHECK_REGISTER_MUTANT(310, Tol12ComparedInFloat);
 
 // 64 ulps of T lie beyond a correct exact_dp's rounding margin for U.V (~26 ulps: the
 // lengths and budgets.hpp exact_dot), so P-DECIDE-RULE, P-DECIDE-ORACLE and P-DEGRADATION
-// see it. Smaller biases lie inside the margin and moved to the benign list (issue 20,
-// item 6): mut_threshold_4ulp_low is ok_exact_threshold_4ulp_low there; 1 ulp was dropped.
+// see it. Smaller biases lie inside the margin (issue 20, item 6) and were dropped, not
+// moved to the benign list: 4 ulps of T, benign in double, are 32 steps of lambda in hfp32
+// (epsilon/2 is 8 of its units at TOL12), which R-LOS-SENS's tolerance must fail.
 struct ThresholdBias64
     : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::BiasedInnerProductTest<64>> {
   static constexpr std::string_view name = "mut_threshold_64ulp_low";

@@ -182,15 +182,14 @@ TEST(FlightOnlyMutants, CaughtInHfpAndNotInDouble) {
 }
 
 // Issue 20, item 6: a rewrite whose rule differs from U.V > TOL12 only in how it breaks a
-// tie (>=, or the versine form with <=) or by a threshold a few units off, inside the
-// rounding margin of U.V, passes P-DECIDE-RULE on the requirement's domain, in every
-// arithmetic it is judged in; a threshold 64 ulps low, beyond the margin, still fails it.
+// tie (>=, or the versine form with <=), inside the rounding margin of U.V, passes
+// P-DECIDE-RULE on the requirement's domain, in every arithmetic; a threshold 64 ulps low,
+// beyond the margin, still fails it wherever it is judged.
 TEST(DecideRule, JudgesByEngineeringEffectNotByTheLastUnit) {
   const dp::PropertyDef* rule = dp::find_property("P-DECIDE-RULE");
   ASSERT_NE(rule, nullptr);
   const dp::Domain& domain = domain_of("P-DECIDE-RULE");
-  for (const char* name :
-       {"ok_exact_threshold_ge", "ok_exact_versine_le", "ok_exact_threshold_4ulp_low"}) {
+  for (const char* name : {"ok_exact_threshold_ge", "ok_exact_versine_le"}) {
     const dv::Entry* e = dm::benign_registry().find(name);
     ASSERT_NE(e, nullptr) << name;
     for (dp::Scalar s : dm::judged_in(name).scalars) {
