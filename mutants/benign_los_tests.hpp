@@ -85,6 +85,25 @@ struct VersineTest : vb::InnerProductTest {
   }
 };
 
+/// >= where the memo says >: the same decision except when U.V equals TOL12 exactly, a tie
+/// within one unit of rounding at the limit. Which way a tie goes has no engineering effect
+/// (lambda moves by less than one step of T); it was the mutant mut_threshold_ge until
+/// P-DECIDE-RULE judged at the last unit (issue 20, item 6).
+struct GreaterEqualTest : vb::InnerProductTest {
+  template <class T>
+  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
+    return u.dot(v) >= th.tol12;
+  }
+};
+
+/// The versine form with <=: the tie 1 - U.V = 1 - TOL12 accepted, as GreaterEqualTest.
+struct VersineLessEqualTest : vb::InnerProductTest {
+  template <class T>
+  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
+    return T(1) - u.dot(v) <= T(1) - th.tol12;
+  }
+};
+
 /// The cross-product test's hemisphere guard copied into the inner-product test: U·V > 0
 /// and U·V > TOL12, the same decision for every TOL12 >= 0.
 struct GuardedInnerProductTest : vb::InnerProductTest {
@@ -167,6 +186,25 @@ struct OkVersine : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::Vers
       "exact_dp accepting when 1 - U.V < 1 - TOL12 (exact for TOL12 in [1/2, 1))";
 };
 DPCHECK_REGISTER_BENIGN(250, OkVersine);
+
+struct OkGreaterEqual : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::GreaterEqualTest> {
+  static constexpr std::string_view name = "ok_exact_threshold_ge";
+  static constexpr std::string_view role = "exact_dp";
+  static constexpr std::string_view summary =
+      "exact_dp accepting when U.V >= TOL12 (not >): differs only at a tie, within one unit at "
+      "the limit (was mut_threshold_ge)";
+};
+DPCHECK_REGISTER_BENIGN(252, OkGreaterEqual);
+
+struct OkVersineLessEqual
+    : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::VersineLessEqualTest> {
+  static constexpr std::string_view name = "ok_exact_versine_le";
+  static constexpr std::string_view role = "exact_dp";
+  static constexpr std::string_view summary =
+      "exact_dp accepting when 1 - U.V <= 1 - TOL12: the versine form breaking ties the other "
+      "way (was mut_versine_le)";
+};
+DPCHECK_REGISTER_BENIGN(254, OkVersineLessEqual);
 
 struct OkGuarded
     : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::GuardedInnerProductTest> {
