@@ -62,26 +62,28 @@ void gates(Section& s, const RunRecord& r, const Caps& c) {
 void plan_verdicts(Section& s, const RunRecord& r, const Caps& c) {
   const PlanSection& p = r.plans;
   if (p.verdicts.empty()) return;
-  Table t{{"Variant", "Plan", "Verdict", "λ vs ideal", "50 % rate (TNB_CL)", "Far decisions",
-           "TOL12 for λ_ideal"},
+  // The verdict cell holds one word (a toned cell does not wrap); the ids stand beside it.
+  Table t{{"Variant", "Plan", "Verdict", "Fails", "λ vs ideal", "50 % rate (TNB_CL)",
+           "Far decisions", "TOL12 for λ_ideal"},
           {},
-          {17, 10, 17, 11, 14, 11, 20}};
+          {15, 9, 7, 14, 9, 12, 13, 21}};
   for (const auto& v : p.verdicts) {
     if (t.rows.size() >= c.rows) break;
     const auto far = v.far_excess_trials + v.far_missed_trials;
-    t.rows.push_back(
-        {code_cell(clip(v.variant, c.field, kCut)), cell(v.plan + (v.gating ? " (gated)" : "")),
-         cell(v.passed ? "PASS" : "FAIL " + join_ids(v.failing),
-              v.passed ? Tone::pass : Tone::fail),
-         cell(v.lambda_measured ? fmt::format("{:+.3g} %", v.lambda_excess * 100)
-                                : "not measurable"),
-         cell(v.chain_measured ? fmt::format("{:.3f} ± {:.3f}", v.ratio, v.ratio_se)
-                               : "not measured"),
-         cell(
-             fmt::format("{} ({} above, {} below)", far, v.far_excess_trials, v.far_missed_trials)),
-         v.tol12_found ? cell(fmt::format("{} ({:+.0f} steps, λ {:+.2g} %)", v.tol12_word,
-                                          v.tol12_steps, v.tol12_excess * 100))
-                       : cell("none below 1", Tone::muted)});
+    t.rows.push_back({code_cell(clip(v.variant, c.field, kCut)),
+                      cell(v.plan + (v.gating ? " (gated)" : "")), pass_fail_cell(v.passed),
+                      cell(v.failing.empty() ? "none" : join_ids(v.failing),
+                           v.failing.empty() ? Tone::muted : Tone::none),
+                      cell(v.lambda_measured ? fmt::format("{:+.3g} %", v.lambda_excess * 100)
+                                             : "not measurable"),
+                      cell(v.chain_measured ? fmt::format("{:.3f} ± {:.3f}", v.ratio, v.ratio_se)
+                                            : "not measured"),
+                      cell(fmt::format("{} ({} above, {} below)", far, v.far_excess_trials,
+                                       v.far_missed_trials)),
+                      v.tol12_found
+                          ? cell(fmt::format("{} ({:+.0f} steps, λ {:+.2g} %)", v.tol12_word,
+                                             v.tol12_steps, v.tol12_excess * 100))
+                          : cell("none below 1", Tone::muted)});
   }
   s.blocks.push_back(Heading{"Which fix works in which arithmetic"});
   std::string plans;

@@ -423,7 +423,8 @@ RunRecord fixture_record() {
     a.production = true;
     a.gating = true;
     a.reported = true;
-    a.failing = {"R-LOS-CHAIN"};
+    // Two ids: a toned verdict cell holding them overflowed its column at 1200 px.
+    a.failing = {"R-LOS-SENS", "R-LOS-CHAIN"};
     a.why = "50 % rate 0.8095 +- 0.0049 of the ideal test's";
     a.lambda_measured = a.chain_measured = true;
     a.lambda_deg_s = 0.03958400390109418;

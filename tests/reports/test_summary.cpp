@@ -187,12 +187,13 @@ TEST_F(SummaryCmark, EveryTableRendersWithItsCellsIntact) {
     if (first > 0) {
       const auto& plans = tables[0];
       ASSERT_EQ(plans.size(), 3u);  // exact_dp in SCALAR and in DOUBLE
-      EXPECT_EQ(plans[1],
-                (std::vector<std::string>{"exact_dp", "SCALAR (gated)", "FAIL R-LOS-CHAIN",
-                                          "-3.45 %", "0.810 ± 0.005", "1323 (0 above, 1323 below)",
-                                          "X'40FFFFD1' (-3 steps, λ +0.3 %)"}));
+      EXPECT_EQ(plans[1], (std::vector<std::string>{"exact_dp", "SCALAR (gated)", "FAIL",
+                                                    "R-LOS-SENS, R-LOS-CHAIN", "-3.45 %",
+                                                    "0.810 ± 0.005", "1323 (0 above, 1323 below)",
+                                                    "X'40FFFFD1' (-3 steps, λ +0.3 %)"}));
       EXPECT_EQ(plans[2][2], "PASS");
-      EXPECT_EQ(plans[2][6], "none below 1");
+      EXPECT_EQ(plans[2][3], "none");
+      EXPECT_EQ(plans[2][7], "none below 1");
     }
     const auto& gates = tables[first];
     ASSERT_GE(gates.size(), 2u);

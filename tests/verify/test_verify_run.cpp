@@ -224,10 +224,12 @@ TEST(VerifyOutputs, SummaryToAppendsAndPdfPrintsThePages) {
   // megabyte of tables. (The default run, 1000 cases: summary.md 13 kB, report.md 161 kB;
   // it was 147 kB before issue 19 added the assumption register, 8 kB, and the "rests on"
   // columns of the flight and debris tables. The bound moved from 150 to 175 kB with them:
-  // it guards against the 1.07 MB report of issue 11, not against stating assumptions.)
+  // it guards against the 1.07 MB report of issue 11, not against stating assumptions.
+  // Issue 20 added the variant x plan table, in the summary and the report, and the mutant
+  // self-check's rates per arithmetic: 181 kB at 1000 cases; the bound is now 200 kB.)
   EXPECT_LE(summary.size(), 60000u);
   EXPECT_EQ(summary.rfind("# dpcheck summary: ", 0), 0u) << summary.substr(0, 80);
-  EXPECT_LT(slurp(s.dir / "pdf" / "report.md").size(), 175000u);
+  EXPECT_LT(slurp(s.dir / "pdf" / "report.md").size(), 200000u);
   // The full per-run detail is still in results.json: every run, with its distribution.
   const auto record = dpcheck::reports::from_results_json(slurp(s.dir / "pdf" / "results.json"));
   ASSERT_FALSE(record.properties.empty());
