@@ -193,14 +193,22 @@ std::vector<CheckResult> check_plans(const Config& config, const variants::Regis
                       "",
                       fmt::format("{:.3g} (ratio); 0 trials beyond the band", tol.rel()),
                       ""};
+    // lambda and the TOL12 search depend on the LOS test's scalar and the add policy only:
+    // SCALAR and MIXED share them, so each is measured once per variant.
+    std::vector<std::pair<const Plan*, reports::PlanVerdict>> measured;
     for (const Plan* p : plans) {
-      reports::PlanVerdict v = properties::dispatch(p->los, [&](auto t) {
-        using T = decltype(t);
-        if constexpr (std::is_same_v<T, variants::hfp32> || std::is_same_v<T, variants::hfp64>)
-          return judge_lambda<T>(e, *p, config, a);
-        else
-          return reports::PlanVerdict{};
+      const auto same = std::find_if(measured.begin(), measured.end(), [&](const auto& m) {
+        return m.first->los == p->los && m.first->add == p->add;
       });
+      reports::PlanVerdict v =
+          same != measured.end() ? same->second : properties::dispatch(p->los, [&](auto t) {
+            using T = decltype(t);
+            if constexpr (std::is_same_v<T, variants::hfp32> || std::is_same_v<T, variants::hfp64>)
+              return judge_lambda<T>(e, *p, config, a);
+            else
+              return reports::PlanVerdict{};
+          });
+      if (same == measured.end()) measured.emplace_back(p, v);
       v.variant = name;
       v.plan = std::string(p->id);
       v.production = variants::registry().find(name) != nullptr;
