@@ -1,10 +1,9 @@
 #pragma once
 // A property: one memo claim turned into a check over generated pass cases, with the
 // metadata a reviewer needs to judge it (source, domain, tolerance and its derivation).
-#include <concepts>
-#include <functional>
 #include <rapidcheck.h>
 
+#include <concepts>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -56,11 +55,10 @@ struct CaseGenerator {
   std::function<rc::Gen<PassCase>(const Domain&)> fn;
   CaseGenerator() = default;
   template <class F>
-    requires std::invocable<const F&, const Domain&>
-  CaseGenerator(F f) : fn(std::move(f)) {}
+  requires std::invocable<const F&, const Domain&> CaseGenerator(F f) : fn(std::move(f)) {}
   template <class F>
-    requires(std::invocable<const F&> && !std::invocable<const F&, const Domain&>)
-  CaseGenerator(F f) : fn([f = std::move(f)](const Domain&) { return f(); }) {}
+  requires(std::invocable<const F&> && !std::invocable<const F&, const Domain&>) CaseGenerator(F f)
+      : fn([f = std::move(f)](const Domain&) { return f(); }) {}
   rc::Gen<PassCase> operator()(const Domain& d) const { return fn(d); }
 };
 
@@ -71,14 +69,13 @@ struct CaseCheck {
   Fn fn;
   CaseCheck() = default;
   template <class F>
-    requires std::invocable<const F&, const variants::Entry&, Scalar, const PassCase&,
-                            const Domain&>
+  requires std::invocable<const F&, const variants::Entry&, Scalar, const PassCase&, const Domain&>
   CaseCheck(F f) : fn(std::move(f)) {}
   template <class F>
-    requires(std::invocable<const F&, const variants::Entry&, Scalar, const PassCase&> &&
-             !std::invocable<const F&, const variants::Entry&, Scalar, const PassCase&,
-                             const Domain&>)
-  CaseCheck(F f)
+  requires(
+      std::invocable<const F&, const variants::Entry&, Scalar, const PassCase&> &&
+      !std::invocable<const F&, const variants::Entry&, Scalar, const PassCase&, const Domain&>)
+      CaseCheck(F f)
       : fn([f = std::move(f)](const variants::Entry& e, Scalar s, const PassCase& c,
                               const Domain&) { return f(e, s, c); }) {}
   Verdict operator()(const variants::Entry& e, Scalar s, const PassCase& c,
@@ -113,6 +110,9 @@ struct PropertyDef {
   /// two in every scalar it runs in (driver.hpp, unresolved_reason).
   std::vector<Scalar> unresolved_in{};
   std::string unresolved_why{};
+  /// The property forms TNB_CL and judges the LOS test through it, both in the run's scalar
+  /// (verify/plan.hpp: it judges a plan only where the plan forms both in one scalar).
+  bool through_chain = false;
 };
 
 /// The expectation of def for variant e in scalar s (see PropertyDef::unresolved_in).

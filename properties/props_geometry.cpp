@@ -248,6 +248,7 @@ void add_geometry_properties(std::vector<PropertyDef>& out) {
         if (!has_gimbals(c)) return Verdict::discard("not a flight-geometry case");
         return check_stretch<decltype(t)>(e, c);
       })});
+  out.back().through_chain = true;
   unresolved_where(out.back(), "chain_vector at |delta| = 0.002",
                    "the largest stretch the property checks, sqrt(1 + delta^2) - 1 relative",
                    stretch_effect(),
@@ -270,6 +271,7 @@ void add_geometry_properties(std::vector<PropertyDef>& out) {
         if (!has_gimbals(c)) return Verdict::discard("not a flight-geometry case");
         return check_los_value<decltype(t)>(e, c);
       })});
+  out.back().through_chain = true;
   unresolved_where(out.back(), "chain_dot (1 + delta^2) at |delta| = 0.002, of |U||V|",
                    "the largest stretch of memo eq. (2), delta^2 |U||V|", cosine_effect(),
                    [](auto t) { return chain_cosine_allowance<decltype(t)>(); });
@@ -297,6 +299,7 @@ void add_geometry_properties(std::vector<PropertyDef>& out) {
         return check_decision<decltype(t)>(e, c);
       })});
   // Where the chain's allowance swamps the stretch that makes approx_dp decide differently.
+  out.back().through_chain = true;
   unresolved_where(out.back(), "in the cosine, chain_dot (1 + delta^2) at |delta| = 0.002",
                    "the cosine stretch delta^2 that makes approx_dp decide differently",
                    cosine_effect(), [](auto t) { return chain_cosine_allowance<decltype(t)>(); });

@@ -57,8 +57,8 @@ std::vector<reports::Assumption> assumption_register(const reports::RunRecord& r
       entry(a::chain_precision,
             "TNB_CL is formed in the same precision as the LOS test (SCALAR in hfp32).",
             "not public",
-            "TNB_CL in DOUBLE with the LOS test in SCALAR (not computed yet: issue 20's "
-            "arithmetic plans)"),
+            "TNB_CL formed in DOUBLE and stored SCALAR, with the LOS test in SCALAR: the plan "
+            "MIXED, judged beside SCALAR in every run (the summary's plan table)"),
       entry(a::chain, std::string(geometry::kConventions), "none public (the memo states none)",
             "other axis and sign conventions; λ per attitude is derived for these"),
       entry(a::trackers, std::string(geometry::kTrackerAssumption),

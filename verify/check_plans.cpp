@@ -1,18 +1,22 @@
 // Every variant judged in every arithmetic plan (issue 20): lambda at the memo's point in
 // the plan's LOS arithmetic (PLAN-LAMBDA, R-LOS-SENS two-sided), the debris Monte Carlo
 // through TNB_CL in the plan (PLAN-CHAIN, R-LOS-CHAIN), and the TOL12 word that would bring
-// lambda to lambda_ideal there (design information). Runs after check_system, whose Monte
-// Carlo carries one arithmetic per judged plan.
+// lambda to lambda_ideal there (design information), and the candidate-gated properties
+// in the plan's scalar where they resolve their effect (their requirement fails in the plan).
+// Runs after check_properties and check_system, whose Monte Carlo carries one arithmetic per
+// judged plan.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "analysis/tol12_design.hpp"
+#include "properties/property.hpp"
 #include "properties/sensitivity.hpp"
 #include "variants/registry.hpp"
 #include "verify/evidence.hpp"
 #include "verify/plan.hpp"
+#include "verify/requirements.hpp"
 #include "verify/system.hpp"
 
 namespace dpcheck::verify {
@@ -75,15 +79,42 @@ const reports::SystemAcceptance* curve(const reports::RunRecord& r, const std::s
   return nullptr;
 }
 
-/// Judges v (lambda filled) with its Monte Carlo row; fills failing, why, margin, passed.
+void add_failure(reports::PlanVerdict& v, std::string_view id, const std::string& why) {
+  if (std::find(v.failing.begin(), v.failing.end(), id) == v.failing.end())
+    v.failing.emplace_back(id);
+  v.why += (v.why.empty() ? "" : "; ") + why;
+}
+
+/// The candidate-gated requirement naming property id, or nullptr.
+const Requirement* candidate_requirement(const std::string& id) {
+  for (const auto& q : requirements())
+    if (q.gate == "candidate" && std::find(q.checks.begin(), q.checks.end(), id) != q.checks.end())
+      return &q;
+  return nullptr;
+}
+
+/// The property runs that judge v's variant in plan p (those of candidate-gated
+/// requirements, in the plan's property scalar) and failed: each fails its requirement here.
+/// A run not resolvable in that scalar shows nothing and fails nothing.
+void judge_properties(reports::PlanVerdict& v, const Plan& p, const reports::RunRecord& r) {
+  for (const auto& run : r.properties) {
+    if (run.variant != v.variant || run.status != "failed") continue;
+    const properties::PropertyDef* def = properties::find_property(run.property_id);
+    const Requirement* q = candidate_requirement(run.property_id);
+    if (def == nullptr || q == nullptr) continue;
+    const auto sc = property_scalar(p, def->through_chain);
+    if (!sc || run.scalar != properties::name(*sc)) continue;
+    add_failure(v, q->id,
+                fmt::format("{} fails in {} (its counterexample in the property table)",
+                            run.property_id, run.scalar));
+  }
+}
+
+/// Judges v (lambda filled) with its Monte Carlo row; fills failing, why, margin.
 void judge(reports::PlanVerdict& v, const reports::SystemAcceptance* c, const FlightTolerance& t) {
   const double tol = t.rel();
   v.margin = 1;
-  auto fail = [&](std::string_view id, std::string why) {
-    if (std::find(v.failing.begin(), v.failing.end(), id) == v.failing.end())
-      v.failing.emplace_back(id);
-    v.why += (v.why.empty() ? "" : "; ") + why;
-  };
+  auto fail = [&](std::string_view id, const std::string& why) { add_failure(v, id, why); };
   if (!v.lambda_measured) {
     fail("R-LOS-SENS", std::string(kNotMeasurable) + " in " + v.plan);
     v.margin = -1;
@@ -170,7 +201,7 @@ std::vector<CheckResult> check_plans(const Config& config, const variants::Regis
     const bool is_candidate = name == config.candidate;
     // The plan whose verdict the check reports: the candidate's plan for the candidate,
     // every other variant's own default (its rows gate nothing).
-    const std::string_view own = is_candidate ? cand.id : e.plan;
+    const std::string_view own = reported_plan(config, name, e.plan).id;
     CheckResult lam{"PLAN-LAMBDA",
                     name,
                     true,
@@ -215,6 +246,7 @@ std::vector<CheckResult> check_plans(const Config& config, const variants::Regis
       v.gating = is_candidate && p == &cand;
       v.reported = p->id == own;
       judge(v, curve(record, name, p->id), tol);
+      judge_properties(v, *p, record);
       v.passed = v.failing.empty();
       const bool reported = p->id == own;
       lam.measured +=

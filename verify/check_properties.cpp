@@ -3,7 +3,9 @@
 #include "properties/outcome_codec.hpp"
 #include "properties/property.hpp"
 #include "variants/registry.hpp"
+#include "verify/config.hpp"
 #include "verify/evidence.hpp"
+#include "verify/plan.hpp"
 #include "verify/run_units.hpp"
 
 namespace dpcheck::verify {
@@ -51,6 +53,14 @@ std::string outside_note(const properties::Outcome& o) {
   return s;
 }
 
+/// Whether a candidate-gated requirement names the check: those are judged in the plan too.
+bool candidate_gated(const std::vector<Requirement>& reqs, const std::string& check) {
+  return std::any_of(reqs.begin(), reqs.end(), [&](const Requirement& q) {
+    return q.gate == "candidate" &&
+           std::find(q.checks.begin(), q.checks.end(), check) != q.checks.end();
+  });
+}
+
 }  // namespace
 
 std::vector<CheckResult> check_properties(const properties::RunSettings& settings,
@@ -58,7 +68,7 @@ std::vector<CheckResult> check_properties(const properties::RunSettings& setting
                                           const variants::Registry& reg, Progress& progress,
                                           reports::RunRecord& record,
                                           const std::set<std::string>* only,
-                                          const UnitResults* units) {
+                                          const UnitResults* units, const Config* plans) {
   const auto& defs = properties::catalogue();
   const auto entries = reg.entries();
   auto selected = [&](const properties::PropertyDef& def) {
@@ -79,10 +89,22 @@ std::vector<CheckResult> check_properties(const properties::RunSettings& setting
     if (!selected(def)) continue;
     // Each property is judged on the operating domain of the requirement that names it.
     const properties::Domain& domain = domain_of_check(reqs, def.id);
+    const bool plan_judged = plans != nullptr && candidate_gated(reqs, def.id);
     for (const auto& e : entries) {
       if (!def.applies(e)) continue;
       CheckResult c{def.id, std::string(e.name), true, "", "", "", def.tolerance, ""};
       c.expected = "holds on every generated case inside the domain";
+      // Issue 20, item 2: a candidate-gated property also gates in the scalar of the plan
+      // the variant's rows report (its own, or the candidate's), where it resolves its effect.
+      std::optional<properties::Scalar> plan_scalar;
+      std::string plan_id;
+      if (plan_judged) {
+        const Plan& p = reported_plan(*plans, e.name, e.plan);
+        plan_scalar = property_scalar(p, def.through_chain);
+        plan_id = std::string(p.id);
+        if (!plan_scalar)
+          c.expected += fmt::format(" (not judged in the plan {}: {})", plan_id, kMixedChainNote);
+      }
       for (properties::Scalar s : def.scalars) {
         const properties::Outcome o =
             units != nullptr ? properties::decode_outcome(unit_result(
@@ -100,7 +122,22 @@ std::vector<CheckResult> check_properties(const properties::RunSettings& setting
           all_ran = false;
           not_ran += fmt::format("{} {} {}: {}; ", def.id, e.name, properties::name(s), o.error);
         }
-        // A scalar the domain does not list is run and reported, never gated.
+        // A scalar the domain does not list is run and reported, never gated, unless it is
+        // the plan's and the property resolves its effect there.
+        const bool in_plan = !o.gating && plan_scalar == s;
+        std::string gated_note = o.gating ? "" : " (not gated: information)";
+        if (in_plan) {
+          gated_note = unresolved ? fmt::format(
+                                        " (the plan {}'s scalar, not gated: not "
+                                        "resolvable there)",
+                                        plan_id)
+                                  : fmt::format(" (gated: the plan {}'s scalar)", plan_id);
+          if (!unresolved) {
+            c.passed = c.passed && passed;
+            if (o.status == Status::passed || o.status == Status::failed)
+              c.resolved_in.insert(std::string(properties::name(s)));
+          }
+        }
         if (o.gating) {
           c.passed = c.passed && passed;
           if (unresolved)
@@ -110,7 +147,7 @@ std::vector<CheckResult> check_properties(const properties::RunSettings& setting
         }
         c.measured += fmt::format("{}{}: {} ({} cases{}){}", c.measured.empty() ? "" : "; ",
                                   properties::name(s), properties::name(o.status), o.cases_run,
-                                  outside_note(o), o.gating ? "" : " (not gated: information)");
+                                  outside_note(o), gated_note);
         if (o.counterexample) {
           c.detail += fmt::format("{}: {} | counterexample {} | replay: {}; ", properties::name(s),
                                   o.counterexample->message, o.counterexample->fields,

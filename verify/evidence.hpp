@@ -50,13 +50,17 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record);
 ///
 /// Step 3: every property for every variant of reg and applicable scalar, each judged on
 /// the domain of the requirement naming it (domain_of_check). With only, just those
-/// property ids, and no harness checks.
+/// property ids, and no harness checks. With plans (the run's configuration), a property
+/// that a candidate-gated requirement names also gates in the scalar of the plan each
+/// variant reports (verify/plan.hpp, reported_plan and property_scalar) wherever it
+/// resolves its effect there; a run not resolvable there is reported and gates nothing.
 std::vector<CheckResult> check_properties(const properties::RunSettings& settings,
                                           const std::vector<Requirement>& reqs,
                                           const variants::Registry& reg, Progress& progress,
                                           reports::RunRecord& record,
                                           const std::set<std::string>* only = nullptr,
-                                          const UnitResults* units = nullptr);
+                                          const UnitResults* units = nullptr,
+                                          const Config* plans = nullptr);
 
 /// Cases per property for the mutant self-check (at most the run's own count).
 inline constexpr int kMutantCases = 200;

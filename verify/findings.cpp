@@ -230,41 +230,50 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
   }
   // Through the four-gimbal chain in the short format, a test that decides as the ideal test
   // in double may reject real star passes: its 50 % rate below the ideal test's by more than
-  // four standard errors of the ratio (issue 19, item 5). Read from the debris Monte Carlo.
+  // four standard errors of the ratio (issue 19, item 5). Read from the debris Monte Carlo's
+  // curve in the plan SCALAR (LOS test and TNB_CL in hfp32: the production plan, A-PLAN), and
+  // beside it the plan MIXED (TNB_CL formed in DOUBLE) when the run judged it.
   {
+    constexpr std::string_view kShort = "SCALAR", kMixed = "MIXED";
     std::string text;
     const auto& acc = r.system.acceptance;
-    auto find = [&](const std::string& v,
-                    const std::string& a) -> const reports::SystemAcceptance* {
+    auto find = [&](const std::string& v, std::string_view a) -> const reports::SystemAcceptance* {
       for (const auto& c : acc)
         if (c.variant == v && c.arithmetic == a) return &c;
       return nullptr;
     };
     for (const auto& c : acc) {
-      if (c.arithmetic != "hfp32" || c.ratio_se <= 0 || c.rate50_deg_s <= 0) continue;
+      if (c.arithmetic != kShort || c.ratio_se <= 0 || c.rate50_deg_s <= 0) continue;
       const reports::SystemAcceptance* d = find(c.variant, "double");
       // Only a test that is a fix in double: its double decisions are the ideal test's on all
       // but a few in 10^5 trials.
       if (!d || d->excess_fraction + d->missed_fraction > 1e-5) continue;
       if (c.ratio_to_ideal >= 1 - 4 * c.ratio_se) continue;
       text += fmt::format(
-          "{}{} in hfp32 has its 50 % rate at {:.4g} deg/s, {:.3f} × the ideal test's (± {:.2g}), "
-          "and rejects {:.3g} % of all debris that the ideal test accepts [{:.3g}, {:.3g}] %",
+          "{}{} in SCALAR (hfp32) has its 50 % rate at {:.4g} deg/s, {:.3f} × the ideal test's "
+          "(± {:.2g}), and rejects {:.3g} % of all debris that the ideal test accepts [{:.3g}, "
+          "{:.3g}] %",
           text.empty() ? "" : "; ", c.variant, c.rate50_deg_s, c.ratio_to_ideal, c.ratio_se,
           c.missed_fraction * 100, c.missed_lo * 100, c.missed_hi * 100);
+      if (const reports::SystemAcceptance* m = find(c.variant, kMixed); m && m->ratio_se > 0)
+        text += fmt::format(
+            " (with TNB_CL formed in DOUBLE, the plan MIXED: {:.3f} ± {:.2g}, "
+            "{:.3g} %)",
+            m->ratio_to_ideal, m->ratio_se, m->missed_fraction * 100);
     }
     if (!text.empty())
       out.push_back(
           {"F-7", "Through TNB_CL in the short format a fix rejects real star passes",
            fmt::format(
                "Holds only if TNB_CL is formed in SCALAR (A-TNBCL-PREC; the flight code's choice "
-               "is not public; DOUBLE is not computed yet). Debris Monte Carlo through the "
-               "four-gimbal chain ({} trials): {}, while in double it decides as the ideal test. "
-               "The short format's truncation in the chain shortens the end points, so the inner "
-               "product falls below TOL12 for passes slower than lambda_ideal. The memo says "
-               "each of its fixes restores the ideal sensitivity (\"the LOS rate sensitivity "
-               "that could be obtained by using the exact DP matrix or by unitizing the end-point "
-               "measurement vectors\"); in this arithmetic the ones named here do not.",
+               "is not public; the plan MIXED, TNB_CL in DOUBLE, is given beside it). Debris "
+               "Monte Carlo through the four-gimbal chain ({} trials): {}, while in double it "
+               "decides as the ideal test. The short format's truncation in the chain shortens "
+               "the end points, so the inner product falls below TOL12 for passes slower than "
+               "lambda_ideal. The memo says each of its fixes restores the ideal sensitivity "
+               "(\"the LOS rate sensitivity that could be obtained by using the exact DP matrix "
+               "or by unitizing the end-point measurement vectors\"); in this arithmetic the "
+               "ones named here do not.",
                r.system.trials, text),
            false,
            ids({assumption::chain_precision, assumption::los_precision, assumption::add,

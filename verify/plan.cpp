@@ -57,6 +57,21 @@ const Plan& candidate_plan(const Config& config) {
   return *p;
 }
 
+const Plan& reported_plan(const Config& config, std::string_view variant,
+                          std::string_view variant_default) {
+  if (variant == config.candidate) return candidate_plan(config);
+  const Plan* p = find_plan(variant_default);
+  if (p == nullptr)
+    throw VerifyUsageError("plan '" + std::string(variant_default) + "' of variant '" +
+                           std::string(variant) + "' is not a plan; accepted: " + plan_names());
+  return *p;
+}
+
+std::optional<properties::Scalar> property_scalar(const Plan& p, bool through_chain) {
+  if (through_chain && p.tnb_cl != p.los) return std::nullopt;
+  return p.los;
+}
+
 std::vector<const Plan*> judged_plans(const Config& config) {
   std::vector<const Plan*> out;
   for (const auto& id : config.plans)

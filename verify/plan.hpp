@@ -5,6 +5,7 @@
 // precision, by truncation), and the reading of the short add/subtract. A variant declares
 // its default plan (variants::Entry::plan); the configuration's `plan` or --plan overrides
 // the candidate's, and `plans` lists the plans every production variant is judged in.
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -37,6 +38,18 @@ std::string_view candidate_plan(std::string_view variant_default, const std::str
 struct Config;
 /// The candidate's plan for config (its --plan or `plan`, else the candidate's default).
 const Plan& candidate_plan(const Config& config);
+/// The plan a variant's requirement rows report: the candidate's plan for the candidate,
+/// every other variant's own default.
+const Plan& reported_plan(const Config& config, std::string_view variant,
+                          std::string_view variant_default);
+/// The scalar in which a property run judges plan p, if any: the LOS test's scalar; for a
+/// property that forms TNB_CL and the test in one scalar (through_chain), only when the plan
+/// forms TNB_CL in that scalar too (MIXED has no such scalar).
+std::optional<properties::Scalar> property_scalar(const Plan& p, bool through_chain);
+/// Why plan p has no property_scalar for a through-chain property.
+inline constexpr std::string_view kMixedChainNote =
+    "the property forms TNB_CL and the test in one scalar; the plan forms them in two";
+
 /// The plans a run judges in: the configuration's `plans`, then the candidate's plan if
 /// it is not among them.
 std::vector<const Plan*> judged_plans(const Config& config);

@@ -162,7 +162,7 @@ reports::RunRecord run_verify(const Config& config, const VerifyOptions& options
     units = &computed;
   }
   const properties::RunSettings settings{config.seed, config.cases};
-  add(check_properties(settings, reqs, reg, progress, r, nullptr, units));
+  add(check_properties(settings, reqs, reg, progress, r, nullptr, units, &config));
   const properties::RunSettings mutant_settings{config.seed, std::min(config.cases, kMutantCases)};
   add(check_mutants(mutant_settings, reqs, progress, r, units));
   add(run_analyses(config, reg, progress, r));
@@ -226,15 +226,16 @@ CandidateGate gate_candidate(const Config& config, const variants::Entry& candid
   reg.add(0, candidate);
   reports::RunRecord scratch;
   std::vector<CheckResult> results = check_lambda(config, reg, scratch);
+  // The plans are the candidate's (judged_plans, candidate_plan read config.candidate).
+  Config as_candidate = config;
+  as_candidate.candidate = std::string(candidate.name);
   const properties::RunSettings settings{config.seed, config.cases};
-  for (auto& c : check_properties(settings, all, reg, progress, scratch, &checks))
+  for (auto& c :
+       check_properties(settings, all, reg, progress, scratch, &checks, nullptr, &as_candidate))
     results.push_back(std::move(c));
   for (auto& c : check_accuracy(config, reg, progress, scratch)) results.push_back(std::move(c));
   // The plans' checks read the Monte Carlo through TNB_CL in the candidate's plans.
   // (its own checks are the self-check's, or LAMBDA-MEASURABLE, which check_lambda gave).
-  // The plans are the candidate's (judged_plans, candidate_plan read config.candidate).
-  Config as_candidate = config;
-  as_candidate.candidate = std::string(candidate.name);
   check_system(as_candidate, reg, progress, scratch, nullptr);
   for (auto& c : check_plans(as_candidate, reg, scratch)) results.push_back(std::move(c));
   const std::string name(candidate.name);

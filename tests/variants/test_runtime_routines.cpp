@@ -91,3 +91,45 @@ TEST(RuntimeRoutines, OtherScalarsUnchanged) {
 }
 
 }  // namespace
+
+// Why unitized_endpoints decides otherwise than the ideal test in SCALAR (R-LOS-CHAIN, far
+// decisions on both sides): the small-angle matrix stretches end points beyond length 1, and
+// a root >= 1 lies in the binade whose last hex digit is 16^-5, 16 steps of 16^-6. SQRT as
+// coded is within half a unit there, so UNIT leaves |u| off 1 by up to 8 steps and |u|^2 by
+// up to 16 (and the quotients' truncation): beyond the 5-step tolerance. Below length 1 the
+// root's unit is one step: |u|^2 stays within 2 x 0.5 (the root) + 2 sqrt 3 (three truncated
+// quotients, each lowering |u|^2 by under 2 |u_i| 16^-6) = 4.46 steps.
+TEST(RuntimeRoutines, UnitizingAVectorLongerThanOneLosesAHexDigit) {
+  const dv::Entry& e = *dv::registry().find("unitized_endpoints");
+  const auto& o = e.ops<dv::hfp32>();
+  const dv::Mat3<dv::hfp32> m = o.dp(dv::hfp32(0.002));
+  std::mt19937_64 g(1979);
+  std::normal_distribution<double> n(0, 1);
+  const long double step = std::ldexp(1.0L, -24);
+  long double worst_long = 0, worst_short = 0;
+  int longer = 0, shorter = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double x = n(g), y = n(g), z = n(g), l = std::sqrt(x * x + y * y + z * z);
+    const dv::Vec3<dv::hfp32> v(dv::hfp32(x / l), dv::hfp32(y / l), dv::hfp32(z / l));
+    const dv::Vec3<dv::hfp32> r = m * v;
+    // Each square is exact in a long double; the sum is within 2^-62 of |w|^2.
+    auto norm2 = [](const dv::Vec3<dv::hfp32>& w) {
+      long double s = 0;
+      for (int k = 0; k < 3; ++k)
+        s += static_cast<long double>(w(k)) * static_cast<long double>(w(k));
+      return s;
+    };
+    const long double err = std::abs(norm2(o.endpoint(m, v)) - 1) / step;
+    if (norm2(r) >= 1) {
+      ++longer;
+      worst_long = std::max(worst_long, err);
+    } else {
+      ++shorter;
+      worst_short = std::max(worst_short, err);
+    }
+  }
+  ASSERT_GT(longer, 0);
+  ASSERT_GT(shorter, 0);
+  EXPECT_GT(worst_long, 8) << longer << " vectors longer than 1";
+  EXPECT_LE(worst_short, 1 + 2 * std::sqrt(3.0L)) << shorter << " vectors shorter than 1";
+}

@@ -19,6 +19,7 @@
 #include "variants/registry.hpp"
 #include "verify/config.hpp"
 #include "verify/figures.hpp"
+#include "verify/plan.hpp"
 #include "verify/requirements.hpp"
 #include "verify/run_verify.hpp"
 
@@ -176,21 +177,25 @@ INSTANTIATE_TEST_SUITE_P(Benign, BenignPassesTheGate,
 class MutantFailsTheGate : public testing::TestWithParam<std::string> {};
 
 // Whether some candidate-gated requirement judges in an arithmetic the mutant is meant to be
-// harmful in. The flight-only mutants (mutants/flight_mutants.hpp) are the production code
-// in IEEE and mp50; until the candidate gate judges hfp32 and hfp64 (issue 20, item 2: the
-// arithmetic plan lists them in the requirements' domains), it cannot fail them, and this
-// test says so instead of asserting it does. The self-check catches them there today.
-bool gate_judges_where_harmful(const std::string& name) {
-  for (const auto s : dm::judged_in(name).scalars)
+// harmful in: a scalar its domain gates in, or the scalar of the plan the gate runs in
+// (DOUBLE: hfp64), where every candidate-gated property gates when it resolves its effect
+// (issue 20, item 2). The flight-only mutants (mutants/flight_mutants.hpp) are the
+// production code in IEEE and mp50 and wrong in hfp32 and hfp64: the plan is where the gate
+// sees them.
+bool gate_judges_where_harmful(const std::string& name, const std::string& plan = "DOUBLE") {
+  const dv::Plan* p = dv::find_plan(plan);
+  for (const auto s : dm::judged_in(name).scalars) {
+    if (p != nullptr && s == p->los) return true;
     for (const auto& r : dv::requirements())
       if (r.gate == "candidate" && r.domain && r.domain->gates_in(s)) return true;
+  }
   return false;
 }
 
 TEST_P(MutantFailsTheGate, SomeCandidateRequirementFails) {
   if (!gate_judges_where_harmful(GetParam()))
-    GTEST_SKIP() << GetParam() << " is wrong only in arithmetics no candidate requirement "
-                 << "gates in yet (hfp32, hfp64): the candidate gate passes it today";
+    GTEST_SKIP() << GetParam() << " is wrong only in arithmetics neither the candidate "
+                 << "requirements nor the plan DOUBLE judge in";
   const auto g = gate(GetParam());
   EXPECT_FALSE(g.gate.passed) << GetParam() << " passes the candidate gate";
   EXPECT_NE(g.gate.detail.find("judged on TOL12 in ["), std::string::npos) << g.gate.detail;
@@ -198,6 +203,30 @@ TEST_P(MutantFailsTheGate, SomeCandidateRequirementFails) {
 
 INSTANTIATE_TEST_SUITE_P(Mutants, MutantFailsTheGate, testing::ValuesIn(names(dm::registry())),
                          [](const auto& info) { return info.param; });
+
+// The flight-only mutants pass every IEEE type (they are the production code there): before
+// the properties gated in the plan's scalar, the candidate gate passed them. In DOUBLE they
+// fail a property-based requirement in hfp64, and in SCALAR in hfp32 (where their effect is
+// resolvable), with the plan named on the gate line.
+TEST(CandidateGate, AFlightOnlyMutantFailsAPropertyRequirementInThePlanScalar) {
+  for (const std::string plan : {"DOUBLE", "SCALAR"}) {
+    const auto g = gate("mut_flight_root_estimate", plan);
+    EXPECT_FALSE(g.gate.passed) << plan << ": " << g.gate.detail;
+    const std::string scalar = plan == "DOUBLE" ? "hfp64" : "hfp32";
+    bool property_row = false;
+    for (const auto& r : g.rows)
+      if (r.requirement_id == "R-ALIGN-UNIT" && r.verdict != Verdict::pass) {
+        property_row = true;
+        EXPECT_NE(r.measured.find(scalar + ": failed"), std::string::npos) << r.measured;
+        EXPECT_NE(r.measured.find("(gated: the plan " + plan + "'s scalar)"), std::string::npos)
+            << r.measured;
+      }
+    EXPECT_TRUE(property_row) << plan << "\n" << failures(g);
+    EXPECT_NE(g.gate.detail.find("in the plan " + plan + ": "), std::string::npos) << g.gate.detail;
+    EXPECT_NE(g.gate.detail.find("P-NORM-UNIT fails in " + scalar), std::string::npos)
+        << g.gate.detail;
+  }
+}
 
 // ---- a candidate whose measurements are not finite (issue 18, item 5) ----------------
 // Its λ cannot be measured: the gate fails on that, with the evidence in every report, and

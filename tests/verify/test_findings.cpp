@@ -75,23 +75,25 @@ TEST(Findings, F7NamesAFixThatRejectsStarPassesInTheShortFormatAndOnlyThat) {
   r.system.trials = 1000000;
   r.system.acceptance = {row("ideal", "oracle", 1, 0, 0, 0),
                          row("fix_a", "double", 1, 0.0012, 0, 0),
-                         row("fix_a", "hfp32", 0.8086, 0.0010, 0, 0.046),
+                         row("fix_a", "SCALAR", 0.8086, 0.0010, 0, 0.046),
+                         row("fix_a", "MIXED", 0.9191, 0.0050, 0, 0.012),
                          row("fix_b", "double", 1, 0.0012, 0, 1e-6),
-                         row("fix_b", "hfp32", 0.997, 0.0012, 0, 1e-4),  // within 4 se
+                         row("fix_b", "SCALAR", 0.997, 0.0012, 0, 1e-4),  // within 4 se
                          row("defect", "double", 1.33, 0.0023, 0.056, 0),
-                         row("defect", "hfp32", 0.90, 0.0023, 0.04, 0.008)};  // not a fix
+                         row("defect", "SCALAR", 0.90, 0.0023, 0.04, 0.008)};  // not a fix
   const auto fs = dpcheck::verify::write_findings(r);
   const Finding* f7 = finding_by_id(fs, "F-7");
   ASSERT_NE(f7, nullptr);
   EXPECT_EQ(f7->text.rfind("Holds only if TNB_CL is formed in SCALAR", 0), 0u) << f7->text;
-  EXPECT_NE(f7->text.find("fix_a in hfp32"), std::string::npos) << f7->text;
+  EXPECT_NE(f7->text.find("fix_a in SCALAR (hfp32)"), std::string::npos) << f7->text;
+  EXPECT_NE(f7->text.find("the plan MIXED: 0.919"), std::string::npos) << f7->text;
   EXPECT_EQ(f7->text.find("fix_b"), std::string::npos) << f7->text;
   EXPECT_EQ(f7->text.find("defect"), std::string::npos) << f7->text;
   EXPECT_NE(std::find(f7->rests_on.begin(), f7->rests_on.end(), "A-TNBCL-PREC"),
             f7->rests_on.end());
   EXPECT_FALSE(f7->memo_agrees);
   // Within the rounding of the ratio nothing is said.
-  r.system.acceptance[2] = row("fix_a", "hfp32", 0.999, 0.0012, 0, 1e-4);
+  r.system.acceptance[2] = row("fix_a", "SCALAR", 0.999, 0.0012, 0, 1e-4);
   EXPECT_EQ(finding_by_id(dpcheck::verify::write_findings(r), "F-7"), nullptr);
 }
 

@@ -380,7 +380,51 @@ TEST_F(VerifyRun, TheKnownDefectFailsEveryGatedRequirementThatBearsOnIt) {
     EXPECT_EQ(row->verdict, dpcheck::reports::RequirementResult::Verdict::fail)
         << q.id << ": approx_dp, the known defect, passes it: " << row->measured;
   }
-  EXPECT_GE(judged, 5);  // R-LOS-NORM, -COS, -SENS, -CHAIN, -DECIDE
+  EXPECT_GE(judged, 6);  // R-LOS-NORM, -COS, -SENS, -CHAIN, -DECIDE, R-SYS-GEOMETRY
+}
+
+// Issue 20, item 2: the candidate-gated properties judge each plan in its scalar where they
+// resolve their effect. approx_dp in DOUBLE fails them in hfp64 (its delta^2 stretch is far
+// above hfp64's rounding); in SCALAR the flight-geometry ones are not resolvable in hfp32 and
+// fail nothing; MIXED forms TNB_CL and the test in two scalars, which they do not judge.
+TEST_F(VerifyRun, PlanVerdictsCarryThePropertiesJudgedInThePlanScalar) {
+  const auto record = dpcheck::reports::from_results_json(*results_);
+  auto verdict = [&](const std::string& variant, const std::string& plan) {
+    for (const auto& v : record.plans.verdicts)
+      if (v.variant == variant && v.plan == plan) return v;
+    ADD_FAILURE() << variant << " " << plan << " has no verdict";
+    return dpcheck::reports::PlanVerdict{};
+  };
+  auto names = [](const dpcheck::reports::PlanVerdict& v, const std::string& id) {
+    return std::find(v.failing.begin(), v.failing.end(), id) != v.failing.end();
+  };
+  const auto dbl = verdict("approx_dp", "DOUBLE");
+  EXPECT_TRUE(names(dbl, "R-SYS-GEOMETRY")) << dbl.why;
+  EXPECT_NE(dbl.why.find("P-GEO-DECIDE-ORACLE fails in hfp64"), std::string::npos) << dbl.why;
+  EXPECT_TRUE(names(dbl, "R-LOS-COS")) << dbl.why;
+  for (const char* plan : {"SCALAR", "MIXED"}) {
+    const auto v = verdict("approx_dp", plan);
+    EXPECT_FALSE(names(v, "R-SYS-GEOMETRY")) << plan << ": " << v.why;
+  }
+  // The fixes pass the same properties in hfp64: the plan's scalar fails no correct variant.
+  for (const char* fix : {"exact_dp", "unitized_endpoints", "cross_product"})
+    EXPECT_TRUE(verdict(fix, "DOUBLE").passed) << fix << ": " << verdict(fix, "DOUBLE").why;
+  // In approx_dp's own plan (SCALAR) the geometry rows say why hfp32 gated nothing.
+  for (const auto& r : record.requirements) {
+    if (r.requirement_id != "R-SYS-GEOMETRY" || r.variant != "approx_dp") continue;
+    EXPECT_NE(r.measured.find("hfp32: not-resolvable"), std::string::npos) << r.measured;
+  }
+}
+
+// F-7 reads the Monte Carlo's curve in the plan SCALAR: when the curves were relabelled by
+// plan (issue 20) it silently fell out of every report. The default run must carry it.
+TEST_F(VerifyRun, TheDefaultRunCarriesF7FromThePlanScalar) {
+  const auto record = dpcheck::reports::from_results_json(*results_);
+  const auto f7 = std::find_if(record.findings.begin(), record.findings.end(),
+                               [](const auto& f) { return f.id == "F-7"; });
+  ASSERT_NE(f7, record.findings.end());
+  EXPECT_NE(f7->text.find("exact_dp in SCALAR (hfp32)"), std::string::npos) << f7->text;
+  EXPECT_NE(f7->text.find("the plan MIXED"), std::string::npos) << f7->text;
 }
 
 // Issue 20, item 5: the self-check runs in the flight arithmetics too, and its catch and
