@@ -7,6 +7,7 @@ add_library(dpcheck_reports
   json_writer.cpp
   report_document.cpp
   summary_document.cpp
+  board_screen.cpp
   case_text.cpp
   system_section.cpp
   markdown_writer.cpp

@@ -64,7 +64,10 @@ struct Section {
 struct Document {
   std::string title;
   Rich subtitle;
-  bool contents = true;        ///< a table of contents after the subtitle
+  /// The first screen, right after the subtitle and before the contents (issue 22): what is
+  /// decided, on what evidence, with which caveats. HTML wraps it in <div id="decision">.
+  std::vector<Block> lead{};
+  bool contents = true;        ///< a table of contents after the lead
   std::string print_header{};  ///< printed at the top of every page (HTML only)
   std::vector<Section> sections;
 };

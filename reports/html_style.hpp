@@ -13,6 +13,11 @@ h2 { font-size: 1.3rem; border-bottom: 2px solid #d0d7de; padding-bottom: 0.2rem
 h3 { font-size: 1.05rem; margin: 1.4rem 0 0.4rem; }
 .subtitle { color: #57606a; margin-top: 0; }
 nav ol { columns: 2; margin: 0.4rem 0; }
+/* The first screen (issue 22): the decision, its evidence and caveats, in one box. */
+.lead { border: 1px solid #d0d7de; border-left: 5px solid #57606a; border-radius: 4px;
+  padding: 0.1rem 1rem 0.2rem; margin: 0.6rem 0 1rem; }
+.lead ul { padding-left: 1.2rem; margin: 0.3rem 0; }
+.lead li { margin: 0.15rem 0; }
 a { color: #0969da; }
 .table-wrap { overflow-x: auto; }
 table { border-collapse: collapse; width: 100%; font-size: 0.84rem; margin: 0.5rem 0 1rem; }

@@ -144,7 +144,13 @@ std::string render_html(const doc::Document& d) {
       xml_escape(d.title) + "</title>\n<style>" + kReportCss + "</style>\n" + print_style(d) +
       "</head>\n<body>\n";
   out += "<header>\n<h1>" + text_html(d.title) + "</h1>\n<p class=\"subtitle\">" +
-         rich(d.subtitle) + "</p>\n<nav><ol>\n";
+         rich(d.subtitle) + "</p>\n";
+  if (!d.lead.empty()) {
+    out += "<div class=\"lead\" id=\"decision\">\n";
+    for (const auto& b : d.lead) std::visit(Render{out}, b);
+    out += "</div>\n";
+  }
+  out += "<nav><ol>\n";
   for (const auto& s : d.sections) {
     out += "<li><a href=\"#" + xml_escape(s.anchor) + "\">" + text_html(s.title) + "</a></li>\n";
   }

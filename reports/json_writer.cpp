@@ -297,6 +297,8 @@ void fields(is<RunRecord> auto& r, auto&& f) {
   f("schema", r.schema);
   f("case_name", r.case_name);
   f("change_request", r.change_request);
+  f("change_title", r.change_title);
+  f("change_description", r.change_description);
   f("candidate", r.candidate);
   f("provenance", r.provenance);
   f("tol_cases", r.tol_cases);
@@ -477,7 +479,9 @@ void from_json(const Json& j, const std::string& path, T& out) {
         "missed_fraction", "missed_lo", "missed_hi", "missed_stratified", "missed_trials", "missed",
         "idealized_lambda_deg_s", "assumption_register", "rests_on",
         // issue 20: a property run that could not resolve what it tests
-        "unresolved"};
+        "unresolved",
+        // issue 22: the change request's title and proposed change
+        "change_title", "change_description"};
     if (it == j.end() && added.count(key)) return;
     if (it == j.end()) fail(path, std::string("missing key \"") + key + "\"");
     from_json(*it, path + "." + key, member);

@@ -77,6 +77,7 @@ struct MdRender {
 
 std::string render_markdown(const doc::Document& d) {
   std::string out = "# " + md_escape(d.title, false) + "\n\n" + md_rich(d.subtitle) + "\n\n";
+  for (const auto& b : d.lead) std::visit(MdRender{out}, b);
   if (d.contents) {
     out += "**Contents:** ";
     for (std::size_t i = 0; i < d.sections.size(); ++i) {

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "reports/board_screen.hpp"
 #include "reports/case_text.hpp"
 #include "reports/doc_helpers.hpp"
 #include "reports/number_format.hpp"
@@ -744,15 +745,16 @@ doc::Document build_document(const RunRecord& r) {
   doc::Document d;
   d.title = "dpcheck verification report" + (r.case_name.empty() ? "" : ": " + r.case_name);
   d.subtitle = {text("Change request "),
-                strong(r.change_request.empty() ? "(none)" : r.change_request),
+                strong(r.change_request.empty() ? "none named" : r.change_request),
                 text(" · candidate "),
                 code(r.candidate),
                 text(" · " + r.provenance.date_utc + " · "),
                 strong(r.passed ? "PASS" : "FAIL", r.passed ? Tone::pass : Tone::fail)};
   d.print_header =
       "dpcheck · change request " +
-      (r.change_request.empty() ? std::string("(none)") : clip(r.change_request, 80, "…")) +
+      (r.change_request.empty() ? std::string("none named") : clip(r.change_request, 80, "…")) +
       " · candidate " + clip(r.candidate, 60, "…") + " · " + (r.passed ? "PASS" : "FAIL");
+  d.lead = board_screen(r, "");
   d.sections = {build_summary_section(r, ""),
                 memo_reproduction(r),
                 traceability(r),

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "reports/board_screen.hpp"
 #include "reports/case_text.hpp"
 #include "reports/doc_helpers.hpp"
 #include "reports/markdown_writer.hpp"
@@ -335,12 +336,13 @@ std::string to_summary_markdown(const RunRecord& r) {
         clip("dpcheck summary" + (r.case_name.empty() ? "" : ": " + r.case_name), c.field, kCut);
     d.subtitle = {
         text("Change request "),
-        strong(r.change_request.empty() ? "(none)" : clip(r.change_request, c.field, kCut)),
+        strong(r.change_request.empty() ? "none named" : clip(r.change_request, c.field, kCut)),
         text(" · candidate "),
         code(clip(r.candidate, c.field, kCut)),
         text(" · " + clip(r.provenance.date_utc, c.field, kCut) + " · "),
         strong(r.passed ? "PASS" : "FAIL", r.passed ? Tone::pass : Tone::fail)};
     d.contents = false;
+    d.lead = board_screen(r, "report.md");
     d.sections.push_back(build_summary_section(r, "report.md", scale));
     if (scale < 1)
       d.sections.back().blocks.push_back(Paragraph{{text(

@@ -81,8 +81,8 @@ void check_baseline_configuration(const reports::RunRecord& baseline,
   throw std::runtime_error(path.string() + ": recorded with " + d->field + " " + d->a +
                            ", this run has " + d->field + " " + d->b +
                            "; accepted: a results.json of a run with the same configuration "
-                           "(only case_name, change_request and baseline_rel_tolerance may "
-                           "differ)");
+                           "(only case_name, change_request, change_title, change_description and "
+                           "baseline_rel_tolerance may differ)");
 }
 
 }  // namespace dpcheck::verify

@@ -29,8 +29,8 @@ reports::RunRecord read_baseline(const std::filesystem::path& path);
 
 /// The configuration fields a baseline may differ in: labels and the comparison's own
 /// tolerance, none of which moves a metric.
-inline const std::vector<std::string> kBaselineFreeFields = {"case_name", "change_request",
-                                                             "baseline_rel_tolerance"};
+inline const std::vector<std::string> kBaselineFreeFields = {
+    "case_name", "change_request", "change_title", "change_description", "baseline_rel_tolerance"};
 
 /// Refuses (std::runtime_error naming path, the first field that differs and both values)
 /// a baseline recorded under another effective configuration than config's: another seed,

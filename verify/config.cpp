@@ -226,18 +226,22 @@ Config parse_config(std::string_view text, const std::string& file) {
   }
   ck.check_utf8(root, "");
   ck.require_type(root, JsonValue::Type::object, "(top level)", "an object");
-  ck.check_keys(
-      root, "",
-      {"case_name", "change_request", "candidate", "interval_s", "delta_rad", "delta_max_rad",
-       "delta_points", "tol12_cases", "cases", "seed", "simulation_pairs", "baseline_rel_tolerance",
-       "system", "plans", "plan", "lambda_tolerance_steps"});
+  ck.check_keys(root, "",
+                {"case_name", "change_request", "change_title", "change_description", "candidate",
+                 "interval_s", "delta_rad", "delta_max_rad", "delta_points", "tol12_cases", "cases",
+                 "seed", "simulation_pairs", "baseline_rel_tolerance", "system", "plans", "plan",
+                 "lambda_tolerance_steps"});
   Config c = default_config();
   const JsonValue* tol_cases = nullptr;
   for (const auto& [k, m] : root.members) {
     if (k == "case_name")
       c.case_name = ck.string(m, k);
     else if (k == "change_request")
-      c.change_request = ck.string(m, k);
+      c.change_request = ck.string(m, k, true);  // "": none named
+    else if (k == "change_title")
+      c.change_title = ck.string(m, k, true);  // "": none named
+    else if (k == "change_description")
+      c.change_description = ck.string(m, k, true);  // "": none named
     else if (k == "candidate") {
       c.candidate = ck.string(m, k);
       // Whether it names a variant is decided with the registry (resolve_config); here only
@@ -341,6 +345,8 @@ std::string canonical_json(const Config& c) {
   nlohmann::ordered_json j;
   j["case_name"] = c.case_name;
   j["change_request"] = c.change_request;
+  j["change_title"] = c.change_title;
+  j["change_description"] = c.change_description;
   j["candidate"] = c.candidate;
   j["interval_s"] = c.interval_s;
   j["delta_rad"] = c.delta_rad;

@@ -34,7 +34,12 @@ struct SystemConfig {
 
 struct Config {
   std::string case_name = "STS-1 star tracker LOS rate test, roll/pitch DP matrix";
-  std::string change_request = "unassigned";
+  /// The change request the run is evidence for: its id ("CR-79-0043"), title and the
+  /// proposed change in one sentence. All empty: no change request named (the first screen
+  /// says so and how to name one).
+  std::string change_request;
+  std::string change_title;
+  std::string change_description;
   /// The change the evidence supports: the cross-product test (the memo's fix 3) meets every
   /// requirement in every plan; the exact matrix (the memo's recommendation) rejects real star
   /// passes through TNB_CL in SCALAR and MIXED, the unitized end points decide otherwise than

@@ -1,6 +1,7 @@
 #include "verify/findings.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <optional>
@@ -84,12 +85,37 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
             q.verdict != reports::RequirementResult::Verdict::pass)
           all = false;
     }
+    // What the same fixes do in the AP-101's arithmetic, from the plan verdicts: the finding
+    // must not read as "works everywhere" beside a plan table that says otherwise.
+    std::string flight;
+    for (const char* v : {"exact_dp", "unitized_endpoints", "cross_product"}) {
+      std::string failed, passed;
+      for (const auto& pv : r.plans.verdicts) {
+        if (pv.variant != v) continue;
+        if (pv.passed)
+          passed += (passed.empty() ? "" : ", ") + pv.plan;
+        else
+          failed += fmt::format("{}{} ({})", failed.empty() ? "" : ", ", pv.plan,
+                                fmt::join(pv.failing, ", "));
+      }
+      if (failed.empty() && passed.empty()) continue;
+      flight += fmt::format(
+          "{}{} {}", flight.empty() ? "" : "; ", v,
+          failed.empty() ? "passes every plan (" + passed + ")"
+                         : "fails in " + failed + (passed.empty() ? "" : ", passes in " + passed));
+    }
     if (!text.empty())
-      out.push_back({"M-3", "The three proposed fixes keep the ideal sensitivity",
+      out.push_back({"M-3",
+                     "In IEEE arithmetic the three proposed fixes keep the ideal sensitivity",
                      "Measured in double at the configured delta: " + text + ". " +
-                         (all ? "Each meets R-LOS-SENS in every scalar type."
-                              : "At least one does not meet R-LOS-SENS in every scalar type: see "
-                                "the traceability matrix."),
+                         (all ? "Each meets R-LOS-SENS in float, double, long double, mp50 and "
+                                "its own plan."
+                              : "At least one does not meet R-LOS-SENS: see the traceability "
+                                "matrix.") +
+                         (flight.empty() ? ""
+                                         : " Judged in the AP-101's arithmetic plans (the "
+                                           "summary's first table): " +
+                                               flight + "."),
                      all});
   }
   // Finding F-1: eq. (1) is not the worst case.

@@ -135,6 +135,8 @@ reports::RunRecord run_verify(const Config& config, const VerifyOptions& options
   reports::RunRecord r;
   r.case_name = config.case_name;
   r.change_request = config.change_request;
+  r.change_title = config.change_title;
+  r.change_description = config.change_description;
   r.candidate = config.candidate;
   r.provenance = provenance(config, options);
   r.tol_cases = tol_cases(config);

@@ -287,5 +287,88 @@ TEST_F(ChromiumMeasure, TheMeasurementSeesACellWiderThanItsTable) {
       << join(m.overflow);
 }
 
+// ---- the first screen (issue 22, item 1) -----------------------------------------------
+// The board's first screen must fit the first A4 page of the PDF and one screen of the
+// summary as GitHub renders it. Page 1: report.html printed with every section hidden, so
+// what prints is the title, the subtitle and the first screen; one page means it fits (and
+// the control, with the summary section shown too, must print more than one). GitHub:
+// summary.md through cmark-gfm in a 1000-px column with GitHub's markdown metrics (16 px
+// type, line height 1.5, 6 x 13 px cells, 16 px between blocks); the first screen ends
+// where "## Summary" starts, which must lie within 900 px of the top (a 1000 x 900 view).
+
+int pdf_pages(const std::string& pdf) {
+  return static_cast<int>(count_occurrences(pdf, "/Type /Page")) -
+         static_cast<int>(count_occurrences(pdf, "/Type /Pages"));
+}
+
+class FirstScreen : public Chromium {
+ protected:
+  int print_pages(const std::string& name, std::string html, const std::string& hide) {
+    html.replace(
+        html.rfind("</head>"), 7,
+        "<style>@media print { " + hide + " { display: none !important; } }</style></head>");
+    const auto page = dir.path() / (name + ".html"), pdf = dir.path() / (name + ".pdf");
+    std::ofstream(page, std::ios::binary) << html;
+    const Run r = chromium(
+        name, "--no-pdf-header-footer --print-to-pdf=" + testing::shell_quote(pdf.string()), page);
+    EXPECT_EQ(r.rc, 0) << r.log;
+    return pdf_pages(testing::read_file(pdf));
+  }
+};
+
+TEST_F(FirstScreen, FitsTheFirstA4Page) {
+  const std::string html = testing::read_file(report());
+  ASSERT_NE(html.find("<div class=\"lead\" id=\"decision\">"), std::string::npos);
+  EXPECT_EQ(print_pages("lead", html, "body > section"), 1);
+  // The control: the first screen and the summary do not fit one page, so a count of one
+  // above is a measurement, not the printer's default.
+  EXPECT_GT(print_pages("lead-and-summary", html, "body > section:not(#summary)"), 1);
+}
+
+const char* kGitHubCss =
+    "body{margin:0;width:1000px;font:16px/1.5 -apple-system,'Segoe UI','Noto Sans',Helvetica,"
+    "Arial,sans-serif}h1{font-size:2em;padding-bottom:.3em;border-bottom:1px solid #d0d7de;"
+    "margin:0 0 16px}h2{font-size:1.5em;padding-bottom:.3em;margin:24px 0 16px}p,ul,table{"
+    "margin:0 0 16px}ul{padding-left:2em}table{border-collapse:collapse;display:block;"
+    "overflow:auto}td,th{padding:6px 13px;border:1px solid #d0d7de}code{font-size:85%}";
+
+TEST_F(FirstScreen, FitsOneScreenAsGitHubRendersTheSummary) {
+  if (!testing::have_program("cmark-gfm"))
+    GTEST_SKIP() << "cmark-gfm not installed (apt-get install cmark-gfm) — NOT checked";
+  const auto md = dir.path() / "report" / "summary.md", body = dir.path() / "summary-body.html";
+  ASSERT_EQ(std::system(("cmark-gfm -e table " + testing::shell_quote(md.string()) + " > " +
+                         testing::shell_quote(body.string()))
+                            .c_str()),
+            0);
+  // Where "## Summary" starts, in px from the top of the rendered page.
+  auto summary_top = [&](const std::string& name, const std::string& html) {
+    const std::string script =
+        "<script>const h=[...document.querySelectorAll('h2')].find(e=>e.textContent==='Summary');"
+        "const p=document.createElement('pre');p.id='measured';p.textContent='MEASURED '+"
+        "(h?Math.round(h.getBoundingClientRect().top):-1)+' END';document.body.appendChild(p);"
+        "</script>";
+    const auto page = dir.path() / (name + ".html");
+    std::ofstream(page, std::ios::binary)
+        << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><style>" << kGitHubCss
+        << "</style></head><body>" << html << script << "</body></html>";
+    const Run r = chromium(name, "--window-size=1000,900 --dump-dom", page);
+    EXPECT_EQ(r.rc, 0) << r.log;
+    const std::string mark = "<pre id=\"measured\">MEASURED ";
+    const auto at = r.out.find(mark);
+    return at == std::string::npos ? -1 : std::stoi(r.out.substr(at + mark.size()));
+  };
+  const std::string html = testing::read_file(body);
+  const int top = summary_top("github", html);
+  EXPECT_GT(top, 200) << "the first screen is missing or empty";
+  EXPECT_LE(top, 900) << "the first screen ends " << top << " px down: more than one screen";
+  // The control: ten more list items in the first screen push it past one screen.
+  std::string longer = html;
+  std::string items;
+  for (int i = 0; i < 10; ++i)
+    items += "<li>" + std::string(150, 'x') + " " + std::string(150, 'y') + "</li>";
+  longer.insert(longer.find("</ul>"), items);
+  EXPECT_GT(summary_top("github-longer", longer), 900);
+}
+
 }  // namespace
 }  // namespace dpcheck::reports

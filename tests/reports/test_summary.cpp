@@ -36,6 +36,8 @@ RunRecord worst_case(std::size_t variants, std::size_t requirements) {
   const std::string hostile = repeat(std::string(testing::kHostile) + " ", 500);
   r.case_name = hostile;
   r.change_request = hostile;
+  r.change_title = hostile;
+  r.change_description = hostile;
   r.passed = false;
   r.requirements.clear();
   std::string failed;
@@ -228,6 +230,62 @@ TEST_F(SummaryCmark, TheCellCheckSeesASplitCell) {
   EXPECT_EQ(tables[0][1][0], "x | y");
   EXPECT_EQ(tables[0][2][0], "x");
   EXPECT_EQ(tables[0][2][1], "y");  // z is gone: GFM drops the extra cell
+}
+
+// The first screen (issue 22, item 1), as summary.md shows it before "## Summary".
+std::string first_screen(const RunRecord& r) {
+  const std::string md = to_summary_markdown(r);
+  return md.substr(0, md.find("\n## Summary"));
+}
+
+TEST(FirstScreen, SaysWhatIsProposedDecidedAndWhereAndWhatElseFailed) {
+  RunRecord r = testing::fixture_record();
+  r.change_request = "CR-79-0043";
+  r.change_title = "Cross-product LOS rate test";
+  r.change_description = "Replace U.V > TOL12 by |U x V| < sin(acos TOL12) with U.V > 0";
+  const std::string s = first_screen(r);
+  EXPECT_NE(s.find("**Change request:** **CR-79-0043** · Cross-product LOS rate test. Proposed "
+                   "change: Replace U.V \\> TOL12"),
+            std::string::npos)
+      << s;
+  // The fixture's candidate gate passed and its baseline gate failed: the decision is FAIL
+  // and says which gate decided it.
+  EXPECT_NE(s.find("**Decision: FAIL** — `exact_dp` meets every candidate requirement, judged "
+                   "in float, double, long double, mp50 and the AP-101 plan SCALAR."),
+            std::string::npos)
+      << s;
+  EXPECT_NE(s.find("**Gate baseline failed**"), std::string::npos) << s;
+  // The numbers carry their kind and the caveats their register ids.
+  for (const char* part : {"(measured from the variant's own accept decisions", "derived: 5 steps",
+                           "± one standard error", "A-PLAN", "A-DEBRIS", "[Assumptions]("})
+    EXPECT_NE(s.find(part), std::string::npos) << part << "\n" << s;
+}
+
+TEST(FirstScreen, ARunWithoutAChangeRequestSaysSoAndHowToNameOne) {
+  RunRecord r = testing::fixture_record();
+  r.change_request.clear();
+  const std::string s = first_screen(r);
+  EXPECT_NE(s.find("**Change request:** none named. Name it with change\\_request"),
+            std::string::npos)
+      << s;
+  EXPECT_NE(s.find("Change request **none named**"), std::string::npos) << s;
+}
+
+TEST(FirstScreen, AFailedCandidateNamesTheRequirementsAndThePlan) {
+  RunRecord r = testing::fixture_record();
+  r.gates[3].passed = false;
+  for (auto& q : r.requirements)
+    if (q.variant == r.candidate && q.gating && q.requirement_id == "R-LOS-SENS-1")
+      q.verdict = Verdict::fail;
+  for (auto& v : r.plans.verdicts)
+    if (v.variant == r.candidate && v.gating) {
+      v.passed = false;
+      v.failing = {"R-LOS-CHAIN"};
+      v.why = "50 % rate 0.8095 of the ideal test's";
+    }
+  const std::string s = first_screen(r);
+  EXPECT_NE(s.find("**Decision: FAIL** — `exact_dp` fails "), std::string::npos) << s;
+  EXPECT_NE(s.find("In SCALAR: 50 % rate 0.8095 of the ideal test's."), std::string::npos) << s;
 }
 
 }  // namespace

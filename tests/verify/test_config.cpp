@@ -109,7 +109,8 @@ TEST(Config, PlansAreReadAndCheckedWithTheirAccepted) {
 
 TEST(Config, ParsesEveryKey) {
   const auto c = dv::parse_config(R"({
-    "case_name": "CR test", "change_request": "CR-42", "candidate": "cross_product",
+    "case_name": "CR test", "change_request": "CR-42", "change_title": "A title",
+    "change_description": "Replace the test.", "candidate": "cross_product",
     "interval_s": 3.2, "delta_rad": "-0.0015", "delta_max_rad": 0.003, "delta_points": 5,
     "tol12_cases": [{"name": "A", "tol12": 0.999997378244306, "note": "n"},
                     {"name": "B", "lambda_ideal_deg_s": 0.02, "assumption": true, "test": "cross_product"}],
@@ -117,6 +118,8 @@ TEST(Config, ParsesEveryKey) {
   })",
                                   "cfg.json");
   EXPECT_EQ(c.change_request, "CR-42");
+  EXPECT_EQ(c.change_title, "A title");
+  EXPECT_EQ(c.change_description, "Replace the test.");
   EXPECT_EQ(c.delta_rad, "-0.0015");
   EXPECT_EQ(c.tol_cases[0].tol12.value(), "0.999997378244306");
   EXPECT_EQ(c.tol_cases[1].test, "cross_product");
@@ -126,8 +129,9 @@ TEST(Config, ParsesEveryKey) {
 
 TEST(Config, ErrorsNameFileLineKeyAndWhatIsAccepted) {
   EXPECT_EQ(error_of("{\n \"cases\": 10,\n \"colour\": 1}"),
-            "cfg.json:3: colour: unknown key; accepted keys: case_name, change_request, candidate, "
-            "interval_s, delta_rad, delta_max_rad, delta_points, tol12_cases, cases, seed, "
+            "cfg.json:3: colour: unknown key; accepted keys: case_name, change_request, "
+            "change_title, change_description, candidate, interval_s, delta_rad, delta_max_rad, "
+            "delta_points, tol12_cases, cases, seed, "
             "simulation_pairs, baseline_rel_tolerance, system, plans, plan, "
             "lambda_tolerance_steps");
   EXPECT_EQ(error_of("{\"cases\": \"many\"}"),
