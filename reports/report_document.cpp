@@ -259,9 +259,10 @@ doc::Section flight_arithmetic(const RunRecord& r) {
        text(fmt::format("; one step of the short format in cos ρ near TOL12 moves the limit "
                         "angle by {:.3g}% of λ_ideal.",
                         f.cosine_step_fraction * 100))}});
-  doc::Table t{{"Variant", "Scalar", "Add policy", "λ (deg/s)", "λ/λ_ideal − 1",
-                "λ, idealized routines (deg/s)", "Derived window (deg/s)", "In window", "Rests on"},
-               {}};
+  doc::Table t{
+      {"Variant", "Scalar", "Add policy", "λ (deg/s)", "λ/λ_ideal − 1",
+       "λ, idealized routines (deg/s)", "Derived window (deg/s)", "Emulator check", "Rests on"},
+      {}};
   for (const auto& l : f.lambdas) {
     t.rows.push_back(
         {code_cell(l.variant), cell(l.scalar), cell(l.add_policy), num_cell(l.lambda_deg_s, 7),
@@ -271,11 +272,19 @@ doc::Section flight_arithmetic(const RunRecord& r) {
          l.window_hi_deg_s > 0 ? cell(fmt::format("[{}, {}]", format_number(l.window_lo_deg_s, 6),
                                                   format_number(l.window_hi_deg_s, 6)))
                                : cell("none derived", Tone::muted),
-         l.window_hi_deg_s > 0 ? pass_fail_cell(l.inside_window) : cell("—", Tone::muted),
+         // The window counts truncations: as wide as the errors a verdict would judge, so it
+         // checks the emulator (R-FLIGHT-LAMBDA), never the variant (issue 22: no green PASS).
+         l.window_hi_deg_s == 0 ? cell("—", Tone::muted)
+         : l.inside_window      ? cell("consistent", Tone::muted)
+                                : cell("INCONSISTENT", Tone::fail),
          cell(doc::join_ids(l.rests_on))});
   }
   s.blocks.push_back(std::move(t));
   s.blocks.push_back(doc::Paragraph{{text(fmt::format(
+      "The derived window counts the truncations each variant's test can make, so it is as "
+      "wide as the errors it would judge: λ inside it says the emulator is consistent with "
+      "itself (self-check R-FLIGHT-LAMBDA), not that the variant works. Whether λ is "
+      "acceptable in the flight arithmetic is R-LOS-SENS in the plan table of the Summary. "
       "Hexadecimal events counted over these measurements (each stores a true "
       "zero, as the machine does with the mask off): {} exponent underflows, {} significance "
       "(zero fraction from add/subtract).",

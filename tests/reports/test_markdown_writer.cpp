@@ -60,6 +60,25 @@ TEST(Markdown, NotResolvableRunsAndNotShownRowsSaySo) {
   EXPECT_NE(line.find("| **NOT<br>SHOWN** |"), std::string::npos) << line;
 }
 
+// The flight table's truncation window judges the emulator, not the variant (issue 22): a
+// window of [0, 0.0606] deg/s around unitized_endpoints' λ must not read as a green PASS.
+TEST(Markdown, TheFlightWindowIsAnEmulatorCheckNotAVerdict) {
+  RunRecord r = testing::fixture_record();
+  ASSERT_FALSE(r.flight.lambdas.empty());
+  r.flight.lambdas[0].window_lo_deg_s = 0;
+  r.flight.lambdas[0].window_hi_deg_s = 0.0606;
+  r.flight.lambdas[0].inside_window = true;
+  const std::string md = to_markdown(r);
+  const auto from = md.find("## Flight arithmetic (AP-101)");
+  ASSERT_NE(from, std::string::npos);
+  const std::string section = md.substr(from, md.find("\n## ", from + 1) - from);
+  EXPECT_EQ(section.find("| PASS |"), std::string::npos) << section;
+  EXPECT_NE(section.find("| consistent |"), std::string::npos) << section;
+  EXPECT_NE(section.find("not that the variant works"), std::string::npos) << section;
+  r.flight.lambdas[0].inside_window = false;
+  EXPECT_NE(to_markdown(r).find("INCONSISTENT"), std::string::npos);
+}
+
 TEST(Markdown, EveryTableRowHasTheHeaderCellCount) {
   // A config string's `|` left unescaped would add a cell and shift the row's columns.
   std::istringstream in(to_markdown(testing::fixture_record()));
