@@ -188,8 +188,12 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
                      "measured lambda deviates from lambda_ideal by {:+.3g}% with one guard "
                      "digit ({:+.3g}% with the wide add), cross_product's by {:+.3g}%. Near TOL12 "
                      "one step of the short format (2^-24) in cos rho moves the limit angle by "
-                     "{:.3g}% of lambda: the memo's 'inherently inaccurate' inner product. IEEE "
-                     "float, which rounds, gives {:+.3g}% and {:+.3g}%.",
+                     "{:.3g}% of lambda. IEEE float, which rounds, gives {:+.3g}% and {:+.3g}%. "
+                     "Agrees with the memo's words on the two tests (sec. 2.2: \"the present "
+                     "inner product algorithm is inherently inaccurate\"; \"The cross product "
+                     "algorithm has proved to be very accurate\"); not with its dashed curve, "
+                     "\"the LOS rate sensitivity that could be obtained by using the exact DP "
+                     "matrix\", which is lambda_ideal: exact_dp misses it by the deviation above.",
                      *he * 100, *hw * 100, *hc * 100, r.flight.cosine_step_fraction * 100,
                      *fe * 100, *fc * 100),
          true});

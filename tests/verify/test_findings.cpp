@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "reports/summary_document.hpp"
 #include "verify/findings.hpp"
 
 namespace {
@@ -95,6 +96,44 @@ TEST(Findings, F7NamesAFixThatRejectsStarPassesInTheShortFormatAndOnlyThat) {
   // Within the rounding of the ratio nothing is said.
   r.system.acceptance[2] = row("fix_a", "SCALAR", 0.999, 0.0012, 0, 1e-4);
   EXPECT_EQ(finding_by_id(dpcheck::verify::write_findings(r), "F-7"), nullptr);
+}
+
+// Issue 22, item 2: a fix that passes in double and fails in SCALAR. Every place that speaks
+// of it says both: M-3 (which no longer says "in every scalar type"), and the first screen.
+TEST(Findings, AFixThatFailsInOnePlanIsNeverSaidToWorkEverywhere) {
+  RunRecord r;
+  r.candidate = "cross_product";
+  r.metrics["lambda_excess.exact_dp.double"] = -4.5e-11;
+  r.metrics["lambda_excess.cross_product.double"] = -4e-6;
+  dpcheck::reports::PlanVerdict v;
+  v.variant = "exact_dp";
+  v.production = true;
+  v.plan = "SCALAR";
+  v.failing = {"R-LOS-CHAIN"};
+  r.plans.verdicts.push_back(v);
+  v.plan = "DOUBLE";
+  v.passed = true;
+  v.failing.clear();
+  r.plans.verdicts.push_back(v);
+  v.variant = "cross_product";
+  v.plan = "SCALAR";
+  v.gating = true;
+  r.plans.verdicts.push_back(v);
+  r.plans.candidate_plan = "SCALAR";
+  r.findings = dpcheck::verify::write_findings(r);
+  const Finding* m3 = finding_by_id(r.findings, "M-3");
+  ASSERT_NE(m3, nullptr);
+  EXPECT_EQ(m3->text.find("every scalar type"), std::string::npos) << m3->text;
+  EXPECT_NE(m3->text.find("exact_dp fails in SCALAR (R-LOS-CHAIN), passes in DOUBLE"),
+            std::string::npos)
+      << m3->text;
+  EXPECT_NE(m3->text.find("cross_product passes every plan (SCALAR)"), std::string::npos)
+      << m3->text;
+  EXPECT_NE(m3->title.find("In IEEE arithmetic"), std::string::npos) << m3->title;
+  const std::string md = dpcheck::reports::to_summary_markdown(r);
+  EXPECT_NE(md.find("The other variants in SCALAR:** exact\\_dp FAIL (R-LOS-CHAIN)"),
+            std::string::npos)
+      << md.substr(0, 3000);
 }
 
 }  // namespace
