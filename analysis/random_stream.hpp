@@ -1,21 +1,19 @@
 #pragma once
 // A counter-based random stream: every draw is a function of (seed, trial, stream, draw
 // index) alone, so trial i of a Monte Carlo run sees the same numbers whichever shard or
-// thread runs it, and in whatever order. SplitMix64's finaliser (Steele, Lea and Flood,
-// "Fast splittable pseudorandom number generators", OOPSLA 2014) mixes the key; the
+// thread runs it, and in whatever order. SplitMix64's finaliser (properties::mix64) mixes
+// the key; the
 // transforms to uniform and normal deviates are written here, so no standard-library
 // distribution (whose algorithms are implementation-defined) enters a result.
 #include <cmath>
 #include <cstdint>
 #include <numbers>
 
+#include "properties/seed_hash.hpp"
+
 namespace dpcheck::analysis {
 
-constexpr std::uint64_t mix64(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
+using properties::mix64;
 
 /// The stream of one trial (and one sub-stream: the attitude, a sample's noise, ...).
 class TrialStream {

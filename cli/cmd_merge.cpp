@@ -20,6 +20,7 @@ struct MergeFlags {
   OutputFlags output;
   std::string baseline;
   bool quiet = false;
+  bool progress = false;
 };
 
 }  // namespace
@@ -37,6 +38,9 @@ Command make_merge_command() {
         add_output_flags(sub, f->output);
         add_baseline_flag(sub, f->baseline);
         sub.add_flag("-q,--quiet", f->quiet, "no progress on stderr");
+        sub.add_flag("--progress", f->progress,
+                     "progress lines on stderr when it is not a terminal (CI logs); a terminal "
+                     "always shows the live bar");
         return [f](Io& io) {
           const RunOutput output = check_output(f->output);
           std::vector<verify::ShardRecord> records;
@@ -54,7 +58,7 @@ Command make_merge_command() {
           load_baseline(f->baseline, merged.config, o);
           reports::RunRecord record;
           try {
-            verify::Progress progress(std::cerr, verify::Progress::detect(f->quiet));
+            verify::Progress progress(std::cerr, verify::Progress::detect(f->quiet, f->progress));
             record = verify::run_verify(merged.config, o, progress);
           } catch (const std::exception& e) {
             throw UsageError(std::string("internal error: ") + e.what());

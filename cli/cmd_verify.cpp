@@ -36,6 +36,7 @@ struct VerifyFlags {
   std::string shard;
   std::string mc_trials;
   bool quiet = false;
+  bool progress = false;
 };
 
 constexpr const char* kSeedAccepted = "an unsigned 64-bit integer (0 to 18446744073709551615)";
@@ -153,6 +154,9 @@ Command make_verify_command() {
                       ->type_name("I/N"),
                   "I/N with integers 0 <= I < N");
         sub.add_flag("-q,--quiet", f->quiet, "no progress on stderr");
+        sub.add_flag("--progress", f->progress,
+                     "progress lines on stderr when it is not a terminal (CI logs); a terminal "
+                     "always shows the live bar");
         return [f](Io& io) {
           const RunOutput output = check_output(f->output, !f->shard.empty());
           verify::VerifyOptions o;
@@ -173,7 +177,7 @@ Command make_verify_command() {
           o.jobs = f->jobs.empty() ? distribute::available_cores() : parse_jobs(f->jobs);
           if (const char* stall = std::getenv("DPCHECK_STALL_SECONDS"))
             o.stall_timeout = parse_stall_seconds(stall);
-          verify::Progress progress(std::cerr, verify::Progress::detect(f->quiet));
+          verify::Progress progress(std::cerr, verify::Progress::detect(f->quiet, f->progress));
           if (!f->shard.empty()) {
             distribute::Shard shard;
             try {

@@ -7,6 +7,15 @@
 
 namespace dpcheck::properties {
 
+/// SplitMix64's finaliser (Steele, Lea and Flood, "Fast splittable pseudorandom number
+/// generators", OOPSLA 2014): the one mixer of the harness (seeds here, the Monte Carlo's
+/// counter-based streams in analysis/random_stream.hpp).
+constexpr std::uint64_t mix64(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
 /// splitmix64(run_seed ^ FNV-1a(parts joined by '|')): the same on every platform.
 inline std::uint64_t mix_seed(std::uint64_t run_seed,
                               std::initializer_list<std::string_view> parts) {
@@ -23,11 +32,7 @@ inline std::uint64_t mix_seed(std::uint64_t run_seed,
       h *= 0x100000001b3ULL;
     }
   }
-  std::uint64_t x = run_seed ^ h;
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
+  return mix64((run_seed ^ h) + 0x9e3779b97f4a7c15ULL);
 }
 
 }  // namespace dpcheck::properties

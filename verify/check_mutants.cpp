@@ -30,7 +30,9 @@ std::vector<CheckResult> check_mutants(const properties::RunSettings& settings,
   const mutants::DomainOf domain_of = [&reqs](const std::string& id) -> const properties::Domain& {
     return domain_of_check(reqs, id);
   };
-  progress.begin("mutant self-check", static_cast<int>(harmful.size() + benign.size()));
+  progress.begin(
+      units != nullptr ? "mutant self-check: judging the computed runs" : "mutant self-check",
+      static_cast<int>(harmful.size() + benign.size()));
   // Per arithmetic, over the entries judged in it: a mutant must be caught in every
   // arithmetic it is meant to be harmful in, a benign candidate in none it is meant to be
   // correct in.

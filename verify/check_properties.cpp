@@ -78,7 +78,9 @@ std::vector<CheckResult> check_properties(const properties::RunSettings& setting
   for (const auto& def : defs)
     for (const auto& e : entries)
       if (selected(def) && def.applies(e)) total += static_cast<int>(def.scalars.size());
-  progress.begin("properties", total);
+  // With units the runs were computed in the step before (the long one): this step only
+  // judges them, and its line must not read as the properties' own time.
+  progress.begin(units != nullptr ? "properties: judging the computed runs" : "properties", total);
 
   std::vector<CheckResult> out;
   bool all_ran = true;

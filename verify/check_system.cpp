@@ -346,7 +346,10 @@ std::vector<CheckResult> check_system(const Config& config, const variants::Regi
   record.figures.push_back(lambda_figure(curves, config.tol_cases.front().name));
   progress.end();
 
-  progress.begin("flight geometry: debris Monte Carlo", 1);
+  progress.begin(units != nullptr
+                     ? "flight geometry: debris Monte Carlo, summing the computed blocks"
+                     : "flight geometry: debris Monte Carlo",
+                 1);
   // The shard and thread boundary: the run's blocks (units) summed with McCounts::operator+=
   // give the counts of one piece, and record_monte_carlo summarises either.
   auto in_one_piece = [&] {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "mutants/judge.hpp"
 #include "oracle/oracle.hpp"
 #include "properties/driver.hpp"
 #include "reports/run_record.hpp"
@@ -62,8 +63,9 @@ std::vector<CheckResult> check_properties(const properties::RunSettings& setting
                                           const UnitResults* units = nullptr,
                                           const Config* plans = nullptr);
 
-/// Cases per property for the mutant self-check (at most the run's own count).
-inline constexpr int kMutantCases = 200;
+/// Cases per property for the mutant self-check (at most the run's own count): the
+/// catalogue's own constant (mutants/judge.hpp).
+using mutants::kMutantCases;
 
 /// Step 4: the mutant catalogue, each mutant judged by every property that applies on its
 /// requirement's domain (must be caught), and the benign candidates (must not be).

@@ -9,9 +9,10 @@
 
 namespace dpcheck::verify {
 
-Progress::Mode Progress::detect(bool quiet) {
+Progress::Mode Progress::detect(bool quiet, bool lines_asked) {
   if (quiet) return Mode::quiet;
-  return ::isatty(STDERR_FILENO) ? Mode::bar : Mode::lines;
+  if (::isatty(STDERR_FILENO)) return Mode::bar;
+  return lines_asked ? Mode::lines : Mode::quiet;
 }
 
 Progress::Progress(std::ostream& err, Mode mode) : err_(err), mode_(mode) {}
@@ -27,6 +28,7 @@ void Progress::begin(const std::string& step, int total) {
   step_ = step;
   total_ = total;
   done_ = 0;
+  reported_tenth_ = 0;
   start_ = std::chrono::steady_clock::now();
   open_ = true;
   if (mode_ == Mode::lines)
@@ -39,6 +41,19 @@ void Progress::begin(const std::string& step, int total) {
 void Progress::tick(const std::string& what) {
   ++done_;
   if (mode_ == Mode::bar) draw(what);
+  // A long step in lines mode (running 5 s or more): a line at every tenth, with the time
+  // left at the rate so far.
+  if (mode_ == Mode::lines && total_ >= 20) {
+    const int tenth = static_cast<int>(static_cast<long long>(done_) * 10 / total_);
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (tenth > reported_tenth_ && done_ < total_ && s >= 5) {
+      reported_tenth_ = tenth;
+      err_ << fmt::format("dpcheck verify: {}: {}/{}, {}\n", step_, done_, total_,
+                          timing(done_, total_, s))
+           << std::flush;
+    }
+  }
 }
 
 void Progress::report(const std::string& what, int done, int total) {
@@ -56,8 +71,16 @@ void Progress::end() {
     err_ << fmt::format("dpcheck verify: {} done in {:.1f} s\n", step_, s) << std::flush;
 }
 
+std::string Progress::timing(int done, int total, double elapsed_s) {
+  if (elapsed_s < 0) return "";
+  std::string s = fmt::format("{:.0f} s", elapsed_s);
+  if (done > 0 && total > done)
+    s += fmt::format(", ~{:.0f} s left", elapsed_s * (total - done) / done);
+  return s;
+}
+
 std::string Progress::bar_line(const std::string& step, int done, int total,
-                               const std::string& what) {
+                               const std::string& what, double elapsed_s) {
   constexpr int width = 30;
   const int clamped = total > 0 ? std::clamp(done, 0, total) : 0;
   const int filled =
@@ -65,7 +88,9 @@ std::string Progress::bar_line(const std::string& step, int done, int total,
   // The bar and the count first: a narrow terminal cuts the names, never the count.
   return "[" + std::string(static_cast<std::size_t>(filled), '#') +
          std::string(static_cast<std::size_t>(width - filled), ' ') + "] " + std::to_string(done) +
-         "/" + std::to_string(total) + " " + step + (what.empty() ? "" : ": " + what.substr(0, 40));
+         "/" + std::to_string(total) +
+         (elapsed_s < 0 ? "" : " (" + timing(done, total, elapsed_s) + ")") + " " + step +
+         (what.empty() ? "" : ": " + what.substr(0, 40));
 }
 
 void Progress::draw(const std::string& what) {
@@ -74,7 +99,8 @@ void Progress::draw(const std::string& what) {
   winsize ws{};
   const std::size_t columns =
       ::ioctl(STDERR_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 1 ? ws.ws_col : 80;
-  std::string line = bar_line(step_, done_, total_, what);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  std::string line = bar_line(step_, done_, total_, what, s);
   if (line.size() > columns - 1) line.resize(columns - 1);
   err_ << "\r\033[K" << line << std::flush;
 }

@@ -139,4 +139,33 @@ TEST(Terminal, BarLineKeepsItsWidthForAnyCount) {
             std::string::npos);
 }
 
+// Issue 22, item 5: the bar and the lines carry the step's own elapsed time and, once a unit
+// is done, the time left at the rate so far.
+TEST(Terminal, ProgressShowsElapsedAndTimeLeft) {
+  using dpcheck::verify::Progress;
+  EXPECT_EQ(Progress::timing(0, 40, 12.2), "12 s");
+  EXPECT_EQ(Progress::timing(10, 40, 12), "12 s, ~36 s left");
+  EXPECT_EQ(Progress::timing(40, 40, 48), "48 s");
+  EXPECT_EQ(Progress::timing(3, 4, -1), "");
+  EXPECT_NE(Progress::bar_line("units", 10, 40, "P-X", 12).find("10/40 (12 s, ~36 s left) units"),
+            std::string::npos);
+}
+
+// Off a terminal nothing is printed unless asked: a CI log gets the lines with --progress.
+TEST(Terminal, OffATerminalProgressIsSilentUnlessAsked) {
+  using dpcheck::verify::Progress;
+  if (::isatty(STDERR_FILENO)) GTEST_SKIP() << "stderr is a terminal here";
+  EXPECT_EQ(Progress::detect(false), Progress::Mode::quiet);
+  EXPECT_EQ(Progress::detect(false, true), Progress::Mode::lines);
+  EXPECT_EQ(Progress::detect(true, true), Progress::Mode::quiet);
+  std::ostringstream err;
+  {
+    Progress p(err, Progress::Mode::lines);
+    p.begin("step", 2);
+    p.tick("a");
+    p.end();
+  }
+  EXPECT_NE(err.str().find("dpcheck verify: step done in "), std::string::npos) << err.str();
+}
+
 }  // namespace

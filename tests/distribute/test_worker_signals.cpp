@@ -152,7 +152,8 @@ class WorkerFaults : public ::testing::Test {
 
   std::vector<std::string> long_run(bool quiet) {
     std::vector<std::string> a{"--cases", "1000000", "--jobs", "2", "--out", out.string()};
-    if (quiet) a.insert(a.begin(), "-q");
+    // Not quiet: the progress lines a CI log asks for, so that "done" lines could show.
+    a.insert(a.begin(), quiet ? "-q" : "--progress");
     return a;
   }
 
@@ -215,6 +216,8 @@ TEST_F(WorkerFaults, AKilledWorkerIsNamedWithItsSignalAndItsStepIsNotDone) {
                           " was killed by signal 9 (SIGKILL, Killed) on unit '",
                       "' before sending its result\n"))
       << err;
+  EXPECT_NE(err.find("dpcheck verify: memo reproduction (oracle) done in"), std::string::npos)
+      << err;  // the lines were on: the next check can fail
   EXPECT_EQ(err.find("processes) done in"), std::string::npos) << err;
   EXPECT_EQ(leftover(workers), 0);
   expect_disk_unchanged();
