@@ -12,7 +12,7 @@
 #include "cli/pdf_print.hpp"
 #include "cli/shared_flags.hpp"
 #include "reports/report_dir.hpp"
-#include "reports/summary_document.hpp"
+#include "reports/report_text.hpp"
 #include "verify/baseline.hpp"
 #include "verify/provenance.hpp"
 #include "verify/requirements.hpp"

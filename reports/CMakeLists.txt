@@ -8,6 +8,8 @@ add_library(dpcheck_reports
   report_document.cpp
   summary_document.cpp
   board_screen.cpp
+  section_titles.cpp
+  report_text.cpp
   case_text.cpp
   system_section.cpp
   markdown_writer.cpp

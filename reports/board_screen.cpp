@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "reports/doc_helpers.hpp"
-#include "reports/report_document.hpp"
+#include "reports/section_titles.hpp"
 
 namespace dpcheck::reports {
 // Named inside the anonymous namespace: the library is compiled as one unity file, where the

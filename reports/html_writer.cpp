@@ -4,7 +4,6 @@
 #include <cstdio>
 
 #include "reports/html_style.hpp"
-#include "reports/report_document.hpp"
 #include "reports/text_escape.hpp"
 
 namespace dpcheck::reports {
@@ -162,7 +161,5 @@ std::string render_html(const doc::Document& d) {
   }
   return out + "</body>\n</html>\n";
 }
-
-std::string to_html(const RunRecord& r) { return render_html(build_document(r)); }
 
 }  // namespace dpcheck::reports

@@ -4,12 +4,8 @@
 #include <string>
 
 #include "reports/document.hpp"
-#include "reports/run_record.hpp"
 
 namespace dpcheck::reports {
-
-/// The report as HTML. Pure: the same record gives the same bytes.
-std::string to_html(const RunRecord& r);
 
 /// Renders a document model; every string is HTML-escaped, figures are inlined.
 std::string render_html(const doc::Document& d);

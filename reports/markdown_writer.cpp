@@ -1,6 +1,5 @@
 #include "reports/markdown_writer.hpp"
 
-#include "reports/report_document.hpp"
 #include "reports/text_escape.hpp"
 
 namespace dpcheck::reports {
@@ -94,7 +93,5 @@ std::string render_markdown(const doc::Document& d) {
   while (out.size() > 1 && out[out.size() - 2] == '\n') out.pop_back();  // one final newline
   return out;
 }
-
-std::string to_markdown(const RunRecord& r) { return render_markdown(build_document(r)); }
 
 }  // namespace dpcheck::reports

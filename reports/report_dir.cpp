@@ -13,11 +13,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "reports/html_writer.hpp"
 #include "reports/json_writer.hpp"
 #include "reports/junit_writer.hpp"
-#include "reports/markdown_writer.hpp"
-#include "reports/summary_document.hpp"
+#include "reports/report_text.hpp"
 #include "reports/svg_writer.hpp"
 
 namespace dpcheck::reports {

@@ -11,6 +11,7 @@
 #include "reports/case_text.hpp"
 #include "reports/doc_helpers.hpp"
 #include "reports/number_format.hpp"
+#include "reports/section_titles.hpp"
 #include "reports/summary_document.hpp"
 #include "reports/svg_writer.hpp"
 #include "reports/system_section.hpp"
@@ -56,8 +57,6 @@ std::string oracle_proof(const Provenance& p) {
 // replay command) is cut at a message boundary in the report; results.json keeps it whole,
 // and the counterexamples are in the appendix.
 constexpr std::size_t kDetailMax = 400;
-
-const std::string kAppendixTitle = "Appendix: property runs";
 
 // A matrix cell past this many bytes (a criterion listing every variant's bound, a measured
 // value listing every scalar) is cut at a "; " boundary; results.json keeps it whole.
@@ -724,31 +723,6 @@ doc::Section assumptions(const RunRecord& r) {
 }
 
 }  // namespace
-
-std::string heading_anchor(std::string_view title) {
-  std::string out;
-  // ASCII by hand: <cctype> follows the global locale, and the output must not.
-  for (char c : title) {
-    if (c >= 'A' && c <= 'Z') {
-      out += static_cast<char>(c - 'A' + 'a');
-    } else if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
-               static_cast<unsigned char>(c) >= 0x80) {
-      out += c;
-    } else if (c == ' ') {
-      out += '-';
-    }
-  }
-  return out;
-}
-
-const std::vector<std::string>& report_section_titles() {
-  static const std::vector<std::string> titles = {
-      "Summary",          "Memo reproduction",  "Traceability matrix",
-      "Figures",          "Variant comparison", "Flight arithmetic (AP-101)",
-      "Property results", "Mutant self-check",  "Baseline comparison",
-      "Provenance",       "Assumptions",        kAppendixTitle};
-  return titles;
-}
 
 doc::Document build_document(const RunRecord& r) {
   doc::Document d;

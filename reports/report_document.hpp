@@ -16,10 +16,4 @@ namespace dpcheck::reports {
 /// std::invalid_argument on a figure the SVG writer rejects.
 doc::Document build_document(const RunRecord& r);
 
-/// The titles of build_document's sections, in order (the summary links to them).
-const std::vector<std::string>& report_section_titles();
-
-/// GitHub's heading anchor: lower case, punctuation dropped, spaces to hyphens.
-std::string heading_anchor(std::string_view title);
-
 }  // namespace dpcheck::reports

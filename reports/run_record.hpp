@@ -328,11 +328,11 @@ struct SystemAnalysis {
 
 struct RunRecord {
   std::string schema = "dpcheck-run/1";
-  std::string case_name;       ///< from the configuration
-  std::string change_request;  ///< change-request number, e.g. "CR-79-0043"; "": none named
+  std::string case_name;           ///< from the configuration
+  std::string change_request;      ///< change-request number, e.g. "CR-79-0043"; "": none named
   std::string change_title;        ///< its title
   std::string change_description;  ///< the proposed change in one sentence
-  std::string candidate;       ///< the variant gated
+  std::string candidate;           ///< the variant gated
   Provenance provenance;
   std::vector<TolCase> tol_cases;
   std::map<std::string, Quantity>

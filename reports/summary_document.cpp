@@ -8,8 +8,7 @@
 #include "reports/board_screen.hpp"
 #include "reports/case_text.hpp"
 #include "reports/doc_helpers.hpp"
-#include "reports/markdown_writer.hpp"
-#include "reports/report_document.hpp"
+#include "reports/section_titles.hpp"
 #include "reports/system_section.hpp"
 
 namespace dpcheck::reports {
@@ -328,29 +327,25 @@ doc::Section build_summary_section(const RunRecord& r, const std::string& report
   return s;
 }
 
-std::string to_summary_markdown(const RunRecord& r) {
-  for (double scale = 1.0;; scale /= 2) {
-    const Caps c(scale);
-    Document d;
-    d.title =
-        clip("dpcheck summary" + (r.case_name.empty() ? "" : ": " + r.case_name), c.field, kCut);
-    d.subtitle = {
-        text("Change request "),
-        strong(r.change_request.empty() ? "none named" : clip(r.change_request, c.field, kCut)),
-        text(" · candidate "),
-        code(clip(r.candidate, c.field, kCut)),
-        text(" · " + clip(r.provenance.date_utc, c.field, kCut) + " · "),
-        strong(r.passed ? "PASS" : "FAIL", r.passed ? Tone::pass : Tone::fail)};
-    d.contents = false;
-    d.lead = board_screen(r, "report.md");
-    d.sections.push_back(build_summary_section(r, "report.md", scale));
-    if (scale < 1)
-      d.sections.back().blocks.push_back(Paragraph{{text(
-          "This summary was shortened to fit 60,000 characters; report.md holds everything.")}});
-    std::string md = render_markdown(d);
-    // At scale 1/64 every cap is at its floor; what remains is a few rows of short cells.
-    if (md.size() <= kSummaryMaxBytes || scale < 1.0 / 64) return md;
-  }
+doc::Document build_summary_document(const RunRecord& r, double scale) {
+  const Caps c(scale);
+  Document d;
+  d.title =
+      clip("dpcheck summary" + (r.case_name.empty() ? "" : ": " + r.case_name), c.field, kCut);
+  d.subtitle = {
+      text("Change request "),
+      strong(r.change_request.empty() ? "none named" : clip(r.change_request, c.field, kCut)),
+      text(" · candidate "),
+      code(clip(r.candidate, c.field, kCut)),
+      text(" · " + clip(r.provenance.date_utc, c.field, kCut) + " · "),
+      strong(r.passed ? "PASS" : "FAIL", r.passed ? Tone::pass : Tone::fail)};
+  d.contents = false;
+  d.lead = board_screen(r, "report.md");
+  d.sections.push_back(build_summary_section(r, "report.md", scale));
+  if (scale < 1)
+    d.sections.back().blocks.push_back(Paragraph{{text(
+        "This summary was shortened to fit 60,000 characters; report.md holds everything.")}});
+  return d;
 }
 
 }  // namespace dpcheck::reports

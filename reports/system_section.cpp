@@ -4,7 +4,7 @@
 
 #include "reports/doc_helpers.hpp"
 #include "reports/number_format.hpp"
-#include "reports/report_document.hpp"
+#include "reports/section_titles.hpp"
 
 namespace dpcheck::reports {
 

@@ -16,6 +16,7 @@
 #include "fixture_record.hpp"
 #include "golden.hpp"
 #include "reports/report_dir.hpp"
+#include "reports/report_text.hpp"
 #include "reports/svg_writer.hpp"
 #include "reports/text_escape.hpp"
 #include "tests/reports/occurrences.hpp"

@@ -6,6 +6,7 @@
 #include "fixture_record.hpp"
 #include "golden.hpp"
 #include "reports/html_writer.hpp"
+#include "reports/report_text.hpp"
 #include "reports/svg_writer.hpp"
 #include "tests/reports/occurrences.hpp"
 

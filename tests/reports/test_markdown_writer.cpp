@@ -6,6 +6,7 @@
 #include "fixture_record.hpp"
 #include "golden.hpp"
 #include "reports/markdown_writer.hpp"
+#include "reports/report_text.hpp"
 #include "reports/text_escape.hpp"
 
 namespace dpcheck::reports {

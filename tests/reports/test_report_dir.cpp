@@ -12,6 +12,7 @@
 #include "fixture_record.hpp"
 #include "golden.hpp"
 #include "reports/report_dir.hpp"
+#include "reports/report_text.hpp"
 #include "xml_check.hpp"
 
 namespace dpcheck::reports {

@@ -10,6 +10,8 @@
 #include "golden.hpp"
 #include "reports/markdown_writer.hpp"
 #include "reports/report_document.hpp"
+#include "reports/report_text.hpp"
+#include "reports/section_titles.hpp"
 #include "reports/summary_document.hpp"
 #include "tests/reports/occurrences.hpp"
 #include "xml_check.hpp"

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "reports/report_text.hpp"
 #include "reports/summary_document.hpp"
 #include "verify/findings.hpp"
 
