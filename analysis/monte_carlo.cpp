@@ -133,6 +133,21 @@ struct ArithmeticIn final : Arithmetic {
     return variants::make_thresholds<T>(c.tol12_decimal);
   }
 
+  /// A program interrupt in the test (exponent overflow, divide by zero: flight/hfp.hpp)
+  /// leaves the flight code no decision; the pair is not used, which counts as a rejection.
+  /// Only a candidate's defect can trap here: the measurement vectors are unit vectors.
+  static bool accepts_unless_interrupted(const variants::Ops<T>& o, const variants::Vec3<T>& u,
+                                         const variants::Vec3<T>& v,
+                                         const variants::Thresholds<T>& th) {
+    try {
+      return o.accepts(u, v, th);
+    } catch (const flight::ExponentOverflow&) {
+      return false;
+    } catch (const flight::DivideByZero&) {
+      return false;
+    }
+  }
+
   static variants::Vec3<T> in_t(const V3& a) {
     return {static_cast<T>(a[0]), static_cast<T>(a[1]), static_cast<T>(a[2])};
   }
@@ -150,7 +165,7 @@ struct ArithmeticIn final : Arithmetic {
       const variants::Mat3<T> chain = stored_as<T>(variants::Mat3<C>(inner * skewed));
       const auto u = o.endpoint(chain, in_t(g.samples[e.first_sample]));
       const auto v = o.endpoint(chain, in_t(g.samples[e.last_sample]));
-      const bool accepts = o.accepts(u, v, th);
+      const bool accepts = accepts_unless_interrupted(o, u, v, th);
       if (accepts) ++out.accepted[out.cell_at(arith, static_cast<int>(k), g.cell)];
       if (accepts != ideal) {
         const std::size_t at = out.at(arith, static_cast<int>(k), g.bin);

@@ -3,6 +3,7 @@
 #include <boost/math/constants/constants.hpp>
 #include <limits>
 
+#include "flight/hfp.hpp"
 #include "properties/scalar_units.hpp"
 #include "variants/decimal.hpp"
 #include "variants/thresholds.hpp"
@@ -61,10 +62,18 @@ bool accepts_at(const variants::Entry& e, const T& delta, const variants::Thresh
   return Decider<T>(e, delta, th)(theta);
 }
 
+namespace {
+
+LambdaMeasurement interrupted(const char* what) {
+  LambdaMeasurement m;
+  m.note = std::string("the AP-101 takes a program interrupt: ") + what;
+  return m;
+}
+
 template <class T>
-LambdaMeasurement measure_lambda(const variants::Entry& e, const std::string& delta_decimal,
-                                 const std::string& tol12_decimal,
-                                 const std::string& interval_decimal, const ScanOptions& scan) {
+LambdaMeasurement measure_unguarded(const variants::Entry& e, const std::string& delta_decimal,
+                                    const std::string& tol12_decimal,
+                                    const std::string& interval_decimal, const ScanOptions& scan) {
   const Decider<T> accepts(e, variants::from_decimal<T>(delta_decimal),
                            variants::make_thresholds<T>(tol12_decimal));
   LambdaMeasurement m;
@@ -113,6 +122,24 @@ LambdaMeasurement measure_lambda(const variants::Entry& e, const std::string& de
   }
   m.ok = true;
   return m;
+}
+
+}  // namespace
+
+template <class T>
+LambdaMeasurement measure_lambda(const variants::Entry& e, const std::string& delta_decimal,
+                                 const std::string& tol12_decimal,
+                                 const std::string& interval_decimal, const ScanOptions& scan) {
+  // In the AP-101's arithmetic an exponent overflow or a divide by zero is a program
+  // interrupt (flight/hfp.hpp): the variant's test has no result there, so its λ cannot be
+  // measured. That is the variant's defect, reported as such, never the harness's error.
+  try {
+    return measure_unguarded<T>(e, delta_decimal, tol12_decimal, interval_decimal, scan);
+  } catch (const flight::ExponentOverflow& x) {
+    return interrupted(x.what());
+  } catch (const flight::DivideByZero& x) {
+    return interrupted(x.what());
+  }
 }
 
 #define DPCHECK_INSTANTIATE(T)                                                                  \

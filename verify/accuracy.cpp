@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 
@@ -128,6 +129,7 @@ constexpr int kRoundingUnits = 16;
 struct Cell {
   R max_err = -1, max_ulps = 0, sum_err2 = 0, sum_ulps2 = 0, max_norm_dev = 0, max_excess = 0;
   int above = 0, beyond = 0;
+  int interrupted = 0;  ///< pairs on which the flight arithmetic took a program interrupt
   std::string worst_text;
   oracle::RVec3<R> worst_u{0, 0, 0}, worst_v{0, 0, 0};  ///< the inputs exactly
   R worst_truth = 0;
@@ -157,7 +159,19 @@ Rounded<T> round_into(const MpVec& u, const MpVec& v) {
 template <class T>
 void accumulate(const variants::Entry& e, const Rounded<T>& in, const T& delta,
                 const variants::Thresholds<T>& th, Cell& a) {
-  const auto r = variants::run_pair<T>(e, delta, in.u, in.v, th);
+  // An exponent overflow or a divide by zero in hfp is a program interrupt: the pair gives
+  // the variant no result; it is counted, and the statistics are over the pairs that did.
+  std::optional<variants::PairOutcome<T>> run;
+  try {
+    run = variants::run_pair<T>(e, delta, in.u, in.v, th);
+  } catch (const flight::ExponentOverflow&) {
+  } catch (const flight::DivideByZero&) {
+  }
+  if (!run) {
+    ++a.interrupted;
+    return;
+  }
+  const auto& r = *run;
   const R err = abs(truth_of(r.angle) - in.truth);
   const R ulps = err / ulp_at<T>(in.truth);
   a.sum_err2 += err * err;
@@ -217,8 +231,8 @@ void certify_worst(const Config& c, const Cell& a, AccuracyDetail& dt) {
 template <class T>
 void finish(const variants::Entry& e, const Config& c, const std::string& tol12, int samples,
             const Cell& a, reports::AccuracyStats& st, AccuracyDetail& dt) {
-  const auto n = static_cast<double>(samples);
-  st.samples = samples;
+  const auto n = static_cast<double>(samples - a.interrupted);
+  st.samples = samples - a.interrupted;
   st.max_err_ulps = static_cast<double>(a.max_ulps);
   st.rms_err_ulps = n > 0 ? static_cast<double>(sqrt(a.sum_ulps2 / n)) : 0.0;
   st.max_err_arcsec = static_cast<double>(oracle::eq::rad_to_arcsec(std::max(a.max_err, R(0))));

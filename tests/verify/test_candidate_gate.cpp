@@ -341,3 +341,44 @@ TEST(CandidateNotMeasurable, FiguresOmitNonFinitePointsAndSaySo) {
   EXPECT_EQ(dv::omit_unmeasurable(all), 0u);
   EXPECT_EQ(all.label, "w");
 }
+
+// ---- a candidate whose flight arithmetic traps (issue 18) -----------------------------
+// The AP-101 signals an exponent overflow as a program interrupt (flight::ExponentOverflow):
+// a change request that scales its test by 10^40 twice overflows in hfp32 and hfp64 on every
+// pair. That is the candidate's defect: the gate fails it (exit 1) with the interrupt named,
+// never exit 2 ("internal error"), and the self-check is not touched.
+namespace {
+
+struct OverflowingTest : vb::InnerProductTest {
+  template <class T>
+  static bool accepts(const dpcheck::variants::Vec3<T>& u, const dpcheck::variants::Vec3<T>& v,
+                      const dpcheck::variants::Thresholds<T>& th) {
+    const T big(1e40);
+    return los_value(u, v) * big * big > th.tol12 * big * big;
+  }
+};
+struct OverflowsInFlight : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, OverflowingTest> {
+  static constexpr std::string_view name = "test_hfp_overflow";
+  static constexpr std::string_view role = "exact_dp";
+  static constexpr std::string_view summary = "exact_dp scaling its test by 10^80";
+};
+
+}  // namespace
+
+TEST(CandidateTraps, AnOverflowInTheFlightArithmeticFailsTheGateNotTheHarness) {
+  const dpcheck::variants::Registry saved = dpcheck::variants::registry();
+  dpcheck::variants::registry().add(991, dpcheck::variants::make_entry<OverflowsInFlight>());
+  const dpcheck::testing_support::Scratch s("gate-hfp-overflow");
+  const auto out = s.dir / "out";
+  const auto r = dpcheck::testing_support::run_verify(
+      {"--candidate", "test_hfp_overflow", "--jobs", "1", "--out", out.string()}, "20");
+  dpcheck::variants::registry() = saved;
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
+  EXPECT_TRUE(contains(r.out, "FAIL   candidate: test_hfp_overflow")) << r.out;
+  EXPECT_TRUE(contains(r.out, "PASS   self-check")) << r.out;
+  EXPECT_TRUE(contains(r.out, "R-LOS-SENS (not measurable")) << r.out;
+  // The evidence names the interrupt where λ could not be measured.
+  EXPECT_TRUE(contains(dpcheck::testing_support::slurp(out / "results.json"),
+                       "the AP-101 takes a program interrupt: Hfp: exponent overflow"));
+}
