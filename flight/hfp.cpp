@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "flight/hfp_reference.hpp"
+
 namespace dpcheck::flight {
 
 std::string_view name(AddPolicy p) { return p == AddPolicy::wide ? "wide" : "guard-digit"; }
@@ -89,6 +91,28 @@ Hfp<D> exact_then_convert(const Hfp<D>& x, MpfrFn f) {
   return from_mpfr<D>(out.x, t, policy().constants);
 }
 
+/// A short result through binary64 when that decides it. x is exact in binary64 and libm's
+/// g(x) (glibc: within an ulp or two, 2^-52 relative) lies within 2^-40 |g(x)| of the exact
+/// value, so the exact value lies in [lo, hi]; conversion by either constant policy is
+/// monotone, so when lo and hi convert alike the exact value converts so too. Otherwise (an
+/// exact result such as cos 0 = 1, a result within 2^-40 of a truncation or rounding
+/// boundary: about 1 call in 2^15, or a result out of the comfortable range), MPFR decides.
+hfp32 exact_then_convert(const hfp32& x, MpfrFn f, double (*g)(double)) {
+  const double y = g(static_cast<double>(x));
+  const double a = std::fabs(y);
+  if (a >= 0x1p-200 && a <= 0x1p200) {  // false for NaN: MPFR names the bad operand
+    const hfp32 lo(y - a * 0x1p-40), hi(y + a * 0x1p-40);
+    if (lo == hi) return lo;
+  }
+  return exact_then_convert(x, f);
+}
+
+double libm_cos(double x) { return std::cos(x); }
+double libm_sin(double x) { return std::sin(x); }
+double libm_acos(double x) { return std::acos(x); }
+double libm_asin(double x) { return std::asin(x); }
+double libm_tan(double x) { return std::tan(x); }
+
 }  // namespace
 }  // namespace detail
 
@@ -105,8 +129,8 @@ template <int D>
 Hfp<D> Hfp<D>::from_scaled(bool neg, detail::u128 mant, int exp2, bool inexact, ConstantPolicy p) {
   using detail::u128;
   if (mant == 0) return Hfp();
-  int len = 0;
-  for (u128 m = mant; m != 0; m >>= 1) ++len;
+  const auto hi = static_cast<std::uint64_t>(mant >> 64), lo = static_cast<std::uint64_t>(mant);
+  const int len = hi != 0 ? 128 - std::countl_zero(hi) : 64 - std::countl_zero(lo);  // bits
   const int top = exp2 + len - 1;  // 2^top <= |value| < 2^(top + 1)
   // Hex exponent e with 16^(e-1) <= |value| < 16^e; floor division for negative top.
   const int e = (top >= 0 ? top / 4 : -((-top + 3) / 4)) + 1;
@@ -180,16 +204,24 @@ Hfp<D>::operator long double() const {
   return std::ldexp(negative() ? -m : m, exp2());
 }
 
-hfp32 cos(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_cos); }
-hfp32 sin(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_sin); }
-hfp32 acos(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_acos); }
-hfp32 asin(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_asin); }
-hfp32 tan(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_tan); }
+hfp32 cos(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_cos, &detail::libm_cos); }
+hfp32 sin(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_sin, &detail::libm_sin); }
+hfp32 acos(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_acos, &detail::libm_acos); }
+hfp32 asin(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_asin, &detail::libm_asin); }
+hfp32 tan(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_tan, &detail::libm_tan); }
 hfp64 cos(const hfp64& x) { return detail::exact_then_convert(x, &mpfr_cos); }
 hfp64 sin(const hfp64& x) { return detail::exact_then_convert(x, &mpfr_sin); }
 hfp64 acos(const hfp64& x) { return detail::exact_then_convert(x, &mpfr_acos); }
 hfp64 asin(const hfp64& x) { return detail::exact_then_convert(x, &mpfr_asin); }
 hfp64 tan(const hfp64& x) { return detail::exact_then_convert(x, &mpfr_tan); }
+
+namespace reference {
+hfp32 cos(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_cos); }
+hfp32 sin(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_sin); }
+hfp32 acos(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_acos); }
+hfp32 asin(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_asin); }
+hfp32 tan(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_tan); }
+}  // namespace reference
 
 template <int D>
 std::string hex_word(const Hfp<D>& x) {

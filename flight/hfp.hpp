@@ -341,11 +341,13 @@ inline Hfp<D> Hfp<D>::add_words(Word x, Word y) {
   if (policy().add == AddPolicy::wide) [[unlikely]]
     return add_wide(raw(x).unpack(), raw(y).unpack());
   // The operand order, the alignment and the normalization depend on the data, so they are
-  // selects rather than branches: a mispredicted branch costs more than the whole sum.
+  // masks and selects rather than branches: a mispredicted branch costs more than the whole
+  // sum, and in a dot product which operand is the larger is a coin toss (GCC 12 compiles a
+  // select on the order back into a branch; a mask it keeps).
   // Normalized magnitudes order as their words do: characteristic first, then fraction.
-  const bool swap = (x & ~sign_bit) < (y & ~sign_bit);
-  const Word big = swap ? y : x;
-  const Word small = swap ? x : y;
+  const Word swap = Word(0) - Word((x & ~sign_bit) < (y & ~sign_bit));
+  const Word big = x ^ ((x ^ y) & swap);
+  const Word small = y ^ ((x ^ y) & swap);
   const int cx = static_cast<int>((big >> fraction_bits) & 0x7f);
   const int shift = cx - static_cast<int>((small >> fraction_bits) & 0x7f);  // digits small moves
   // One guard digit; a shift of D + 1 digits or more leaves nothing of the smaller operand.
@@ -358,11 +360,13 @@ inline Hfp<D> Hfp<D>::add_words(Word x, Word y) {
     return Hfp();
   }
   // The normalized intermediate has its leading bit at 4D .. 4D + 3. A carry puts it at
-  // 4D + 4: k = -1, shift right one digit (the lost digit truncated). Cancellation puts it
-  // below: k > 0 digits left.
-  const int top = 63 - std::countl_zero(r);
-  const int k = (4 * D + 3 - top) >> 2;
-  const std::uint64_t n = (r << (4 * std::max(k, 0))) >> (k < 0 ? 8 : 4);  // guard dropped
+  // 4D + 4 .. 4D + 7: one digit right (the lost digit truncated), k = -1. Cancellation puts
+  // it below: k > 0 digits left. In one expression: r moves k + 1 digits left, which brings
+  // its leading bit to 4D + 4 .. 4D + 7 <= 63 (r < 2^(4D + 5)), then 2 digits right (the
+  // guard and the carry position dropped). 4D + 3 - top = clz(r) - (60 - 4D).
+  const int k1 = (std::countl_zero(r) - (56 - 4 * D)) >> 2;  // k + 1 >= 0
+  const std::uint64_t n = (r << (4 * k1)) >> 8;
+  const int k = k1 - 1;
   const int c = cx - k;
   if (static_cast<unsigned>(c) > 127u) [[unlikely]] {
     if (c > 127) detail::throw_overflow("add");

@@ -2,6 +2,12 @@
 # model (GMP integers) of the documented rules.
 dpcheck_add_test(test_hfp SOURCES test_hfp.cpp test_hfp_model.cpp hfp_model.cpp
                  LIBS dpcheck::flight MPFR::MPFR LABELS flight)
+# The fast paths against the reference they replaced (flight/hfp_reference.hpp): 10^6 pairs
+# an operation, and 10^7 in test_hfp_fast_long (label flight-long, about a minute of CPU).
+dpcheck_add_test(test_hfp_fast SOURCES test_hfp_fast.cpp LIBS dpcheck::flight LABELS flight)
+dpcheck_add_test(test_hfp_fast_long SOURCES test_hfp_fast.cpp LIBS dpcheck::flight
+                 LABELS flight-long)
+target_compile_definitions(test_hfp_fast_long PRIVATE DPCHECK_HFP_FAST_LONG)
 # The HAL/S run-time routines (flight/halsrt.hpp) against a second, independent reading in
 # exact rationals (GMP's C++ interface, libgmpxx: part of Debian's libgmp-dev).
 find_library(GMPXX_LIBRARY NAMES gmpxx REQUIRED)
