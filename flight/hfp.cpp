@@ -161,6 +161,33 @@ Hfp<D> Hfp<D>::from_scaled(bool neg, detail::u128 mant, int exp2, bool inexact, 
 
 template <int D>
 Hfp<D>::Hfp(double x) {
+  const auto u = std::bit_cast<std::uint64_t>(x);
+  const auto biased = static_cast<int>((u >> 52) & 0x7ff);
+  if (biased != 0 && biased != 0x7ff) {
+    // Normal: |x| = mant 2^(t - 52), mant in [2^52, 2^53), t = biased - 1023, so the hex
+    // exponent is floor(t / 4) + 1 and the fraction's last digit weighs 2^(4(e - D)): the
+    // fraction is mant shifted right by 32 - (t mod 4) digits' worth of bits in the short
+    // format, left by t mod 4 in the long one (exact: 53 bits fit 56). from_scaled's rule,
+    // without its generality.
+    const std::uint64_t mant = (u & ((std::uint64_t(1) << 52) - 1)) | (std::uint64_t(1) << 52);
+    const int t = biased - 1023;
+    int e = (t >> 2) + 1;
+    std::uint64_t frac;
+    if constexpr (D == 6) {
+      const int r = 32 - (t & 3);
+      frac = mant >> r;
+      // Round half up in magnitude (LRER): the first dropped bit decides.
+      if (policy().constants == ConstantPolicy::round && ((mant >> (r - 1)) & 1) != 0 &&
+          ++frac == frac_limit) {
+        frac = frac_min;
+        ++e;
+      }
+    } else {
+      frac = mant << (t & 3);
+    }
+    *this = pack(x < 0, e, frac, "conversion");
+    return;
+  }
   if (!std::isfinite(x)) throw InvalidOperand("Hfp: value is not a finite number");
   int e2 = 0;
   const double m = std::frexp(std::fabs(x), &e2);  // |x| = m 2^e2, m in [0.5, 1)
@@ -195,7 +222,9 @@ Hfp<D>::Hfp(const std::string& decimal) {
 template <int D>
 Hfp<D>::operator double() const {
   const double m = static_cast<double>(fraction());  // rounds to nearest for 56-bit fractions
-  return std::ldexp(negative() ? -m : m, exp2());
+  // 2^exp2() in [2^-312, 2^228] is a normal double: the product is exact, as ldexp's is.
+  const double scale = std::bit_cast<double>(std::uint64_t(exp2() + 1023) << 52);
+  return (negative() ? -m : m) * scale;
 }
 
 template <int D>

@@ -140,5 +140,47 @@ struct generic_product_impl<Matrix<dpcheck::flight::Hfp<D>, 3, 3>,
   }
 };
 
+/// The 3×3 matrix product (the gimbal chain, TNB_CL): coefficient (i, j) is the same MV6S3
+/// sum as Eigen's coefficient-based product, (m_i0 n_0j + m_i1 n_1j) + m_i2 n_2j, but the nine
+/// coefficients advance together, for the reason the matrix-vector product's rows do: Eigen
+/// forms each through an out-of-line reduction, one after the other.
+template <int D>
+struct generic_product_impl<Matrix<dpcheck::flight::Hfp<D>, 3, 3>,
+                            Matrix<dpcheck::flight::Hfp<D>, 3, 3>, DenseShape, DenseShape,
+                            CoeffBasedProductMode> {
+  using H = dpcheck::flight::Hfp<D>;
+  using M = Matrix<H, 3, 3>;
+
+  [[gnu::always_inline]] static void coeffs(H (&r)[3][3], const M& a, const M& b) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r[i][j] = a.coeff(i, 0) * b.coeff(0, j);
+    for (int k = 1; k < 3; ++k)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) r[i][j] = r[i][j] + a.coeff(i, k) * b.coeff(k, j);
+  }
+  // The coefficients are complete before dst is written, so dst may alias a or b.
+  template <class Dst>
+  static void evalTo(Dst& dst, const M& a, const M& b) {
+    H r[3][3];
+    coeffs(r, a, b);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) dst.coeffRef(i, j) = r[i][j];
+  }
+  template <class Dst>
+  static void addTo(Dst& dst, const M& a, const M& b) {
+    H r[3][3];
+    coeffs(r, a, b);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) dst.coeffRef(i, j) = dst.coeff(i, j) + r[i][j];
+  }
+  template <class Dst>
+  static void subTo(Dst& dst, const M& a, const M& b) {
+    H r[3][3];
+    coeffs(r, a, b);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) dst.coeffRef(i, j) = dst.coeff(i, j) - r[i][j];
+  }
+};
+
 }  // namespace internal
 }  // namespace Eigen

@@ -7,6 +7,7 @@
 // only together with the rules it states (flight/hfp.hpp's header comment).
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <type_traits>
 #include <utility>
@@ -190,4 +191,17 @@ hfp32 sin(const hfp32& x);
 hfp32 acos(const hfp32& x);
 hfp32 asin(const hfp32& x);
 hfp32 tan(const hfp32& x);
+}  // namespace dpcheck::flight::reference
+
+namespace dpcheck::flight::reference {
+/// A binary64 value into D digits by the thread's constant policy, through frexp and the
+/// general from_scaled, as before the direct short path.
+template <int D>
+Hfp<D> from_double(double x) {
+  if (!std::isfinite(x)) throw InvalidOperand("Hfp: value is not a finite number");
+  int e2 = 0;
+  const double m = std::frexp(std::fabs(x), &e2);
+  const auto mant = static_cast<std::uint64_t>(std::ldexp(m, 53));
+  return Hfp<D>::from_scaled(x < 0, mant, e2 - 53, false, policy().constants);
+}
 }  // namespace dpcheck::flight::reference

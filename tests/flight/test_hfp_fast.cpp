@@ -11,9 +11,11 @@
 // replayable line.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -425,6 +427,48 @@ TEST(HfpFastElementary, MatchesMpfr) {
   }
 }
 
+// Binary64 into either format by both constant policies, the direct path against frexp and
+// from_scaled: every exponent (those beyond the formats' range overflow or underflow),
+// mantissas rich in runs of 0s and 1s (ties for the short format's rounding), subnormals,
+// zeros of both signs, infinities and NaN.
+template <class H>
+void compare_from_double(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<double> xs = {0.0,
+                            -0.0,
+                            1.0,
+                            -1.0,
+                            0x1p-1074,
+                            -0x1p-1022,
+                            0x1.fffffffffffffp1023,
+                            std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::quiet_NaN(),
+                            0x1.fffffep-1,
+                            0x1.0000008p0};
+  for (int i = 0; i < 200000; ++i) {
+    std::uint64_t mant = rng() & ((std::uint64_t(1) << 52) - 1);
+    if (i % 3 == 0) mant &= ~((std::uint64_t(1) << (rng() % 52)) - 1);  // low bits 0
+    if (i % 3 == 1) mant |= (std::uint64_t(1) << (rng() % 52)) - 1;     // low bits 1
+    const std::uint64_t biased = i % 8 == 0 ? rng() % 2048 : 1023 - 300 + rng() % 600;
+    xs.push_back(std::bit_cast<double>((rng() & (std::uint64_t(1) << 63)) | (biased << 52) | mant));
+  }
+  for (fl::ConstantPolicy p : {fl::ConstantPolicy::truncate, fl::ConstantPolicy::round}) {
+    const fl::PolicyScope scope({.constants = p});
+    Tally t{std::string("from double ") + (H::digits == 6 ? "short " : "long ") +
+                std::string(fl::name(p)),
+            H::digits};
+    for (double x : xs)
+      t.check(observe([&] { return H(x); }),
+              observe([&] { return ref::from_double<H::digits>(x); }),
+              std::bit_cast<std::uint64_t>(x), 0);
+    EXPECT_EQ(t.mismatches, 0) << t.name;
+    EXPECT_GT(t.overflow, 0) << t.name;
+    EXPECT_GT(t.underflow, 0) << t.name;
+  }
+}
+
+TEST(HfpFastConversions, FromDoubleShort) { compare_from_double<hfp32>(kSeed + 300); }
+TEST(HfpFastConversions, FromDoubleLong) { compare_from_double<hfp64>(kSeed + 301); }
 #endif
 
 }  // namespace
