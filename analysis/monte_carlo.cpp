@@ -91,8 +91,7 @@ T stored_as(const C& x) {
     return x;
   else {
     static_assert(std::is_same_v<T, variants::hfp32> && std::is_same_v<C, variants::hfp64>);
-    return variants::hfp32::from_scaled(x.negative(), x.fraction(), x.exp2(), false,
-                                        flight::ConstantPolicy::truncate);
+    return flight::to_short(x);  // the leading 6 digits: the truncation
   }
 }
 
@@ -112,11 +111,23 @@ struct ArithmeticIn final : Arithmetic {
   C delta;
   variants::Thresholds<T> th;
   std::vector<variants::Mat3<C>> dps;
+  /// The first variant whose DP matrix comes from the same function (three of the four
+  /// production variants use the small-angle matrix): from the same δ its matrix, and so its
+  /// chain, is the same bit for bit, and a trial forms that chain once.
+  std::vector<std::size_t> first_with_dp;
+  /// A trial's chains, by first_with_dp (an Arithmetic serves one run_trials, on one thread).
+  mutable std::vector<variants::Mat3<T>> chains;
 
   ArithmeticIn(const McConfig& c, flight::AddPolicy add)
       : config(c), policy(policy_with(add)), delta(make_delta(c, policy)), th(make_th(c, policy)) {
     const flight::PolicyScope scope(policy);
-    for (const auto* e : c.variants) dps.push_back(e->ops<C>().dp(delta));
+    for (const auto* e : c.variants) {
+      dps.push_back(e->ops<C>().dp(delta));
+      std::size_t first = 0;
+      while (c.variants[first]->ops<C>().dp != e->ops<C>().dp) ++first;
+      first_with_dp.push_back(first);
+    }
+    chains.resize(c.variants.size());
   }
 
   static flight::Policy policy_with(flight::AddPolicy add) {
@@ -146,8 +157,11 @@ struct ArithmeticIn final : Arithmetic {
       const variants::Entry& e = *config.variants[k];
       const auto& o = e.ops<T>();
       // The same association as geometry::tnb_cl: inner · (dp · outer).
-      const variants::Mat3<C> skewed = dps[k] * outer;
-      const variants::Mat3<T> chain = stored_as<T>(variants::Mat3<C>(inner * skewed));
+      if (first_with_dp[k] == k) {
+        const variants::Mat3<C> skewed = dps[k] * outer;
+        chains[k] = stored_as<T>(variants::Mat3<C>(inner * skewed));
+      }
+      const variants::Mat3<T>& chain = chains[first_with_dp[k]];
       const auto u = o.endpoint(chain, in_t(g.samples[e.first_sample]));
       const auto v = o.endpoint(chain, in_t(g.samples[e.last_sample]));
       const bool accepts = o.accepts(u, v, th);

@@ -46,6 +46,32 @@ TEST(MonteCarlo, PartitionsSumToTheWhole) {
   EXPECT_EQ(an::run_trials(c, 0, c.trials), whole);  // a rerun: byte-identical counts
 }
 
+// Variants whose DP matrices come from the same function share one chain a trial: each
+// variant's counts, in every arithmetic, are those it gets when it runs alone.
+TEST(MonteCarlo, EachVariantCountsAsItDoesAlone) {
+  an::McConfig c = config(600);
+  using dpcheck::properties::Scalar;
+  c.arithmetics = {
+      Scalar::f64, Scalar::h32,
+      an::McArithmetic("MIXED", Scalar::h32, Scalar::h64, dpcheck::flight::AddPolicy::guard_digit),
+      an::McArithmetic("SCALAR-WIDE", Scalar::h32, Scalar::h32, dpcheck::flight::AddPolicy::wide)};
+  const an::McCounts all = an::run_trials(c, 0, c.trials);
+  for (int v = 0; v < all.variants; ++v) {
+    an::McConfig one = c;
+    one.variants = {c.variants[static_cast<std::size_t>(v)]};
+    const an::McCounts alone = an::run_trials(one, 0, one.trials);
+    for (int a = 0; a < all.arithmetics; ++a) {
+      for (int j = 0; j < all.cells(); ++j)
+        ASSERT_EQ(all.accepted[all.cell_at(a, v, j)], alone.accepted[alone.cell_at(a, 0, j)])
+            << c.variants[static_cast<std::size_t>(v)]->name << " arithmetic " << a;
+      for (int b = 0; b < all.bins; ++b) {
+        ASSERT_EQ(all.excess[all.at(a, v, b)], alone.excess[alone.at(a, 0, b)]);
+        ASSERT_EQ(all.missed[all.at(a, v, b)], alone.missed[alone.at(a, 0, b)]);
+      }
+    }
+  }
+}
+
 TEST(MonteCarlo, ADifferentSeedGivesDifferentTrials) {
   an::McConfig c = config(2000);
   const an::McCounts a = an::run_trials(c, 0, c.trials);
