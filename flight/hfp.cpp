@@ -96,7 +96,8 @@ Hfp<D> exact_then_convert(const Hfp<D>& x, MpfrFn f) {
 /// value, so the exact value lies in [lo, hi]; conversion by either constant policy is
 /// monotone, so when lo and hi convert alike the exact value converts so too. Otherwise (an
 /// exact result such as cos 0 = 1, a result within 2^-40 of a truncation or rounding
-/// boundary: about 1 call in 2^15, or a result out of the comfortable range), MPFR decides.
+/// boundary, which is 1 sine or cosine in 48000 for arguments in [16^-3, 16) and every one
+/// for arguments below about 2e-6, or a result out of the comfortable range), MPFR decides.
 hfp32 exact_then_convert(const hfp32& x, MpfrFn f, double (*g)(double)) {
   const double y = g(static_cast<double>(x));
   const double a = std::fabs(y);
