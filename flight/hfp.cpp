@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "flight/hfp_reference.hpp"
+
 namespace dpcheck::flight {
 
 std::string_view name(AddPolicy p) { return p == AddPolicy::wide ? "wide" : "guard-digit"; }
@@ -89,6 +91,29 @@ Hfp<D> exact_then_convert(const Hfp<D>& x, MpfrFn f) {
   return from_mpfr<D>(out.x, t, policy().constants);
 }
 
+/// A short result through binary64 when that decides it. x is exact in binary64 and libm's
+/// g(x) (glibc: within an ulp or two, 2^-52 relative) lies within 2^-40 |g(x)| of the exact
+/// value, so the exact value lies in [lo, hi]; conversion by either constant policy is
+/// monotone, so when lo and hi convert alike the exact value converts so too. Otherwise (an
+/// exact result such as cos 0 = 1, a result within 2^-40 of a truncation or rounding
+/// boundary, which is 1 sine or cosine in 48000 for arguments in [16^-3, 16) and every one
+/// for arguments below about 2e-6, or a result out of the comfortable range), MPFR decides.
+hfp32 exact_then_convert(const hfp32& x, MpfrFn f, double (*g)(double)) {
+  const double y = g(static_cast<double>(x));
+  const double a = std::fabs(y);
+  if (a >= 0x1p-200 && a <= 0x1p200) {  // false for NaN: MPFR names the bad operand
+    const hfp32 lo(y - a * 0x1p-40), hi(y + a * 0x1p-40);
+    if (lo == hi) return lo;
+  }
+  return exact_then_convert(x, f);
+}
+
+double libm_cos(double x) { return std::cos(x); }
+double libm_sin(double x) { return std::sin(x); }
+double libm_acos(double x) { return std::acos(x); }
+double libm_asin(double x) { return std::asin(x); }
+double libm_tan(double x) { return std::tan(x); }
+
 }  // namespace
 }  // namespace detail
 
@@ -105,8 +130,8 @@ template <int D>
 Hfp<D> Hfp<D>::from_scaled(bool neg, detail::u128 mant, int exp2, bool inexact, ConstantPolicy p) {
   using detail::u128;
   if (mant == 0) return Hfp();
-  int len = 0;
-  for (u128 m = mant; m != 0; m >>= 1) ++len;
+  const auto hi = static_cast<std::uint64_t>(mant >> 64), lo = static_cast<std::uint64_t>(mant);
+  const int len = hi != 0 ? 128 - std::countl_zero(hi) : 64 - std::countl_zero(lo);  // bits
   const int top = exp2 + len - 1;  // 2^top <= |value| < 2^(top + 1)
   // Hex exponent e with 16^(e-1) <= |value| < 16^e; floor division for negative top.
   const int e = (top >= 0 ? top / 4 : -((-top + 3) / 4)) + 1;
@@ -137,6 +162,33 @@ Hfp<D> Hfp<D>::from_scaled(bool neg, detail::u128 mant, int exp2, bool inexact, 
 
 template <int D>
 Hfp<D>::Hfp(double x) {
+  const auto u = std::bit_cast<std::uint64_t>(x);
+  const auto biased = static_cast<int>((u >> 52) & 0x7ff);
+  if (biased != 0 && biased != 0x7ff) {
+    // Normal: |x| = mant 2^(t - 52), mant in [2^52, 2^53), t = biased - 1023, so the hex
+    // exponent is floor(t / 4) + 1 and the fraction's last digit weighs 2^(4(e - D)): the
+    // fraction is mant shifted right by 32 - (t mod 4) digits' worth of bits in the short
+    // format, left by t mod 4 in the long one (exact: 53 bits fit 56). from_scaled's rule,
+    // without its generality.
+    const std::uint64_t mant = (u & ((std::uint64_t(1) << 52) - 1)) | (std::uint64_t(1) << 52);
+    const int t = biased - 1023;
+    int e = (t >> 2) + 1;
+    std::uint64_t frac;
+    if constexpr (D == 6) {
+      const int r = 32 - (t & 3);
+      frac = mant >> r;
+      // Round half up in magnitude (LRER): the first dropped bit decides.
+      if (policy().constants == ConstantPolicy::round && ((mant >> (r - 1)) & 1) != 0 &&
+          ++frac == frac_limit) {
+        frac = frac_min;
+        ++e;
+      }
+    } else {
+      frac = mant << (t & 3);
+    }
+    *this = pack(x < 0, e, frac, "conversion");
+    return;
+  }
   if (!std::isfinite(x)) throw InvalidOperand("Hfp: value is not a finite number");
   int e2 = 0;
   const double m = std::frexp(std::fabs(x), &e2);  // |x| = m 2^e2, m in [0.5, 1)
@@ -171,7 +223,9 @@ Hfp<D>::Hfp(const std::string& decimal) {
 template <int D>
 Hfp<D>::operator double() const {
   const double m = static_cast<double>(fraction());  // rounds to nearest for 56-bit fractions
-  return std::ldexp(negative() ? -m : m, exp2());
+  // 2^exp2() in [2^-312, 2^228] is a normal double: the product is exact, as ldexp's is.
+  const double scale = std::bit_cast<double>(std::uint64_t(exp2() + 1023) << 52);
+  return (negative() ? -m : m) * scale;
 }
 
 template <int D>
@@ -180,16 +234,24 @@ Hfp<D>::operator long double() const {
   return std::ldexp(negative() ? -m : m, exp2());
 }
 
-hfp32 cos(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_cos); }
-hfp32 sin(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_sin); }
-hfp32 acos(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_acos); }
-hfp32 asin(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_asin); }
-hfp32 tan(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_tan); }
+hfp32 cos(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_cos, &detail::libm_cos); }
+hfp32 sin(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_sin, &detail::libm_sin); }
+hfp32 acos(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_acos, &detail::libm_acos); }
+hfp32 asin(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_asin, &detail::libm_asin); }
+hfp32 tan(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_tan, &detail::libm_tan); }
 hfp64 cos(const hfp64& x) { return detail::exact_then_convert(x, &mpfr_cos); }
 hfp64 sin(const hfp64& x) { return detail::exact_then_convert(x, &mpfr_sin); }
 hfp64 acos(const hfp64& x) { return detail::exact_then_convert(x, &mpfr_acos); }
 hfp64 asin(const hfp64& x) { return detail::exact_then_convert(x, &mpfr_asin); }
 hfp64 tan(const hfp64& x) { return detail::exact_then_convert(x, &mpfr_tan); }
+
+namespace reference {
+hfp32 cos(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_cos); }
+hfp32 sin(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_sin); }
+hfp32 acos(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_acos); }
+hfp32 asin(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_asin); }
+hfp32 tan(const hfp32& x) { return detail::exact_then_convert(x, &mpfr_tan); }
+}  // namespace reference
 
 template <int D>
 std::string hex_word(const Hfp<D>& x) {
