@@ -125,8 +125,14 @@ void fields(is<MutantRate> auto& m, auto&& f) {
 }
 void fields(is<Series> auto& s, auto&& f) {
   f("label", s.label);
-  f("dashed", s.dashed);
+  f("dash", s.dash);
+  f("hue", s.hue);
+  f("marker", s.marker);
   f("points", s.points);
+}
+void fields(is<XMarker> auto& m, auto&& f) {
+  f("x", m.x);
+  f("label", m.label);
 }
 void fields(is<Figure> auto& g, auto&& f) {
   f("id", g.id);
@@ -137,6 +143,10 @@ void fields(is<Figure> auto& g, auto&& f) {
   f("log_y", g.log_y);
   f("series", g.series);
   f("caption", g.caption);
+  f("x_range", g.x_range);
+  f("y_range", g.y_range);
+  f("x_step", g.x_step);
+  f("x_markers", g.x_markers);
 }
 void fields(is<Finding> auto& x, auto&& f) {
   f("id", x.id);
@@ -477,7 +487,9 @@ void from_json(const Json& j, const std::string& path, T& out) {
         "missed_fraction", "missed_lo", "missed_hi", "missed_stratified", "missed_trials", "missed",
         "idealized_lambda_deg_s", "assumption_register", "rests_on",
         // issue 20: a property run that could not resolve what it tests
-        "unresolved"};
+        "unresolved",
+        // issue 22: figure styles, fitted axes and markers
+        "dash", "hue", "marker", "x_range", "y_range", "x_step", "x_markers"};
     if (it == j.end() && added.count(key)) return;
     if (it == j.end()) fail(path, std::string("missing key \"") + key + "\"");
     from_json(*it, path + "." + key, member);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <map>
+#include <regex>
 #include <set>
 
 #include "reports/case_text.hpp"
@@ -197,8 +198,13 @@ doc::Section figures(const RunRecord& r) {
     if (!files.insert(file).second) {
       throw std::invalid_argument("two figures share the id '" + f.id + "'");
     }
-    s.blocks.push_back(doc::FigureBlock{static_cast<int>(i) + 1, "figures/" + file, f.title,
-                                        f.caption, to_svg(f)});
+    // The caption numbers the figure itself ("Figure 4."): a title's own number, which the
+    // SVG file shows standing alone, is not said twice.
+    std::string title = f.title;
+    static const std::regex numbered(R"(^Figure [0-9]+\. )");
+    title = std::regex_replace(title, numbered, "", std::regex_constants::format_first_only);
+    s.blocks.push_back(
+        doc::FigureBlock{static_cast<int>(i) + 1, "figures/" + file, title, f.caption, to_svg(f)});
   }
   if (r.figures.empty()) s.blocks.push_back(doc::Paragraph{{text("No figures in this run.")}});
   return s;

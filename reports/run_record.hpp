@@ -148,18 +148,35 @@ struct MutantRate {
 /// A figure as data; the SVG writer draws it. Points are (x, y) in the axis units.
 struct Series {
   std::string label;
-  bool dashed = false;
+  /// The line: 0 solid, 1 dashed, 2 dotted, 3 dash-dot (the memo draws its fixes dashed).
+  int dash = 0;
   std::vector<std::pair<double, double>> points;
+  /// Colour and marker shape (indices into svg_writer's palette); -1: from the series'
+  /// position (a marker of -1 follows the colour). Two curves of one figure that would look
+  /// alike are told apart by the writer (svg_writer.hpp).
+  int hue = -1;
+  int marker = -1;
+};
+/// A vertical line at x across the plot, labelled (λ_ideal where rates are plotted).
+struct XMarker {
+  double x = 0;
+  std::string label;
 };
 struct Figure {
-  std::string id;  ///< "figure-1" → figures/figure-1.svg
-  std::string title;
+  std::string id;       ///< "figure-1" → figures/figure-1.svg
+  std::string title;    ///< numbered as in the report: "Figure 4. ..."
   std::string x_label;  ///< with units, as the memo's axes
   std::string y_label;
   bool log_x = false;
   bool log_y = false;
   std::vector<Series> series;
   std::string caption;  ///< what is plotted and how it was obtained (simulation definition)
+  /// {lo, hi}: the axis's ends, where the data alone would not give the right ones (a whole
+  /// turn, a probability); empty: from the data. Points outside are the builder's to drop.
+  std::vector<double> x_range{};
+  std::vector<double> y_range{};
+  double x_step = 0;  ///< tick spacing on a linear x axis with x_range; 0: a 1-2-5 step
+  std::vector<XMarker> x_markers{};
 };
 
 /// A conclusion generated from measured values (never canned text).

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string_view>
 
@@ -20,8 +21,17 @@ namespace {
 constexpr double kWidth = 720, kLeft = 84, kRight = 24, kTop = 48, kPlotHeight = 300;
 constexpr double kPlotWidth = kWidth - kLeft - kRight;
 constexpr double kLegendLine = 18;
-constexpr std::array<const char*, 8> kPalette = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
-                                                 "#ff7f0e", "#8c564b", "#17becf", "#7f7f7f"};
+// Okabe and Ito's colours (told apart in the common colour blindnesses; yellow left out, too
+// pale on white), five line patterns and seven marker shapes. Colour alone does not survive
+// grey-scale printing: two curves always differ in marker, or in both colour and line.
+constexpr std::array<const char*, 7> kColours = {"#000000", "#e69f00", "#56b4e9", "#009e73",
+                                                 "#0072b2", "#d55e00", "#cc79a7"};
+constexpr std::array<const char*, 5> kDashes = {"", "8 4", "2 3", "9 3 2 3", "12 3 2 3 2 3"};
+constexpr std::array<const char*, 7> kMarkers = {"circle",        "square", "triangle", "diamond",
+                                                 "triangle-down", "cross",  "plus"};
+constexpr double kMarkerSize = 3.6;
+constexpr int kMarkersPerCurve = 8;
+constexpr double kPixel = 1.0;  // curves closer than this everywhere are drawn once
 
 constexpr double kTitleSize = 15, kTitleLine = 19, kTitleMargin = 16;
 constexpr double kLegendText = kLeft + 40;  // x of a legend label, after its line sample
@@ -89,6 +99,17 @@ void check_points(const Figure& f) {
 }
 
 Axis make_axis(const Figure& f, bool is_x) {
+  const auto& range = is_x ? f.x_range : f.y_range;
+  if (range.size() == 2) {
+    if (is_x ? f.log_x : f.log_y) {
+      Axis a = log_axis(range[0], range[1]);
+      a.lo = range[0], a.hi = range[1];
+      std::erase_if(a.major, [&](const Tick& t) { return t.value < a.lo || t.value > a.hi; });
+      std::erase_if(a.minor, [&](double v) { return v < a.lo || v > a.hi; });
+      return a;
+    }
+    return linear_axis_within(range[0], range[1], is_x ? f.x_step : 0);
+  }
   bool any = false;
   double lo = 0, hi = 0;
   for (const auto& s : f.series) {
@@ -154,40 +175,133 @@ std::string draw_axes(const Axis& xa, const Axis& ya) {
          "<g class=\"tick-labels\" fill=\"#1b1f24\">\n" + labels + "</g>\n";
 }
 
-std::string draw_series(const Series& s, std::size_t index, const Axis& xa, const Axis& ya) {
-  const char* color = kPalette[index % kPalette.size()];
-  if (s.points.size() == 1) {  // a polyline of one point would be invisible
-    return fmt::format(R"(<circle class="series" cx="{}" cy="{}" r="3" fill="{}"/>)",
-                       px(to_x(xa, s.points[0].first)), px(to_y(ya, s.points[0].second)), color) +
-           "\n";
+std::string marker_at(int marker, double x, double y) {
+  const double r = kMarkerSize;
+  switch (marker) {
+    case 0:
+      return fmt::format(R"(<circle cx="{}" cy="{}" r="{}"/>)", px(x), px(y), px(r));
+    case 1:
+      return fmt::format(R"(<path d="M{} {}h{}v{}h-{}z"/>)", px(x - r), px(y - r), px(2 * r),
+                         px(2 * r), px(2 * r));
+    case 2:
+      return fmt::format(R"(<path d="M{} {}L{} {}L{} {}z"/>)", px(x), px(y - 1.25 * r),
+                         px(x + 1.15 * r), px(y + 0.8 * r), px(x - 1.15 * r), px(y + 0.8 * r));
+    case 3:
+      return fmt::format(R"(<path d="M{} {}L{} {}L{} {}L{} {}z"/>)", px(x), px(y - 1.35 * r),
+                         px(x + 1.35 * r), px(y), px(x), px(y + 1.35 * r), px(x - 1.35 * r), px(y));
+    case 4:
+      return fmt::format(R"(<path d="M{} {}L{} {}L{} {}z"/>)", px(x), px(y + 1.25 * r),
+                         px(x + 1.15 * r), px(y - 0.8 * r), px(x - 1.15 * r), px(y - 0.8 * r));
+    case 5:
+      return fmt::format(R"(<path fill="none" stroke-width="2" d="M{} {}L{} {}M{} {}L{} {}"/>)",
+                         px(x - r), px(y - r), px(x + r), px(y + r), px(x - r), px(y + r),
+                         px(x + r), px(y - r));
+    default:
+      return fmt::format(R"(<path fill="none" stroke-width="2" d="M{} {}h{}M{} {}v{}"/>)",
+                         px(x - 1.2 * r), px(y), px(2.4 * r), px(x), px(y - 1.2 * r), px(2.4 * r));
   }
-  if (s.points.empty()) return "";
-  std::string pts;
-  for (const auto& [x, y] : s.points) {
-    if (!pts.empty()) pts += ' ';
-    pts += px(to_x(xa, x)) + "," + px(to_y(ya, y));
+}
+
+using Pixels = std::vector<std::pair<double, double>>;
+
+Pixels to_pixels(const Series& s, const Axis& xa, const Axis& ya) {
+  Pixels p;
+  for (const auto& [x, y] : s.points) p.emplace_back(to_x(xa, x), to_y(ya, y));
+  return p;
+}
+
+// Distance from q to the polyline p (to its one point when it has one).
+double distance_to(const std::pair<double, double>& q, const Pixels& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto a = p[i], b = i + 1 < p.size() ? p[i + 1] : p[i];
+    const double dx = b.first - a.first, dy = b.second - a.second, len2 = dx * dx + dy * dy;
+    const double t =
+        len2 == 0
+            ? 0
+            : std::clamp(((q.first - a.first) * dx + (q.second - a.second) * dy) / len2, 0.0, 1.0);
+    best = std::min(best, std::hypot(q.first - (a.first + t * dx), q.second - (a.second + t * dy)));
   }
-  return fmt::format(
-             R"(<polyline class="series" fill="none" stroke="{}" stroke-width="2"{} points="{}"/>)",
-             color, s.dashed ? R"( stroke-dasharray="7 4")" : "", pts) +
-         "\n";
+  return best;
+}
+
+// Each point of either within a pixel of the other curve: one would hide the other.
+bool coincide(const Pixels& a, const Pixels& b) {
+  if (a.empty() || b.empty()) return false;
+  const auto near = [](const Pixels& from, const Pixels& to) {
+    return std::all_of(from.begin(), from.end(),
+                       [&](const auto& q) { return distance_to(q, to) <= kPixel; });
+  };
+  return near(a, b) && near(b, a);
+}
+
+// The rule the styles keep: another marker, or both another colour and another line.
+bool alike(const CurveStyle& a, const CurveStyle& b) {
+  return a.marker == b.marker && (a.colour == b.colour || a.dash == b.dash);
+}
+
+int wrap_index(int v, std::size_t n) {
+  const int m = static_cast<int>(n);
+  return ((v % m) + m) % m;
+}
+
+std::string style_attrs(const CurveStyle& st) {
+  const char* dash = kDashes[static_cast<std::size_t>(st.dash)];
+  return fmt::format(R"(stroke="{}" stroke-width="2"{})",
+                     kColours[static_cast<std::size_t>(st.colour)],
+                     *dash ? fmt::format(R"( stroke-dasharray="{}")", dash) : std::string());
+}
+
+std::string draw_curve(const DrawnCurve& c, std::size_t index, const Pixels& p) {
+  if (p.empty()) return "";
+  const char* colour = kColours[static_cast<std::size_t>(c.style.colour)];
+  std::string out =
+      fmt::format(R"(<g class="series" data-marker="{}" fill="{}" stroke="{}">)",
+                  kMarkers[static_cast<std::size_t>(c.style.marker)], colour, colour) +
+      "\n";
+  if (p.size() > 1) {
+    std::string pts;
+    for (const auto& [x, y] : p) {
+      if (!pts.empty()) pts += ' ';
+      pts += px(x) + "," + px(y);
+    }
+    out +=
+        fmt::format(R"(<polyline fill="none" {} points="{}"/>)", style_attrs(c.style), pts) + "\n";
+  }
+  // A few markers along the curve, offset per curve so that neighbours' do not stack.
+  const std::size_t every =
+      std::max<std::size_t>(1, (p.size() + kMarkersPerCurve - 1) / kMarkersPerCurve);
+  for (std::size_t i = (index * 3) % every; i < p.size(); i += every)
+    out += marker_at(c.style.marker, p[i].first, p[i].second);
+  return out + "\n</g>\n";
+}
+
+std::string legend_label(const Figure& f, const DrawnCurve& c) {
+  std::string label;
+  bool empty = true;
+  for (std::size_t m : c.members) {
+    label += (label.empty() ? "" : "; ") + f.series[m].label;
+    empty = empty && f.series[m].points.empty();
+  }
+  if (c.members.size() > 1) label += " (coincide within a pixel: drawn once)";
+  return label + (empty ? " (no data)" : "");
 }
 
 // A legend label's lines: wrapped to the figure's width, so a long one stays inside it.
-std::vector<std::string> legend_lines(const Series& s) {
-  return wrap_text(s.label + (s.points.empty() ? " (no data)" : ""), 12, false,
-                   kWidth - kLegendText - kTitleMargin);
+std::vector<std::string> legend_lines(const std::string& label) {
+  return wrap_text(label, 12, false, kWidth - kLegendText - kTitleMargin);
 }
 
-std::string draw_legend(const Figure& f, double top) {
+std::string draw_legend(const Figure& f, const std::vector<DrawnCurve>& curves, double top) {
   std::string out = "<g class=\"legend\">\n";
   double y = top;
-  for (std::size_t i = 0; i < f.series.size(); ++i) {
-    const auto& s = f.series[i];
-    out += fmt::format(R"(<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{}" stroke-width="2"{}/>)",
-                       px(kLeft), px(y - 4), px(kLeft + 32), px(y - 4),
-                       kPalette[i % kPalette.size()], s.dashed ? R"( stroke-dasharray="7 4")" : "");
-    const auto lines = legend_lines(s);
+  for (const auto& c : curves) {
+    const char* colour = kColours[static_cast<std::size_t>(c.style.colour)];
+    out += fmt::format(R"(<g fill="{}" stroke="{}"><line x1="{}" y1="{}" x2="{}" y2="{}" {}/>)",
+                       colour, colour, px(kLeft), px(y - 4), px(kLeft + 32), px(y - 4),
+                       style_attrs(c.style)) +
+           marker_at(c.style.marker, kLeft + 16, y - 4) + "</g>\n";
+    const auto lines = legend_lines(legend_label(f, c));
     out += fmt::format(R"(<text x="{}" y="{}">)", px(kLegendText), px(y));
     for (std::size_t k = 0; k < lines.size(); ++k) {
       out += k == 0 ? xml_escape(lines[k])
@@ -198,6 +312,25 @@ std::string draw_legend(const Figure& f, double top) {
     y += static_cast<double>(lines.size()) * kLegendLine;
   }
   return out + "</g>\n";
+}
+
+std::string draw_x_markers(const Figure& f, const Axis& xa) {
+  std::string out;
+  for (const auto& m : f.x_markers) {
+    if (!std::isfinite(m.x) || m.x < xa.lo || m.x > xa.hi) continue;
+    const double x = to_x(xa, m.x);
+    const bool right_half = x > kLeft + kPlotWidth / 2;
+    out +=
+        fmt::format(
+            R"(<g class="x-marker"><line x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="#57606a" stroke-width="1.5" stroke-dasharray="4 3"/>)",
+            px(x), px(kTop - 4), px(kTop + kPlotHeight)) +
+        fmt::format(
+            R"(<text x="{}" y="{}" text-anchor="{}" font-size="11" fill="#57606a">{}</text></g>)",
+            px(right_half ? x - 4 : x + 4), px(kTop - 6), right_half ? "end" : "start",
+            xml_escape(m.label)) +
+        "\n";
+  }
+  return out;
 }
 
 }  // namespace
@@ -248,6 +381,26 @@ Axis linear_axis(double min, double max) {
   return a;
 }
 
+Axis linear_axis_within(double lo, double hi, double step) {
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi) || !std::isfinite(step) || step < 0) {
+    throw std::invalid_argument(fmt::format("linear axis: bad range [{}, {}] or step {}",
+                                            format_number(lo, 17), format_number(hi, 17),
+                                            format_number(step, 17)));
+  }
+  if (step == 0) {  // the 1-2-5 step of the data-fitted axis, ticks kept inside
+    const Axis a = linear_axis(lo, hi);
+    step = a.major.size() > 1 ? a.major[1].value - a.major[0].value : hi - lo;
+  }
+  Axis a;
+  a.lo = lo, a.hi = hi;
+  const double slack = step * 1e-9;
+  const double k0 = std::ceil((lo - slack) / step), k1 = std::floor((hi + slack) / step);
+  const double max_abs = std::max(std::abs(lo), std::abs(hi));
+  for (double k = k0; k <= k1; ++k)
+    a.major.push_back({k * step, linear_label(k * step, step, max_abs), ""});
+  return a;
+}
+
 Axis log_axis(double min, double max) {
   if (!(min > 0) || !std::isfinite(max) || min > max) {
     throw std::invalid_argument(
@@ -281,16 +434,56 @@ std::string figure_file_name(const Figure& f) {
   return f.id + ".svg";
 }
 
+std::vector<DrawnCurve> drawn_curves(const Figure& f) {
+  check_points(f);
+  const Axis xa = make_axis(f, true), ya = make_axis(f, false);
+  std::vector<Pixels> pixels;
+  for (const auto& s : f.series) pixels.push_back(to_pixels(s, xa, ya));
+  std::vector<DrawnCurve> curves;
+  for (std::size_t i = 0; i < f.series.size(); ++i) {
+    const auto same = std::find_if(curves.begin(), curves.end(), [&](const DrawnCurve& c) {
+      return coincide(pixels[c.members.front()], pixels[i]);
+    });
+    if (same != curves.end()) {
+      same->members.push_back(i);
+      continue;
+    }
+    const Series& s = f.series[i];
+    const int n = static_cast<int>(curves.size());
+    const int hue = s.hue >= 0 ? s.hue : n;
+    CurveStyle want{wrap_index(hue, kColours.size()), wrap_index(s.dash, kDashes.size()),
+                    wrap_index(s.marker >= 0 ? s.marker : hue, kMarkers.size())};
+    // Alike an earlier curve: the next marker, then other lines, then other colours; the
+    // first combination unlike every earlier curve, in a fixed order (deterministic).
+    const auto clash = [&](const CurveStyle& st) {
+      return std::any_of(curves.begin(), curves.end(),
+                         [&](const DrawnCurve& c) { return alike(c.style, st); });
+    };
+    CurveStyle st = want;
+    for (std::size_t k = 0; clash(st) && k < kColours.size() * kDashes.size() * kMarkers.size();
+         ++k) {
+      const int km = static_cast<int>(k % kMarkers.size());
+      const int kd = static_cast<int>(k / kMarkers.size() % kDashes.size());
+      const int kc = static_cast<int>(k / (kMarkers.size() * kDashes.size()));
+      st = {wrap_index(want.colour + kc, kColours.size()),
+            wrap_index(want.dash + kd, kDashes.size()),
+            wrap_index(want.marker + km + 1, kMarkers.size())};
+    }
+    curves.push_back({{i}, st});
+  }
+  return curves;
+}
+
 std::string to_svg(const Figure& f) {
   figure_file_name(f);
-  check_points(f);
+  const std::vector<DrawnCurve> curves = drawn_curves(f);
   const Axis xa = make_axis(f, true), ya = make_axis(f, false);
   // A title wider than the figure wraps; the plot below moves down by the extra lines.
   const auto title = wrap_text(f.title, kTitleSize, true, kWidth - 2 * kTitleMargin);
   const double shift = static_cast<double>(title.size() - 1) * kTitleLine;
   const double legend_top = kTop + kPlotHeight + 62;
   std::size_t legend_rows = 0;
-  for (const auto& s : f.series) legend_rows += legend_lines(s).size();
+  for (const auto& c : curves) legend_rows += legend_lines(legend_label(f, c)).size();
   const double height = shift + legend_top + static_cast<double>(legend_rows) * kLegendLine +
                         (f.series.empty() ? 0 : 4);
 
@@ -321,10 +514,12 @@ std::string to_svg(const Figure& f) {
           R"svg(<text class="y-label" x="{0}" y="{1}" text-anchor="middle" transform="rotate(-90 {0} {1})">{2}</text>)svg",
           px(18), px(kTop + kPlotHeight / 2), xml_escape(f.y_label)) +
       "\n";
+  out += draw_x_markers(f, xa);
   bool any_point = false;
-  for (std::size_t i = 0; i < f.series.size(); ++i) {
-    out += draw_series(f.series[i], i, xa, ya);
-    any_point = any_point || !f.series[i].points.empty();
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    const Pixels p = to_pixels(f.series[curves[i].members.front()], xa, ya);
+    out += draw_curve(curves[i], i, p);
+    any_point = any_point || !p.empty();
   }
   if (!any_point) {
     out +=
@@ -333,7 +528,7 @@ std::string to_svg(const Figure& f) {
             px(kLeft + kPlotWidth / 2), px(kTop + kPlotHeight / 2)) +
         "\n";
   }
-  out += draw_legend(f, legend_top);
+  out += draw_legend(f, curves, legend_top);
   if (shift > 0) out += "</g>\n";
   return out + "</svg>\n";
 }

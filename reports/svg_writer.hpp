@@ -34,6 +34,29 @@ Axis linear_axis(double min, double max);
 /// silently would hide it from the reader.
 Axis log_axis(double min, double max);
 
+/// Linear axis with the given ends; ticks at the multiples of step inside them (step 0: the
+/// 1-2-5 step linear_axis would choose). Throws std::invalid_argument unless lo < hi.
+Axis linear_axis_within(double lo, double hi, double step);
+
+/// How a curve is drawn: indices into the writer's colours (Okabe-Ito), line patterns and
+/// marker shapes.
+struct CurveStyle {
+  int colour = 0;
+  int dash = 0;
+  int marker = 0;
+};
+
+/// One curve as drawn: the series it stands for (more than one where they coincide within a
+/// pixel everywhere, so one would hide the other: drawn once, its legend entry naming each)
+/// and its style. Any two curves of a figure differ in marker, or in both colour and line,
+/// so that they stay apart in grey-scale and to a colour-blind reader: the series' own style
+/// where that holds, else the first combination (in a fixed order) that does.
+struct DrawnCurve {
+  std::vector<std::size_t> members;  ///< indices into Figure::series, ascending
+  CurveStyle style;
+};
+std::vector<DrawnCurve> drawn_curves(const Figure& f);
+
 /// "figure-1.svg" for id "figure-1". Throws std::invalid_argument unless the id is a
 /// non-empty run of [a-z0-9-]: it becomes a file name and an HTML id.
 std::string figure_file_name(const Figure& f);

@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <numbers>
 
 #include "analysis/lambda_attitude.hpp"
 #include "analysis/monte_carlo.hpp"
 #include "geometry/conventions.hpp"
 #include "oracle/backends.hpp"
+#include "reports/number_format.hpp"
 #include "variants/registry.hpp"
 #include "verify/assumptions.hpp"
 #include "verify/evidence.hpp"
@@ -31,12 +33,16 @@ reports::Figure lambda_figure(const std::vector<analysis::LambdaAttitude>& curve
                               const std::string& ref_name) {
   reports::Figure f;
   f.id = "figure-4";
-  f.title = "LOS rate sensitivity versus outer roll angle, both star trackers";
+  f.title = "Figure 4. LOS rate sensitivity versus outer roll angle, both star trackers";
+  f.x_range = {0, 360};  // a whole turn of outer roll
+  f.x_step = 45;
   f.x_label = "outer roll angle (deg)";
   f.y_label = "lambda (deg/s)";
   std::size_t unmeasurable = 0;
   for (const auto& c : curves) {
     reports::Series s{c.variant + " " + c.tracker, false, {}};
+    style_by_variant(s, c.variant);
+    s.marker = c.tracker == "-Y" ? 0 : 1;
     for (const auto& p : c.points) s.points.emplace_back(p.outer_roll_deg, p.lambda_deg_s);
     unmeasurable += omit_unmeasurable(s);
     f.series.push_back(std::move(s));
@@ -44,6 +50,8 @@ reports::Figure lambda_figure(const std::vector<analysis::LambdaAttitude>& curve
   for (const auto& c : curves) {
     if (c.variant != "approx_dp") continue;
     reports::Series s{"derived " + c.tracker + " (approx_dp)", true, {}};
+    style_by_variant(s, "derived");
+    s.marker = c.tracker == "-Y" ? 0 : 1;
     for (const auto& p : c.points) s.points.emplace_back(p.outer_roll_deg, p.derived_deg_s);
     f.series.push_back(std::move(s));
   }
@@ -53,7 +61,9 @@ reports::Figure lambda_figure(const std::vector<analysis::LambdaAttitude>& curve
       "h axis, NB x), TOL12 of the reference case (" +
       ref_name +
       "); pitch 0.4, inner roll 0.003, azimuth -1.1 rad (any values give the same lambda: "
-      "only the outer roll acts before the DP matrix). Dashed: the derivation acos((TOL12 - "
+      "only the outer roll acts before the DP matrix). Colour and line mark the variant, the "
+      "marker the tracker (circle -Y, square -Z); curves that coincide within a pixel are drawn "
+      "once, their legend entry naming each. Derived (sky blue): acos((TOL12 - "
       "delta^2 (g - 1)/2)/(1 + delta^2 (g + 1)/2))/interval with g = cos^2 (outer roll) for "
       "-Y and sin^2 for -Z; at g = 1 it is eq. (5).";
   if (unmeasurable > 0)
@@ -64,10 +74,11 @@ reports::Figure lambda_figure(const std::vector<analysis::LambdaAttitude>& curve
 }
 
 reports::Figure acceptance_figure(const analysis::McSummary& s, const SystemConfig& sc,
-                                  std::string_view plan) {
+                                  std::string_view plan, const Config& config) {
   reports::Figure f;
   f.id = "figure-5";
-  f.title = "Debris acceptance P(accept | rate) through TNB_CL";
+  f.title = "Figure 5. Debris acceptance P(accept | rate) through TNB_CL";
+  f.y_range = {-0.02, 1.02};  // the curves at 0 and 1 clear of the frame
   f.x_label = "angular rate (deg/s)";
   f.y_label = "P(accept)";
   f.log_x = true;
@@ -78,9 +89,17 @@ reports::Figure acceptance_figure(const analysis::McSummary& s, const SystemConf
         c.variant == "ideal" ? "ideal test (oracle's true angle)" : c.variant + " " + c.arithmetic,
         c.variant == "ideal",
         {}};
+    style_by_variant(ser, c.variant);
+    ser.marker = c.variant == "ideal" ? 3 : c.arithmetic == "double" ? 0 : 1;
     for (const auto& p : c.points) ser.points.emplace_back(p.rate_deg_s, p.p);
     f.series.push_back(std::move(ser));
   }
+  const auto [lo, hi] = fit_rate_axis(f);
+  const TolCaseConfig& ref = config.tol_cases.front();
+  const double lambda_ideal = std::acos(decimal(tol12_decimal(ref, config.interval_s))) /
+                              decimal(config.interval_s) * (180 / std::numbers::pi);
+  f.x_markers.push_back({lambda_ideal, "λ_ideal = " + reports::format_number(lambda_ideal, 3) +
+                                           " deg/s (" + ref.name + ")"});
   f.caption = fmt::format(
       "{} trials per variant and arithmetic (the same trials for all), {} rate bins of equal "
       "log width over [{}, {}] deg/s; per trial: a random tracker, outer roll, pitch and "
@@ -89,9 +108,13 @@ reports::Figure acceptance_figure(const analysis::McSummary& s, const SystemConf
       "Gaussian noise sigma = {} arcsec per field axis (assumption). The ideal test decides on "
       "the oracle's true angle between the same noisy end points. Each point is a bin's "
       "proportion; its 95 % Wilson interval is in results.json. Drawn: double and the "
-      "candidate's plan, {}; every plan's 50 % rates are in the plan table.",
+      "candidate's plan, {}; every plan's 50 % rates are in the plan table. Colour and line mark "
+      "the variant, the marker the arithmetic (circle double, square {}, diamond the ideal "
+      "test's oracle); curves that coincide within a pixel are drawn once, their legend entry "
+      "naming each. Drawn from {:.3g} to {:.3g} deg/s, where the curves change: below, every "
+      "curve's bins are at their first value, above at their last.",
       s.trials, sc.rate_bins, sc.debris_rate_min_deg_s, sc.debris_rate_max_deg_s,
-      sc.inner_roll_max_deg, sc.noise_arcsec, plan);
+      sc.inner_roll_max_deg, sc.noise_arcsec, plan, plan, lo, hi);
   return f;
 }
 
@@ -218,7 +241,7 @@ CheckResult record_monte_carlo(const Config& config, const variants::Registry& r
                 out(counts.far_excess),
                 out(counts.far_missed)};
   std::erase_if(record.figures, [](const reports::Figure& f) { return f.id == "figure-5"; });
-  record.figures.push_back(acceptance_figure(s, config.system, candidate_plan(config).id));
+  record.figures.push_back(acceptance_figure(s, config.system, candidate_plan(config).id, config));
   return CheckResult{
       "SYSTEM-MONTE-CARLO",
       "harness",

@@ -1,6 +1,7 @@
 #include "verify/figures.hpp"
 
 #include <algorithm>
+#include <array>
 #include <boost/math/constants/constants.hpp>
 #include <cmath>
 #include <limits>
@@ -195,6 +196,47 @@ std::size_t omit_unmeasurable(reports::Series& s) {
   return omitted;
 }
 
+void style_by_variant(reports::Series& s, std::string_view variant) {
+  struct Style {
+    std::string_view variant;
+    int hue, dash;
+  };
+  static constexpr std::array<Style, 6> kStyles = {{{"approx_dp", 5, 0},
+                                                    {"exact_dp", 4, 1},
+                                                    {"unitized_endpoints", 3, 2},
+                                                    {"cross_product", 1, 3},
+                                                    {"ideal", 0, 0},
+                                                    {"derived", 2, 4}}};
+  for (const Style& st : kStyles) {
+    if (st.variant == variant) {
+      s.hue = st.hue;
+      s.dash = st.dash;
+    }
+  }
+}
+
+std::pair<double, double> fit_rate_axis(reports::Figure& f) {
+  // Per series: the index of its last point still at its first value and of its first point
+  // already at its last value. The kept range spans every series' change, one point either
+  // side.
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& s : f.series) {
+    const auto& p = s.points;
+    if (p.empty()) continue;
+    std::size_t a = 0, b = p.size() - 1;
+    while (a + 1 < p.size() && p[a + 1].second == p.front().second) ++a;
+    while (b > 0 && p[b - 1].second == p.back().second) --b;
+    lo = std::min(lo, p[a].first);
+    hi = std::max(hi, p[std::max(a, b)].first);
+  }
+  if (!(lo < hi)) return {lo, hi};
+  for (auto& s : f.series)
+    std::erase_if(s.points, [&](const auto& p) { return p.first < lo || p.first > hi; });
+  f.log_x = false;
+  f.x_range = {lo, hi};
+  return {lo, hi};
+}
+
 Figure1Result figure1(const Config& c, const AnalysisProgress& progress) {
   const auto grid = log_delta_grid(c.delta_max_rad, c.delta_points);
   const variants::Entry& approx = entry(kAsBuiltVariant);
@@ -361,6 +403,32 @@ Figure2Result figure2(const Config& c, const AnalysisProgress& progress) {
   return r;
 }
 
+namespace {
+
+// Figure 3: colour and line tell the cases (and the AP-101 curves) apart, the marker the
+// variant, so that two curves differ in marker or in both colour and line.
+constexpr std::array<int, 4> kCaseHues = {4, 3, 1, 6};
+constexpr int kFlightHue = 5, kFlightDash = 3;
+
+int case_index(const Config& c, const TolCaseConfig& tc) {
+  return static_cast<int>(&tc - c.tol_cases.data());
+}
+int case_hue(const Config& c, const TolCaseConfig& tc) {
+  return kCaseHues[static_cast<std::size_t>(case_index(c, tc)) % kCaseHues.size()];
+}
+int case_dash(const Config& c, const TolCaseConfig& tc) {
+  return case_index(c, tc) % 3;  // solid, dashed, dotted; dash-dot is the AP-101's
+}
+int variant_marker(std::string_view variant) {
+  if (variant == "approx_dp") return 0;
+  if (variant == "exact_dp") return 1;
+  if (variant == "unitized_endpoints") return 2;
+  if (variant == "cross_product") return 3;
+  return 4;
+}
+
+}  // namespace
+
 Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
   const auto grid = linear_delta_grid(c.delta_max_rad, c.delta_points);
   Figure3Result r;
@@ -389,7 +457,9 @@ Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
       curve.tol12_decimal = tol12;
       curve.variant = std::string(e.name);
       curve.dashed = kind == variants::LosKind::cosine && e.name != kAsBuiltVariant;
-      reports::Series s{case_label(tc) + ": " + curve.variant, curve.dashed, {}};
+      reports::Series s{case_label(tc) + ": " + curve.variant, case_dash(c, tc), {}};
+      s.hue = case_hue(c, tc);
+      s.marker = variant_marker(e.name);
       for (std::size_t k = 0; k < grid.size(); ++k) {
         const auto m = properties::measure_lambda<double>(e, grid[k], tol12, c.interval_s);
         if (!m.ok) {  // not measurable here: omitted from the curve, counted in its label
@@ -425,7 +495,9 @@ Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
       // FLIGHT-LAMBDA's).
       if (&tc == &c.tol_cases.front()) {
         reports::Series h{
-            case_label(tc) + ": " + std::string(e.name) + " (AP-101 hfp32)", true, {}};
+            case_label(tc) + ": " + std::string(e.name) + " (AP-101 hfp32)", kFlightDash, {}};
+        h.hue = kFlightHue;
+        h.marker = variant_marker(e.name);
         for (const std::string& d : grid) {
           const auto m = properties::measure_lambda<variants::hfp32>(e, d, tol12, c.interval_s);
           if (m.ok) h.points.emplace_back(variants::from_decimal<double>(d), m.lambda_deg_s_value);
@@ -452,10 +524,12 @@ Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
       "by bisection on the variant's own accept decision in double at " +
       std::to_string(grid.size()) + " values of δ from 0 to " + grid.back() +
       " rad (worst-case geometry U3 = V3 = 0; δ and TOL12 rounded into double as flight software "
-      "holds them). Solid: approx_dp (flight software as built) and the cross-product test; "
-      "dashed: exact_dp and unitized_endpoints (the memo's fixes 1 and 2), which coincide. "
-      "Curves marked AP-101 hfp32: the same variants in the flight computer's hexadecimal short "
-      "format (truncating, one guard digit; flight/hfp.hpp), for the first case." +
+      "holds them). Colour and line mark the case, the marker the variant: approx_dp (flight "
+      "software as built), exact_dp and unitized_endpoints (the memo's fixes 1 and 2, which the "
+      "memo draws dashed; they coincide), the cross-product test. Curves that coincide within a "
+      "pixel are drawn once, and their legend entry names each. Curves marked AP-101 hfp32 "
+      "(dash-dot): the same variants in the flight computer's hexadecimal short format "
+      "(truncating, one guard digit; flight/hfp.hpp), for the first case." +
       cases_text + " Largest relative deviation from the oracle: approx_dp from eq. (5) " +
       format_number(r.max_abs_rel_dev_eq5, 3) + ", exact_dp and unitized_endpoints from eq. (4) " +
       format_number(r.max_abs_rel_dev_ideal, 3) +

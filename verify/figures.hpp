@@ -156,6 +156,17 @@ struct FigureExtras {
 /// them where its series are assembled. Returns the number removed.
 std::size_t omit_unmeasurable(reports::Series& s);
 
+/// The colour and line a variant has in every figure that compares variants (Figures 4 and
+/// 5; svg_writer's palette): approx_dp vermillion solid, exact_dp blue dashed,
+/// unitized_endpoints green dotted, cross_product orange dash-dot, the ideal test black solid,
+/// the derivation sky blue dash-dot-dot. The marker is left to what the figure tells apart.
+void style_by_variant(reports::Series& s, std::string_view variant);
+
+/// Figure 5's rate axis fitted to where its curves change: from the last rate at which every
+/// curve still has its first value to the first at which every curve has reached its last,
+/// points outside dropped, on a linear axis. Returns the [lo, hi] kept.
+std::pair<double, double> fit_rate_axis(reports::Figure& f);
+
 /// Figures 1, 2 and 3 (ids figure-1, figure-2, figure-3); extras, when given, receives the
 /// comparisons behind them.
 std::vector<reports::Figure> make_figures(const Config& c, FigureExtras* extras = nullptr,

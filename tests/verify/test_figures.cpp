@@ -206,7 +206,11 @@ TEST(Figure3, OneCurvePerCaseAndVariantOfItsTest) {
     const auto& s = f.series[i];
     ASSERT_EQ(s.points.size(), 5u);
     EXPECT_EQ(s.points.front().first, 0.0);
-    EXPECT_EQ(s.dashed, c.variant == "exact_dp" || c.variant == "unitized_endpoints");
+    // The marker tells the variants apart, colour and line the cases.
+    EXPECT_EQ(s.marker == f.series[0].marker, c.variant == "approx_dp") << s.label;
+    EXPECT_EQ(s.hue == f.series[0].hue && s.dash == f.series[0].dash,
+              c.case_name == r.curves[0].case_name)
+        << s.label;
     EXPECT_EQ(s.label.find("(assumption)") != std::string::npos, c.assumption) << s.label;
     EXPECT_EQ(c.test == "cross_product", c.variant == "cross_product");
     for (const auto& p : c.points) EXPECT_TRUE(p.monotone) << c.variant << " " << p.delta_decimal;
