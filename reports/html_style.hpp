@@ -16,13 +16,19 @@ nav ol { columns: 2; margin: 0.4rem 0; }
 a { color: #0969da; }
 .table-wrap { overflow-x: auto; }
 table { border-collapse: collapse; width: 100%; font-size: 0.84rem; margin: 0.5rem 0 1rem; }
-/* Column widths from the document: a long cell wraps inside its column instead of pushing the
-   last columns off a 1200-px window or an A4 page. */
-table.fixed { table-layout: fixed; }
-td.code code { overflow-wrap: anywhere; }
+/* Column widths from the document, as the browser's starting point: a long cell wraps inside
+   its column instead of pushing the last columns off a 1200-px window or an A4 page, but a
+   column is never narrower than its longest word (fixed layout broke "Requirement"). */
+table.fixed { table-layout: auto; }
+td code { overflow-wrap: normal; }
+td code.free, .free { overflow-wrap: anywhere; }
+/* No word or number in a table breaks: cells wrap at spaces only, and a token a browser could
+   break after a hyphen, slash or plus is kept whole (class tok). Only what is neither word
+   nor number (a case's hex floats, text with markup characters: class free) may break
+   anywhere. */
 th, td { border: 1px solid #d0d7de; padding: 0.28rem 0.45rem; text-align: left;
-  vertical-align: top; overflow-wrap: break-word; }
-td.pass, td.fail, td.finding { white-space: nowrap; }
+  vertical-align: top; overflow-wrap: normal; }
+.tok { white-space: nowrap; overflow-wrap: normal; }
 th { background: #f3f5f7; }
 tbody tr:nth-child(even) { background: #fafbfc; }
 .pass { background: #dafbe1; color: #116329; font-weight: bold; }
@@ -31,6 +37,9 @@ tbody tr:nth-child(even) { background: #fafbfc; }
 .muted { color: #6e7781; }
 strong.pass, strong.fail, strong.finding { padding: 0 0.3rem; border-radius: 3px; }
 code, pre, td.code { font-family: "DejaVu Sans Mono", Consolas, monospace; font-size: 0.8rem; }
+/* In a table, code follows the table's type: a table set smaller shrinks it too. */
+td.code { font-size: inherit; }
+td code { font-size: 0.95em; }
 /* A long case or exact decimal wraps rather than widening the page. */
 code { overflow-wrap: anywhere; }
 pre { background: #f6f8fa; border: 1px solid #d0d7de; padding: 0.5rem 0.7rem;
@@ -38,11 +47,18 @@ pre { background: #f6f8fa; border: 1px solid #d0d7de; padding: 0.5rem 0.7rem;
 figure { margin: 1.2rem 0; }
 figure svg { display: block; max-width: 100%; height: auto; border: 1px solid #eaeef2; }
 figcaption { font-size: 0.9rem; margin-top: 0.4rem; max-width: 720px; }
+/* Up to 1100 px: a table of eight columns or more in smaller type, so that its words, kept
+   whole, still fit the window. */
+@media screen and (max-width: 1100px) {
+  table.wide { font-size: 0.74rem; }
+}
 /* An A4-wide window (794 px) or narrower: tighter cells, so that a verdict ("FINDING")
    keeps to its column. */
 @media screen and (max-width: 900px) {
   body { padding: 0.8rem; }
   table { font-size: 0.76rem; }
+  table.wide { font-size: 0.64rem; }
+  table.wide th, table.wide td { padding: 0.15rem 0.18rem; }
   th, td { padding: 0.2rem 0.25rem; }
 }
 @page { size: A4; margin: 12mm 11mm; }
@@ -54,13 +70,15 @@ figcaption { font-size: 0.9rem; margin-top: 0.4rem; max-width: 720px; }
      sections follow on, so a short one does not leave most of a page blank. */
   #appendix-property-runs { break-before: page; }
   .table-wrap { overflow: visible; }
-  /* Paper cannot scroll. Words break only when a word alone is wider than its column, so
-     short ids and verdicts keep their columns; long unbroken tokens (hex-float cases,
-     decimals in code) may break anywhere, so no table is wider than the page. */
+  /* Paper cannot scroll, and the type is smaller. Words and numbers never break, as on the
+     screen; long code (hex-float cases) may break anywhere, so no table is wider than the
+     page. */
   table { font-size: 7pt; line-height: 1.25; margin: 0.3rem 0 0.6rem; }
   th, td { padding: 1px 3px; }
-  th, td, td.pass, td.fail, td.finding, td.muted { overflow-wrap: break-word; white-space: normal; }
-  td code { overflow-wrap: anywhere; }
+  th, td, td.pass, td.fail, td.finding, td.muted { overflow-wrap: normal; white-space: normal; }
+  td code { overflow-wrap: normal; }
+  td code.free, .free { overflow-wrap: anywhere; }
+  .tok { white-space: nowrap; overflow-wrap: normal; }
   table code, td.code { font-size: 6.5pt; }
   thead { display: table-header-group; }
   /* A tall row may continue on the next page (under the repeated header): kept whole, the

@@ -1,7 +1,11 @@
 #include "reports/html_writer.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstdio>
+#include <string_view>
+#include <vector>
 
 #include "reports/html_style.hpp"
 #include "reports/report_document.hpp"
@@ -59,6 +63,107 @@ std::string rich(const doc::Rich& r) {
   return out;
 }
 
+// Whether a browser could break inside a token: at anything but a letter, a digit, '.' or
+// '_' (after a hyphen, around a minus sign, a plus, a bracket or a slash); a comma or colon
+// after it and a bracket before it offer none.
+bool breakable(std::string_view t) {
+  while (!t.empty() && (t.back() == ',' || t.back() == ';' || t.back() == ':')) t.remove_suffix(1);
+  while (!t.empty() && (t.front() == '(' || t.front() == '[')) t.remove_prefix(1);
+  return t.size() > 1 && std::any_of(t.begin(), t.end(), [](char ch) {
+           const auto c = static_cast<unsigned char>(ch);
+           return !(std::isalnum(c) || c == '.' || c == '_') &&
+                  (c < 0x80 || c == 0xE2);  // UTF-8 lead byte of U+2000..U+2FFF: dashes, minus
+         });
+}
+
+// A hex float or hex word of a case ("delta=0x1.0624dd2f1a9fcp-9", "X'3E83126E'") is data to
+// copy into `dpcheck replay`, up to a hundred characters: it may break anywhere, as a code
+// cell's case does.
+bool case_data(std::string_view t) {
+  return t.find("0x") != std::string_view::npos || t.find("X'") != std::string_view::npos;
+}
+
+// A path ("(properties/lambda_window.hpp)") may break after a slash and a dotted key
+// ("accuracy.exact_dp.f32.max_err_ulps") after a dot, as a path does; a unit ("deg/s") and a
+// number may not.
+bool path(std::string_view t) {
+  if (t.size() <= 8) return false;
+  if (t.find('/') != std::string_view::npos) return true;
+  const auto dots = std::count(t.begin(), t.end(), '.');
+  return dots >= 2 && std::isalpha(static_cast<unsigned char>(t.front())) != 0;
+}
+
+std::string piece_html(const std::string& p) {
+  // Neither a word nor a number: case data, or text with markup characters in it.
+  if (case_data(p) || p.find_first_of("<>&|`\"") != std::string::npos)
+    return "<span class=\"free\">" + text_html(p) + "</span>";
+  if (path(p)) {
+    std::string out;
+    for (std::size_t from = 0; from < p.size();) {
+      const std::size_t slash = p.find_first_of(p.find('/') != std::string::npos ? "/" : ".", from);
+      const std::size_t to = slash == std::string::npos ? p.size() : slash + 1;
+      const std::string seg = p.substr(from, to - from);
+      out +=
+          (breakable(seg) ? "<span class=\"tok\">" + text_html(seg) + "</span>" : text_html(seg)) +
+          (to < p.size() ? "<wbr>" : "");
+      from = to;
+    }
+    return out;
+  }
+  return breakable(p) ? "<span class=\"tok\">" + text_html(p) + "</span>" : text_html(p);
+}
+
+// Digits of a run of 16 or more in groups of five, a thin space (U+2009) between: a
+// 45-digit decimal wraps between groups, as a printed table of constants does, not at a
+// column's edge.
+std::vector<std::string> digit_groups(const std::string& token) {
+  std::vector<std::string> pieces{""};
+  std::size_t run = 0, run_len = 0;
+  for (std::size_t i = 0; i < token.size(); ++i) {
+    const bool digit = std::isdigit(static_cast<unsigned char>(token[i])) != 0;
+    if (digit && run_len == 0) {
+      run = i;
+      while (run + run_len < token.size() &&
+             std::isdigit(static_cast<unsigned char>(token[run + run_len])) != 0)
+        ++run_len;
+    }
+    if (digit && run_len >= 16 && i > run && (i - run) % 5 == 0) pieces.emplace_back();
+    pieces.back() += token[i];
+    if (digit && i + 1 == run + run_len) run_len = 0;
+  }
+  return pieces;
+}
+
+// A table cell's text with every token a browser could break inside ("R-LOS-CHAIN",
+// "1.677e+07") kept whole in a non-breaking span; lines break at spaces, at the cell's line
+// breaks and between the digit groups of a long number.
+std::string cell_html(const std::string& s) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const std::size_t end = s.find_first_of(" \n", i);
+    const std::string token = s.substr(i, end == std::string::npos ? std::string::npos : end - i);
+    const auto pieces = digit_groups(token);
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      const std::string& p = pieces[k];
+      if (k > 0) out += "\u2009";
+      out += piece_html(p);
+    }
+    if (end == std::string::npos) break;
+    out += text_html(std::string(1, s[end]));
+    i = end + 1;
+  }
+  return out;
+}
+
+// A code cell of one token (a variant's name, a 45-digit decimal) is kept whole; a case (the
+// hex floats of three vectors with spaces between, each up to a hundred characters, to copy
+// into `dpcheck replay`) may break anywhere, since no column could hold it.
+constexpr std::size_t kShortCode = 60;
+bool short_code(const std::string& s) {
+  return s.size() <= kShortCode && s.find_first_of(" \n") == std::string::npos;
+}
+
 struct Render {
   std::string& out;
   void operator()(const doc::Heading& h) const { out += "<h3>" + text_html(h.text) + "</h3>\n"; }
@@ -69,11 +174,15 @@ struct Render {
     out += "</ul>\n";
   }
   void operator()(const doc::Table& t) const {
-    out += t.widths.empty() ? "<div class=\"table-wrap\"><table>\n"
-                            : "<div class=\"table-wrap\"><table class=\"fixed\">\n<colgroup>";
+    // Eight columns or more: set smaller in a narrow window, where their words, kept whole,
+    // would not fit in the body's type.
+    std::string cls = t.widths.empty() ? "" : "fixed";
+    if (t.header.size() >= 8) cls += cls.empty() ? "wide" : " wide";
+    out += "<div class=\"table-wrap\"><table" + (cls.empty() ? "" : " class=\"" + cls + "\"") +
+           ">\n" + (t.widths.empty() ? "" : "<colgroup>");
     for (int w : t.widths) out += "<col style=\"width:" + std::to_string(w) + "%\">";
     out += t.widths.empty() ? "<thead><tr>" : "</colgroup>\n<thead><tr>";
-    for (const auto& h : t.header) out += "<th>" + text_html(h) + "</th>";
+    for (const auto& h : t.header) out += "<th>" + cell_html(h) + "</th>";
     out += "</tr></thead>\n<tbody>\n";
     for (const auto& r : t.rows) {
       out += "<tr>";
@@ -81,7 +190,9 @@ struct Render {
         std::string cls = tone_class(c.tone);
         if (c.code) cls += cls.empty() ? "code" : " code";
         out += (cls.empty() ? "<td>" : "<td class=\"" + cls + "\">");
-        out += c.code ? "<code>" + xml_escape(c.text) + "</code>" : text_html(c.text);
+        out += !c.code              ? cell_html(c.text)
+               : short_code(c.text) ? "<code>" + cell_html(c.text) + "</code>"
+                                    : "<code class=\"free\">" + xml_escape(c.text) + "</code>";
         out += "</td>";
       }
       out += "</tr>\n";

@@ -19,6 +19,7 @@
 #include "reports/svg_writer.hpp"
 #include "reports/text_escape.hpp"
 #include "tests/reports/occurrences.hpp"
+#include "tests/reports/token_check.hpp"
 #include "xml_check.hpp"
 
 namespace dpcheck::reports {
@@ -274,6 +275,38 @@ TEST_F(ChromiumMeasure, SummaryAndTraceabilityFitA1200PxWindowAndAnA4Page) {
     EXPECT_TRUE(m.overflow.empty()) << width << " px:\n" << join(m.overflow);
   }
   keep_screenshot("summary", "--window-size=1200,1800", dir.path() / "real" / "report.html");
+}
+
+// Issue 22, item 4: no table breaks a word, a number or an id, in a 1200-px window, a
+// 1000-px one (GitHub's width) and an A4 page's width; the default report's own tables are
+// checked the same way in tests/verify.
+TEST_F(ChromiumMeasure, NoTableBreaksAWordOrNumber) {
+  write_report_dir(record_with_real_titles(), dir.path() / "real");
+  const std::string html = testing::read_file(dir.path() / "real" / "report.html");
+  for (int width : {1200, 1000, 794}) {
+    const auto t = testing::check_tokens(html, width, dir.path());
+    EXPECT_GT(t.tokens, 1000) << width << " px: the script did not measure the tables";
+    EXPECT_EQ(join(t.broken), "") << width << " px";
+  }
+}
+
+TEST_F(ChromiumMeasure, TheTokenCheckSeesTheBreaksOfTheFormerStyle) {
+  // The negative control: the style before issue 22 (fixed column widths, emergency breaks
+  // inside words, no token kept whole) broke "Requirement" and "R-LOS-CHAIN"; the check must
+  // see such breaks.
+  write_report_dir(record_with_real_titles(), dir.path() / "real");
+  std::string html = testing::read_file(dir.path() / "real" / "report.html");
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"table.fixed { table-layout: auto; }", "table.fixed { table-layout: fixed; }"},
+           {"vertical-align: top; overflow-wrap: normal; }",
+            "vertical-align: top; overflow-wrap: break-word; }"},
+           {".tok { white-space: nowrap; overflow-wrap: normal; }", ".tok { }"}}) {
+    const auto at = html.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    html.replace(at, from.size(), to);
+  }
+  const auto t = testing::check_tokens(html, 794, dir.path());
+  EXPECT_NE(join(t.broken).find("traceability-matrix"), std::string::npos) << join(t.broken);
 }
 
 TEST_F(ChromiumMeasure, TheMeasurementSeesACellWiderThanItsTable) {

@@ -26,13 +26,23 @@ TEST(Html, Deterministic) {
   EXPECT_EQ(to_html(r), to_html(r));
 }
 
+// The text of the page without the spans and break hints the table cells add around escaped
+// text (html_writer.cpp: tokens kept whole, paths that may break after a slash).
+std::string without_cell_markup(std::string html) {
+  for (const std::string tag :
+       {"<span class=\"tok\">", "<span class=\"free\">", "</span>", "<wbr>"})
+    for (auto p = html.find(tag); p != std::string::npos; p = html.find(tag, p))
+      html.erase(p, tag.size());
+  return html;
+}
+
 TEST(Html, NoScriptAndEveryRecordStringEscaped) {
   const std::string html = to_html(testing::fixture_record());
   EXPECT_EQ(lower(html).find("<script"), std::string::npos);
-  EXPECT_GE(
-      count_occurrences(
-          html, "&lt;script&gt;alert(1)&lt;/script&gt; | a &amp; b &quot;q&quot; &#39;a&#39;"),
-      10u);
+  EXPECT_GE(count_occurrences(
+                without_cell_markup(html),
+                "&lt;script&gt;alert(1)&lt;/script&gt; | a &amp; b &quot;q&quot; &#39;a&#39;"),
+            10u);
   // Event-handler attributes would run script without a <script> element.
   for (const char* attr : {" onload=", " onerror=", " onclick=", "javascript:"}) {
     EXPECT_EQ(lower(html).find(attr), std::string::npos) << attr;
