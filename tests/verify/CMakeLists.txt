@@ -7,4 +7,5 @@ dpcheck_add_test(test_verify
                          test_accuracy.cpp test_simulation.cpp test_system.cpp test_verify_run.cpp
                          test_candidate_gate.cpp test_shard_merge.cpp test_findings.cpp
                          test_output_disk.cpp
-                 LIBS dpcheck::cli dpcheck::verify dpcheck::reports LABELS verify)
+                 LIBS dpcheck::cli dpcheck::verify dpcheck::reports dpcheck_reports_testing
+                 LABELS verify)

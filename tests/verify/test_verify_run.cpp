@@ -10,6 +10,9 @@
 #include <sstream>
 
 #include "reports/json_writer.hpp"
+#include "tests/reports/figure_check.hpp"
+#include "tests/reports/token_check.hpp"
+#include "tests/reports/xml_check.hpp"
 #include "tests/verify/whole_run.hpp"
 #include "verify/requirements.hpp"
 
@@ -336,6 +339,57 @@ TEST_F(VerifyRun, FlightGeometryIsInTheRecordAndTheReport) {
     if (l.checked) {
       EXPECT_TRUE(l.within_window) << l.variant << " " << l.tracker;
     }
+  }
+}
+
+// Issue 22, item 3: in every figure of the default report each curve can be told apart and
+// seen (tests/reports/figure_check.hpp reads them back from the SVG files), every title is
+// numbered as the report numbers it, and no caption says its number twice.
+TEST_F(VerifyRun, EveryFigureOfTheReportCanBeRead) {
+  const auto record = dpcheck::reports::from_results_json(*results_);
+  ASSERT_EQ(record.figures.size(), 5u);
+  for (std::size_t i = 0; i < record.figures.size(); ++i) {
+    const auto& f = record.figures[i];
+    const std::string svg = slurp(dir() / "out" / "figures" / (f.id + ".svg"));
+    ASSERT_FALSE(svg.empty()) << f.id;
+    EXPECT_GE(dpcheck::reports::testing::drawn_lines(svg).size(), 2u) << f.id;
+    std::string problems;
+    for (const auto& p : dpcheck::reports::testing::legibility_problems(svg)) problems += p + "\n";
+    EXPECT_EQ(problems, "") << f.id;
+    const std::string number = "Figure " + std::to_string(i + 1) + ". ";
+    EXPECT_EQ(f.title.rfind(number, 0), 0u) << f.title;
+    EXPECT_EQ(report_->find("**" + number.substr(0, number.size() - 1) + "** " + number),
+              std::string::npos)
+        << number;
+  }
+  // Figure 4 ends at a whole turn, Figure 5 where its curves change, with lambda_ideal marked.
+  const auto& f4 = record.figures[3];
+  EXPECT_EQ(f4.x_range, (std::vector<double>{0, 360}));
+  const std::string svg4 = slurp(dir() / "out" / "figures" / "figure-4.svg");
+  EXPECT_NE(svg4.find(">360</text>"), std::string::npos);
+  EXPECT_EQ(svg4.find(">400</text>"), std::string::npos);
+  const auto& f5 = record.figures[4];
+  ASSERT_EQ(f5.x_range.size(), 2u);
+  EXPECT_GT(f5.x_range[0], 0.02);
+  EXPECT_LT(f5.x_range[1], 0.1);
+  ASSERT_EQ(f5.x_markers.size(), 1u);
+  EXPECT_NEAR(f5.x_markers[0].x, 0.041, 1e-9);
+  const std::string svg5 = slurp(dir() / "out" / "figures" / "figure-5.svg");
+  EXPECT_NE(svg5.find("class=\"x-marker\""), std::string::npos);
+}
+
+// Issue 22, item 4: no table of the default report breaks a word, a number or an id, in
+// GitHub's 1000-px width, a 1200-px window and an A4 page's width (794 px).
+TEST_F(VerifyRun, NoTableOfTheReportBreaksAWordOrNumber) {
+  if (!dpcheck::reports::testing::have_program("chromium"))
+    GTEST_SKIP() << "chromium not installed: tables NOT checked";
+  const std::string html = slurp(dir() / "out" / "report.html");
+  for (int width : {1200, 1000, 794}) {
+    const auto t = dpcheck::reports::testing::check_tokens(html, width, dir());
+    EXPECT_GT(t.tokens, 10000) << width << " px: the script did not measure the tables";
+    std::string broken;
+    for (const auto& b : t.broken) broken += b + "\n";
+    EXPECT_EQ(broken, "") << width << " px";
   }
 }
 
