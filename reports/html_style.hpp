@@ -39,7 +39,7 @@ strong.pass, strong.fail, strong.finding { padding: 0 0.3rem; border-radius: 3px
 code, pre, td.code { font-family: "DejaVu Sans Mono", Consolas, monospace; font-size: 0.8rem; }
 /* In a table, code follows the table's type: a table set smaller shrinks it too. */
 td.code { font-size: inherit; }
-td code { font-size: 0.95em; }
+td code { font-size: 0.9em; }
 /* A long case or exact decimal wraps rather than widening the page. */
 code { overflow-wrap: anywhere; }
 pre { background: #f6f8fa; border: 1px solid #d0d7de; padding: 0.5rem 0.7rem;
@@ -47,17 +47,17 @@ pre { background: #f6f8fa; border: 1px solid #d0d7de; padding: 0.5rem 0.7rem;
 figure { margin: 1.2rem 0; }
 figure svg { display: block; max-width: 100%; height: auto; border: 1px solid #eaeef2; }
 figcaption { font-size: 0.9rem; margin-top: 0.4rem; max-width: 720px; }
-/* Up to 1100 px: a table of eight columns or more in smaller type, so that its words, kept
+/* Up to 1100 px: a table of seven columns or more in smaller type, so that its words, kept
    whole, still fit the window. */
 @media screen and (max-width: 1100px) {
-  table.wide { font-size: 0.74rem; }
+  table.wide { font-size: 0.7rem; }
 }
 /* An A4-wide window (794 px) or narrower: tighter cells, so that a verdict ("FINDING")
    keeps to its column. */
 @media screen and (max-width: 900px) {
   body { padding: 0.8rem; }
   table { font-size: 0.76rem; }
-  table.wide { font-size: 0.64rem; }
+  table.wide { font-size: 0.6rem; }  /* about the printed page's 7 pt */
   table.wide th, table.wide td { padding: 0.15rem 0.18rem; }
   th, td { padding: 0.2rem 0.25rem; }
 }

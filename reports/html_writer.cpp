@@ -95,7 +95,7 @@ bool path(std::string_view t) {
 
 std::string piece_html(const std::string& p) {
   // Neither a word nor a number: case data, or text with markup characters in it.
-  if (case_data(p) || p.find_first_of("<>&|`\"") != std::string::npos)
+  if (case_data(p) || p.find_first_of("<>&`") != std::string::npos)
     return "<span class=\"free\">" + text_html(p) + "</span>";
   if (path(p)) {
     std::string out;
@@ -174,10 +174,10 @@ struct Render {
     out += "</ul>\n";
   }
   void operator()(const doc::Table& t) const {
-    // Eight columns or more: set smaller in a narrow window, where their words, kept whole,
+    // Seven columns or more: set smaller in a narrow window, where their words, kept whole,
     // would not fit in the body's type.
     std::string cls = t.widths.empty() ? "" : "fixed";
-    if (t.header.size() >= 8) cls += cls.empty() ? "wide" : " wide";
+    if (t.header.size() >= 7) cls += cls.empty() ? "wide" : " wide";
     out += "<div class=\"table-wrap\"><table" + (cls.empty() ? "" : " class=\"" + cls + "\"") +
            ">\n" + (t.widths.empty() ? "" : "<colgroup>");
     for (int w : t.widths) out += "<col style=\"width:" + std::to_string(w) + "%\">";
