@@ -150,7 +150,9 @@ std::string cell_html(const std::string& s) {
       out += piece_html(p);
     }
     if (end == std::string::npos) break;
-    out += text_html(std::string(1, s[end]));
+    // "57.6 %": the sign stays on the number's line (a no-break space).
+    const bool percent = s[end] == ' ' && end + 1 < s.size() && s[end + 1] == '%';
+    out += percent ? std::string("\u00A0") : text_html(std::string(1, s[end]));
     i = end + 1;
   }
   return out;

@@ -262,7 +262,7 @@ doc::Section flight_arithmetic(const RunRecord& r) {
             "RT-SQRT, RT-UNIT, RT-CROSS; ids: Assumption register). TOL12 is stored as "),
        code(f.tol12_word),
        text(fmt::format("; one step of the short format in cos ρ near TOL12 moves the limit "
-                        "angle by {:.3g}% of λ_ideal.",
+                        "angle by {:.3g} % of λ_ideal.",
                         f.cosine_step_fraction * 100))}});
   doc::Table t{{"Variant", "Scalar", "Add policy", "λ (deg/s)", "λ/λ_ideal − 1",
                 "λ, idealized routines (deg/s)", "Derived window (deg/s)", "In window", "Rests on"},
@@ -270,7 +270,7 @@ doc::Section flight_arithmetic(const RunRecord& r) {
   for (const auto& l : f.lambdas) {
     t.rows.push_back(
         {code_cell(l.variant), cell(l.scalar), cell(l.add_policy), num_cell(l.lambda_deg_s, 7),
-         cell(fmt::format("{:+.4g}%", l.excess * 100)),
+         cell(fmt::format("{:+.4g} %", l.excess * 100)),
          l.idealized_lambda_deg_s > 0 ? num_cell(l.idealized_lambda_deg_s, 7)
                                       : cell("—", Tone::muted),
          l.window_hi_deg_s > 0 ? cell(fmt::format("[{}, {}]", format_number(l.window_lo_deg_s, 6),
@@ -578,7 +578,7 @@ doc::Section mutants(const RunRecord& r) {
     if (m.benign ? !m.caught_in.empty() : everywhere(m)) (m.benign ? flagged : caught) += 1;
   }
   auto rate = [](int k, int n) {
-    return n == 0 ? std::string("n/a") : fmt::format("{:.1f}%", 100.0 * k / n);
+    return n == 0 ? std::string("n/a") : fmt::format("{:.1f} %", 100.0 * k / n);
   };
   s.blocks.push_back(doc::Paragraph{
       {text("Each mutant is a deliberately broken variant; the harness must catch every one, "

@@ -177,7 +177,7 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
         record.metrics["lambda_excess." + l.variant + "." + l.scalar + "." + l.add_policy] =
             l.excess;
         c.measured +=
-            fmt::format("{}{} {} {}: {:.9g} deg/s ({:+.4g}%)", c.measured.empty() ? "" : "; ",
+            fmt::format("{}{} {} {}: {:.9g} deg/s ({:+.4g} %)", c.measured.empty() ? "" : "; ",
                         l.variant, l.scalar, l.add_policy, l.lambda_deg_s, l.excess * 100);
         // A variant whose lambda cannot be measured fails its own R-LOS-SENS
         // (LAMBDA-MEASURABLE); the emulator's consistency is judged on the others.

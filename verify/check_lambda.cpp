@@ -143,15 +143,15 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
       record.metrics["lambda." + std::string(e.name) + "." + sn] = m.m.lambda_deg_s_value;
       record.metrics["lambda_excess." + std::string(e.name) + "." + sn] =
           excess.convert_to<double>();
-      c.measured += fmt::format("{}{}: {:.9g} deg/s ({:+.4g}%)", c.measured.empty() ? "" : "; ", sn,
+      c.measured += fmt::format("{}{}: {:.9g} deg/s ({:+.4g} %)", c.measured.empty() ? "" : "; ", sn,
                                 m.m.lambda_deg_s_value, (excess * 100).convert_to<double>());
       c.margin += fmt::format("{}{}: {:+.3g}", c.margin.empty() ? "" : "; ", sn,
                               std::min((allowance - excess).convert_to<double>(),
                                        (excess + below).convert_to<double>()));
       if (!ok)
         c.detail += fmt::format(
-            "{}: lambda {:.9g} deg/s differs from lambda_ideal by {:+.4g}% (allowed -{:.3g}% to "
-            "+{:.2g}%); ",
+            "{}: lambda {:.9g} deg/s differs from lambda_ideal by {:+.4g} % (allowed -{:.3g} % to "
+            "+{:.2g} %); ",
             sn, m.m.lambda_deg_s_value, (excess * 100).convert_to<double>(),
             (below * 100).convert_to<double>(), (allowance * 100).convert_to<double>());
     }

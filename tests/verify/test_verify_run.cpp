@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include "reports/json_writer.hpp"
@@ -391,6 +392,61 @@ TEST_F(VerifyRun, NoTableOfTheReportBreaksAWordOrNumber) {
     for (const auto& b : t.broken) broken += b + "\n";
     EXPECT_EQ(broken, "") << width << " px";
   }
+}
+
+// Issue 22, item 4: one convention per quantity over every table of the default report.md
+// and summary.md: a percentage is a number, a space and "%" (never "+57.56%" beside
+// "+57.6 %"); a degradation (lambda against lambda_ideal) always in percent; a deviation
+// always in scientific notation. The memo's own words ("59% greater": its Memo column and
+// its "59%" quoted elsewhere) stay as printed.
+TEST_F(VerifyRun, EveryTableWritesAQuantityOneWay) {
+  const std::regex tight_percent("[0-9]%");
+  const std::regex percent("[0-9] %");
+  const std::regex scientific("^[+−-]?[0-9](\\.[0-9]+)?e[+-][0-9]+$");
+  std::string bad;
+  long cells = 0;
+  for (const std::string& name : {std::string("report.md"), std::string("summary.md")}) {
+    std::istringstream in(slurp(dir() / "out" / name));
+    std::vector<std::string> header;
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("| ", 0) != 0) {
+        header.clear();
+        continue;
+      }
+      std::vector<std::string> row;
+      for (std::size_t at = 2; at < line.size();) {
+        const std::size_t end = line.find(" | ", at);
+        row.push_back(line.substr(at, (end == std::string::npos ? line.size() - 2 : end) - at));
+        at = end == std::string::npos ? line.size() : end + 3;
+      }
+      if (header.empty()) {
+        header = row;
+        continue;
+      }
+      if (row.front() == "---") continue;
+      for (std::size_t c = 0; c < row.size() && c < header.size(); ++c) {
+        const std::string& h = header[c];
+        std::string v = row[c];
+        ++cells;
+        // Code (case text, hex words) is not prose; the memo's column quotes the memo.
+        if (v.find('`') != std::string::npos || h == "Memo") continue;
+        const std::string where = name + ", column '" + h + "': '" + v.substr(0, 80) + "'\n";
+        // The memo's printed "59%" (JSC-16238 sec. 2.2, "59% greater"), quoted in statements.
+        for (auto at = v.find("59%"); at != std::string::npos; at = v.find("59%", at))
+          v.replace(at, 3, "59 %");
+        if (std::regex_search(v, tight_percent)) bad += "no space before %: " + where;
+        const bool degradation =
+            h.find("vs ideal") != std::string::npos || h.find("\\_ideal − 1") != std::string::npos;
+        if (degradation && v != "—" && !std::regex_search(v, percent))
+          bad += "a degradation not in %: " + where;
+        if (h.find("deviation") != std::string::npos && v != "0" && v != "—" &&
+            !std::regex_match(v, scientific))
+          bad += "a deviation not in scientific notation: " + where;
+      }
+    }
+  }
+  EXPECT_GT(cells, 2000);
+  EXPECT_EQ(bad, "");
 }
 
 // No gated check passes with a window as wide as the error it judges (issue 20, "done
