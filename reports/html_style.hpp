@@ -74,6 +74,7 @@ figcaption { font-size: 0.9rem; margin-top: 0.4rem; max-width: 720px; }
      screen; long code (hex-float cases) may break anywhere, so no table is wider than the
      page. */
   table { font-size: 7pt; line-height: 1.25; margin: 0.3rem 0 0.6rem; }
+  table.wide { font-size: 6.4pt; }
   th, td { padding: 1px 3px; }
   th, td, td.pass, td.fail, td.finding, td.muted { overflow-wrap: normal; white-space: normal; }
   td code { overflow-wrap: normal; }
