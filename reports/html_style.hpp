@@ -73,8 +73,8 @@ figcaption { font-size: 0.9rem; margin-top: 0.4rem; max-width: 720px; }
   /* Paper cannot scroll, and the type is smaller. Words and numbers never break, as on the
      screen; long code (hex-float cases) may break anywhere, so no table is wider than the
      page. */
-  table { font-size: 7pt; line-height: 1.25; margin: 0.3rem 0 0.6rem; }
-  table.wide { font-size: 6.4pt; }
+  table { font-size: 6.6pt; line-height: 1.2; margin: 0.3rem 0 0.6rem; }
+  table.wide { font-size: 6.3pt; }
   th, td { padding: 1px 3px; }
   th, td, td.pass, td.fail, td.finding, td.muted { overflow-wrap: normal; white-space: normal; }
   td code { overflow-wrap: normal; }
