@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <map>
+#include <regex>
 #include <set>
 
 #include "reports/board_screen.hpp"
@@ -197,8 +198,13 @@ doc::Section figures(const RunRecord& r) {
     if (!files.insert(file).second) {
       throw std::invalid_argument("two figures share the id '" + f.id + "'");
     }
-    s.blocks.push_back(doc::FigureBlock{static_cast<int>(i) + 1, "figures/" + file, f.title,
-                                        f.caption, to_svg(f)});
+    // The caption numbers the figure itself ("Figure 4."): a title's own number, which the
+    // SVG file shows standing alone, is not said twice.
+    std::string title = f.title;
+    static const std::regex numbered(R"(^Figure [0-9]+\. )");
+    title = std::regex_replace(title, numbered, "", std::regex_constants::format_first_only);
+    s.blocks.push_back(
+        doc::FigureBlock{static_cast<int>(i) + 1, "figures/" + file, title, f.caption, to_svg(f)});
   }
   if (r.figures.empty()) s.blocks.push_back(doc::Paragraph{{text("No figures in this run.")}});
   return s;
@@ -256,7 +262,7 @@ doc::Section flight_arithmetic(const RunRecord& r) {
             "RT-SQRT, RT-UNIT, RT-CROSS; ids: Assumption register). TOL12 is stored as "),
        code(f.tol12_word),
        text(fmt::format("; one step of the short format in cos ρ near TOL12 moves the limit "
-                        "angle by {:.3g}% of λ_ideal.",
+                        "angle by {:.3g} % of λ_ideal.",
                         f.cosine_step_fraction * 100))}});
   doc::Table t{
       {"Variant", "Scalar", "Add policy", "λ (deg/s)", "λ/λ_ideal − 1",
@@ -265,7 +271,7 @@ doc::Section flight_arithmetic(const RunRecord& r) {
   for (const auto& l : f.lambdas) {
     t.rows.push_back(
         {code_cell(l.variant), cell(l.scalar), cell(l.add_policy), num_cell(l.lambda_deg_s, 7),
-         cell(fmt::format("{:+.4g}%", l.excess * 100)),
+         cell(fmt::format("{:+.4g} %", l.excess * 100)),
          l.idealized_lambda_deg_s > 0 ? num_cell(l.idealized_lambda_deg_s, 7)
                                       : cell("—", Tone::muted),
          l.window_hi_deg_s > 0 ? cell(fmt::format("[{}, {}]", format_number(l.window_lo_deg_s, 6),
@@ -581,7 +587,7 @@ doc::Section mutants(const RunRecord& r) {
     if (m.benign ? !m.caught_in.empty() : everywhere(m)) (m.benign ? flagged : caught) += 1;
   }
   auto rate = [](int k, int n) {
-    return n == 0 ? std::string("n/a") : fmt::format("{:.1f}%", 100.0 * k / n);
+    return n == 0 ? std::string("n/a") : fmt::format("{:.1f} %", 100.0 * k / n);
   };
   s.blocks.push_back(doc::Paragraph{
       {text("Each mutant is a deliberately broken variant; the harness must catch every one, "

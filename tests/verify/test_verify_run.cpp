@@ -7,9 +7,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include "reports/json_writer.hpp"
+#include "tests/reports/figure_check.hpp"
+#include "tests/reports/token_check.hpp"
+#include "tests/reports/xml_check.hpp"
 #include "tests/verify/whole_run.hpp"
 #include "verify/requirements.hpp"
 
@@ -337,6 +341,112 @@ TEST_F(VerifyRun, FlightGeometryIsInTheRecordAndTheReport) {
       EXPECT_TRUE(l.within_window) << l.variant << " " << l.tracker;
     }
   }
+}
+
+// Issue 22, item 3: in every figure of the default report each curve can be told apart and
+// seen (tests/reports/figure_check.hpp reads them back from the SVG files), every title is
+// numbered as the report numbers it, and no caption says its number twice.
+TEST_F(VerifyRun, EveryFigureOfTheReportCanBeRead) {
+  const auto record = dpcheck::reports::from_results_json(*results_);
+  ASSERT_EQ(record.figures.size(), 5u);
+  for (std::size_t i = 0; i < record.figures.size(); ++i) {
+    const auto& f = record.figures[i];
+    const std::string svg = slurp(dir() / "out" / "figures" / (f.id + ".svg"));
+    ASSERT_FALSE(svg.empty()) << f.id;
+    EXPECT_GE(dpcheck::reports::testing::drawn_lines(svg).size(), 2u) << f.id;
+    std::string problems;
+    for (const auto& p : dpcheck::reports::testing::legibility_problems(svg)) problems += p + "\n";
+    EXPECT_EQ(problems, "") << f.id;
+    const std::string number = "Figure " + std::to_string(i + 1) + ". ";
+    EXPECT_EQ(f.title.rfind(number, 0), 0u) << f.title;
+    EXPECT_EQ(report_->find("**" + number.substr(0, number.size() - 1) + "** " + number),
+              std::string::npos)
+        << number;
+  }
+  // Figure 4 ends at a whole turn, Figure 5 where its curves change, with lambda_ideal marked.
+  const auto& f4 = record.figures[3];
+  EXPECT_EQ(f4.x_range, (std::vector<double>{0, 360}));
+  const std::string svg4 = slurp(dir() / "out" / "figures" / "figure-4.svg");
+  EXPECT_NE(svg4.find(">360</text>"), std::string::npos);
+  EXPECT_EQ(svg4.find(">400</text>"), std::string::npos);
+  const auto& f5 = record.figures[4];
+  ASSERT_EQ(f5.x_range.size(), 2u);
+  EXPECT_GT(f5.x_range[0], 0.02);
+  EXPECT_LT(f5.x_range[1], 0.1);
+  ASSERT_EQ(f5.x_markers.size(), 1u);
+  EXPECT_NEAR(f5.x_markers[0].x, 0.041, 1e-9);
+  const std::string svg5 = slurp(dir() / "out" / "figures" / "figure-5.svg");
+  EXPECT_NE(svg5.find("class=\"x-marker\""), std::string::npos);
+}
+
+// Issue 22, item 4: no table of the default report breaks a word, a number or an id, in
+// GitHub's 1000-px width, a 1200-px window and an A4 page's width (794 px).
+TEST_F(VerifyRun, NoTableOfTheReportBreaksAWordOrNumber) {
+  if (!dpcheck::reports::testing::have_program("chromium"))
+    GTEST_SKIP() << "chromium not installed: tables NOT checked";
+  const std::string html = slurp(dir() / "out" / "report.html");
+  for (int width : {1200, 1000, 794}) {
+    const auto t = dpcheck::reports::testing::check_tokens(html, width, dir());
+    EXPECT_GT(t.tokens, 10000) << width << " px: the script did not measure the tables";
+    std::string broken;
+    for (const auto& b : t.broken) broken += b + "\n";
+    EXPECT_EQ(broken, "") << width << " px";
+  }
+}
+
+// Issue 22, item 4: one convention per quantity over every table of the default report.md
+// and summary.md: a percentage is a number, a space and "%" (never "+57.56%" beside
+// "+57.6 %"); a degradation (lambda against lambda_ideal) always in percent; a deviation
+// always in scientific notation. The memo's own words ("59% greater": its Memo column and
+// its "59%" quoted elsewhere) stay as printed.
+TEST_F(VerifyRun, EveryTableWritesAQuantityOneWay) {
+  const std::regex tight_percent("[0-9]%");
+  const std::regex percent("[0-9] %");
+  const std::regex scientific("^[+−-]?[0-9](\\.[0-9]+)?e[+-][0-9]+$");
+  std::string bad;
+  long cells = 0;
+  for (const std::string& name : {std::string("report.md"), std::string("summary.md")}) {
+    std::istringstream in(slurp(dir() / "out" / name));
+    std::vector<std::string> header;
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("| ", 0) != 0) {
+        header.clear();
+        continue;
+      }
+      std::vector<std::string> row;
+      for (std::size_t at = 2; at < line.size();) {
+        const std::size_t end = line.find(" | ", at);
+        row.push_back(line.substr(at, (end == std::string::npos ? line.size() - 2 : end) - at));
+        at = end == std::string::npos ? line.size() : end + 3;
+      }
+      if (header.empty()) {
+        header = row;
+        continue;
+      }
+      if (row.front() == "---") continue;
+      for (std::size_t c = 0; c < row.size() && c < header.size(); ++c) {
+        const std::string& h = header[c];
+        std::string v = row[c];
+        ++cells;
+        // Code (case text, hex words) is not prose; the memo's column quotes the memo.
+        if (v.find('`') != std::string::npos || h == "Memo") continue;
+        const std::string where = name + ", column '" + h + "': '" + v.substr(0, 80) + "'\n";
+        // The memo's printed "59%" (JSC-16238 sec. 2.2, "59% greater"), quoted in statements.
+        for (auto at = v.find("59%"); at != std::string::npos; at = v.find("59%", at))
+          v.replace(at, 3, "59 %");
+        if (std::regex_search(v, tight_percent)) bad += "no space before %: " + where;
+        const bool degradation =
+            h.find("vs ideal") != std::string::npos || h.find("\\_ideal − 1") != std::string::npos;
+        if (degradation && v != "—" && !std::regex_search(v, percent))
+          bad += "a degradation not in %: " + where;
+        if (h.find("deviation") != std::string::npos && v != "0" && v != "—" &&
+            !std::regex_match(v, scientific))
+          bad += "a deviation not in scientific notation: " + where;
+      }
+    }
+  }
+  EXPECT_GT(cells, 2000);
+  EXPECT_EQ(bad, "");
 }
 
 // No gated check passes with a window as wide as the error it judges (issue 20, "done
