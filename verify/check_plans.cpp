@@ -85,14 +85,6 @@ void add_failure(reports::PlanVerdict& v, std::string_view id, const std::string
   v.why += (v.why.empty() ? "" : "; ") + why;
 }
 
-/// The candidate-gated requirement naming property id, or nullptr.
-const Requirement* candidate_requirement(const std::string& id) {
-  for (const auto& q : requirements())
-    if (q.gate == "candidate" && std::find(q.checks.begin(), q.checks.end(), id) != q.checks.end())
-      return &q;
-  return nullptr;
-}
-
 /// The property runs that judge v's variant in plan p (those of candidate-gated
 /// requirements, in the plan's property scalar) and failed: each fails its requirement here.
 /// A run not resolvable in that scalar shows nothing and fails nothing.
@@ -100,7 +92,7 @@ void judge_properties(reports::PlanVerdict& v, const Plan& p, const reports::Run
   for (const auto& run : r.properties) {
     if (run.variant != v.variant || run.status != "failed") continue;
     const properties::PropertyDef* def = properties::find_property(run.property_id);
-    const Requirement* q = candidate_requirement(run.property_id);
+    const Requirement* q = candidate_requirement(requirements(), run.property_id);
     if (def == nullptr || q == nullptr) continue;
     const auto sc = property_scalar(p, def->through_chain);
     if (!sc || run.scalar != properties::name(*sc)) continue;

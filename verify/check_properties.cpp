@@ -53,14 +53,6 @@ std::string outside_note(const properties::Outcome& o) {
   return s;
 }
 
-/// Whether a candidate-gated requirement names the check: those are judged in the plan too.
-bool candidate_gated(const std::vector<Requirement>& reqs, const std::string& check) {
-  return std::any_of(reqs.begin(), reqs.end(), [&](const Requirement& q) {
-    return q.gate == "candidate" &&
-           std::find(q.checks.begin(), q.checks.end(), check) != q.checks.end();
-  });
-}
-
 }  // namespace
 
 std::vector<CheckResult> check_properties(const properties::RunSettings& settings,
@@ -91,7 +83,7 @@ std::vector<CheckResult> check_properties(const properties::RunSettings& setting
     if (!selected(def)) continue;
     // Each property is judged on the operating domain of the requirement that names it.
     const properties::Domain& domain = domain_of_check(reqs, def.id);
-    const bool plan_judged = plans != nullptr && candidate_gated(reqs, def.id);
+    const bool plan_judged = plans != nullptr && candidate_requirement(reqs, def.id) != nullptr;
     for (const auto& e : entries) {
       if (!def.applies(e)) continue;
       CheckResult c{def.id, std::string(e.name), true, "", "", "", def.tolerance, ""};

@@ -69,6 +69,15 @@ const properties::Domain& domain_of_check(const std::vector<Requirement>& reqs,
   return first ? *first->domain : properties::Domain::unrestricted();
 }
 
+const Requirement* candidate_requirement(const std::vector<Requirement>& reqs,
+                                         const std::string& check) {
+  for (const auto& q : reqs)
+    if (q.gate == "candidate" &&
+        std::find(q.checks.begin(), q.checks.end(), check) != q.checks.end())
+      return &q;
+  return nullptr;
+}
+
 namespace {
 
 /// "not shown in hfp32: P-X not resolvable in hfp32: <why>; ..." for each gated scalar in

@@ -40,6 +40,11 @@ struct Requirement {
 const properties::Domain& domain_of_check(const std::vector<Requirement>& reqs,
                                           const std::string& check);
 
+/// The candidate-gated requirement naming check, or nullptr: those checks are judged in the
+/// candidate's arithmetic plan too (check_properties, check_plans).
+const Requirement* candidate_requirement(const std::vector<Requirement>& reqs,
+                                         const std::string& check);
+
 /// The compiled-in catalogue; throws std::runtime_error if it is malformed (a build defect).
 const std::vector<Requirement>& requirements();
 /// Parses a catalogue text (used by requirements() and by tests of bad catalogues).
