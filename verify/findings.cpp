@@ -33,7 +33,7 @@ std::string flight_degradation(const reports::RunRecord& r) {
     const auto g = metric(r, std::string("lambda_excess.approx_dp.") + s + ".guard-digit");
     const auto w = metric(r, std::string("lambda_excess.approx_dp.") + s + ".wide");
     if (!g || !w) continue;
-    out += fmt::format("{}{} {:.3f}% (guard digit) / {:.3f}% (wide add)", out.empty() ? "" : ", ",
+    out += fmt::format("{}{} {:.3f} % (guard digit) / {:.3f} % (wide add)", out.empty() ? "" : ", ",
                        s, *g * 100, *w * 100);
   }
   if (out.empty()) return out;
@@ -56,7 +56,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
          fmt::format(
              "Measured from approx_dp's own accept decisions (worst case U3 = V3 = 0, double), the "
              "test accepts LOS rates up to {:.6g} deg/s against lambda_ideal = {:.6g} deg/s: "
-             "{:.3f}% "
+             "{:.3f} % "
              "greater. The memo reports 0.065 deg/s and 59%; the oracle's eq. (5) gives {:.6g} "
              "deg/s.{}",
              *lam, *ideal, excess * 100, metric(r, "memo.lambda_approx_deg_s").value_or(0),
@@ -120,8 +120,9 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
   }
   // Finding F-1: eq. (1) is not the worst case.
   if (const auto eq1 = metric(r, "memo.eps_direction_max_arcsec"),
-      sphere = metric(r, "memo.eps_direction_sphere_max_arcsec");
-      eq1 && sphere) {
+      sphere = metric(r, "memo.eps_direction_sphere_max_arcsec"),
+      sphere_rad = metric(r, "memo.eps_direction_sphere_max_rad");
+      eq1 && sphere && sphere_rad) {
     const auto* p = first_failure(r, "P-DIR-EQ1", "approx_dp");
     out.push_back(
         {"F-1", "The direction error is not greatest for V3 = 0",
@@ -131,12 +132,13 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
                      "tilts the vector "
                      "(x-y stretched by sqrt(1 + delta^2), z not): the true maximum, near 45 deg "
                      "elevation, is "
-                     "{:.4g} arcsec, {:.0f} times eq. (1){}. It remains far below the STS-1 "
+                     "{:.4g} arcsec ({:.1e} rad, about delta^2/4), {:.0f} times eq. (1){}. It remains far "
+                     "below the STS-1 "
                      "alignment accuracy "
                      "of 68 arcsec (1 sigma per axis), so the memo's conclusion that alignment is "
                      "not degraded "
                      "stands; its bound does not.",
-                     *eq1, *sphere, *sphere / *eq1,
+                     *eq1, *sphere, *sphere_rad, *sphere / *eq1,
                      p ? "; property P-DIR-EQ1 counterexample: " + p->counterexample : ""),
          false});
   }
@@ -168,7 +170,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
                                "so the cross-product "
                                "test accepts up to asin(sin(acos TOL12)/(1 + delta^2)): measured "
                                "lambda/lambda_ideal - 1 = "
-                               "{:.3g} in double (oracle: {:.6g} deg/s). The memo's 'not degraded' "
+                               "{:.2e} in double (oracle: {:.6g} deg/s). The memo's 'not degraded' "
                                "holds on the safe side.",
                                *ex, metric(r, "memo.lambda_cross_deg_s").value_or(0)),
                    true});
@@ -185,10 +187,10 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
          "In the flight computer's short format the inner-product test is coarse; the "
          "cross product is not",
          fmt::format("In the AP-101's hexadecimal short format (hfp32, truncating), exact_dp's "
-                     "measured lambda deviates from lambda_ideal by {:+.3g}% with one guard "
-                     "digit ({:+.3g}% with the wide add), cross_product's by {:+.3g}%. Near TOL12 "
+                     "measured lambda deviates from lambda_ideal by {:+.3g} % with one guard "
+                     "digit ({:+.3g} % with the wide add), cross_product's by {:+.3g} %. Near TOL12 "
                      "one step of the short format (2^-24) in cos rho moves the limit angle by "
-                     "{:.3g}% of lambda. IEEE float, which rounds, gives {:+.3g}% and {:+.3g}%. "
+                     "{:.3g} % of lambda. IEEE float, which rounds, gives {:+.3g} % and {:+.3g} %. "
                      "Agrees with the memo's words on the two tests (sec. 2.2: \"the present "
                      "inner product algorithm is inherently inaccurate\"; \"The cross product "
                      "algorithm has proved to be very accurate\"); not with its dashed curve, "
@@ -211,7 +213,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
       if (!g || !w || step <= 0 || std::max(*g, *w) <= step) continue;
       unitized = unitized || std::string_view(v) == "unitized_endpoints";
       text += fmt::format(
-          "{}{} accepts LOS rates {:+.3g}% (guard digit) / {:+.3g}% (wide add) "
+          "{}{} accepts LOS rates {:+.2f} % (guard digit) / {:+.2f} % (wide add) "
           "beyond lambda_ideal",
           text.empty() ? "" : "; ", v, *g * 100, *w * 100);
     }
@@ -225,12 +227,12 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
           "RT-SQRT, RT-UNIT): UNIT is VV10S3, and its SQRT adds one unit of the last digit "
           "before the last Newton pass, so in effect it rounds (X'41100004' gives X'41100002', "
           "where the exact root truncated is X'41100001'). With the idealized square root, the "
-          "exact root truncated, and UNIT as V/sqrt(V.V), unitized_endpoints accepts {:+.3g}% "
-          "(guard digit) / {:+.3g}% (wide add): unitized lengths sit near 1 + delta^2/2, just "
+          "exact root truncated, and UNIT as V/sqrt(V.V), unitized_endpoints accepts {:+.3g} % "
+          "(guard digit) / {:+.3g} % (wide add): unitized lengths sit near 1 + delta^2/2, just "
           "above 1, where the short format's spacing is 2^-20 (16 times its spacing below 1), "
           "and truncating r.r and its root leaves the end points longer than 1 by up to about "
           "2^-19, the order of the stretch that unitizing was to remove (delta^2 = 4e-6 against "
-          "1 - TOL12 = 2.6e-6). In double the same code deviates by {:+.3g}%.",
+          "1 - TOL12 = 2.6e-6). In double the same code deviates by {:+.3g} %.",
           *ig * 100, *iw * 100, *ud * 100);
     if (!text.empty())
       out.push_back(
@@ -238,7 +240,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
            fmt::format(
                "Measured from the variants' own decisions in hfp32 (System/360 hexadecimal, "
                "truncating; delta = 0.002, STS-1): {}, more than one step of the short format's "
-               "cosine near TOL12 ({:.3g}% of lambda).{}",
+               "cosine near TOL12 ({:.3g} % of lambda).{}",
                text, step * 100, why),
            false});
   }

@@ -3,11 +3,13 @@
 README names for them, to the digits the README prints.
 
     check_readme_figures.py --dpcheck EXE --readme README.md --work DIR
-        runs `dpcheck verify -q --cases 1` (the figures below do not depend on --cases; at
-        one case the self-check fails, which does not matter here) and checks against its
-        results.json: the memo table, the AP-101 lambda table, "In double approx_dp accepts
-        up to", the lambda-per-attitude figures; and that the debris Monte Carlo paragraph
-        names its command and the configuration's rate bins.
+        runs `dpcheck verify -q`, the default configuration the README's figures come from
+        (about a minute on 2 cores), and checks against its results.json: the memo table,
+        the AP-101 lambda table, "In double approx_dp accepts up to", the lambda-per-attitude
+        figures, the findings F-1 ... F-7 (each figure against the run's own finding), the
+        variant x plan table and the TOL12 design; and that the debris Monte Carlo paragraph
+        names its command and the configuration's rate bins. (The findings and the plan
+        table depend on --cases: F-5's angle error and the properties' counterexamples.)
     ... --evidence
         also runs the Monte Carlo paragraph's own command (10^6 trials, about 15 s of CPU
         more) and checks every figure of that paragraph. Label `readme-evidence`.
@@ -208,6 +210,126 @@ def check_attitude(c, readme, rec):
              Decimal(repr(y["mean_deg_s"] / ideal - 1)) * 100)
 
 
+# The findings F-n: every figure the README's F-n bullet quotes is one the run's own F-n
+# (results.json "findings") prints, to at least the README's digits. Numbers that are not
+# run figures (equation and section numbers, the ids of requirements, assumptions and
+# arithmetics, formula constants) are removed first; hex words and powers of two must appear
+# as they are.
+NOT_A_FIGURE = [r"\bF-\d+", r"\bM-\d+", r"\beq\. \(\d+\)", r"\bfix \d\b",
+                r"\bsec(?:tion|\.) \d+(?:\.\d+)*", r"\b[A-Z]+-[A-Z0-9-]*[A-Z0-9]\b",
+                r"\b[UVPW]\d\b", r"\b(?:hfp|mp|VV|VX)\d+[A-Z0-9]*", r"\d+(?=·)", r"(?<=[√/])\d+",
+                r"\bx-y\b", r"\bfour-gimbal\b", r"\b10\^\d+", r"[+\-]?0x[0-9a-f.]+p[+\-]?\d+"]
+WORD = r"X'[0-9A-F]+'|\b2\^[+\-]?\d+"
+
+
+def finding_tokens(text):
+    """(words, numbers) of a finding's text: hex words and powers of two as strings, the
+    other figures as number strings."""
+    text = text.replace("\u2212", "-")
+    words = re.findall(WORD, text)
+    text = re.sub(WORD, " ", text)
+    for pattern in NOT_A_FIGURE:
+        text = re.sub(pattern, " ", text)
+    return words, re.findall(r"(?<![\w.])" + NUMBER, text)
+
+
+def printed_as(readme_number, program_number):
+    """The program's number, printed with at least the README's digits, rounds to it. Signs
+    are compared by the prose ("stricter", "below"), not here."""
+    want, got = abs(dec(readme_number)), abs(dec(program_number))
+    exponent = want.as_tuple().exponent
+    return got.as_tuple().exponent <= exponent and \
+        got.quantize(Decimal(1).scaleb(exponent), ROUND_HALF_EVEN) == want
+
+
+def readme_findings(readme):
+    """{"F-1": text, ...} from the README's list of findings."""
+    start = readme.find("dpcheck also found what the memo got wrong")
+    end = readme.find("\n### ", start)
+    if start < 0:
+        return {}
+    return {m.group(1): " ".join(m.group(2).split()) for m in
+            re.finditer(r"\n- \*\*(F-\d+)\.\*\*(.*?)(?=\n- \*\*F-|\Z)",
+                        readme[start:end if end >= 0 else len(readme)], re.S)}
+
+
+def check_findings(c, readme, rec):
+    quoted = readme_findings(readme)
+    if not quoted:
+        return c.fail("README: the list of findings (- **F-1.** ...) not found")
+    program = {f["id"]: f["text"] for f in rec["findings"]}
+    for fid, text in quoted.items():
+        if fid not in program:
+            c.fail(f"README {fid}: the run reports no {fid}")
+            continue
+        words, numbers = finding_tokens(text)
+        p_words, p_numbers = finding_tokens(program[fid])
+        for w in words:
+            c.checked += 1
+            if w not in p_words:
+                c.fail(f"README {fid}: '{w}' is not in the run's {fid}")
+        for n in numbers:
+            c.checked += 1
+            if not any(printed_as(n, p) for p in p_numbers):
+                c.fail(f"README {fid}: {n} is not a figure of the run's {fid} "
+                       f"(it gives {', '.join(p_numbers)})")
+    for fid in program:
+        if fid.startswith("F-") and fid not in quoted:
+            c.fail(f"README: the run reports {fid}, the README's list of findings does not")
+
+
+def check_plan_table(c, readme, rec):
+    """The variant x plan table of "Arithmetic plans": every cell against plans.verdicts."""
+    text = section(readme, "## Arithmetic plans: the gate judges a change in the arithmetic it "
+                           "will fly in")
+    rows = table_rows(text or "", "variant")
+    if not rows:
+        return c.fail("README: the variant x plan table (first header cell 'variant') not found")
+    verdicts = {(v["variant"], v["plan"]): v for v in rec["plans"]["verdicts"]}
+    cell_re = re.compile(r"(PASS|FAIL ([A-Z0-9, -]+)): (" + NUMBER + r") %, (" + NUMBER +
+                         r") ×, far (\d+) / (\d+)")
+    seen = set()
+    for row in rows[1:]:
+        for plan, cell in zip(rows[0][1:], row[1:]):
+            v = verdicts.get((row[0], plan))
+            if v is None:
+                c.fail(f"README plan table: the run has no {row[0]} in {plan}")
+                continue
+            seen.add((row[0], plan))
+            m = cell_re.fullmatch(cell.replace("\u2212", "-"))
+            if not m:
+                c.fail(f"README plan table, {row[0]} in {plan}: cell '{cell}' is not "
+                       f"'PASS|FAIL IDS: L %, R ×, far A / B'")
+                continue
+            c.checked += 1
+            failing = [] if m.group(1) == "PASS" else [x.strip() for x in m.group(2).split(",")]
+            if (m.group(1) == "PASS") != v["passed"] or failing != v["failing"]:
+                c.fail(f"README plan table, {row[0]} in {plan}: '{m.group(1)}', the run gives "
+                       f"{'PASS' if v['passed'] else 'FAIL ' + ', '.join(v['failing'])}")
+            where = f"plan table, {row[0]} in {plan}"
+            c.figure(where + ", lambda excess %", m.group(3), Decimal(repr(v["lambda_excess"])) * 100)
+            c.figure(where + ", ratio", m.group(4), v["ratio"])
+            c.figure(where + ", far accepted", m.group(5), v["far_excess_trials"])
+            c.figure(where + ", far rejected", m.group(6), v["far_missed_trials"])
+    for key, v in verdicts.items():
+        if v["production"] and key not in seen:
+            c.fail(f"README plan table: no cell for {key[0]} in {key[1]}")
+    para = paragraph_with(text or "", "What TOL12 would make it work")
+    m = para and re.search(r"exact_dp in SCALAR:\s*`(X'[0-9A-F]+')`, (\w+) steps? below "
+                           r"STS-1's, λ (" + NUMBER + r") %", para)
+    if not m:
+        return c.fail("README: 'exact_dp in SCALAR: `X'...'`, N steps below STS-1's, λ E %' "
+                      "not found")
+    v = verdicts[("exact_dp", "SCALAR")]
+    c.checked += 1
+    if m.group(1) != v["tol12_word"]:
+        c.fail(f"README TOL12 design: {m.group(1)}, the run gives {v['tol12_word']}")
+    words = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5}
+    c.figure("TOL12 design, steps below STS-1's", str(words.get(m.group(2), -1)),
+             -v["tol12_steps"])
+    c.figure("TOL12 design, lambda excess %", m.group(3), Decimal(repr(v["tol12_excess"])) * 100)
+
+
 MC_PHRASE = "the 50 % rates are"
 
 
@@ -292,6 +414,17 @@ def check_mc_figures(c, para, rec):
                  acc[("exact_dp", "hfp32")]["rate50_deg_s"])
 
 
+def check_evidence_f7(c, readme, rec):
+    """F-7's "at 10^6 trials ... unitized_endpoints does too": the evidence run's F-7 names it."""
+    text = readme_findings(readme).get("F-7", "")
+    m = re.search(r"at 10\^6 trials[^.]*?(\w+) does too", text)
+    f7 = next((f["text"] for f in rec["findings"] if f["id"] == "F-7"), "")
+    c.checked += 1
+    if not m or m.group(1) + " in SCALAR" not in f7:
+        c.fail(f"README F-7: at 10^6 trials the run's F-7 does not name "
+               f"{m.group(1) if m else 'the variant the README names'}")
+
+
 def self_test():
     """The comparison can fail: one unit in the last printed digit is a mismatch."""
     assert matches("0.0542467", 0.05424668861389037)
@@ -301,6 +434,11 @@ def self_test():
     assert not matches("3.45", Decimal("-3.4536"))
     assert matches("2.66666026668e-9", Decimal("2.66666026668495232e-09"))
     assert not matches("2.66666026669e-9", Decimal("2.66666026668495232e-09"))
+    # a finding's figure: the program must print at least the README's digits
+    assert printed_as("1.60", "+1.60") and printed_as("0.206", "0.2063")
+    assert not printed_as("1.60", "+1.6") and not printed_as("0.207", "0.2063")
+    assert finding_tokens("eq. (1) F-6 X'41100002' 2^-20 is 375 times, V3 = 0") == \
+        (["X'41100002'", "2^-20"], ["375", "0"])
 
 
 def main():
@@ -314,10 +452,12 @@ def main():
     with open(a.readme, encoding="utf-8") as f:
         readme = f.read()
     c = Checker()
-    rec = run_verify(a.dpcheck, ["--cases", "1"], f"{a.work}/cases-1")
+    rec = run_verify(a.dpcheck, [], f"{a.work}/default")
     check_memo_table(c, readme, rec)
     check_flight_table(c, readme, rec)
     check_attitude(c, readme, rec)
+    check_findings(c, readme, rec)
+    check_plan_table(c, readme, rec)
     para, args = mc_paragraph(c, readme)
     if para and args is not None:
         check_mc_config(c, para, args, rec)
@@ -326,6 +466,7 @@ def main():
                 c.fail("README Monte Carlo command: give it without --out and -q")
             evidence = run_verify(a.dpcheck, args, f"{a.work}/evidence")
             check_mc_figures(c, para, evidence)
+            check_evidence_f7(c, readme, evidence)
     for problem in c.problems:
         print(f"{a.readme}: {problem}")
     print(f"{a.readme}: {c.checked} figures compared, {len(c.problems)} problems")

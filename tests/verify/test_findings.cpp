@@ -34,13 +34,13 @@ TEST(Findings, F6StatesTheRoutinesAsCodedAndTheIdealizedFigure) {
   const auto fs = dpcheck::verify::write_findings(r);
   const Finding* f6 = finding_by_id(fs, "F-6");
   ASSERT_NE(f6, nullptr);
-  EXPECT_NE(f6->text.find("+1.6% (guard digit) / +1.15% (wide add)"), std::string::npos)
+  EXPECT_NE(f6->text.find("+1.60 % (guard digit) / +1.15 % (wide add)"), std::string::npos)
       << f6->text;
   EXPECT_NE(f6->text.find("as coded"), std::string::npos) << f6->text;
   EXPECT_NE(f6->text.find("RT-SQRT"), std::string::npos) << f6->text;
   EXPECT_NE(f6->text.find("X'41100002'"), std::string::npos) << f6->text;
   EXPECT_NE(f6->text.find("exact root truncated, and UNIT as V/sqrt(V.V), unitized_endpoints "
-                          "accepts +32.3% (guard digit) / +32.3% (wide add)"),
+                          "accepts +32.3 % (guard digit) / +32.3 % (wide add)"),
             std::string::npos)
       << f6->text;
 }

@@ -449,6 +449,22 @@ TEST_F(VerifyRun, EveryTableWritesAQuantityOneWay) {
   EXPECT_EQ(bad, "");
 }
 
+// The same convention in the findings' prose (issue 22, item 4): "+1.60 %", never "+1.6%";
+// the memo's own "59%" stays as the memo prints it.
+TEST_F(VerifyRun, EveryFindingWritesAPercentageWithASpace) {
+  const std::regex tight_percent("[0-9]%");
+  const auto record = dpcheck::reports::from_results_json(*results_);
+  std::string bad;
+  for (const auto& f : record.findings) {
+    std::string text = f.text;
+    for (auto at = text.find("59%"); at != std::string::npos; at = text.find("59%", at))
+      text.replace(at, 3, "59 %");
+    if (std::regex_search(text, tight_percent)) bad += f.id + ": " + f.text.substr(0, 120) + "\n";
+  }
+  EXPECT_GE(record.findings.size(), 9u);
+  EXPECT_EQ(bad, "");
+}
+
 // No gated check passes with a window as wide as the error it judges (issue 20, "done
 // when"): for every candidate-gated requirement, the known defect approx_dp fails it in the
 // default run, or the requirement does not bear on approx_dp's defect (the stretched end
