@@ -6,16 +6,19 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <ostream>
 #include <sstream>
+#include <type_traits>
 
 #include "cli/command.hpp"
 #include "cli/json_certified.hpp"
 #include "cli/shared_flags.hpp"
 #include "cli/text_table.hpp"
 #include "oracle/oracle.hpp"
+#include "properties/scalar.hpp"
 #include "variants/decimal.hpp"
 #include "variants/registry.hpp"
 #include "variants/thresholds.hpp"
@@ -23,7 +26,7 @@
 namespace dpcheck::cli {
 namespace {
 
-constexpr std::string_view kScalarAccepted = "float, double, long-double, hfp32 or hfp64";
+constexpr std::string_view kScalarAccepted = "float, double, long-double, mp50, hfp32 or hfp64";
 constexpr std::string_view kAddPolicyAccepted = "guard-digit or wide";
 constexpr std::string_view kInputAccepted =
     "a readable CSV file (or - for stdin) of lines delta,ux,uy,uz,vx,vy,vz";
@@ -53,14 +56,10 @@ struct PairInput {
 };
 
 /// hfp32/hfp64: the AP-101's hexadecimal short and long formats (flight/hfp.hpp).
-enum class Scalar { single, dbl, extended, hex_short, hex_long };
+using properties::Scalar;
 
 Scalar parse_scalar(const std::string& text) {
-  if (text == "float") return Scalar::single;
-  if (text == "double") return Scalar::dbl;
-  if (text == "long-double") return Scalar::extended;
-  if (text == "hfp32") return Scalar::hex_short;
-  if (text == "hfp64") return Scalar::hex_long;
+  if (const auto s = properties::parse_scalar(text)) return *s;
   reject("--scalar", text, "unknown scalar type", kScalarAccepted);
 }
 
@@ -71,21 +70,7 @@ flight::AddPolicy parse_add_policy(const std::string& text) {
   reject("--add-policy", text, "unknown add/subtract policy", kAddPolicyAccepted);
 }
 
-std::string_view scalar_name(Scalar s) {
-  switch (s) {
-    case Scalar::single:
-      return "float";
-    case Scalar::dbl:
-      return "double";
-    case Scalar::extended:
-      return "long-double";
-    case Scalar::hex_short:
-      return "hfp32";
-    case Scalar::hex_long:
-      return "hfp64";
-  }
-  return "";
-}
+std::string_view scalar_name(Scalar s) { return properties::name(s); }
 
 /// Parses one CSV data line; where names the file and line for messages.
 PairInput parse_csv_line(const std::string& where, int line, std::string_view text) {
@@ -309,6 +294,8 @@ template <class T>
 std::string value_text(const T& x) {
   if constexpr (variants::is_hfp_v<T>)
     return flight::hex_word(x) + "=" + flight::exact_decimal(x);
+  else if constexpr (std::is_same_v<T, variants::Mp>)
+    return x.str(std::numeric_limits<T>::max_digits10);  // round-trip digits, general form
   else
     return fmt::format("{}", x);
 }
@@ -333,19 +320,7 @@ std::vector<VariantResult> run_variants(const PairInput& p, const std::string& t
 }
 
 std::vector<VariantResult> run_variants(Scalar s, const PairInput& p, const std::string& tol12) {
-  switch (s) {
-    case Scalar::single:
-      return run_variants<float>(p, tol12);
-    case Scalar::dbl:
-      return run_variants<double>(p, tol12);
-    case Scalar::extended:
-      return run_variants<long double>(p, tol12);
-    case Scalar::hex_short:
-      return run_variants<variants::hfp32>(p, tol12);
-    case Scalar::hex_long:
-      return run_variants<variants::hfp64>(p, tol12);
-  }
-  return {};
+  return properties::dispatch(s, [&](auto zero) { return run_variants<decltype(zero)>(p, tol12); });
 }
 
 oracle::PairAnswer run_oracle(const PairInput& p, const ToleranceFlags::Parsed& t) {
@@ -489,8 +464,9 @@ Command make_eval_command() {
                       std::string(kInputAccepted));
         f->tolerance.add_to(sub);
         non_empty(sub.add_option("--scalar", f->scalar,
-                                 "variant arithmetic: float, double (default), long-double, or the "
-                                 "AP-101's hexadecimal hfp32 (short) or hfp64 (long)")
+                                 "variant arithmetic: float, double (default), long-double, mp50 "
+                                 "(50 decimal digits), or the AP-101's hexadecimal hfp32 (short) "
+                                 "or hfp64 (long)")
                       ->type_name("TYPE"),
                   std::string(kScalarAccepted));
         non_empty(sub.add_option("--add-policy", f->add_policy,

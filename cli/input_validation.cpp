@@ -7,6 +7,7 @@
 
 #include "cli/command.hpp"
 #include "flight/hfp.hpp"
+#include "verify/json_text.hpp"
 
 namespace dpcheck::cli {
 namespace {
@@ -111,18 +112,7 @@ std::string DecimalValue::to_string() const {
 
 std::string printable(std::string_view value) {
   constexpr std::size_t kMax = 80;
-  std::string out;
-  for (char c : value.substr(0, kMax)) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f) {
-      static constexpr char kHex[] = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[u >> 4];
-      out += kHex[u & 0xf];
-    } else {
-      out += c;
-    }
-  }
+  std::string out = verify::printable_text(value.substr(0, kMax));
   if (value.size() > kMax) out += "...";
   return out;
 }

@@ -46,8 +46,8 @@ struct Number {
 /// Names the place a value came from in messages: a flag ("--delta") or a CSV field.
 using Where = std::string_view;
 
-/// The value as it may appear inside a one-line message: control characters escaped,
-/// long values shortened.
+/// The value as it may appear inside a one-line message: control characters and bytes that
+/// are not UTF-8 escaped as \xHH (verify::printable_text), values over 80 bytes shortened.
 std::string printable(std::string_view value);
 
 /// Throws the one-line UsageError "<where> '<value>': <problem>; accepted: <accepted>".

@@ -110,9 +110,10 @@ TEST(EvalCommand, WorstCaseGeometryJustAboveTheIdealLimitFoolsOnlyTheFlightSoftw
   // Halfway (in angle) between the ideal limit (2.29e-3 rad) and the limit the approximate
   // DP matrix imposes (3.64e-3 rad): the margin on either side, ~6.7e-4 rad, dwarfs the
   // float angle resolution near this angle (6e-8 / sin(3e-3) ~ 2e-5 rad), so the verdicts
-  // cannot depend on the scalar type.
+  // cannot depend on the scalar type. The short hexadecimal format's angle resolution there,
+  // 2^-20 / sin(3e-3) ~ 3e-4 rad, is inside the margin too.
   const long double theta = (lim.ideal + lim.approx) / 2;
-  for (const char* scalar : {"float", "double", "long-double"}) {
+  for (const char* scalar : {"float", "double", "long-double", "mp50", "hfp32", "hfp64"}) {
     SCOPED_TRACE(scalar);
     const json j = eval_json(v_at(theta), {"--scalar", scalar});
     EXPECT_EQ(j["oracle"]["accepted"], false);
@@ -173,6 +174,9 @@ TEST(EvalCommand, ScalarFlagSelectsTheArithmetic) {
   const auto f = eval_json(v_at(1e-3L), {"--scalar", "float"});
   const auto d = eval_json(v_at(1e-3L));
   for (const json& v : f["variants"]) EXPECT_EQ(v["scalar"], "float");
+  // mp50 (the properties' fifty-digit type) is the same --scalar name as everywhere else.
+  const auto m = eval_json(v_at(1e-3L), {"--scalar", "mp50"});
+  for (const json& v : m["variants"]) EXPECT_EQ(v["scalar"], "mp50");
   // A float result is a float: widening it to double and back loses nothing.
   const double lf = variant(f, "approx_dp")["los_value"].get<double>();
   EXPECT_EQ(static_cast<double>(static_cast<float>(lf)), lf);
