@@ -123,15 +123,20 @@ doc::Section system_section(const RunRecord& r) {
             "squared length of the boresight's first two components after the outer roll: cos² "
             "for −Y, sin² for −Z. At g = 1 it is eq. (5), so the worst case over attitudes is "
             "the memo's; at g = 0 the test is δ²/4 stricter than λ_ideal.")}});
-  doc::Table t{
-      {"Variant", "Tracker", "λ at 0° (deg/s)", "λ at 90° (deg/s)", "Worst (deg/s)",
-       "at outer roll", "Mean (deg/s)", "Derived worst", "Derived mean", "Max deviation", "Check"},
-      {}};
+  // Eight columns, pairs of one quantity joined by " / ", so that the table fits a 1000-px
+  // page without scrolling and without breaking a number (issue 22, item 4).
+  const auto pair = [](double a, double b) {
+    return cell(format_number(a, 9) + " / " + format_number(b, 9));
+  };
+  doc::Table t{{"Variant", "Tracker", "λ at 0° / 90° (deg/s)", "Worst (deg/s), at outer roll",
+                "Mean (deg/s)", "Derived worst / mean (deg/s)", "Max deviation", "Check"},
+               {}};
   for (const auto& l : sys.lambdas)
-    t.rows.push_back({cell(l.variant), cell(l.tracker), num(l.at0_deg_s, 9), num(l.at90_deg_s, 9),
-                      num(l.worst_deg_s, 9), cell(format_number(l.worst_outer_roll_deg, 4) + "°"),
-                      num(l.mean_deg_s, 9), num(l.derived_worst_deg_s, 9),
-                      num(l.derived_mean_deg_s, 9), num(l.max_rel_dev, 3),
+    t.rows.push_back({cell(l.variant), cell(l.tracker), pair(l.at0_deg_s, l.at90_deg_s),
+                      cell(format_number(l.worst_deg_s, 9) + " at " +
+                           format_number(l.worst_outer_roll_deg, 4) + "°"),
+                      num(l.mean_deg_s, 9), pair(l.derived_worst_deg_s, l.derived_mean_deg_s),
+                      num(l.max_rel_dev, 3),
                       !l.checked        ? cell("reported", Tone::muted)
                       : l.within_window ? cell("PASS", Tone::pass)
                                         : cell("FAIL", Tone::fail)});
