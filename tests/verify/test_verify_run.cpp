@@ -30,6 +30,93 @@ VerifyOutput verify_40(std::vector<std::string> extra) {
   return dpcheck::testing_support::run_verify(std::move(extra), "40");
 }
 
+// Issue 22, item 2: every statement of a verdict, wherever the reader meets it, says what
+// the plan verdicts in results.json say. Compared for one run directory: the summary's plan
+// table (verdict and failing ids per variant and plan), the first screen's decision, "The
+// other variants in ..." and "in the other plans", the overall verdict line, and the prose
+// of M-3 (per fix: the plans it fails in with their ids, the plans it passes in). Returns
+// one line per disagreement.
+std::string verdict_disagreements(const fs::path& out) {
+  const auto record = dpcheck::reports::from_results_json(slurp(out / "results.json"));
+  std::string summary = slurp(out / "summary.md");
+  for (std::size_t at = 0; (at = summary.find("\\_", at)) != std::string::npos;)
+    summary.erase(at, 1);  // Markdown's escaped underscores: approx\_dp -> approx_dp
+  std::string bad;
+  const auto ids = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+    return s;
+  };
+  // The plan table: "| `variant` | PLAN[ (gated)] | **FAIL** or PASS | ids or none | ...".
+  std::map<std::pair<std::string, std::string>, std::pair<std::string, std::string>> table;
+  const std::regex row(
+      "^\\| `([^`]+)` \\| ([A-Z-]+)(?: \\(gated\\))? \\| (\\*\\*FAIL\\*\\*|PASS) \\| ([^|]+) \\|");
+  std::istringstream in(summary);
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, row))
+      table[{m[1], m[2]}] = {m[3] == "PASS" ? "PASS" : "FAIL", m[4]};
+  }
+  for (const auto& v : record.plans.verdicts) {
+    const auto it = table.find({v.variant, v.plan});
+    const std::string want_ids = v.failing.empty() ? "none" : ids(v.failing);
+    if (it == table.end())
+      bad += "plan table: no row for " + v.variant + " in " + v.plan + "\n";
+    else if (it->second.first != (v.passed ? "PASS" : "FAIL") || it->second.second != want_ids)
+      bad += "plan table: " + v.variant + " in " + v.plan + " says " + it->second.first + " " +
+             it->second.second + ", results.json " + (v.passed ? "PASS " : "FAIL ") + want_ids +
+             "\n";
+  }
+  if (table.size() != record.plans.verdicts.size())
+    bad += "plan table: " + std::to_string(table.size()) + " rows, results.json " +
+           std::to_string(record.plans.verdicts.size()) + " verdicts\n";
+  // The first screen's decision and the overall verdict line.
+  const std::string decision = record.passed ? "PASS" : "FAIL";
+  if (summary.find("**Decision: " + decision + "**") == std::string::npos)
+    bad += "first screen: no 'Decision: " + decision + "'\n";
+  if (summary.find("Overall verdict: **" + decision + "**") == std::string::npos)
+    bad += "summary: no 'Overall verdict: " + decision + "'\n";
+  // "The other variants in PLAN: v VERDICT (ids); ..." and "in the other plans: P VERDICT".
+  std::string others, other_plans;
+  for (const auto& v : record.plans.verdicts) {
+    if (v.variant == record.candidate) {
+      if (!v.gating)
+        other_plans +=
+            (other_plans.empty() ? "" : ", ") + v.plan + " " + (v.passed ? "PASS" : "FAIL");
+      continue;
+    }
+    if (v.plan != record.plans.candidate_plan || !v.production) continue;
+    others += (others.empty() ? "" : "; ") + v.variant + (v.passed ? " PASS" : " FAIL") +
+              (v.failing.empty() ? "" : " (" + ids(v.failing) + ")");
+  }
+  if (!others.empty() && summary.find("**The other variants in " + record.plans.candidate_plan +
+                                      ":** " + others + ".") == std::string::npos)
+    bad += "first screen: 'The other variants' is not '" + others + "'\n";
+  if (!other_plans.empty() &&
+      summary.find("in the other plans: " + other_plans + ".") == std::string::npos)
+    bad += "first screen: 'in the other plans' is not '" + other_plans + "'\n";
+  // M-3: "v fails in P (ids), Q (ids), passes in R" or "v passes every plan (P, Q, R)".
+  const auto m3 = std::find_if(record.findings.begin(), record.findings.end(),
+                               [](const auto& f) { return f.id == "M-3"; });
+  if (m3 == record.findings.end()) return bad + "no M-3\n";
+  for (const std::string fix : {"exact_dp", "unitized_endpoints", "cross_product"}) {
+    std::string failed, passed;
+    for (const auto& v : record.plans.verdicts) {
+      if (v.variant != fix) continue;
+      if (v.passed)
+        passed += (passed.empty() ? "" : ", ") + v.plan;
+      else
+        failed += (failed.empty() ? "" : ", ") + v.plan + " (" + ids(v.failing) + ")";
+    }
+    const std::string want = failed.empty() ? fix + " passes every plan (" + passed + ")"
+                                            : fix + " fails in " + failed +
+                                                  (passed.empty() ? "" : ", passes in " + passed);
+    if (m3->text.find(want) == std::string::npos)
+      bad += "M-3 does not say '" + want + "': " + m3->text + "\n";
+  }
+  return bad;
+}
+
 }  // namespace
 
 // Outside the anonymous namespace: the TEST_F classes derive from it, and in the unity
@@ -130,6 +217,27 @@ TEST_F(VerifyRun, FlightSoftwareAsBuiltFailsTheSensitivityRequirement) {
   EXPECT_NE(r.out.find("R-LOS-SENS"), std::string::npos) << r.out;
   // The harness itself stays trustworthy whatever the candidate.
   EXPECT_NE(r.out.find("PASS   self-check"), std::string::npos) << r.out;
+  // Every statement of a verdict agrees with the plan verdicts (issue 22, item 2).
+  EXPECT_EQ(verdict_disagreements(dir() / "approx"), "");
+}
+
+TEST_F(VerifyRun, NoTwoStatementsOfAVerdictDisagree) {
+  EXPECT_EQ(verdict_disagreements(dir() / "out"), "");
+  // The comparison can fail: a summary whose plan table says PASS where results.json says
+  // FAIL, and whose first screen names another decision.
+  const fs::path copy = dir() / "disagreeing";
+  fs::create_directories(copy);
+  fs::copy_file(dir() / "out" / "results.json", copy / "results.json",
+                fs::copy_options::overwrite_existing);
+  std::string summary = slurp(dir() / "out" / "summary.md");
+  const std::string row = "| `exact_dp` | SCALAR | **FAIL** |";
+  ASSERT_NE(summary.find(row), std::string::npos);
+  summary.replace(summary.find(row), row.size(), "| `exact_dp` | SCALAR | PASS |");
+  summary.replace(summary.find("**Decision: PASS**"), 18, "**Decision: FAIL**");
+  std::ofstream(copy / "summary.md") << summary;
+  const std::string bad = verdict_disagreements(copy);
+  EXPECT_NE(bad.find("plan table: exact_dp in SCALAR says PASS"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("first screen: no 'Decision: PASS'"), std::string::npos) << bad;
 }
 
 TEST_F(VerifyRun, BaselineRegressionFailsTheGate) {
