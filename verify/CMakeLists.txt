@@ -20,7 +20,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_req_json}")
 file(READ "${_req_json}" DPCHECK_REQUIREMENTS_JSON)
 configure_file(requirements_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp" @ONLY)
 
-add_library(dpcheck_verify plan.cpp assumptions.cpp json_text.cpp input_limits.cpp config.cpp sha256.cpp provenance.cpp requirements.cpp requirement_domain.cpp progress.cpp
+add_library(dpcheck_verify plan.cpp assumptions.cpp memo_inputs.cpp json_text.cpp input_limits.cpp config.cpp sha256.cpp provenance.cpp requirements.cpp requirement_domain.cpp progress.cpp
                            check_memo.cpp check_lambda.cpp check_flight.cpp check_properties.cpp analyses.cpp findings.cpp
                            baseline.cpp run_verify.cpp run_units.cpp shard_record.cpp check_mutants.cpp
                            "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp" ${_git_info})

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "analysis/pair_sampler.hpp"
 #include "oracle/memo_equations.hpp"
 #include "properties/hexfloat.hpp"
 #include "properties/scalar.hpp"
@@ -17,6 +18,15 @@
 #include "variants/thresholds.hpp"
 
 namespace dpcheck::verify {
+
+using analysis::analysis_seed;
+using analysis::kTruthDigits;
+using analysis::MpVec;
+using analysis::PairSampler;
+using analysis::to_double;
+using analysis::to_truth;
+using analysis::true_angle;
+using analysis::TruthReal;
 
 namespace {
 
@@ -30,7 +40,7 @@ constexpr int kDecades = kComparisonDecades;
 template <class T>
 R truth_of(const T& x) {
   if constexpr (std::is_same_v<T, Mp>) {
-    return verify::to_truth(x);
+    return analysis::to_truth(x);
   } else if constexpr (variants::is_hfp_v<T>) {
     const R f(static_cast<unsigned long long>(x.fraction()));  // <= 56 bits: exact
     return ldexp(x.negative() ? R(-f) : f, x.exp2());
@@ -43,7 +53,7 @@ R truth_of(const T& x) {
 /// truncation bound (16/15)·16^(1-D) for the hexadecimal formats.
 template <class T>
 R unit_of() {
-  return verify::to_truth(properties::op_error_bound<T>());
+  return analysis::to_truth(properties::op_error_bound<T>());
 }
 
 template <class T>

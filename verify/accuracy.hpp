@@ -7,7 +7,8 @@
 #include "reports/run_record.hpp"
 #include "variants/registry.hpp"
 #include "verify/config.hpp"
-#include "verify/simulation.hpp"
+#include "verify/memo_inputs.hpp"
+#include "verify/progress.hpp"
 
 namespace dpcheck::verify {
 

@@ -14,7 +14,7 @@
 #include "verify/progress.hpp"
 #include "verify/requirements.hpp"
 #include "verify/run_units.hpp"
-#include "verify/simulation.hpp"  // memo_at, kOracleDigits
+#include "verify/memo_inputs.hpp"  // memo_at, kOracleDigits
 
 namespace dpcheck::verify {
 

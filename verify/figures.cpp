@@ -18,6 +18,9 @@
 
 namespace dpcheck::verify {
 
+using analysis::kTruthDigits;
+using analysis::to_truth;
+
 namespace {
 
 using R = TruthReal;

@@ -5,12 +5,15 @@
 #include <string>
 #include <vector>
 
+#include "analysis/pair_sampler.hpp"
 #include "reports/run_record.hpp"
 #include "variants/variant.hpp"
 #include "verify/config.hpp"
 #include "verify/simulation.hpp"
 
 namespace dpcheck::verify {
+
+using analysis::TruthReal;
 
 // ---- measurements on one variant (public for the tests) ------------------------------
 

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "oracle/backends.hpp"
 #include "verify/config.hpp"
 #include "verify/evidence.hpp"
 #include "verify/run_verify.hpp"

@@ -5,10 +5,15 @@
 // elapsed time, and every tenth of a long step with its rate and time left); nothing with
 // -q. Never on stdout, which carries results.
 #include <chrono>
+#include <functional>
 #include <iosfwd>
 #include <string>
+#include <string_view>
 
 namespace dpcheck::verify {
+
+/// Called between the steps of a long analysis: step name, steps done, steps in all.
+using AnalysisProgress = std::function<void(std::string_view step, int done, int total)>;
 
 class Progress {
  public:

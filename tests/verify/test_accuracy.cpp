@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <limits>
 
+#include "analysis/pair_sampler.hpp"
 #include "properties/pass_case.hpp"
 #include "tests/memo/sts1_point.hpp"
 #include "variants/decimal.hpp"
@@ -14,9 +15,10 @@
 #include "verify/accuracy.hpp"
 
 namespace dv = dpcheck::verify;
+namespace da = dpcheck::analysis;
+using da::TruthReal;
 using dpcheck::reports::AccuracyStats;
 using dv::Mp;
-using dv::TruthReal;
 
 namespace {
 
@@ -213,7 +215,7 @@ TEST(VariantComparison, WideWorstInputsCarryTheirFullMantissa) {
     return x;
   };
   EXPECT_EQ(read(number_after("delta=")),
-            dv::to_truth(dpcheck::variants::from_decimal<Mp>("0.002")));
+            da::to_truth(dpcheck::variants::from_decimal<Mp>("0.002")));
   const std::string u = number_after(" u=");
   const auto first = w.find(" u=") + 3;
   const std::string list = w.substr(first, w.find(' ', first) - first);

@@ -6,6 +6,7 @@
 #include <boost/math/constants/constants.hpp>
 #include <limits>
 
+#include "analysis/pair_sampler.hpp"
 #include "oracle/memo_equations.hpp"
 #include "properties/lambda_window.hpp"
 #include "tests/memo/sts1_point.hpp"
@@ -13,13 +14,14 @@
 #include "verify/figures.hpp"
 
 namespace dv = dpcheck::verify;
+namespace da = dpcheck::analysis;
+using da::TruthReal;
 using dv::Mp;
-using dv::TruthReal;
 
 namespace {
 
 /// Unit roundoff of mp50.
-const TruthReal kUMp = dv::to_truth(std::numeric_limits<Mp>::epsilon() / 2);
+const TruthReal kUMp = da::to_truth(std::numeric_limits<Mp>::epsilon() / 2);
 /// One unit in the last of the oracle's certified digits, relative.
 const TruthReal kOracleRel = pow(TruthReal(10), 1 - dv::kOracleDigits);
 

@@ -7,13 +7,15 @@
 #include <cmath>
 #include <limits>
 
+#include "analysis/pair_sampler.hpp"
 #include "oracle/memo_equations.hpp"
 #include "verify/simulation.hpp"
 
 namespace dv = dpcheck::verify;
+namespace da = dpcheck::analysis;
+using da::MpVec;
+using da::TruthReal;
 using dv::Mp;
-using dv::MpVec;
-using dv::TruthReal;
 
 namespace {
 
@@ -58,19 +60,19 @@ TEST(DeltaGrid, RejectsFewerThanTwoPoints) {
 }
 
 TEST(PairSampler, SameSeedSameNumbersOtherSeedOtherNumbers) {
-  dv::PairSampler a(42), b(42), c(43);
+  da::PairSampler a(42), b(42), c(43);
   for (int i = 0; i < 50; ++i) {
     const MpVec x = a.unit_vector(), y = b.unit_vector(), z = c.unit_vector();
     EXPECT_EQ(x, y);
     EXPECT_NE(x, z);
   }
-  EXPECT_NE(dv::analysis_seed(1, "figure-2-simulation"),
-            dv::analysis_seed(1, "variant-comparison"));
-  EXPECT_EQ(dv::analysis_seed(7, "x"), dv::analysis_seed(7, "x"));
+  EXPECT_NE(da::analysis_seed(1, "figure-2-simulation"),
+            da::analysis_seed(1, "variant-comparison"));
+  EXPECT_EQ(da::analysis_seed(7, "x"), da::analysis_seed(7, "x"));
 }
 
 TEST(PairSampler, DirectionsAreUnitPerpendicularAndTurnedByTheAngle) {
-  dv::PairSampler s(19791001);
+  da::PairSampler s(19791001);
   for (int i = 0; i < 200; ++i) {
     const MpVec u = s.unit_vector();
     const MpVec w = s.perpendicular(u);
@@ -80,13 +82,13 @@ TEST(PairSampler, DirectionsAreUnitPerpendicularAndTurnedByTheAngle) {
     EXPECT_LT(abs(dot(w, w) - 1), 2048 * kUnitRoundoffMp);
     EXPECT_LT(abs(dot(u, w)), 2048 * kUnitRoundoffMp);
     const Mp rho = Mp("1e-3") * (i + 1);
-    const MpVec v = dv::PairSampler::turned(u, w, rho);
-    const dpcheck::oracle::RVec3<TruthReal> a{dv::to_truth(u[0]), dv::to_truth(u[1]),
-                                              dv::to_truth(u[2])};
-    const dpcheck::oracle::RVec3<TruthReal> b{dv::to_truth(v[0]), dv::to_truth(v[1]),
-                                              dv::to_truth(v[2])};
+    const MpVec v = da::PairSampler::turned(u, w, rho);
+    const dpcheck::oracle::RVec3<TruthReal> a{da::to_truth(u[0]), da::to_truth(u[1]),
+                                              da::to_truth(u[2])};
+    const dpcheck::oracle::RVec3<TruthReal> b{da::to_truth(v[0]), da::to_truth(v[1]),
+                                              da::to_truth(v[2])};
     // The angle is set by the components to their rounding: absolute ~1e-47 here.
-    EXPECT_LT(abs(dv::true_angle(a, b) - dv::to_truth(rho)), TruthReal("1e-45"));
+    EXPECT_LT(abs(da::true_angle(a, b) - da::to_truth(rho)), TruthReal("1e-45"));
   }
 }
 
@@ -94,12 +96,12 @@ TEST(PairSampler, UnitVectorsAreUniformOnTheSphere) {
   // For a uniform direction each coordinate is uniform on [−1, 1]: mean 0, variance 1/3,
   // and the fraction with z > 1/2 is 1/4. Bounds at 5 standard errors of n = 4000 draws
   // (fixed seed, so deterministic; a biased sampler misses them by far more).
-  dv::PairSampler s(7);
+  da::PairSampler s(7);
   const int n = 4000;
   double sum_z = 0, sum_x2 = 0;
   int above = 0;
   for (int i = 0; i < n; ++i) {
-    const auto u = dv::to_double(s.unit_vector());
+    const auto u = da::to_double(s.unit_vector());
     sum_z += u[2];
     sum_x2 += u[0] * u[0];
     above += u[2] > 0.5;
@@ -114,12 +116,12 @@ TEST(PairSampler, ToTruthIsExact) {
   // conversion through max_digits10 decimal digits would leave a remainder that is not a
   // power of two.
   const Mp third = Mp(1) / 3;
-  const TruthReal r = abs(3 * dv::to_truth(third) - 1);
+  const TruthReal r = abs(3 * da::to_truth(third) - 1);
   ASSERT_NE(r, 0);
   int e = 0;
   EXPECT_EQ(frexp(r, &e), TruthReal(0.5));
-  EXPECT_EQ(dv::to_truth(Mp(-0.75)), TruthReal(-0.75));
-  EXPECT_EQ(dv::to_truth(Mp(0)), TruthReal(0));
+  EXPECT_EQ(da::to_truth(Mp(-0.75)), TruthReal(-0.75));
+  EXPECT_EQ(da::to_truth(Mp(0)), TruthReal(0));
 }
 
 TEST(Simulation, PairsFollowTheDefinition) {
@@ -204,6 +206,6 @@ TEST(Simulation, DefinitionStatesItsParameters) {
   EXPECT_NE(d.find("300 star pairs"), std::string::npos) << d;
   EXPECT_NE(d.find("uniform on the unit sphere"), std::string::npos);
   EXPECT_NE(d.find("read as ρ = 0"), std::string::npos);
-  EXPECT_NE(d.find(std::to_string(dv::analysis_seed(c.seed, "figure-2-simulation"))),
+  EXPECT_NE(d.find(std::to_string(da::analysis_seed(c.seed, "figure-2-simulation"))),
             std::string::npos);
 }
