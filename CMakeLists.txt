@@ -66,6 +66,12 @@ if(DPCHECK_SANITIZE)
   target_compile_options(dpcheck_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                    -fno-sanitize-recover=undefined)
   target_link_options(dpcheck_options INTERFACE -fsanitize=address,undefined)
+  # GCC 12 with -fsanitize=address reports a false -Wmaybe-uninitialized inside libstdc++'s
+  # std::regex compiler (std::function in _State; GCC bug 105616, open through GCC 14). It
+  # stays a warning in the sanitizer build, not an error; the ci build keeps it an error.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(dpcheck_options INTERFACE -Wno-error=maybe-uninitialized)
+  endif()
 endif()
 target_include_directories(dpcheck_options INTERFACE "${PROJECT_SOURCE_DIR}")
 
