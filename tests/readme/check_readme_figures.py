@@ -330,6 +330,19 @@ def check_plan_table(c, readme, rec):
     c.figure("TOL12 design, lambda excess %", m.group(3), Decimal(repr(v["tol12_excess"])) * 100)
 
 
+def check_reading_list(c, readme, report_md):
+    """"Reading the report" names every section of report.md, in the report's order."""
+    start = readme.find("**Reading the report:**")
+    end = readme.find("\n\n", readme.find("\n1. *", start))
+    listed = re.findall(r"^\s*([1-9]\d*)\. \*([^*]+)\*", readme[start:end], re.M)
+    sections = [line[3:].strip().replace("\\", "") for line in report_md.split("\n")
+                if line.startswith("## ")]
+    c.checked += 1
+    titles = [t for _, t in listed]
+    if start < 0 or titles != sections:
+        c.fail(f"README 'Reading the report' lists {titles}; report.md's sections are {sections}")
+
+
 MC_PHRASE = "the 50 % rates are"
 
 
@@ -458,6 +471,8 @@ def main():
     check_attitude(c, readme, rec)
     check_findings(c, readme, rec)
     check_plan_table(c, readme, rec)
+    with open(f"{a.work}/default/report.md", encoding="utf-8") as f:
+        check_reading_list(c, readme, f.read())
     para, args = mc_paragraph(c, readme)
     if para and args is not None:
         check_mc_config(c, para, args, rec)
