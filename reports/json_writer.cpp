@@ -81,6 +81,7 @@ void fields(is<AccuracyStats> auto& a, auto&& f) {
   f("max_norm_deviation", a.max_norm_deviation);
   f("lambda_deg_s", a.lambda_deg_s);
   f("cosines_above_one", a.cosines_above_one);
+  f("interrupted", a.interrupted);
 }
 void fields(is<PropertyRun> auto& p, auto&& f) {
   f("property_id", p.property_id);
@@ -493,7 +494,9 @@ void from_json(const Json& j, const std::string& path, T& out) {
         // issue 22: the change request's title and proposed change; figure styles, fitted
         // axes and markers
         "change_title", "change_description", "dash", "hue", "marker", "x_range", "y_range",
-        "x_step", "x_markers"};
+        "x_step", "x_markers",
+        // issue 18: the variant comparison's pairs that took a program interrupt
+        "interrupted"};
     if (it == j.end() && added.count(key)) return;
     if (it == j.end()) fail(path, std::string("missing key \"") + key + "\"");
     from_json(*it, path + "." + key, member);

@@ -231,11 +231,16 @@ doc::Section variant_comparison(const RunRecord& r) {
         {12, 7, 8, 8, 8, 8, 25, 8, 8, 8}};
     for (const auto& a : r.accuracy) {
       if (a.scalar != sc) continue;
-      t.rows.push_back({code_cell(a.variant), cell(std::to_string(a.samples)),
-                        num_cell(a.max_err_ulps, 4), num_cell(a.rms_err_ulps, 4),
-                        num_cell(a.max_err_arcsec, 4), num_cell(a.rms_err_arcsec, 4),
-                        code_cell(a.worst_input), num_cell(a.max_norm_deviation, 4),
-                        num_cell(a.lambda_deg_s, 6),
+      // A pair the flight arithmetic could not finish is not a sample; say how many.
+      const Cell samples = a.interrupted == 0
+                               ? cell(std::to_string(a.samples))
+                               : cell(std::to_string(a.samples) + " (" +
+                                          std::to_string(a.interrupted) + " interrupted)",
+                                      Tone::finding);
+      t.rows.push_back({code_cell(a.variant), samples, num_cell(a.max_err_ulps, 4),
+                        num_cell(a.rms_err_ulps, 4), num_cell(a.max_err_arcsec, 4),
+                        num_cell(a.rms_err_arcsec, 4), code_cell(a.worst_input),
+                        num_cell(a.max_norm_deviation, 4), num_cell(a.lambda_deg_s, 6),
                         cell(std::to_string(a.cosines_above_one),
                              a.cosines_above_one > 0 ? Tone::finding : Tone::none)});
     }

@@ -90,6 +90,9 @@ struct AccuracyStats {
   double max_norm_deviation = 0;  ///< max ||endpoint| − 1| (relative)
   double lambda_deg_s = 0;        ///< λ measured from the variant's decisions (STS-1 case)
   int cosines_above_one = 0;      ///< computed cosines > 1 among the samples
+  /// Pairs on which the flight arithmetic took a program interrupt (exponent overflow,
+  /// divide by zero): drawn, not judged, not among the samples (issue 18, item 5).
+  int interrupted = 0;
 };
 
 /// One property run (mirror of properties::Outcome, flattened for reports).

@@ -251,6 +251,7 @@ void finish(const variants::Entry& e, const Config& c, const std::string& tol12,
   st.worst_input = a.worst_text;
   st.max_norm_deviation = static_cast<double>(a.max_norm_dev);
   st.cosines_above_one = a.above;
+  st.interrupted = a.interrupted;
   dt.rounding_bound = static_cast<double>(unit_of<T>() * kRoundingUnits);
   dt.above_one_beyond_rounding = a.beyond;
   dt.max_excess_over_one = static_cast<double>(a.max_excess);

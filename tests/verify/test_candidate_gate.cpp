@@ -381,4 +381,18 @@ TEST(CandidateTraps, AnOverflowInTheFlightArithmeticFailsTheGateNotTheHarness) {
   // The evidence names the interrupt where λ could not be measured.
   EXPECT_TRUE(contains(dpcheck::testing_support::slurp(out / "results.json"),
                        "the AP-101 takes a program interrupt: Hfp: exponent overflow"));
+  // The variant comparison says how many of its pairs were interrupted, and judges the rest.
+  const auto record =
+      dpcheck::reports::from_results_json(dpcheck::testing_support::slurp(out / "results.json"));
+  int interrupted = 0, in_ieee = 0;
+  for (const auto& a : record.accuracy) {
+    if (a.variant != "test_hfp_overflow") continue;
+    if (a.scalar == "hfp32" || a.scalar == "hfp64")
+      interrupted += a.interrupted;
+    else
+      in_ieee += a.interrupted;
+  }
+  EXPECT_GT(interrupted, 0);
+  EXPECT_EQ(in_ieee, 0);  // IEEE arithmetic takes no program interrupt
+  EXPECT_TRUE(contains(dpcheck::testing_support::slurp(out / "report.md"), " interrupted)"));
 }
