@@ -32,21 +32,19 @@ double lambda_ideal(const SystemAnalysis& s) {
   return 0;
 }
 
-std::string interval(double p, double lo, double hi) {
-  return fmt::format("{} [{}, {}]", format_number(p, 4), format_number(lo, 4),
-                     format_number(hi, 4));
-}
-
 /// A rate or ratio with its standard error: "0.04098 ± 0.00002".
 std::string with_se(double v, double se) {
   return se > 0 ? fmt::format("{} ± {}", format_number(v, 5), format_number(se, 2))
                 : format_number(v, 5);
 }
 
-/// A fraction of the debris with its interval, marked (W) where the interval is the pooled
-/// Wilson one rather than the stratified design's.
+/// A fraction of the debris as a percentage with its interval, "30.59 % [30.5, 30.68]" (the
+/// findings' and README's way), marked (W) where the interval is the pooled Wilson one
+/// rather than the stratified design's.
 std::string fraction(double p, double lo, double hi, bool stratified) {
-  return interval(p, lo, hi) + (stratified ? "" : " (W)");
+  return fmt::format("{} % [{}, {}]", format_number(100 * p, 4), format_number(100 * lo, 4),
+                     format_number(100 * hi, 4)) +
+         (stratified ? "" : " (W)");
 }
 
 }  // namespace
@@ -151,7 +149,8 @@ doc::Section system_section(const RunRecord& r) {
       "that the ideal test was decided at 40 digits. The 50 % rate is read on cells {} times "
       "finer than the bins (a quadratic in log rate fitted where the curve falls from about "
       "0.8 to 0.2), so it does not move with the bin count; ± is its standard error. "
-      "Fractions are of all debris, with the stratified design's 95 % interval; (W) marks the "
+      "Fractions are percentages of all debris, with the stratified design's 95 % interval; (W) "
+      "marks the "
       "pooled Wilson interval, used where fewer than 10 trials count.",
       sys.trials, sys.seed, format_number(sys.sigma_arcsec, 4),
       format_number(sys.rate_min_deg_s, 4), format_number(sys.rate_max_deg_s, 4), sys.rate_bins,
