@@ -25,11 +25,11 @@ const SystemAcceptance* ideal_of(const SystemAnalysis& s) {
   return nullptr;
 }
 
-/// λ_ideal: the fixed variants' worst case (exact_dp), else the ideal test's limit.
-double lambda_ideal(const SystemAnalysis& s) {
-  for (const auto& l : s.lambdas)
-    if (l.variant == "exact_dp") return l.derived_worst_deg_s;
-  return 0;
+/// λ_ideal as the oracle certified it for the reference case (memo eq. (4)); 0 when the run
+/// has no memo values. Asked of the record, not of any variant's row.
+double lambda_ideal(const RunRecord& r) {
+  const auto it = r.memo_values.find("memo.lambda_ideal_deg_s");
+  return it == r.memo_values.end() ? 0 : it->second.value;
 }
 
 /// A rate or ratio with its standard error: "0.04098 ± 0.00002".
@@ -54,7 +54,7 @@ std::vector<doc::Block> system_summary(const RunRecord& r) {
   if (!s.ran) return {};
   std::vector<doc::Block> out;
   out.push_back(doc::Heading{"Flight geometry (TNB_CL, trackers, debris)"});
-  const double ideal = lambda_ideal(s);
+  const double ideal = lambda_ideal(r);
   doc::Rich p{
       text("Through the four-gimbal chain the stretch acts only where the boresight lies "
            "in the DP matrix's plane after the outer roll. approx_dp: ")};
