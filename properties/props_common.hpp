@@ -20,12 +20,7 @@
 
 namespace dpcheck::properties::detail {
 
-namespace role {
-inline constexpr std::string_view approx_dp = "approx_dp";
-inline constexpr std::string_view exact_dp = "exact_dp";
-inline constexpr std::string_view unitized = "unitized_endpoints";
-inline constexpr std::string_view cross = "cross_product";
-}  // namespace role
+namespace role = variants::role;
 
 inline bool known_role(std::string_view r) {
   return r == role::approx_dp || r == role::exact_dp || r == role::unitized || r == role::cross;

@@ -11,6 +11,17 @@
 
 namespace dpcheck::variants {
 
+/// The memo's four roles (Entry::role). Code that treats a variant by what it is asks its
+/// role, never its name: a test-only mutant carries the role of the production variant it
+/// is a broken copy of, and a user-added variant has a role of its own that none of these
+/// matches (properties/props_common.hpp states the rule for the properties).
+namespace role {
+inline constexpr std::string_view approx_dp = "approx_dp";
+inline constexpr std::string_view exact_dp = "exact_dp";
+inline constexpr std::string_view unitized = "unitized_endpoints";
+inline constexpr std::string_view cross = "cross_product";
+}  // namespace role
+
 /// Everything a variant computes, in one scalar type T.
 template <class T>
 struct Ops {

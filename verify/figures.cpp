@@ -70,18 +70,20 @@ std::string case_label(const TolCaseConfig& tc) {
   return tc.name + (tc.assumption ? " (assumption)" : "");
 }
 
-/// The oracle reference for a variant's measured λ, by role in the memo.
-const oracle::Certified* lambda_reference(std::string_view variant, const oracle::MemoAnswer& a,
+/// The oracle reference for a variant's measured λ, by its role in the memo (a mutant is
+/// held to the reference of the variant it impersonates; a user-added role has none).
+const oracle::Certified* lambda_reference(std::string_view role, const oracle::MemoAnswer& a,
                                           std::string& name) {
-  if (variant == "approx_dp") {
+  namespace vr = variants::role;
+  if (role == vr::approx_dp) {
     name = "eq. (5)";
     return &a.lambda_approx_deg_s;
   }
-  if (variant == "exact_dp" || variant == "unitized_endpoints") {
+  if (role == vr::exact_dp || role == vr::unitized) {
     name = "eq. (4)";
     return &a.lambda_ideal_deg_s;
   }
-  if (variant == "cross_product") {
+  if (role == vr::cross) {
     name = "cross-product bound";
     return &a.lambda_cross_deg_s;
   }
@@ -422,11 +424,13 @@ int case_hue(const Config& c, const TolCaseConfig& tc) {
 int case_dash(const Config& c, const TolCaseConfig& tc) {
   return case_index(c, tc) % 3;  // solid, dashed, dotted; dash-dot is the AP-101's
 }
-int variant_marker(std::string_view variant) {
-  if (variant == "approx_dp") return 0;
-  if (variant == "exact_dp") return 1;
-  if (variant == "unitized_endpoints") return 2;
-  if (variant == "cross_product") return 3;
+/// The marker of a variant's curves, by its role: a user-added role gets the fifth.
+int variant_marker(std::string_view role) {
+  namespace vr = variants::role;
+  if (role == vr::approx_dp) return 0;
+  if (role == vr::exact_dp) return 1;
+  if (role == vr::unitized) return 2;
+  if (role == vr::cross) return 3;
   return 4;
 }
 
@@ -459,10 +463,10 @@ Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
       curve.test = tc.test;
       curve.tol12_decimal = tol12;
       curve.variant = std::string(e.name);
-      curve.dashed = kind == variants::LosKind::cosine && e.name != kAsBuiltVariant;
+      curve.dashed = kind == variants::LosKind::cosine && e.role != variants::role::approx_dp;
       reports::Series s{case_label(tc) + ": " + curve.variant, case_dash(c, tc), {}};
       s.hue = case_hue(c, tc);
-      s.marker = variant_marker(e.name);
+      s.marker = variant_marker(e.role);
       for (std::size_t k = 0; k < grid.size(); ++k) {
         const auto m = properties::measure_lambda<double>(e, grid[k], tol12, c.interval_s);
         if (!m.ok) {  // not measurable here: omitted from the curve, counted in its label
@@ -476,7 +480,7 @@ Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
         p.delta_rad = variants::from_decimal<double>(grid[k]);
         p.measured_deg_s = m.lambda_deg_s_value;
         p.monotone = m.monotone();
-        if (const auto* ref = lambda_reference(e.name, answers[k], curve.reference)) {
+        if (const auto* ref = lambda_reference(e.role, answers[k], curve.reference)) {
           certified(*ref, "lambda");
           p.reference_deg_s = ref->value;
           p.rel_dev = static_cast<double>(m.lambda_deg_s / Mp(ref->decimal) - 1);

@@ -50,7 +50,7 @@ struct SimulationPoint {
 };
 
 /// The variant the simulation runs: the flight software as built.
-inline constexpr std::string_view kAsBuiltVariant = "approx_dp";
+inline constexpr std::string_view kAsBuiltVariant = variants::role::approx_dp;
 
 /// Runs the pairs through approx_dp in double at each δ (decimal text).
 std::vector<SimulationPoint> simulate_los_error(const Config& c,
