@@ -199,11 +199,48 @@ std::vector<RuntimeAssumption> runtime_assumptions() {
        "HAL/S U*V of SCALAR 3-vectors calls VX6S3: exact ME products, a long SEDR "
        "difference, stored short",
        rtl + " VX6S3", "short products and short subtract (CrossModel::short_ops)"},
-      {"RT-LONG",
-       "DSQRT, VV9D3, VV10D3 and VX6D3 are not emulated: hfp64 uses the exact root "
-       "truncated, V / sqrt(V.V) and long products and subtract",
-       rtl + " DSQRT (quadratic seed in halfword fixed point, '31 bits accuracy'), VV10D3",
-       "the routines as coded (not built)"},
+      {"RT-DSQRT",
+       "The long square root is the run-time DSQRT as coded: a quadratic seed (A M + B) M + C "
+       "in halfword fixed point, one short Newton pass, the long correction X2 + (x - X2 X2) / "
+       "(X2 + X2) with the short quotient on the residual's leading word (its trailing word "
+       "left in F1), the low word ANDed with X'FFC00000': 34 fraction bits, relative error "
+       "below 2^-30 (the listing's '31 BITS ACCURACY'), equal to the exact root truncated for "
+       "about 0.04 % of arguments (tests/flight/test_dsqrt.cpp). 'SRL R5,62' shifts by bits "
+       "10-15 of R6 (AP-101S PoO: a count field of 56-63 names R0-R7), 5 or 7 by the "
+       "exponent's parity. A negative argument raises InvalidOperand (AERROR 5, as SQRT; the "
+       "routine's fixup would go on with |x|); below 16^-56 the residual underflows and the "
+       "result is X2 (about 16 bits); the largest arguments whose X2 reaches 16^32/4 overflow",
+       rtl + " DSQRT", "exact root truncated to 14 digits (SqrtModel::exact_truncated)"},
+      {"RT-MR",
+       "DSQRT's MR R5,R7 (R1 odd) keeps the most significant 32 bits of the 64-bit product of "
+       "two 32-bit fractions, as the AP-101S PoO's Multiply text reads. The alternative "
+       "changes every seed but only 1355 of 94050 results (characteristics X'08' and up), "
+       "each by at most one unit of the 34-bit grid (2^-30.1 relative)",
+       "AP-101S PoO (IBM 6246156B) Multiply, as quoted in a public AP-101S emulator "
+       "(nsts-sim-gpc), which itself multiplies bits 0-15 only",
+       "bits 0-15 of each register, exact (FixedMultiply::halfword)"},
+      {"RT-MER",
+       "DSQRT's MER F2,F4 leaves the exact 12-digit product X2 X2 in the pair F2:F3 (as MER "
+       "before AEDR in VV10S3), so SEDR F0,F2 forms x - X2 X2 from the exact square. F3 is "
+       "not in the routine's WORK list; with only the short part subtracted the routine "
+       "would not meet its own '31 BITS ACCURACY' (93674 of 94050 results change, by up to "
+       "2^-21 relative)",
+       rtl + " DSQRT, VV10S3", "the short part only, F3 taken as zero (SquareProduct::short_part)"},
+      {"RT-UNIT-LONG",
+       "HAL/S UNIT of a DOUBLE 3-vector calls VV10D3: MEDR squares summed by AEDR in the "
+       "order z, y, x, DSQRT, the long reciprocal 1/|V| (QDEDR read as the long divide, "
+       "A-LONG-OPS), each component multiplied by it (MEDR)",
+       rtl + " VV10D3", "V / sqrt(V.V) with V.V as VV6D3 (UnitModel::vv6_dot)"},
+      {"RT-ABVAL-LONG",
+       "HAL/S ABVAL of a DOUBLE 3-vector calls VV9D3 (VV10D3's MAG): MEDR squares summed "
+       "long in the order z, y, x, DSQRT",
+       rtl + " VV10D3 (entry VV9D3)", "none selectable (only SqrtModel selects, as for SCALAR)"},
+      {"RT-CROSS-LONG",
+       "HAL/S U*V of DOUBLE 3-vectors calls VX6D3: long products (MED), the long "
+       "difference (SEDR), stored long: the idealized form's arithmetic under A-LONG-OPS",
+       rtl + " VX6D3",
+       "none under A-LONG-OPS (a MED with operands cut to 31 bits, as one public AP-101S "
+       "emulator reads the PoO, would change it and every DOUBLE product: not modelled)"},
   };
 }
 

@@ -33,8 +33,9 @@
 //   by instruction (flight/halsrt.hpp: a fixed-point hyperbolic seed, two Newton passes, a
 //   unit added to the last digit before the second); policy SqrtModel::exact_truncated
 //   instead gives the exact root truncated to 6 digits (the idealized alternative). Long
-//   (DSQRT): the exact root truncated to 14 digits (assumption; DSQRT, a quadratic seed in
-//   halfword fixed point and two Newton passes "to 31 bits", is not reproduced).
+//   (HAL/S DSQRT): likewise the routine as coded by default (flight/halsrt.hpp: a quadratic
+//   seed in halfword fixed point, a short Newton pass, one long correction, the low word cut
+//   to 10 bits: "31 BITS ACCURACY"), the exact root truncated to 14 digits as the alternative.
 // - Comparison: exact on normalized operands (a guard-digit subtraction of two distinct
 //   normalized values never yields zero).
 //
@@ -56,16 +57,18 @@ namespace dpcheck::flight {
 enum class AddPolicy { guard_digit, wide };
 /// How exact values (premission constants, inputs) enter the format.
 enum class ConstantPolicy { truncate, round };
-/// The short square root: the HAL/S run-time SQRT as coded (flight/halsrt.hpp), or the
-/// idealized exact root truncated to 6 digits. The long root is the exact root truncated
-/// under either (DSQRT is not emulated).
+/// The square root: the HAL/S run-time SQRT (short) and DSQRT (long) as coded
+/// (flight/halsrt.hpp), or the idealized exact root truncated to 6 (14) digits.
 enum class SqrtModel { as_coded, exact_truncated };
-/// HAL/S UNIT(V) of a short 3-vector: VV10S3 as coded (squares summed long in the order
-/// z, y, x, SQRT, each component divided by DER), or the idealized V / sqrt(V.V) with the
-/// dot product as VV6S3 (order x, y, z).
+/// HAL/S UNIT(V) of a 3-vector: VV10S3 (short) or VV10D3 (long) as coded (squares summed
+/// long in the order z, y, x, SQRT or DSQRT; each short component divided by DER, each long
+/// one multiplied by the long reciprocal), or the idealized V / sqrt(V.V) with the dot
+/// product as VV6S3 / VV6D3 (order x, y, z).
 enum class UnitModel { as_coded, vv6_dot };
 /// The cross product of short 3-vectors: VX6S3 as coded (exact ME products, a long SEDR
 /// difference, stored short), or the idealized short products and short subtract (MER, SER).
+/// Long 3-vectors: VX6D3 (long products, long difference), which is the idealized form's
+/// arithmetic under either.
 enum class CrossModel { as_coded, short_ops };
 
 struct Policy {
@@ -461,8 +464,20 @@ hfp32 sqrt_as_coded(const hfp32& x);
 inline hfp32 sqrt(const hfp32& x) {
   return policy().sqrt == SqrtModel::as_coded ? sqrt_as_coded(x) : sqrt_exact_truncated(x);
 }
-/// The long square root: the exact root truncated (DSQRT is not emulated).
-inline hfp64 sqrt(const hfp64& x) { return sqrt_exact_truncated(x); }
+/// HAL/S DSQRT as coded (flight/halsrt_long.cpp), with MR read as the PoO's full-word
+/// fraction multiply and MER's product as the long pair.
+hfp64 dsqrt_as_coded(const hfp64& x);
+
+/// A bound on DSQRT's relative error (RT-DSQRT): the result keeps 34 fraction bits, so its
+/// truncation alone errs by up to 2^-34 / (1/16) relative; below 2^-30 for arguments from
+/// 16^-56 up (derived and held in tests/flight/test_dsqrt.cpp). The rounding budgets of
+/// properties/ count it for hfp64 under SqrtModel::as_coded.
+inline constexpr double kDsqrtRelativeError = 0x1p-30;
+
+/// The long square root under the thread's SqrtModel (default: the run-time DSQRT as coded).
+inline hfp64 sqrt(const hfp64& x) {
+  return policy().sqrt == SqrtModel::as_coded ? dsqrt_as_coded(x) : sqrt_exact_truncated(x);
+}
 
 /// The format has no infinities or NaNs: every bit pattern the emulator produces is finite.
 template <int D>

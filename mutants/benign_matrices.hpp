@@ -74,6 +74,11 @@ struct OkCosFromSin
   static constexpr std::string_view role = "exact_dp";
   static constexpr std::string_view summary =
       "exact_dp with CDP computed as sqrt((1 - SDP)(1 + SDP))";
+  static constexpr auto judged_in = arithmetics::all_but_hfp64;
+  static constexpr std::string_view not_judged_why =
+      "hfp64: the DOUBLE square root is the run-time DSQRT as coded, 34 fraction bits "
+      "(RT-DSQRT), so CDP from it errs by up to 2^-30 where cos errs by 16^-13: not a correct "
+      "rewrite in the long format";
 };
 DPCHECK_REGISTER_BENIGN(120, OkCosFromSin);
 

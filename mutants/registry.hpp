@@ -28,6 +28,7 @@ struct JudgedIn {
 namespace arithmetics {
 using S = properties::Scalar;
 inline constexpr std::array all_but_hfp32{S::f32, S::f64, S::f80, S::mp, S::h64};
+inline constexpr std::array all_but_hfp64{S::f32, S::f64, S::f80, S::mp, S::h32};
 inline constexpr std::array all_but_float_and_hfp32{S::f64, S::f80, S::mp, S::h64};
 inline constexpr std::array flight{S::h32, S::h64};
 }  // namespace arithmetics

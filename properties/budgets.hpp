@@ -7,7 +7,9 @@
 //       (round to nearest; no FMA contraction: ISO mode, -ffp-contract=off, x86-64 SSE/x87).
 //       For the hexadecimal formats u is the truncation bound (16/15)·16^(1-D) (hfp32
 //       1.0e-6, hfp64 2.4e-16; properties/scalar_units.hpp), one-sided, and their sin, cos,
-//       asin, acos and long sqrt are the exact value truncated, so lib = sq = u for them.
+//       asin and acos are the exact value truncated, so lib = u for them. The long sqrt is
+//       the HAL/S run-time DSQRT as coded (flight/halsrt.hpp), 34 fraction bits: sq = 2^-30
+//       (flight::kDsqrtRelativeError, RT-DSQRT), or u under SqrtModel::exact_truncated.
 //       The short sqrt is the HAL/S run-time SQRT as coded (flight/halsrt.hpp), whose result
 //       is the exact root truncated or its successor (tests/flight/test_halsrt.cpp, over
 //       every argument): within one unit of the last digit either way, so sq = u holds.
@@ -15,7 +17,8 @@
 //       and documents its known maxima per function and format in its manual; assumption:
 //       at most 4 ulp = 8u. For Mp, Boost documents no bound: assumption 1024 ulp (as in
 //       tests/memo/lambda_window.hpp).
-//   sq  relative error of sqrt: u for IEEE types (correctly rounded), 1024 ulp for Mp.
+//   sq  relative error of sqrt: u for IEEE types (correctly rounded), 1024 ulp for Mp,
+//       u for hfp32, 2^-30 for hfp64 (DSQRT as coded).
 //   γ3  = 3u/(1 − 3u): the relative error of a 3-term dot product (Higham, Accuracy and
 //       Stability of Numerical Algorithms, §3.1), here counted as 3u with the rest in (1 + κ).
 // Every budget is multiplied by (1 + κ), κ = 32u: the products of two or more rounding
@@ -23,6 +26,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "flight/hfp.hpp"
 #include "properties/scalar_units.hpp"
 #include "properties/truth.hpp"
 
@@ -58,7 +62,21 @@ Hi lib_backward() {
 
 template <class T>
 Hi sq() {
+  if constexpr (std::is_same_v<T, variants::hfp64>) {
+    if (flight::policy().sqrt == flight::SqrtModel::as_coded)
+      return Hi(flight::kDsqrtRelativeError);
+  }
   return std::is_same_v<T, variants::Mp> ? u<T>() * 2048 : u<T>();
+}
+
+/// The relative error of UNIT's per-component step: one division (u), or in hfp64 with
+/// VV10D3 as coded the long reciprocal and one product (2u).
+template <class T>
+Hi unit_scaling() {
+  if constexpr (std::is_same_v<T, variants::hfp64>) {
+    if (flight::policy().unit == flight::UnitModel::as_coded) return 2 * u<T>();
+  }
+  return u<T>();
 }
 
 template <class T>
@@ -83,10 +101,10 @@ Hi exact_vector(const Hi& abs_delta) {
 }
 
 /// |‖â‖ − 1| for â = r̂ / fl(sqrt(fl(r̂·r̂))): the dot γ3 (halved by the root) + sq, then u
-/// per component for the division.
+/// per component for the division (unit_scaling: 2u for VV10D3's reciprocal and product).
 template <class T>
 Hi unitized_norm() {
-  return (Hi("2.5") * u<T>() + sq<T>()) * second_order<T>();
+  return (Hi("1.5") * u<T>() + sq<T>() + unit_scaling<T>()) * second_order<T>();
 }
 
 /// The angle between the computed alignment vector and the exact-arithmetic one of the

@@ -43,14 +43,16 @@ std::optional<Window> window_for(std::string_view role, const std::string& delta
     const Mp s = sin(rho) / stretch;
     // sin_tol = sqrt((1 − t)(1 + t)) in Mp from the text: dsin/dt = −t/sin, and Mp's own
     // rounding of t is amplified by the cancellation in 1 − t.
-    const double k = hex ? hfp_sine_budget(static_cast<double>(abs(d) / s))
-                         : sine_budget(static_cast<double>(abs(d) / s));
+    const double k =
+        hex ? hfp_sine_budget(static_cast<double>(abs(d) / s)) + hfp_sine_root_excess<T>()
+            : sine_budget(static_cast<double>(abs(d) / s));
     const Mp e_rel = Mp(k) * (hex ? op_error_bound<T>() : u) + text * t / (1 - t * t) +
                      op_unit<Mp>() / (2 * (1 - t));
     return sine_window(rho, oracle_rel(a.lambda_ideal_deg_s), stretch, e_rel);
   }
-  const double k = hex ? hfp_cosine_budget(role) : cosine_budget(role);
+  double k = hex ? hfp_cosine_budget(role) : cosine_budget(role);
   if (k < 0) return std::nullopt;
+  if (role == "unitized_endpoints") k += hfp_unitized_root_excess<T>();
   const Mp e = Mp(k) * u + text;
   if (role == "approx_dp")
     return cosine_window(deg_s_to_rad(Mp(a.lambda_approx_deg_s.decimal), interval),

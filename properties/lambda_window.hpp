@@ -10,12 +10,14 @@
 // carrying a factor δ, θ or their products (<= 0.02 u); all tiny terms of one budget
 // together are covered by its 0.05 u allowance.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
 
+#include "flight/hfp.hpp"
 #include "oracle/oracle.hpp"
 #include "properties/scalar_units.hpp"
 #include "variants/types.hpp"
@@ -123,6 +125,34 @@ inline double hfp_cosine_budget(std::string_view variant) {
     return 52.0 + 0.05;
   }
   return -1;
+}
+
+/// What hfp_cosine_budget("unitized_endpoints") adds in hfp64 when UNIT is VV10D3 with DSQRT
+/// as coded (flight/halsrt.hpp), in units U = 16^-14: the budget above counts a root in
+/// [1, 16) as 16 U and one division as 1; DSQRT errs by < 2^-30 relative (RT-DSQRT) of a
+/// root below 1.01, i.e. < 1.01·2^26 U, and VV10D3's reciprocal and product count 2. For
+/// each end point (1.01·2^26 − 16) + 1. Zero in hfp32 and for the idealized forms.
+template <class T>
+double hfp_unitized_root_excess() {
+  if constexpr (std::is_same_v<T, variants::hfp64>) {
+    double k = 0;
+    if (flight::policy().sqrt == flight::SqrtModel::as_coded)
+      k += 2 * (1.01 * flight::kDsqrtRelativeError * std::ldexp(1.0, 56) - 16);
+    if (flight::policy().unit == flight::UnitModel::as_coded) k += 2;
+    return k;
+  }
+  return 0;
+}
+
+/// What hfp_sine_budget adds in hfp64 with DSQRT as coded, in its unit (16/15)·16^-13: the
+/// root counted there as 1 errs by < 2^-30 relative (RT-DSQRT).
+template <class T>
+double hfp_sine_root_excess() {
+  if constexpr (std::is_same_v<T, variants::hfp64>) {
+    if (flight::policy().sqrt == flight::SqrtModel::as_coded)
+      return flight::kDsqrtRelativeError / std::ldexp(16.0 / 15.0, -52) - 1;
+  }
+  return 0;
 }
 
 /// Relative k (units of (16/15)·16^(1-D), the per-operation bound of scalar_units.hpp)

@@ -259,7 +259,8 @@ doc::Section flight_arithmetic(const RunRecord& r) {
             "memo's point (δ = 0.002 rad, STS-1), under both readings of the short add, and with "
             "the "
             "idealized run-time forms beside the routines as coded (the sensitivity to "
-            "RT-SQRT, RT-UNIT, RT-CROSS; ids: Assumption register). TOL12 is stored as "),
+            "RT-SQRT, RT-UNIT, RT-CROSS in hfp32 and RT-DSQRT, RT-UNIT-LONG, RT-CROSS-LONG in "
+            "hfp64; ids: Assumption register). TOL12 is stored as "),
        code(f.tol12_word),
        text(fmt::format("; one step of the short format in cos ρ near TOL12 moves the limit "
                         "angle by {:.3g} % of λ_ideal.",

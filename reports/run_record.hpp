@@ -220,9 +220,9 @@ struct FlightLambda {
   bool monotone = true;  ///< no non-monotone decision seen around the boundary
   std::string note;
   std::vector<std::string> rests_on;  ///< ids in the assumption register
-  /// hfp32: λ with the idealized run-time forms (exact root truncated, UNIT as V /
-  /// sqrt(V·V), the short cross product), the sensitivity to the routines as coded; 0: not
-  /// measured (hfp64, whose long routines are not emulated).
+  /// λ with the idealized run-time forms (exact root truncated, UNIT as V / sqrt(V·V), the
+  /// short cross product in hfp32), the sensitivity to the routines as coded (SQRT, VV10S3,
+  /// VV9S3, VX6S3 in hfp32; DSQRT, VV10D3, VV9D3, VX6D3 in hfp64); 0: not measured.
   double idealized_lambda_deg_s = 0;
 };
 

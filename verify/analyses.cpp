@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "flight/hfp.hpp"
 #include "properties/lambda_window.hpp"
 #include "properties/scalar.hpp"
 #include "variants/registry.hpp"
@@ -74,6 +75,8 @@ double hex_unit(const std::string& scalar) {
 // included. The same counts hold for the hexadecimal formats with their per-operation bound
 // u (each count bounds one operation's relative error); in hfp32, 10u = 1e-5 exceeds the
 // stretch, so there the check bounds the fixes' lengths but cannot tell the stretch apart.
+// In hfp64 UNIT is VV10D3, whose DSQRT errs by up to 2^-30 relative (RT-DSQRT): unitized end
+// points get that on top (the stretch, 2e-6, still exceeds it by three orders).
 constexpr double kEndpointNormUlps = 10;
 
 std::vector<CheckResult> endpoint_norm_checks(const variants::Registry& reg,
@@ -88,11 +91,17 @@ std::vector<CheckResult> endpoint_norm_checks(const variants::Registry& reg,
                               kEndpointNormUlps),
                   "",
                   "",
-                  "10 u: rotation or unitizing budget plus input rounding (verify/analyses.cpp)",
+                  "10 u: rotation or unitizing budget plus input rounding, and in hfp64 for "
+                  "unitized end points DSQRT's 2^-30 (RT-DSQRT) (verify/analyses.cpp)",
                   ""};
     for (const auto& s : cmp.stats) {
       if (s.variant != e.name) continue;
-      const double bound = kEndpointNormUlps * unit_roundoff(s.scalar);
+      // Unitized end points in hfp64: DSQRT's own 2^-30 on top (RT-DSQRT, RT-UNIT-LONG).
+      const double bound = kEndpointNormUlps * unit_roundoff(s.scalar) +
+                           (s.scalar == "hfp64" && e.role == "unitized_endpoints" &&
+                                    flight::policy().sqrt == flight::SqrtModel::as_coded
+                                ? flight::kDsqrtRelativeError
+                                : 0.0);
       const bool ok = s.max_norm_deviation <= bound;
       c.passed = c.passed && ok;
       c.measured +=
@@ -149,8 +158,13 @@ std::vector<CheckResult> los_angle_checks(const Config& config, const variants::
       // product and subtraction, about 9·16^-D for a dot of two end points, which the 3u =
       // 51·16^-D input term covers. Their acos is the exact value truncated (< u).
       const bool hex = hexadecimal(s.scalar);
+      // In hfp64 unitized end points carry DSQRT's error (RT-DSQRT, RT-UNIT-LONG).
+      const double root_excess = unitized && s.scalar == "hfp64"
+                                     ? properties::hfp_unitized_root_excess<variants::hfp64>()
+                                     : 0.0;
       const double eps =
-          hex ? properties::hfp_cosine_budget(unitized ? "unitized_endpoints" : "exact_dp") *
+          hex ? (properties::hfp_cosine_budget(unitized ? "unitized_endpoints" : "exact_dp") +
+                 root_excess) *
                         hex_unit(s.scalar) +
                     3 * u
               : (k + 3 + (s.scalar == "mp50" ? 1024 : 0)) * u;

@@ -45,13 +45,18 @@ std::vector<std::string> semantics() {
       "Short square root: the HAL/S run-time SQRT as coded, instruction by instruction "
       "(flight/halsrt.hpp: fixed-point seed A - B/(C + M), two Newton passes, one unit of the "
       "last digit added before the second, which in effect rounds; assumptions RT-SQRT, RT-DR, "
-      "RT-CC, RT-HALF). Alternative: the exact root truncated. Long square root: the exact root "
-      "truncated (assumption RT-LONG: DSQRT is not emulated).",
+      "RT-CC, RT-HALF). Long square root: the HAL/S run-time DSQRT as coded (quadratic seed in "
+      "halfword fixed point, one short Newton pass, one long correction, the low word cut to 10 "
+      "bits: 34 fraction bits, relative error below 2^-30; assumptions RT-DSQRT, RT-MR, "
+      "RT-MER). Alternative for both: the exact root truncated.",
       "HAL/S UNIT, ABVAL and the cross product of SCALAR 3-vectors as the run-time routines "
       "VV10S3 (exact squares summed long in the order z, y, x; SQRT; DER per component), VV9S3 "
       "(short squares and adds, x, y, z; SQRT) and VX6S3 (exact ME products, long SEDR, stored "
       "short); assumptions RT-UNIT, RT-ABVAL, RT-CROSS. Alternatives: V / sqrt(V.V) through "
-      "VV6S3, short products and subtract. DOUBLE vectors use the idealized forms (RT-LONG).",
+      "VV6S3, short products and subtract. DOUBLE 3-vectors likewise through VV10D3 (long "
+      "squares summed z, y, x; DSQRT; each component times the long reciprocal), VV9D3 and "
+      "VX6D3 (long products and difference); assumptions RT-UNIT-LONG, RT-ABVAL-LONG, "
+      "RT-CROSS-LONG; alternative V / sqrt(V.V) through VV6D3.",
       "sin, cos, acos, asin of premission constants (SDP, CDP) and reported angles: the exact "
       "value truncated.",
       "Premission constants (TOL12, sin(acos TOL12), SDP, CDP) and inputs enter from the exact "
@@ -153,20 +158,29 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
       // The same λ with the idealized run-time forms (exact root truncated, V / sqrt(V.V),
       // short cross product): the sensitivity to RT-SQRT, RT-UNIT, RT-CROSS. A λ that moves
       // with them rests on them; the others rest on the arithmetic's own assumptions only.
+      // In hfp64 the long routines (DSQRT, VV10D3, VV9D3, VX6D3) against the same idealized
+      // forms: the sensitivity to RT-DSQRT (with its readings RT-MR, RT-MER) and RT-*-LONG.
       const flight::Events counted = flight::events();  // the counts cover the table only
       const auto idealized = measure<variants::hfp32>(e, role, a, policy, true);
+      const auto idealized_long = measure<variants::hfp64>(e, role, a, policy, true);
       flight::events() = counted;
-      const std::string suffix =
-          idealized.variant + ".hfp32." + idealized.add_policy + ".idealized";
-      record.metrics["lambda." + suffix] = idealized.lambda_deg_s;
-      record.metrics["lambda_excess." + suffix] = idealized.excess;
+      for (const auto* i : {&idealized, &idealized_long}) {
+        const std::string suffix =
+            i->variant + "." + i->scalar + "." + i->add_policy + ".idealized";
+        record.metrics["lambda." + suffix] = i->lambda_deg_s;
+        record.metrics["lambda_excess." + suffix] = i->excess;
+      }
       namespace as = assumption;
       for (auto l : {measure<variants::hfp32>(e, role, a, policy),
                      measure<variants::hfp64>(e, role, a, policy)}) {
         l.rests_on = ids({as::add, as::constants, as::routines, as::los_precision});
         if (l.scalar == "hfp64") {
           l.rests_on.emplace_back(as::long_ops);
-          l.rests_on.emplace_back(as::runtime_long);
+          l.idealized_lambda_deg_s = idealized_long.lambda_deg_s;
+          if (idealized_long.lambda_deg_s != l.lambda_deg_s)
+            for (auto id : {as::dsqrt, as::dsqrt_mr, as::dsqrt_mer, as::unit_long, as::abval_long,
+                            as::cross_long})
+              l.rests_on.emplace_back(id);
         } else {
           l.idealized_lambda_deg_s = idealized.lambda_deg_s;
           if (idealized.lambda_deg_s != l.lambda_deg_s)

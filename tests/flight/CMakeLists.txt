@@ -8,8 +8,9 @@ dpcheck_add_test(test_hfp_fast SOURCES test_hfp_fast.cpp LIBS dpcheck::flight LA
 dpcheck_add_test(test_hfp_fast_long SOURCES test_hfp_fast.cpp LIBS dpcheck::flight
                  LABELS flight-long)
 target_compile_definitions(test_hfp_fast_long PRIVATE DPCHECK_HFP_FAST_LONG)
-# The HAL/S run-time routines (flight/halsrt.hpp) against a second, independent reading in
+# The HAL/S run-time routines, short and long (flight/halsrt.hpp), against a second, independent reading in
 # exact rationals (GMP's C++ interface, libgmpxx: part of Debian's libgmp-dev).
 find_library(GMPXX_LIBRARY NAMES gmpxx REQUIRED)
-dpcheck_add_test(test_halsrt SOURCES test_halsrt.cpp sqrt_model.cpp hfp_model.cpp
+dpcheck_add_test(test_halsrt SOURCES test_halsrt.cpp sqrt_model.cpp test_dsqrt.cpp dsqrt_model.cpp
+                 hfp_model.cpp
                  LIBS dpcheck::flight MPFR::MPFR ${GMPXX_LIBRARY} LABELS flight)

@@ -1,7 +1,8 @@
 // The variants' HAL/S form calls the run-time routines: in hfp32, unitized_endpoints' end
 // points are UNIT as VV10S3 computes it and cross_product's |U×V| is ABVAL (VV9S3) of the
-// VX6S3 cross product, each selectable against its idealized form (flight::Policy); in the
-// IEEE and multiprecision scalars (and hfp64) nothing changed.
+// VX6S3 cross product, each selectable against its idealized form (flight::Policy); in hfp64
+// likewise UNIT is VV10D3 and |U×V| is VV9D3 of VX6D3 (with DSQRT); in the IEEE and
+// multiprecision scalars nothing changed.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -66,6 +67,44 @@ TEST(RuntimeRoutines, CrossProductMagnitudeIsVv9s3OfVx6s3InHfp32) {
   EXPECT_GT(differs, 0);
 }
 
+TEST(RuntimeRoutines, UnitizedEndpointsIsVv10d3InHfp64) {
+  const dv::Entry& e = *dv::registry().find("unitized_endpoints");
+  const auto& o = e.ops<dv::hfp64>();
+  std::mt19937_64 g(1922);
+  int differs = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const dv::Mat3<dv::hfp64> m = o.dp(dv::hfp64(0.002));
+    const dv::Vec3<dv::hfp64> v = draw<dv::hfp64>(g);
+    const dv::Vec3<dv::hfp64> r = m * v;
+    const dv::Vec3<dv::hfp64> coded = o.endpoint(m, v);
+    EXPECT_EQ(coded, fl::vv10d3_unit(r));
+    const fl::PolicyScope scope(idealized());
+    const dv::Vec3<dv::hfp64> ideal = o.endpoint(m, v);
+    EXPECT_EQ(ideal, dv::Vec3<dv::hfp64>(r / fl::sqrt_exact_truncated(r.dot(r))));
+    differs += ideal != coded ? 1 : 0;
+  }
+  EXPECT_GT(differs, 1000);  // DSQRT's 34 fraction bits against the 56-bit root
+}
+
+TEST(RuntimeRoutines, CrossProductMagnitudeIsVv9d3OfVx6d3InHfp64) {
+  const dv::Entry& e = *dv::registry().find("cross_product");
+  const auto& o = e.ops<dv::hfp64>();
+  std::mt19937_64 g(1923);
+  int differs = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const dv::Vec3<dv::hfp64> u = draw<dv::hfp64>(g), v = draw<dv::hfp64>(g);
+    const dv::hfp64 coded = o.los_value(u, v);
+    EXPECT_EQ(coded, fl::vv9d3_abval(fl::vx6d3_cross(u, v)));
+    const fl::PolicyScope scope(idealized());
+    const dv::Vec3<dv::hfp64> c = u.cross(v);
+    // VV9D3 sums z, y, x; only the root is selected.
+    EXPECT_EQ(o.los_value(u, v),
+              fl::sqrt_exact_truncated((c(2) * c(2) + c(1) * c(1)) + c(0) * c(0)));
+    differs += o.los_value(u, v) != coded ? 1 : 0;
+  }
+  EXPECT_GT(differs, 1000);
+}
+
 template <class T>
 void check_unchanged() {
   using std::sqrt;
@@ -87,7 +126,6 @@ TEST(RuntimeRoutines, OtherScalarsUnchanged) {
   check_unchanged<double>();
   check_unchanged<long double>();
   check_unchanged<dv::Mp>();
-  check_unchanged<dv::hfp64>();
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <limits>
 
+#include "flight/hfp.hpp"
 #include "properties/pass_case.hpp"
 #include "tests/memo/sts1_point.hpp"
 #include "variants/decimal.hpp"
@@ -96,7 +97,16 @@ TEST(VariantComparison, OnlyApproxDpHasCosinesAboveOneBeyondRounding) {
     else
       EXPECT_GT(16 * unit(s), kDelta * kDelta);
     EXPECT_EQ(row("exact_dp", s).dt.above_one_beyond_rounding, 0);
-    EXPECT_EQ(row("unitized_endpoints", s).dt.above_one_beyond_rounding, 0);
+    if (std::string_view(s) == "hfp64") {
+      // UNIT in DOUBLE is VV10D3 with DSQRT as coded, 34 fraction bits (RT-DSQRT): each unit
+      // end point's length errs by up to 2^-30 (of a length below 1.01), beyond the 16u
+      // rounding allowance, so the cosine exceeds 1 by up to twice that.
+      EXPECT_GT(row("unitized_endpoints", s).dt.above_one_beyond_rounding, 0);
+      EXPECT_LE(row("unitized_endpoints", s).dt.max_excess_over_one,
+                2 * 1.01 * dpcheck::flight::kDsqrtRelativeError + 16 * unit(s));
+    } else {
+      EXPECT_EQ(row("unitized_endpoints", s).dt.above_one_beyond_rounding, 0);
+    }
     EXPECT_EQ(row("cross_product", s).st.cosines_above_one, 0);  // its LOS value is a sine
     // The stretch δ²·(U1V1 + U2V2) is at most δ², plus rounding.
     EXPECT_LE(row("approx_dp", s).dt.max_excess_over_one, kDelta * kDelta + 16 * unit(s));
@@ -135,10 +145,16 @@ TEST(VariantComparison, ErrorsWithinEachVariantsDerivedBound) {
     // unitized_endpoints: the small-angle matrix is a rotation times diag(s, s, 1); a map of
     // condition number s changes an angle ρ by at most 2·atan(s·tan(ρ/2)) − ρ ≈ (s − 1)·ρ.
     // Rounding adds 16u/sin ρ̄, which float cannot keep small near 1e-6: double and up only.
+    // In hfp64 the end points' lengths carry DSQRT's 2^-30 (RT-DSQRT): the cosine errs by
+    // e = 2 (1.01) 2^-30, which moves an angle near 0 by up to acos(1 - e) = 2 asin(sqrt(e/2)).
+    const double dsqrt_angle =
+        std::string_view(sc) == "hfp64"
+            ? 2 * std::asin(std::sqrt(1.01 * dpcheck::flight::kDsqrtRelativeError))
+            : 0.0;
     if (std::string_view(sc) != "float") {
       EXPECT_LE(rad(row("unitized_endpoints", sc).st.max_err_arcsec),
                 (2 * std::atan(s * std::tan(kRhoMax / 2)) - kRhoMax) * 1.01 +
-                    16 * unit(sc) / std::sin(kRhoMin));
+                    16 * unit(sc) / std::sin(kRhoMin) + dsqrt_angle);
     }
     // cross_product: |U'×V'| = |cof(Δ)(u×v)| and cof(Δ) = rotation · diag(s, s, s²), so the
     // sine is stretched by a factor in [s, s²]: error <= asin(s²·sin ρ) − ρ, largest at
@@ -170,7 +186,11 @@ TEST(VariantComparison, EndPointNormsDeviateOnlyThroughTheStretch) {
     // exact_dp keeps lengths (inputs unit to their rounding); unitized_endpoints restores
     // them: a few roundings each.
     EXPECT_LE(row("exact_dp", sc).st.max_norm_deviation, 8 * unit(sc));
-    EXPECT_LE(row("unitized_endpoints", sc).st.max_norm_deviation, 8 * unit(sc));
+    // In hfp64 UNIT's DSQRT adds up to 2^-30 of a length below 1.01 (RT-DSQRT).
+    EXPECT_LE(
+        row("unitized_endpoints", sc).st.max_norm_deviation,
+        8 * unit(sc) +
+            (std::string_view(sc) == "hfp64" ? 1.01 * dpcheck::flight::kDsqrtRelativeError : 0.0));
   }
 }
 

@@ -7,6 +7,7 @@
 // configuration, and the CLI path for one candidate of each list.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -66,6 +67,20 @@ std::string failures(const dv::CandidateGate& g) {
 std::vector<std::string> names(const dpcheck::variants::Registry& reg) {
   std::vector<std::string> out;
   for (const auto& e : reg.entries()) out.emplace_back(e.name);
+  return out;
+}
+
+/// Whether the catalogue judges the candidate in hfp64 (the DOUBLE plan's scalar).
+bool judged_in_hfp64(const std::string& name) {
+  const auto& s = dm::judged_in(name).scalars;
+  return std::find(s.begin(), s.end(), dpcheck::properties::Scalar::h64) != s.end();
+}
+
+/// The benign candidates gated in DOUBLE: those the catalogue judges in hfp64.
+std::vector<std::string> benign_in_double() {
+  std::vector<std::string> out;
+  for (const auto& n : names(dm::benign_registry()))
+    if (judged_in_hfp64(n)) out.push_back(n);
   return out;
 }
 
@@ -170,9 +185,27 @@ TEST_P(BenignPassesTheGate, EveryCandidateRequirementMet) {
   EXPECT_FALSE(g.rows.empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(Benign, BenignPassesTheGate,
-                         testing::ValuesIn(names(dm::benign_registry())),
+INSTANTIATE_TEST_SUITE_P(Benign, BenignPassesTheGate, testing::ValuesIn(benign_in_double()),
                          [](const auto& info) { return info.param; });
+
+// A rewrite benign in every arithmetic but hfp64 (ok_exact_cos_from_sin: CDP from the square
+// root, which in DOUBLE is DSQRT as coded, 34 fraction bits: RT-DSQRT) fails the DOUBLE gate,
+// and every failing row names hfp64: the catalogue's reason, seen by the gate.
+TEST(CandidateGate, BenignButNotInHfp64FailsTheDoubleGateInHfp64Only) {
+  int seen = 0;
+  for (const auto& n : names(dm::benign_registry())) {
+    if (judged_in_hfp64(n)) continue;
+    ++seen;
+    const auto g = gate(n);
+    EXPECT_FALSE(g.gate.passed) << n;
+    for (const auto& r : g.rows) {
+      if (r.verdict != Verdict::pass) {
+        EXPECT_NE(r.detail.find("hfp64: "), std::string::npos) << n << " " << r.requirement_id;
+      }
+    }
+  }
+  EXPECT_EQ(seen, 1);
+}
 
 class MutantFailsTheGate : public testing::TestWithParam<std::string> {};
 
