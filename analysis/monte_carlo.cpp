@@ -118,8 +118,8 @@ struct ArithmeticIn final : Arithmetic {
   /// A trial's chains, by first_with_dp (an Arithmetic serves one run_trials, on one thread).
   mutable std::vector<variants::Mat3<T>> chains;
 
-  ArithmeticIn(const McConfig& c, flight::AddPolicy add)
-      : config(c), policy(policy_with(add)), delta(make_delta(c, policy)), th(make_th(c, policy)) {
+  ArithmeticIn(const McConfig& c, const flight::Policy& p)
+      : config(c), policy(p), delta(make_delta(c, policy)), th(make_th(c, policy)) {
     const flight::PolicyScope scope(policy);
     for (const auto* e : c.variants) {
       dps.push_back(e->ops<C>().dp(delta));
@@ -130,11 +130,6 @@ struct ArithmeticIn final : Arithmetic {
     chains.resize(c.variants.size());
   }
 
-  static flight::Policy policy_with(flight::AddPolicy add) {
-    flight::Policy p = flight::policy();
-    p.add = add;
-    return p;
-  }
   static C make_delta(const McConfig& c, const flight::Policy& p) {
     const flight::PolicyScope scope(p);
     return static_cast<C>(c.delta_rad);
@@ -193,13 +188,13 @@ struct ArithmeticIn final : Arithmetic {
 std::unique_ptr<Arithmetic> arithmetic_for(const McArithmetic& a, const McConfig& c) {
   using properties::Scalar;
   if (a.los == Scalar::h32 && a.chain == Scalar::h64)
-    return std::make_unique<ArithmeticIn<variants::hfp32, variants::hfp64>>(c, a.add);
+    return std::make_unique<ArithmeticIn<variants::hfp32, variants::hfp64>>(c, a.policy());
   if (a.los != a.chain)
     throw std::invalid_argument("Monte Carlo arithmetic '" + a.label +
                                 "': a chain in another scalar than the test is supported only "
                                 "as hfp64 for an hfp32 test");
   return properties::dispatch(a.los, [&](auto t) -> std::unique_ptr<Arithmetic> {
-    return std::make_unique<ArithmeticIn<decltype(t)>>(c, a.add);
+    return std::make_unique<ArithmeticIn<decltype(t)>>(c, a.policy());
   });
 }
 

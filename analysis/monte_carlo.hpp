@@ -20,12 +20,22 @@ namespace dpcheck::analysis {
 
 /// One arithmetic the trials run in: the LOS test's scalar, the scalar TNB_CL is formed in
 /// (when it differs, the chain is stored in the LOS test's scalar by truncation: only a
-/// DOUBLE chain for a SCALAR test, hfp64 to hfp32), and the short add/subtract's reading.
+/// DOUBLE chain for a SCALAR test, hfp64 to hfp32), and the emulator's policy (flight::Policy:
+/// the short add/subtract's reading, the constants' entry, the run-time routines' models),
+/// so that any alternative of the assumption register's A-ADD, A-CONST, RT-SQRT, RT-UNIT and
+/// RT-CROSS runs as data (the sensitivity table, issue 19 item 4).
 struct McArithmetic {
   std::string label;  ///< "double", "hfp32", or an arithmetic plan's id ("SCALAR")
   properties::Scalar los = properties::Scalar::f64;
   properties::Scalar chain = properties::Scalar::f64;
   flight::AddPolicy add = flight::AddPolicy::guard_digit;
+  flight::ConstantPolicy constants = flight::ConstantPolicy::truncate;
+  flight::SqrtModel sqrt = flight::SqrtModel::as_coded;
+  flight::UnitModel unit = flight::UnitModel::as_coded;
+  flight::CrossModel cross = flight::CrossModel::as_coded;
+
+  /// The policy the arithmetic's trials run under (whatever the calling thread's).
+  flight::Policy policy() const { return {add, constants, sqrt, unit, cross}; }
 
   McArithmetic() = default;
   /// The chain and the test in s, the default add policy, labelled with s's name.

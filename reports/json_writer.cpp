@@ -303,6 +303,40 @@ void fields(is<SystemAnalysis> auto& a, auto&& f) {
   f("acceptance", a.acceptance);
   f("counts", a.counts);
 }
+void fields(is<SensitivityAlternative> auto& a, auto&& f) {
+  f("assumption", a.assumption);
+  f("label", a.label);
+  f("baseline", a.baseline);
+}
+void fields(is<SensitivityCell> auto& c, auto&& f) {
+  f("applicable", c.applicable);
+  f("measured", c.measured);
+  f("value", c.value);
+  f("se", c.se);
+  f("far_accepted", c.far_accepted);
+  f("far_rejected", c.far_rejected);
+  f("holds", c.holds);
+  f("changes", c.changes);
+  f("note", c.note);
+}
+void fields(is<SensitivityRow> auto& r, auto&& f) {
+  f("quantity", r.quantity);
+  f("variant", r.variant);
+  f("arithmetic", r.arithmetic);
+  f("rests_on", r.rests_on);
+  f("baseline", r.baseline);
+  f("alternatives", r.alternatives);
+}
+void fields(is<SensitivitySection> auto& s, auto&& f) {
+  f("ran", s.ran);
+  f("baseline", s.baseline);
+  f("tolerance_steps", s.tolerance_steps);
+  f("tolerance", s.tolerance);
+  f("ratio_sigmas", s.ratio_sigmas);
+  f("trials", s.trials);
+  f("alternatives", s.alternatives);
+  f("rows", s.rows);
+}
 void fields(is<RunRecord> auto& r, auto&& f) {
   f("schema", r.schema);
   f("case_name", r.case_name);
@@ -322,6 +356,7 @@ void fields(is<RunRecord> auto& r, auto&& f) {
   f("flight_arithmetic", r.flight);
   f("system", r.system);
   f("plans", r.plans);
+  f("sensitivity", r.sensitivity);
   f("properties", r.properties);
   f("mutants", r.mutants);
   f("mutant_rates", r.mutant_rates);
@@ -493,7 +528,9 @@ void from_json(const Json& j, const std::string& path, T& out) {
         // issue 22: the change request's title and proposed change; figure styles, fitted
         // axes and markers
         "change_title", "change_description", "dash", "hue", "marker", "x_range", "y_range",
-        "x_step", "x_markers"};
+        "x_step", "x_markers",
+        // issue 19, item 4: the sensitivity table
+        "sensitivity"};
     if (it == j.end() && added.count(key)) return;
     if (it == j.end()) fail(path, std::string("missing key \"") + key + "\"");
     from_json(*it, path + "." + key, member);

@@ -13,6 +13,7 @@
 #include "reports/doc_helpers.hpp"
 #include "reports/number_format.hpp"
 #include "reports/section_titles.hpp"
+#include "reports/sensitivity_text.hpp"
 #include "reports/summary_document.hpp"
 #include "reports/svg_writer.hpp"
 #include "reports/system_section.hpp"
@@ -705,6 +706,53 @@ doc::Section provenance(const RunRecord& r) {
   return s;
 }
 
+// Every headline flight number under the baseline and each alternative (issue 19, item 4).
+void sensitivity_table(doc::Section& s, const SensitivitySection& sens) {
+  s.blocks.push_back(doc::Heading{"Sensitivity"});
+  s.blocks.push_back(doc::Paragraph{{text(fmt::format(
+      "Each headline flight number under the baseline ({}) and under each alternative of the "
+      "assumptions it rests on. Its conclusion is its verdict against the plans' tolerance, {} "
+      "steps ({:.3g} %): λ/λ_ideal − 1 within it (at the memo's point); through TNB_CL in the "
+      "plan SCALAR, the 50 % rate's ratio to the ideal test's within it read with {} standard "
+      "errors, and no far decision (a trial outside the band decided otherwise than by the ideal "
+      "test). The Monte Carlo alternatives run {} trials each. \"changes\" marks a conclusion "
+      "that differs from the baseline's; n/a: the number does not rest on the assumption.",
+      sens.baseline, sens.tolerance_steps, sens.tolerance * 100, sens.ratio_sigmas,
+      sens.trials))}});
+  doc::Table t{{"Number", "Baseline"}, {}};
+  for (const auto& a : sens.alternatives) t.header.push_back(a.assumption + ": " + a.label);
+  std::vector<std::string> notes;
+  for (const auto& row : sens.rows) {
+    std::vector<doc::Cell> cells{cell(sensitivity_number(row)),
+                                 cell(sensitivity_value(row, row.baseline))};
+    for (std::size_t j = 0; j < sens.alternatives.size(); ++j) {
+      if (j >= row.alternatives.size()) {
+        cells.push_back(cell("missing", Tone::fail));
+        continue;
+      }
+      const auto& c = row.alternatives[j];
+      if (!c.applicable) {
+        cells.push_back(cell("n/a", Tone::muted));
+        const std::string n =
+            sens.alternatives[j].assumption + " for " + row.quantity + ": " + c.note;
+        if (std::find(notes.begin(), notes.end(), n) == notes.end()) notes.push_back(n);
+        continue;
+      }
+      cells.push_back(c.changes ? cell("changes: " + sensitivity_value(row, c), Tone::finding)
+                                : cell(sensitivity_value(row, c)));
+    }
+    t.rows.push_back(std::move(cells));
+  }
+  table_or(s, t, "No headline flight numbers in this run.");
+  if (!notes.empty()) {
+    std::string n = "Not applicable: ";
+    for (std::size_t i = 0; i < notes.size(); ++i) n += (i == 0 ? "" : "; ") + notes[i];
+    s.blocks.push_back(doc::Paragraph{{text(n + ".")}});
+  }
+  if (const std::string c = sensitivity_changes(sens); !c.empty())
+    s.blocks.push_back(doc::Paragraph{{text(c)}});
+}
+
 doc::Section assumptions(const RunRecord& r) {
   auto s = section("Assumptions");
   s.blocks.push_back(doc::Paragraph{
@@ -725,6 +773,7 @@ doc::Section assumptions(const RunRecord& r) {
   for (const auto& a : r.assumption_register)
     reg.rows.push_back({code_cell(a.id), cell(a.what), cell(a.source), cell(a.alternatives)});
   table_or(s, reg, "No assumptions recorded.");
+  if (r.sensitivity.ran) sensitivity_table(s, r.sensitivity);
   return s;
 }
 

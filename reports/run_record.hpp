@@ -343,6 +343,51 @@ struct SystemAnalysis {
   SystemCounts counts;                       ///< the counts acceptance was summarised from
 };
 
+/// One alternative of the assumption register that the sensitivity table computes (issue 19,
+/// item 4): a column of the table.
+struct SensitivityAlternative {
+  std::string assumption;  ///< the register id: "A-ADD", "RT-SQRT/RT-UNIT/RT-CROSS", ...
+  std::string label;       ///< what the alternative is: "wide add", "σ halved (10 arcsec)"
+  std::string baseline;    ///< the baseline it replaces, as a condition: "the add keeps a guard
+                           ///< digit (A-ADD)": what a finding "holds only if"
+};
+
+/// One headline number under the baseline or one alternative.
+struct SensitivityCell {
+  bool applicable = false;  ///< false: the number does not rest on the assumption (note says why)
+  bool measured = false;    ///< false: not measurable (λ NaN, no 50 % crossing)
+  double value = 0;         ///< λ/λ_ideal − 1, or the 50 % rate's ratio to the ideal test's
+  double se = 0;            ///< the ratio's standard error (0 for λ)
+  std::uint64_t far_accepted = 0, far_rejected = 0;  ///< far decisions (quantity "far")
+  bool holds = false;    ///< the number within its tolerance (its conclusion)
+  bool changes = false;  ///< an alternative whose conclusion differs from the baseline's
+  std::string note;
+};
+
+/// A headline flight number: its baseline and one cell per alternative, in the section's
+/// column order.
+struct SensitivityRow {
+  std::string quantity;    ///< "lambda_excess" | "ratio" | "far"
+  std::string variant;     ///< a production variant
+  std::string arithmetic;  ///< hfp32 | hfp64 (λ at the memo's point) | SCALAR (the chain)
+  std::vector<std::string> rests_on;  ///< ids in the assumption register
+  SensitivityCell baseline;
+  std::vector<SensitivityCell> alternatives;
+};
+
+/// Every headline flight number under the baseline and each alternative of the assumptions
+/// it rests on, with whether its conclusion changes (verify/sensitivity.hpp).
+struct SensitivitySection {
+  bool ran = false;
+  std::string baseline;  ///< the baseline in words
+  int tolerance_steps = 0;
+  double tolerance = 0;      ///< relative, the plans' lambda tolerance
+  double ratio_sigmas = 0;   ///< the ratio's verdict reads this many standard errors
+  std::uint64_t trials = 0;  ///< Monte Carlo trials per alternative
+  std::vector<SensitivityAlternative> alternatives;
+  std::vector<SensitivityRow> rows;
+};
+
 struct RunRecord {
   std::string schema = "dpcheck-run/1";
   std::string case_name;           ///< from the configuration
@@ -361,8 +406,9 @@ struct RunRecord {
   std::vector<std::string> checks_without_requirement;
   std::vector<AccuracyStats> accuracy;
   FlightArithmetic flight;
-  SystemAnalysis system;  ///< issue 10: the four-gimbal chain, trackers, debris acceptance
-  PlanSection plans;      ///< issue 20: every variant judged in each arithmetic plan
+  SystemAnalysis system;           ///< issue 10: the four-gimbal chain, trackers, debris acceptance
+  PlanSection plans;               ///< issue 20: every variant judged in each arithmetic plan
+  SensitivitySection sensitivity;  ///< issue 19: headline numbers under the alternatives
   std::vector<PropertyRun> properties;
   std::vector<MutantRun> mutants;
   std::vector<MutantRate> mutant_rates;  ///< one per arithmetic, in kAllScalars order

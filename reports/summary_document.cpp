@@ -9,6 +9,7 @@
 #include "reports/case_text.hpp"
 #include "reports/doc_helpers.hpp"
 #include "reports/section_titles.hpp"
+#include "reports/sensitivity_text.hpp"
 #include "reports/system_section.hpp"
 
 namespace dpcheck::reports {
@@ -145,6 +146,8 @@ void variant_verdicts(Section& s, const RunRecord& r, const Caps& c, const std::
 
 void findings(Section& s, const RunRecord& r, const Caps& c) {
   s.blocks.push_back(Heading{"Findings"});
+  if (const std::string changes = sensitivity_changes(r.sensitivity); !changes.empty())
+    s.blocks.push_back(Paragraph{{text(changes)}});
   if (r.findings.empty()) return s.blocks.push_back(Paragraph{{text("No findings.")}});
   for (std::size_t i = 0; i < r.findings.size() && i < c.rows; ++i) {
     const Finding& f = r.findings[i];

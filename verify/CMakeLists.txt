@@ -43,5 +43,5 @@ target_link_libraries(dpcheck_verify PUBLIC dpcheck::mutants)
 # What dpcheck merge checks of a shard record: unit invariants, configuration differences.
 target_sources(dpcheck_verify PRIVATE unit_checks.cpp config_diff.cpp)
 # The flight geometry (issue 10).
-target_sources(dpcheck_verify PRIVATE check_system.cpp check_plans.cpp)
+target_sources(dpcheck_verify PRIVATE check_system.cpp check_plans.cpp sensitivity.cpp)
 target_link_libraries(dpcheck_verify PUBLIC dpcheck::analysis)

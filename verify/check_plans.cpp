@@ -25,10 +25,6 @@ namespace {
 
 using properties::Mp;
 
-/// How far past its tolerance a ratio may be read: two standard errors (the ratio's error
-/// treats the two 50 % rates as independent, which overstates it: they share their trials).
-constexpr double kRatioSigmas = 2;
-
 std::string derivation(const FlightTolerance& t) {
   return fmt::format(
       "|lambda / lambda_ideal - 1| <= {} steps of the short format's cosine at the reference "

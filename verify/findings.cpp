@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "verify/assumptions.hpp"
+#include "verify/sensitivity.hpp"
 
 namespace dpcheck::verify {
 
@@ -205,6 +206,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
   // finest difference the inner-product test can make there).
   {
     std::string text;
+    std::vector<std::string> named;
     bool unitized = false;
     const double step = r.flight.cosine_step_fraction;
     for (const char* v : {"exact_dp", "unitized_endpoints", "cross_product"}) {
@@ -212,6 +214,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
       const auto w = metric(r, std::string("lambda_excess.") + v + ".hfp32.wide");
       if (!g || !w || step <= 0 || std::max(*g, *w) <= step) continue;
       unitized = unitized || std::string_view(v) == "unitized_endpoints";
+      named.emplace_back(v);
       text += fmt::format(
           "{}{} accepts LOS rates {:+.2f} % (guard digit) / {:+.2f} % (wide add) "
           "beyond lambda_ideal",
@@ -234,14 +237,19 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
           "2^-19, the order of the stretch that unitizing was to remove (delta^2 = 4e-6 against "
           "1 - TOL12 = 2.6e-6). In double the same code deviates by {:+.3g} %.",
           *ig * 100, *iw * 100, *ud * 100);
+    // Its claim of each number: lambda beyond one step of the cosine above lambda_ideal.
+    const Robustness f6_robust =
+        robustness(r.sensitivity, "lambda_excess", "hfp32", named,
+                   [&](const reports::SensitivityCell& c) { return c.measured && c.value > step; });
     if (!text.empty())
       out.push_back(
           {"F-6", "In the AP-101's short format a memo fix does not restore the sensitivity",
            fmt::format(
-               "Measured from the variants' own decisions in hfp32 (System/360 hexadecimal, "
+               "{}Measured from the variants' own decisions in hfp32 (System/360 hexadecimal, "
                "truncating; delta = 0.002, STS-1): {}, more than one step of the short format's "
                "cosine near TOL12 ({:.3g} % of lambda).{}",
-               text, step * 100, why),
+               f6_robust.only_if.empty() ? "" : f6_robust.only_if + " ", text, step * 100,
+               why + (f6_robust.every.empty() ? "" : " " + f6_robust.every)),
            false});
   }
   // Unitizing restores lengths, not directions.
@@ -268,6 +276,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
   {
     constexpr std::string_view kShort = "SCALAR", kMixed = "MIXED";
     std::string text;
+    std::vector<std::string> named;
     const auto& acc = r.system.acceptance;
     auto find = [&](const std::string& v, std::string_view a) -> const reports::SystemAcceptance* {
       for (const auto& c : acc)
@@ -281,6 +290,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
       // but a few in 10^5 trials.
       if (!d || d->excess_fraction + d->missed_fraction > 1e-5) continue;
       if (c.ratio_to_ideal >= 1 - 4 * c.ratio_se) continue;
+      named.push_back(c.variant);
       text += fmt::format(
           "{}{} in SCALAR (hfp32) has its 50 % rate at {:.4g} deg/s, {:.3f} × the ideal test's "
           "(± {:.2g}), and rejects {:.3g} % of all debris that the ideal test accepts [{:.3g}, "
@@ -293,20 +303,25 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
             "{:.3g} %)",
             m->ratio_to_ideal, m->ratio_se, m->missed_fraction * 100);
     }
+    // Its claim of each number: the 50 % rate more than four standard errors below the ideal's.
+    const Robustness f7_robust =
+        robustness(r.sensitivity, "ratio", kShort, named, [](const reports::SensitivityCell& c) {
+          return c.measured && c.se > 0 && c.value < 1 - 4 * c.se;
+        });
     if (!text.empty())
       out.push_back(
           {"F-7", "Through TNB_CL in the short format a fix rejects real star passes",
            fmt::format(
-               "Holds only if TNB_CL is formed in SCALAR (A-TNBCL-PREC; the flight code's choice "
-               "is not public; the plan MIXED, TNB_CL in DOUBLE, is given beside it). Debris "
-               "Monte Carlo through the four-gimbal chain ({} trials): {}, while in double it "
+               "{}Debris Monte Carlo through the four-gimbal chain ({} trials): {}, while in "
+               "double it "
                "decides as the ideal test. The short format's truncation in the chain shortens "
                "the end points, so the inner product falls below TOL12 for passes slower than "
                "lambda_ideal. The memo says each of its fixes restores the ideal sensitivity "
                "(\"the LOS rate sensitivity that could be obtained by using the exact DP matrix "
                "or by unitizing the end-point measurement vectors\"); in this arithmetic the "
-               "ones named here do not.",
-               r.system.trials, text),
+               "ones named here do not.{}",
+               f7_robust.only_if.empty() ? "" : f7_robust.only_if + " ", r.system.trials, text,
+               f7_robust.every.empty() ? "" : " " + f7_robust.every),
            false,
            ids({assumption::chain_precision, assumption::los_precision, assumption::add,
                 assumption::constants, assumption::routines, assumption::noise, assumption::debris,

@@ -64,4 +64,9 @@ struct FlightTolerance {
 };
 FlightTolerance flight_tolerance(const Config& config);
 
+/// How far past its tolerance a 50 % rate's ratio to the ideal test's may be read (R-LOS-CHAIN,
+/// the sensitivity table): two standard errors (the ratio's error treats the two 50 % rates as
+/// independent, which overstates it: they share their trials).
+inline constexpr double kRatioSigmas = 2;
+
 }  // namespace dpcheck::verify

@@ -10,6 +10,7 @@
 #include "properties/outcome_codec.hpp"
 #include "properties/property.hpp"
 #include "verify/evidence.hpp"
+#include "verify/sensitivity.hpp"
 #include "verify/system.hpp"
 #include "verify/unit_checks.hpp"
 
@@ -99,6 +100,9 @@ UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
     variants::Registry reg;  // the Monte Carlo's variants point into it
     analysis::McConfig mc;
     std::vector<std::pair<std::int64_t, std::int64_t>> blocks;
+    /// The sensitivity table's Monte Carlo runs and their blocks (run index, block).
+    std::vector<SensitivityMonteCarlo> sens;
+    std::vector<std::pair<std::size_t, std::pair<std::int64_t, std::int64_t>>> sens_blocks;
     std::vector<variants::Entry> candidates;  // mutant self-check
     std::vector<PropertyUnit> runs;
     std::vector<Requirement> reqs;
@@ -122,6 +126,12 @@ UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
   u->mc = monte_carlo_config(config, u->reg);
   u->blocks = monte_carlo_blocks(config.system.trials);
   for (const auto& [b, e] : u->blocks) plan.keys.push_back(monte_carlo_unit_key(b, e));
+  u->sens = sensitivity_monte_carlo(config, u->reg);
+  for (std::size_t k = 0; k < u->sens.size(); ++k)
+    for (const auto& [b, e] : monte_carlo_blocks(u->sens[k].mc.trials)) {
+      u->sens_blocks.push_back({k, {b, e}});
+      plan.keys.push_back(sensitivity_unit_key(u->sens[k].name, b, e));
+    }
   for (const auto& def : properties::catalogue())
     for (const auto& e : reg.entries())
       if (def.applies(e))
@@ -140,7 +150,12 @@ UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
     i -= u->candidates.size();
     if (i < u->blocks.size())
       return encode(analysis::run_trials(u->mc, u->blocks[i].first, u->blocks[i].second));
-    const PropertyUnit& r = u->runs.at(i - u->blocks.size());
+    i -= u->blocks.size();
+    if (i < u->sens_blocks.size()) {
+      const auto& [k, be] = u->sens_blocks[i];
+      return encode(analysis::run_trials(u->sens[k].mc, be.first, be.second));
+    }
+    const PropertyUnit& r = u->runs.at(i - u->sens_blocks.size());
     return properties::encode(properties::run_property(*r.def, r.entry, r.scalar, u->settings,
                                                        domain_of_check(u->reqs, r.def->id)));
   };
@@ -150,7 +165,12 @@ UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
     i -= u->candidates.size();
     if (i < u->blocks.size())
       return monte_carlo_unit_fault(text, u->mc, u->blocks[i].first, u->blocks[i].second);
-    const PropertyUnit& r = u->runs.at(i - u->blocks.size());
+    i -= u->blocks.size();
+    if (i < u->sens_blocks.size()) {
+      const auto& [k, be] = u->sens_blocks[i];
+      return monte_carlo_unit_fault(text, u->sens[k].mc, be.first, be.second);
+    }
+    const PropertyUnit& r = u->runs.at(i - u->sens_blocks.size());
     return property_unit_fault(text, *r.def, r.entry, r.scalar, u->settings,
                                domain_of_check(u->reqs, r.def->id));
   };

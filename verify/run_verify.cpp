@@ -14,6 +14,7 @@
 #include "verify/plan.hpp"
 #include "verify/provenance.hpp"
 #include "verify/requirements.hpp"
+#include "verify/sensitivity.hpp"
 #include "verify/sha256.hpp"
 #include "verify/system.hpp"
 
@@ -172,6 +173,8 @@ reports::RunRecord run_verify(const Config& config, const VerifyOptions& options
   progress.begin("arithmetic plans: lambda, TOL12 design", 1);
   add(check_plans(config, reg, r));
   progress.end();
+  // The headline flight numbers under the assumptions' alternatives (issue 19, item 4).
+  record_sensitivity(config, reg, *units, r);
 
   std::vector<std::string> names;
   for (const auto& e : reg.entries()) names.emplace_back(e.name);

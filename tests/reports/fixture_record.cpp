@@ -455,6 +455,34 @@ RunRecord fixture_record() {
     b.tol12_note = "lambda stays <above> lambda_ideal";
     r.plans.verdicts = {a, b};
   }
+  // Two alternatives; the wide add changes exact_dp's lambda verdict, σ halved does not apply
+  // to lambda (a note with markup) and leaves the ratio's verdict.
+  r.sensitivity.ran = true;
+  r.sensitivity.baseline = "guard-digit add, σ = 20 arcsec";
+  r.sensitivity.tolerance_steps = 5;
+  r.sensitivity.tolerance = 5 * 0.011367319801220094;
+  r.sensitivity.ratio_sigmas = 2;
+  r.sensitivity.trials = 40000;
+  r.sensitivity.alternatives = {
+      {"A-ADD", "wide add", "the add keeps a guard digit (A-ADD)"},
+      {"A-NOISE", "σ halved (10 arcsec)", "σ is 20 arcsec, not 10 (A-NOISE)"}};
+  {
+    SensitivityCell fails, holds, na;
+    fails.applicable = fails.measured = true;
+    fails.value = 0.0812;
+    holds = fails;
+    holds.value = 0.0312;
+    holds.holds = holds.changes = true;
+    na.note = "no <noise> & \"enters\" lambda";
+    SensitivityRow lam{"lambda_excess",      "exact_dp", "hfp32",
+                       {"A-ADD", "A-CONST"}, fails,      {holds, na}};
+    SensitivityCell ratio;
+    ratio.applicable = ratio.measured = true;
+    ratio.value = 0.8095;
+    ratio.se = 0.0049;
+    SensitivityRow chain{"ratio", "exact_dp", "SCALAR", {"A-NOISE"}, ratio, {ratio, ratio}};
+    r.sensitivity.rows = {lam, chain};
+  }
   r.baseline = {{"accuracy.exact_dp.f32.max_err_ulps", 0.5, 0.75, 0.1, true},
                 {"lambda.approx_dp.sts1", 0.0651589, 0.0651589, 1e-7, false}};
   r.metrics = {{"accuracy.exact_dp.f32.max_err_ulps", 0.75},

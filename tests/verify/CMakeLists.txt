@@ -5,7 +5,7 @@
 dpcheck_add_test(test_verify
                  SOURCES test_config.cpp test_provenance.cpp test_requirements.cpp test_figures.cpp
                          test_accuracy.cpp test_simulation.cpp test_system.cpp test_verify_run.cpp
-                         test_candidate_gate.cpp test_shard_merge.cpp test_findings.cpp
+                         test_candidate_gate.cpp test_shard_merge.cpp test_findings.cpp test_sensitivity.cpp
                          test_output_disk.cpp
                  LIBS dpcheck::cli dpcheck::verify dpcheck::reports dpcheck_reports_testing
                  LABELS verify)

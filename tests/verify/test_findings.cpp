@@ -86,7 +86,9 @@ TEST(Findings, F7NamesAFixThatRejectsStarPassesInTheShortFormatAndOnlyThat) {
   const auto fs = dpcheck::verify::write_findings(r);
   const Finding* f7 = finding_by_id(fs, "F-7");
   ASSERT_NE(f7, nullptr);
-  EXPECT_EQ(f7->text.rfind("Holds only if TNB_CL is formed in SCALAR", 0), 0u) << f7->text;
+  // Without a sensitivity table no alternative is known to change it: no "Holds only if"
+  // (tests/verify/test_sensitivity.cpp gives one that does).
+  EXPECT_EQ(f7->text.rfind("Debris Monte Carlo through the four-gimbal chain", 0), 0u) << f7->text;
   EXPECT_NE(f7->text.find("fix_a in SCALAR (hfp32)"), std::string::npos) << f7->text;
   EXPECT_NE(f7->text.find("the plan MIXED: 0.919"), std::string::npos) << f7->text;
   EXPECT_EQ(f7->text.find("fix_b"), std::string::npos) << f7->text;

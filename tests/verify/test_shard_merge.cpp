@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "properties/outcome_codec.hpp"
+#include "reports/json_writer.hpp"
 #include "tests/verify/whole_run.hpp"
 #include "verify/run_units.hpp"
 #include "verify/run_verify.hpp"
@@ -76,7 +77,18 @@ TEST(ShardMerge, WorkerProcessesAndMergedShardsGiveTheUnsplitRunsReportsByteForB
   const Output two = verify_30({"--jobs", "2", "--out", (s.dir / "jobs2").string()});
   EXPECT_EQ(two.status, 0) << two.err;
   expect_same_reports(whole, s.dir / "jobs2");
-  for (int n : {1, 3, 7}) {
+  // The comparison covers the sensitivity table (issue 19, item 4), whose Monte Carlo
+  // alternatives are units of their own: it is there, with its Monte Carlo cells measured.
+  {
+    const auto record = dpcheck::reports::from_results_json(slurp(whole / "results.json"));
+    ASSERT_TRUE(record.sensitivity.ran);
+    int measured = 0;
+    for (const auto& row : record.sensitivity.rows)
+      if (row.quantity == "ratio")
+        for (const auto& c : row.alternatives) measured += c.measured ? 1 : 0;
+    EXPECT_GE(measured, 4 * 6);
+  }
+  for (int n : {1, 2, 3, 7}) {
     auto dirs = shards(s.dir, "n" + std::to_string(n), n);
     // The order the shards are named in does not matter.
     std::reverse(dirs.begin(), dirs.end());

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "reports/json_writer.hpp"
+#include "reports/text_escape.hpp"
 #include "tests/reports/figure_check.hpp"
 #include "tests/reports/token_check.hpp"
 #include "tests/reports/xml_check.hpp"
@@ -592,4 +593,80 @@ TEST_F(VerifyRun, MutantRatesPerArithmeticAreInTheRecordAndTheReport) {
                           "False-positive rate | Verdict |"),
             std::string::npos);
   EXPECT_NE(report_->find("| hfp32 |"), std::string::npos);
+}
+
+// Issue 19, item 4: the sensitivity table has every alternative for every headline number,
+// its baseline cells are the numbers the record states elsewhere, and the report shows it
+// next to the assumption register.
+TEST_F(VerifyRun, TheSensitivityTableHasEveryAlternativeForEveryHeadlineNumber) {
+  const auto record = dpcheck::reports::from_results_json(*results_);
+  const auto& s = record.sensitivity;
+  ASSERT_TRUE(s.ran);
+  std::vector<std::string> columns;
+  for (const auto& a : s.alternatives) columns.push_back(a.assumption + ": " + a.label);
+  const std::vector<std::string> ids{
+      "A-ADD", "RT-SQRT/RT-UNIT/RT-CROSS", "A-CONST", "A-TNBCL-PREC", "A-NOISE", "A-NOISE"};
+  ASSERT_EQ(s.alternatives.size(), ids.size());
+  for (std::size_t j = 0; j < ids.size(); ++j) EXPECT_EQ(s.alternatives[j].assumption, ids[j]);
+  const std::vector<std::string> production{"approx_dp", "exact_dp", "unitized_endpoints",
+                                            "cross_product"};
+  std::map<std::string, int> per_quantity;
+  for (const auto& row : s.rows) {
+    SCOPED_TRACE(row.quantity + " " + row.variant + " " + row.arithmetic);
+    ++per_quantity[row.quantity + " " + row.arithmetic];
+    EXPECT_NE(std::find(production.begin(), production.end(), row.variant), production.end());
+    ASSERT_EQ(row.alternatives.size(), ids.size());
+    const bool lambda = row.quantity == "lambda_excess";
+    for (std::size_t j = 0; j < ids.size(); ++j) {
+      const auto& c = row.alternatives[j];
+      // λ at the memo's point has no chain and no noise; hfp64 no emulated long routines.
+      const bool applies =
+          lambda ? (j == 0 || j == 2 || (j == 1 && row.arithmetic == "hfp32")) : true;
+      EXPECT_EQ(c.applicable, applies) << j;
+      EXPECT_EQ(c.changes, c.applicable && c.holds != row.baseline.holds) << j;
+      if (!lambda) {
+        EXPECT_TRUE(c.measured) << j;
+      }
+    }
+    // The baseline is the number stated elsewhere in the record.
+    if (lambda) {
+      for (const auto& l : record.flight.lambdas)
+        if (l.variant == row.variant && l.scalar == row.arithmetic &&
+            l.add_policy == "guard-digit") {
+          EXPECT_EQ(row.baseline.value, l.excess);
+        }
+    } else {
+      for (const auto& c : record.system.acceptance)
+        if (c.variant == row.variant && c.arithmetic == "SCALAR") {
+          if (row.quantity == "ratio") {
+            EXPECT_EQ(row.baseline.value, c.ratio_to_ideal);
+          }
+          if (row.quantity == "far") {
+            EXPECT_EQ(row.baseline.far_accepted, c.far_excess_trials);
+            EXPECT_EQ(row.baseline.far_rejected, c.far_missed_trials);
+          }
+        }
+      // TNB_CL in DOUBLE is the plan MIXED's row, reused.
+      for (const auto& c : record.system.acceptance)
+        if (c.variant == row.variant && c.arithmetic == "MIXED" && row.quantity == "ratio") {
+          EXPECT_EQ(row.alternatives[3].value, c.ratio_to_ideal);
+        }
+    }
+  }
+  const std::map<std::string, int> expected{{"lambda_excess hfp32", 4},
+                                            {"lambda_excess hfp64", 4},
+                                            {"ratio SCALAR", 4},
+                                            {"far SCALAR", 4}};
+  EXPECT_EQ(per_quantity, expected);
+  // The report: the table after the register, one column per alternative.
+  const auto reg = report_->find("Assumption register");
+  const auto table = report_->find("### Sensitivity");
+  ASSERT_NE(reg, std::string::npos);
+  ASSERT_NE(table, std::string::npos);
+  EXPECT_LT(reg, table);
+  const auto header = report_->find("| Number | Baseline |", table);
+  ASSERT_NE(header, std::string::npos);
+  const std::string line = report_->substr(header, report_->find('\n', header) - header);
+  for (const auto& c : columns)
+    EXPECT_NE(line.find(dpcheck::reports::md_cell(c)), std::string::npos) << c << " in " << line;
 }
