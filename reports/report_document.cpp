@@ -719,8 +719,15 @@ void sensitivity_table(doc::Section& s, const SensitivitySection& sens) {
       "that differs from the baseline's; n/a: the number does not rest on the assumption.",
       sens.baseline, sens.tolerance_steps, sens.tolerance * 100, sens.ratio_sigmas,
       sens.trials))}});
-  doc::Table t{{"Number", "Baseline"}, {}};
-  for (const auto& a : sens.alternatives) t.header.push_back(a.assumption + ": " + a.label);
+  // Short headers (the label up to its parenthesis; the whole label in the sentence below)
+  // and fixed widths keep the table on the page.
+  doc::Table t{{"Number", "Baseline"}, {}, {20, 10}};
+  std::string columns;
+  for (const auto& a : sens.alternatives) {
+    t.header.push_back(a.assumption + ": " + a.label.substr(0, a.label.find(" (")));
+    t.widths.push_back(70 / static_cast<int>(sens.alternatives.size()));
+    columns += (columns.empty() ? "" : "; ") + a.assumption + ": " + a.label;
+  }
   std::vector<std::string> notes;
   for (const auto& row : sens.rows) {
     std::vector<doc::Cell> cells{cell(sensitivity_number(row)),
@@ -744,6 +751,8 @@ void sensitivity_table(doc::Section& s, const SensitivitySection& sens) {
     t.rows.push_back(std::move(cells));
   }
   table_or(s, t, "No headline flight numbers in this run.");
+  if (!columns.empty())
+    s.blocks.push_back(doc::Paragraph{{text("The alternatives: " + columns + ".")}});
   if (!notes.empty()) {
     std::string n = "Not applicable: ";
     for (std::size_t i = 0; i < notes.size(); ++i) n += (i == 0 ? "" : "; ") + notes[i];

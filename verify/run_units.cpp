@@ -74,10 +74,16 @@ analysis::McCounts decode_counts(const std::string& text) {
 }
 
 analysis::McCounts monte_carlo_counts(const Config& config, const UnitResults& units) {
+  return summed_counts(config.system.trials, units, monte_carlo_unit_key);
+}
+
+analysis::McCounts summed_counts(
+    std::int64_t trials, const UnitResults& units,
+    const std::function<std::string(std::int64_t, std::int64_t)>& key_of) {
   analysis::McCounts sum;
   bool first = true;
-  for (const auto& [b, e] : monte_carlo_blocks(config.system.trials)) {
-    const analysis::McCounts c = decode_counts(unit_result(units, monte_carlo_unit_key(b, e)));
+  for (const auto& [b, e] : monte_carlo_blocks(trials)) {
+    const analysis::McCounts c = decode_counts(unit_result(units, key_of(b, e)));
     if (first)
       sum = c;
     else

@@ -49,6 +49,11 @@ std::string encode(const analysis::McCounts& c);
 analysis::McCounts decode_counts(const std::string& text);
 /// The run's Monte Carlo counts: its blocks' counts summed in order.
 analysis::McCounts monte_carlo_counts(const Config& config, const UnitResults& units);
+/// The counts of a Monte Carlo run of `trials` trials whose block [b, e) is unit key_of(b, e):
+/// its blocks' counts summed in order.
+analysis::McCounts summed_counts(
+    std::int64_t trials, const UnitResults& units,
+    const std::function<std::string(std::int64_t, std::int64_t)>& key_of);
 
 /// The units of a full run of config over reg (run_registry(config.candidate)).
 UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,

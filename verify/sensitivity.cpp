@@ -135,22 +135,6 @@ reports::SensitivityCell chain_cell(const ChainRow* row, bool far, double tol) {
   return c;
 }
 
-analysis::McCounts counts_of(const std::string& name, const analysis::McConfig& mc,
-                             const UnitResults& units) {
-  analysis::McCounts sum;
-  bool first = true;
-  for (const auto& [b, e] : monte_carlo_blocks(mc.trials)) {
-    const analysis::McCounts c =
-        decode_counts(unit_result(units, sensitivity_unit_key(name, b, e)));
-    if (first)
-      sum = c;
-    else
-      sum += c;
-    first = false;
-  }
-  return sum;
-}
-
 std::string cell_words(const reports::SensitivityRow& row, const reports::SensitivityCell& c) {
   if (!c.measured) return c.note;
   if (row.quantity == "lambda_excess") return fmt::format("lambda {:+.3g} %", c.value * 100);
@@ -238,7 +222,10 @@ void record_sensitivity(const Config& config, const variants::Registry& reg,
   for (const auto& c : record.system.acceptance)
     chain[{"", c.arithmetic, c.variant}] = chain_row(c);
   for (const auto& run : runs) {
-    const analysis::McSummary sum = analysis::summarise(run.mc, counts_of(run.name, run.mc, units));
+    const analysis::McSummary sum = analysis::summarise(
+        run.mc, summed_counts(run.mc.trials, units, [&](std::int64_t b, std::int64_t e) {
+          return sensitivity_unit_key(run.name, b, e);
+        }));
     for (const auto& c : sum.curves)
       if (c.variant != "ideal") chain[{run.name, c.arithmetic, c.variant}] = chain_row(c);
   }

@@ -603,7 +603,8 @@ TEST_F(VerifyRun, TheSensitivityTableHasEveryAlternativeForEveryHeadlineNumber) 
   const auto& s = record.sensitivity;
   ASSERT_TRUE(s.ran);
   std::vector<std::string> columns;
-  for (const auto& a : s.alternatives) columns.push_back(a.assumption + ": " + a.label);
+  for (const auto& a : s.alternatives)  // the header: the label up to its parenthesis
+    columns.push_back(a.assumption + ": " + a.label.substr(0, a.label.find(" (")));
   const std::vector<std::string> ids{
       "A-ADD", "RT-SQRT/RT-UNIT/RT-CROSS", "A-CONST", "A-TNBCL-PREC", "A-NOISE", "A-NOISE"};
   ASSERT_EQ(s.alternatives.size(), ids.size());
