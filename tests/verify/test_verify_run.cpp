@@ -247,8 +247,9 @@ TEST(VerifyOutputs, SummaryToAppendsAndPdfPrintsThePages) {
   const int pages = std::stoi(r.out.substr(at + 12));
   EXPECT_GT(pages, 5);
   // The target for the default run (measured there: 37 before issue 20's two plan tables,
-  // 41 with them).
-  EXPECT_LT(pages, 45);
+  // 41 with them; 45 with issue 19's sensitivity table, 16 rows x 8 columns, and its three
+  // paragraphs).
+  EXPECT_LT(pages, 48);
 }
 
 TEST(VerifyOutputs, PdfWithoutChromiumAndAnUnwritableSummaryExitTwoBeforeAnyWork) {
