@@ -163,6 +163,38 @@ std::vector<Rich> evidence(const RunRecord& r, const PlanVerdict* v) {
   return items;
 }
 
+/// What the sensitivity table says of the candidate's own headline numbers: the
+/// alternatives under which one of them changes its verdict, or that none does.
+std::string sensitivity_caveat(const RunRecord& r) {
+  const SensitivitySection& t = r.sensitivity;
+  if (!t.ran)
+    return " The debris and noise model (A-DEBRIS, A-NOISE) is assumed, not varied in this run.";
+  std::vector<std::string> changed, applied;
+  for (const SensitivityRow& row : t.rows) {
+    if (row.variant != r.candidate) continue;
+    for (std::size_t i = 0; i < row.alternatives.size() && i < t.alternatives.size(); ++i) {
+      const SensitivityCell& c = row.alternatives[i];
+      // The first screen names the ids; the label only where a verdict changes, cut before
+      // its own explanation in parentheses.
+      const SensitivityAlternative& a = t.alternatives[i];
+      const std::string id = a.assumption;
+      const std::string alt = a.label.substr(0, a.label.find(" (")) + " (" + id + ")";
+      if (c.applicable && std::find(applied.begin(), applied.end(), id) == applied.end())
+        applied.push_back(id);
+      if (c.changes && std::find(changed.begin(), changed.end(), alt) == changed.end())
+        changed.push_back(alt);
+    }
+  }
+  std::string out;
+  if (!changed.empty())
+    out = " Under " + listed(changed, ", ") +
+          " a headline number of the candidate changes its verdict (the Sensitivity table).";
+  else if (!applied.empty())
+    out = " Under every alternative of the Sensitivity table (" + listed(applied, ", ") +
+          ") the candidate's headline numbers keep their verdicts.";
+  return out + " The debris-rate law (A-DEBRIS) is assumed, not varied in this run.";
+}
+
 /// What could change the decision: the assumptions it rests on, with what the run measured
 /// under their alternatives.
 Rich caveats(const RunRecord& r, const PlanVerdict* v) {
@@ -190,7 +222,7 @@ Rich caveats(const RunRecord& r, const PlanVerdict* v) {
         " The run-time routines as coded (RT-SQRT, RT-UNIT, RT-CROSS): with their "
         "idealized forms λ in hfp32 is {}.",
         pct(guard->idealized_lambda_deg_s / ideal->value - 1));
-  s += " The debris and noise model (A-DEBRIS, A-NOISE) is assumed, not varied in this run.";
+  s += sensitivity_caveat(r);
   out.push_back(text(s));
   return out;
 }

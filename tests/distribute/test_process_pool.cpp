@@ -258,7 +258,9 @@ TEST(ProcessPool, BusyUnitsLongerThanTheStallTimeoutAreNotStalled) {
 
 // Ctrl-Z stops the parent with its workers: the time all were stopped is not a stall. Here
 // the workers are stopped 300 ms before the parent and continued 150 ms after it: each
-// stretch the parent sees is within the 500 ms timeout.
+// stretch the parent sees is within the 1000 ms timeout, with 700 ms to spare for a loaded
+// machine's scheduling (at 500 ms it failed once under a load of 8 on 2 cores); counted, the
+// 2 s the parent was stopped would make it 2.45 s, beyond the timeout.
 TEST(ProcessPool, TimeTheParentWasStoppedDoesNotCountAsAStall) {
   int pids[2];
   ASSERT_EQ(::pipe(pids), 0);
@@ -275,7 +277,7 @@ TEST(ProcessPool, TimeTheParentWasStoppedDoesNotCountAsAStall) {
       return std::to_string(i);
     };
     try {
-      dd::map_in_processes(first(2), 2, fn, {}, named(std::chrono::milliseconds(500)));
+      dd::map_in_processes(first(2), 2, fn, {}, named(std::chrono::milliseconds(1000)));
     } catch (...) {
       ::_exit(1);
     }
@@ -288,7 +290,7 @@ TEST(ProcessPool, TimeTheParentWasStoppedDoesNotCountAsAStall) {
   for (pid_t w : workers) ::kill(w, SIGSTOP);
   ::usleep(300000);  // the parent sees them stopped, for less than the timeout
   ::kill(parent, SIGSTOP);
-  ::usleep(1500000);
+  ::usleep(2000000);
   ::kill(parent, SIGCONT);
   ::usleep(150000);
   for (pid_t w : workers) ::kill(w, SIGCONT);
