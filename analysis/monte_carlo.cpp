@@ -139,23 +139,25 @@ struct ArithmeticIn final : Arithmetic {
     return variants::make_thresholds<T>(c.tol12_decimal);
   }
 
-  /// A program interrupt in the test (exponent overflow, divide by zero: flight/hfp.hpp)
-  /// leaves the flight code no decision; the pair is not used, which counts as a rejection.
-  /// Only a candidate's defect can trap here: the measurement vectors are unit vectors.
-  static bool accepts_unless_interrupted(const variants::Ops<T>& o, const variants::Vec3<T>& u,
-                                         const variants::Vec3<T>& v,
-                                         const variants::Thresholds<T>& th) {
-    try {
-      return o.accepts(u, v, th);
-    } catch (const flight::ExponentOverflow&) {
-      return false;
-    } catch (const flight::DivideByZero&) {
-      return false;
-    }
-  }
-
   static variants::Vec3<T> in_t(const V3& a) {
     return {static_cast<T>(a[0]), static_cast<T>(a[1]), static_cast<T>(a[2])};
+  }
+
+  /// A program interrupt in the end points or the test (exponent overflow, divide by zero:
+  /// flight/hfp.hpp) leaves the flight code no decision; the pair is not used, which counts
+  /// as a rejection, and *interrupted is set. Only a candidate's defect can trap here: the
+  /// measurement vectors are unit vectors.
+  static bool accepts_unless_interrupted(const variants::Ops<T>& o, const variants::Mat3<T>& chain,
+                                         const V3& first, const V3& last,
+                                         const variants::Thresholds<T>& th, bool* interrupted) {
+    try {
+      return o.accepts(o.endpoint(chain, in_t(first)), o.endpoint(chain, in_t(last)), th);
+    } catch (const flight::ExponentOverflow&) {
+      *interrupted = true;
+    } catch (const flight::DivideByZero&) {
+      *interrupted = true;
+    }
+    return false;
   }
 
   void run(const TrialGeometry& g, int arith, McCounts& out, bool ideal, bool far) const override {
@@ -172,12 +174,13 @@ struct ArithmeticIn final : Arithmetic {
         chains[k] = stored_as<T>(variants::Mat3<C>(inner * skewed));
       }
       const variants::Mat3<T>& chain = chains[first_with_dp[k]];
-      const auto u = o.endpoint(chain, in_t(g.samples[e.first_sample]));
-      const auto v = o.endpoint(chain, in_t(g.samples[e.last_sample]));
-      const bool accepts = accepts_unless_interrupted(o, u, v, th);
+      bool interrupted = false;
+      const bool accepts = accepts_unless_interrupted(
+          o, chain, g.samples[e.first_sample], g.samples[e.last_sample], th, &interrupted);
+      const std::size_t at = out.at(arith, static_cast<int>(k), g.bin);
+      if (interrupted) ++out.interrupted[at];
       if (accepts) ++out.accepted[out.cell_at(arith, static_cast<int>(k), g.cell)];
       if (accepts != ideal) {
-        const std::size_t at = out.at(arith, static_cast<int>(k), g.bin);
         ++(accepts ? out.excess : out.missed)[at];
         if (far) ++(accepts ? out.far_excess : out.far_missed)[at];
       }
@@ -221,6 +224,7 @@ McCounts& McCounts::operator+=(const McCounts& o) {
   add(missed, o.missed);
   add(far_excess, o.far_excess);
   add(far_missed, o.far_missed);
+  add(interrupted, o.interrupted);
   add(near_limit, o.near_limit);
   return *this;
 }
@@ -241,6 +245,7 @@ McCounts run_trials(const McConfig& c, std::int64_t begin, std::int64_t end) {
   out.missed.assign(curves * out.bins, 0);
   out.far_excess.assign(curves * out.bins, 0);
   out.far_missed.assign(curves * out.bins, 0);
+  out.interrupted.assign(curves * out.bins, 0);
   if (begin == end) return out;
 
   std::set<int> used_set;
@@ -495,10 +500,11 @@ Fraction stratified_fraction(const std::vector<std::int64_t>& k,
 
 namespace {
 
-/// Per-bin counts of one curve: excess, missed, far excess, far missed (nullptr: the ideal).
+/// Per-bin counts of one curve: excess, missed, far excess, far missed, interrupted
+/// (nullptr: the ideal).
 struct BinCounts {
   const std::int64_t *excess = nullptr, *missed = nullptr, *far_excess = nullptr,
-                     *far_missed = nullptr;
+                     *far_missed = nullptr, *interrupted = nullptr;
 };
 
 AcceptanceCurve curve_of(const McConfig& c, const McCounts& n, const std::int64_t* accepted,
@@ -520,6 +526,7 @@ AcceptanceCurve curve_of(const McConfig& c, const McCounts& n, const std::int64_
     bin_m.push_back(d.missed ? d.missed[b] : 0);
     bin_fe.push_back(d.far_excess ? d.far_excess[b] : 0);
     bin_fm.push_back(d.far_missed ? d.far_missed[b] : 0);
+    if (d.interrupted) cv.interrupted += d.interrupted[b];
   }
   cv.rate50 = rate50_of(c, n.trials.data(), accepted);
   cv.debris = stratified_fraction(bin_k, bin_n);
@@ -548,7 +555,8 @@ McSummary summarise(const McConfig& c, const McCounts& n) {
       const std::size_t at = n.at(a, v, 0);
       AcceptanceCurve cv = curve_of(c, n, n.accepted.data() + n.cell_at(a, v, 0),
                                     {n.excess.data() + at, n.missed.data() + at,
-                                     n.far_excess.data() + at, n.far_missed.data() + at});
+                                     n.far_excess.data() + at, n.far_missed.data() + at,
+                                     n.interrupted.data() + at});
       cv.variant = std::string(c.variants[v]->name);
       cv.arithmetic = c.arithmetics[a].label;
       const double r1 = cv.rate50.rate_deg_s, s1 = cv.rate50.se_deg_s;

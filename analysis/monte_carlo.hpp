@@ -87,6 +87,9 @@ struct McCounts {
   std::vector<std::int64_t> missed;      ///< same index: rejected, ideal accepted
   std::vector<std::int64_t> far_excess;  ///< same index: excess outside the band (band_rel)
   std::vector<std::int64_t> far_missed;  ///< same index: missed outside the band
+  /// same index: trials on which the variant's LOS test took a program interrupt (exponent
+  /// overflow, divide by zero) and so decided nothing; counted among its rejects as well
+  std::vector<std::int64_t> interrupted;
   std::vector<std::int64_t> near_limit;  ///< [bin]: ideal decided at 30+ digits (filter)
 
   int cells() const { return bins * cells_per_bin(bins); }
@@ -148,6 +151,9 @@ struct AcceptanceCurve {
   Fraction far_excess, far_missed;
   /// Trials on which this test and the ideal test decide differently (excess + missed).
   std::int64_t differing = 0;
+  /// Trials on which the test took a program interrupt (counted as rejects): 0 for any
+  /// test whose arithmetic cannot trap on unit vectors.
+  std::int64_t interrupted = 0;
 };
 
 struct McSummary {

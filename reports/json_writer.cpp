@@ -237,6 +237,7 @@ void fields(is<SystemAcceptance> auto& a, auto&& f) {
   f("far_missed_fraction", a.far_missed_fraction);
   f("far_missed_hi", a.far_missed_hi);
   f("far_missed_trials", a.far_missed_trials);
+  f("interrupted_trials", a.interrupted_trials);
 }
 void fields(is<PlanVerdict> auto& v, auto&& f) {
   f("variant", v.variant);
@@ -259,6 +260,7 @@ void fields(is<PlanVerdict> auto& v, auto&& f) {
   f("far_missed", v.far_missed);
   f("far_missed_hi", v.far_missed_hi);
   f("far_missed_trials", v.far_missed_trials);
+  f("interrupted_trials", v.interrupted_trials);
   f("margin", v.margin);
   f("tol12_found", v.tol12_found);
   f("tol12_word", v.tol12_word);
@@ -289,6 +291,7 @@ void fields(is<SystemCounts> auto& c, auto&& f) {
   f("near_limit", c.near_limit);
   f("far_excess", c.far_excess);
   f("far_missed", c.far_missed);
+  f("interrupted", c.interrupted);
 }
 void fields(is<SystemAnalysis> auto& a, auto&& f) {
   f("ran", a.ran);
@@ -530,8 +533,9 @@ void from_json(const Json& j, const std::string& path, T& out) {
         // axes and markers
         "change_title", "change_description", "dash", "hue", "marker", "x_range", "y_range",
         "x_step", "x_markers",
-        // issue 18: the variant comparison's pairs that took a program interrupt
-        "interrupted",
+        // issue 18: the variant comparison's pairs and the Monte Carlo's trials that took a
+        // program interrupt
+        "interrupted", "interrupted_trials",
         // issue 19, item 4: the sensitivity table
         "sensitivity"};
     if (it == j.end() && added.count(key)) return;

@@ -282,6 +282,9 @@ struct SystemAcceptance {
   /// lambda tolerance): decisions a correct test within that tolerance never makes.
   double far_excess_fraction = 0, far_excess_hi = 0, far_missed_fraction = 0, far_missed_hi = 0;
   std::uint64_t far_excess_trials = 0, far_missed_trials = 0;
+  /// trials on which the test took a program interrupt (exponent overflow, divide by zero)
+  /// and decided nothing: counted among the rejects, and a failure of R-LOS-CHAIN
+  std::uint64_t interrupted_trials = 0;
 };
 
 /// One variant judged in one arithmetic plan (issue 20): lambda at the memo's point in the
@@ -302,6 +305,7 @@ struct PlanVerdict {
   double ratio = 0, ratio_se = 0;  ///< 50 % rate through TNB_CL / the ideal test's
   double far_excess = 0, far_excess_hi = 0, far_missed = 0, far_missed_hi = 0;
   std::uint64_t far_excess_trials = 0, far_missed_trials = 0;
+  std::uint64_t interrupted_trials = 0;  ///< Monte Carlo trials the test took an interrupt on
   double margin = 0;  ///< the smallest of the requirement margins, relative (negative: failed)
   bool tol12_found = false;
   std::string tol12_word, tol12_decimal, tol12_note;
@@ -324,11 +328,13 @@ struct PlanSection {
 /// merge sums them and summarises once. trials and ideal per rate cell (bin ·
 /// analysis::cells_per_bin(bins) + cell), accepted per (arith · variants + variant) · cells +
 /// cell, excess and missed (and their parts outside the tolerance band, far_excess and
-/// far_missed) per (arith · variants + variant) · bins + bin, near_limit per bin.
+/// far_missed) and the interrupted trials per (arith · variants + variant) · bins + bin,
+/// near_limit per bin.
 struct SystemCounts {
   int bins = 0, variants = 0, arithmetics = 0;
   std::vector<std::uint64_t> trials, ideal, accepted, excess, missed, near_limit;
   std::vector<std::uint64_t> far_excess, far_missed;  ///< as excess and missed, outside the band
+  std::vector<std::uint64_t> interrupted;  ///< the test took a program interrupt (a reject)
 };
 
 /// The flight-geometry analyses: the chain, the trackers, λ per attitude, the debris Monte

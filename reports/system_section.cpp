@@ -88,6 +88,10 @@ std::vector<doc::Block> system_summary(const RunRecord& r) {
               : fmt::format("{} trials decided otherwise than the ideal test ({} accepted that "
                             "it rejects, {} rejected that it accepts)",
                             a.excess_trials + a.missed_trials, a.excess_trials, a.missed_trials))));
+      if (a.interrupted_trials > 0)
+        q.push_back(text(fmt::format("on {} trials its test took a program interrupt and "
+                                     "decided nothing (counted as rejected); ",
+                                     a.interrupted_trials)));
     }
     q.push_back(
         text("50 % rates ± their standard error; 95 % intervals of the stratified design "
@@ -170,7 +174,11 @@ doc::Section system_section(const RunRecord& r) {
          ideal ? cell("—", Tone::muted)
                : cell(fraction(c.excess_fraction, c.excess_lo, c.excess_hi, c.excess_stratified)),
          ideal ? cell("—", Tone::muted)
-               : cell(fraction(c.missed_fraction, c.missed_lo, c.missed_hi, c.missed_stratified)),
+         : c.interrupted_trials == 0
+             ? cell(fraction(c.missed_fraction, c.missed_lo, c.missed_hi, c.missed_stratified))
+             : cell(fraction(c.missed_fraction, c.missed_lo, c.missed_hi, c.missed_stratified) +
+                        fmt::format(" ({} trials interrupted)", c.interrupted_trials),
+                    Tone::fail),
          cell(doc::join_ids(c.rests_on))});
   }
   s.blocks.push_back(std::move(a));

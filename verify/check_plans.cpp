@@ -123,6 +123,13 @@ void judge(reports::PlanVerdict& v, const reports::SystemAcceptance* c, const Fl
     v.far_missed = c->far_missed_fraction;
     v.far_missed_hi = c->far_missed_hi;
     v.far_missed_trials = c->far_missed_trials;
+    v.interrupted_trials = c->interrupted_trials;
+  }
+  if (v.interrupted_trials > 0) {
+    fail("R-LOS-CHAIN", fmt::format("{} trials on which the AP-101 takes a program interrupt in "
+                                    "the LOS test (no decision; counted as rejected)",
+                                    v.interrupted_trials));
+    v.margin = std::min(v.margin, -0.0);
   }
   if (!v.chain_measured) {
     fail("R-LOS-CHAIN", "50 % rate through TNB_CL not measured in " + v.plan);
@@ -145,7 +152,8 @@ void judge(reports::PlanVerdict& v, const reports::SystemAcceptance* c, const Fl
          fmt::format("{} trials more than the tolerance below the limit rejected where the "
                      "ideal test accepts ({:.3g} % of debris)",
                      v.far_missed_trials, v.far_missed * 100));
-  if (v.far_excess_trials + v.far_missed_trials > 0) v.margin = std::min(v.margin, -0.0);
+  if (v.far_excess_trials + v.far_missed_trials > 0)
+    v.margin = std::min(v.margin, -0.0);
 }
 
 std::string lambda_text(const reports::PlanVerdict& v) {

@@ -149,6 +149,7 @@ reports::SystemAcceptance acceptance_of(const analysis::AcceptanceCurve& c) {
   a.far_missed_fraction = c.far_missed.p;
   a.far_missed_hi = c.far_missed.hi;
   a.far_missed_trials = static_cast<std::uint64_t>(c.far_missed.count);
+  a.interrupted_trials = static_cast<std::uint64_t>(c.interrupted);
   return a;
 }
 
@@ -195,6 +196,7 @@ analysis::McCounts system_counts_of(const reports::RunRecord& record) {
   n.near_limit = in(c.near_limit);
   n.far_excess = in(c.far_excess);
   n.far_missed = in(c.far_missed);
+  n.interrupted = in(c.interrupted);
   return n;
 }
 
@@ -239,7 +241,8 @@ CheckResult record_monte_carlo(const Config& config, const variants::Registry& r
                 out(counts.missed),
                 out(counts.near_limit),
                 out(counts.far_excess),
-                out(counts.far_missed)};
+                out(counts.far_missed),
+                out(counts.interrupted)};
   std::erase_if(record.figures, [](const reports::Figure& f) { return f.id == "figure-5"; });
   record.figures.push_back(acceptance_figure(s, config.system, candidate_plan(config).id, config));
   return CheckResult{

@@ -49,6 +49,7 @@ std::string encode(const analysis::McCounts& c) {
   j["near_limit"] = c.near_limit;
   j["far_excess"] = c.far_excess;
   j["far_missed"] = c.far_missed;
+  j["interrupted"] = c.interrupted;
   return j.dump();
 }
 
@@ -67,6 +68,7 @@ analysis::McCounts decode_counts(const std::string& text) {
     c.near_limit = j.at("near_limit").get<std::vector<std::int64_t>>();
     c.far_excess = j.at("far_excess").get<std::vector<std::int64_t>>();
     c.far_missed = j.at("far_missed").get<std::vector<std::int64_t>>();
+    c.interrupted = j.at("interrupted").get<std::vector<std::int64_t>>();
     return c;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("encoded Monte Carlo counts: ") + e.what());

@@ -170,7 +170,8 @@ std::string monte_carlo_unit_fault(const std::string& result, const analysis::Mc
         {"excess", &c.excess, curves * bins},
         {"missed", &c.missed, curves * bins},
         {"far_excess", &c.far_excess, curves * bins},
-        {"far_missed", &c.far_missed, curves * bins}})
+        {"far_missed", &c.far_missed, curves * bins},
+        {"interrupted", &c.interrupted, curves * bins}})
     if (v->size() != size)
       return fmt::format("{}: {} entries, the run has {}", field, v->size(), size);
   // Trial i falls in bin i mod bins: the trials of [0, n) in bin b number ceil((n - b) / bins).
@@ -217,6 +218,9 @@ std::string monte_carlo_unit_fault(const std::string& result, const analysis::Mc
         if (f.empty())
           f = within(fmt::format("far_missed[{}]", i), c.far_missed[i], 0, c.missed[i],
                      "within the bin's missed");
+        if (f.empty())  // an interrupted trial is a reject
+          f = within(fmt::format("interrupted[{}]", i), c.interrupted[i], 0, t - acc,
+                     "within the bin's rejects");
         // Every trial is decided by both tests: the variant's accepts, less those the ideal
         // test rejected, plus the ideal test's accepts it rejected, are the ideal's accepts.
         if (f.empty() && acc - c.excess[i] + c.missed[i] != ideal)

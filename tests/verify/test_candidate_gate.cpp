@@ -427,5 +427,29 @@ TEST(CandidateTraps, AnOverflowInTheFlightArithmeticFailsTheGateNotTheHarness) {
   }
   EXPECT_GT(interrupted, 0);
   EXPECT_EQ(in_ieee, 0);  // IEEE arithmetic takes no program interrupt
-  EXPECT_TRUE(contains(dpcheck::testing_support::slurp(out / "report.md"), " interrupted)"));
+  const std::string md = dpcheck::testing_support::slurp(out / "report.md");
+  EXPECT_TRUE(contains(md, " interrupted)"));
+  // The debris Monte Carlo counts the trials its test was interrupted on, in the flight
+  // arithmetic only, among the rejects; the plan verdict fails R-LOS-CHAIN on them.
+  std::uint64_t mc_flight = 0, mc_ieee = 0, mc_trials = record.system.trials;
+  for (const auto& a : record.system.acceptance) {
+    if (a.variant != "test_hfp_overflow") continue;
+    (a.arithmetic == "double" ? mc_ieee : mc_flight) += a.interrupted_trials;
+    if (a.arithmetic != "double") {
+      EXPECT_EQ(a.interrupted_trials, mc_trials) << a.arithmetic;  // it overflows on every pair
+      EXPECT_EQ(a.debris_fraction, 0) << a.arithmetic;
+    }
+  }
+  EXPECT_GT(mc_trials, 0u);
+  EXPECT_GT(mc_flight, 0u);
+  EXPECT_EQ(mc_ieee, 0u);
+  std::uint64_t counted = 0;
+  for (const auto n : record.system.counts.interrupted) counted += n;
+  EXPECT_EQ(counted, mc_flight);  // the raw counts a shard carries hold them too
+  bool plan_says = false;
+  for (const auto& v : record.plans.verdicts)
+    if (v.variant == "test_hfp_overflow" && v.interrupted_trials > 0)
+      plan_says = !v.passed && contains(v.why, "program interrupt in the LOS test");
+  EXPECT_TRUE(plan_says);
+  EXPECT_TRUE(contains(md, "trials interrupted)")) << "the debris table names them";
 }

@@ -219,6 +219,15 @@ TEST(ShardMerge, ATamperedOrCorruptedShardExitsTwoNamingTheFileAndTheField) {
     return dv::encode(c);
   });
   refused("unit '" + block + "': accepted[3] is ");
+  // More interrupted trials than rejects (an interrupted trial is a reject).
+  forge(file, block, [](const std::string& text) {
+    auto c = dv::decode_counts(text);
+    std::int64_t bin0 = 0;
+    for (int j = 0; j < dpcheck::analysis::cells_per_bin(c.bins); ++j) bin0 += c.trials[j];
+    c.interrupted[c.at(0, 0, 0)] = bin0 + 1;
+    return dv::encode(c);
+  });
+  refused("unit '" + block + "': interrupted[0] is ");
   forge(file, property, [](const std::string& text) {
     auto o = dpcheck::properties::decode_outcome(text);
     o.cases_requested = 1;
