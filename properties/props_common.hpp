@@ -39,9 +39,10 @@ inline const std::vector<Scalar> kEveryScalar{kAllScalars.begin(), kAllScalars.e
 using truth::Hi;
 using truth::HiVec;
 
-/// Bound on a certified truth's own error: rungs 1 and 2 agree to kAgreement on each
-/// quantity, and a comparison combines at most a few of them.
-inline Hi truth_error() { return Hi(truth::kAgreement) * 4; }
+/// Bound on a certified truth's own error: each quantity lies within its enclosure's radius
+/// (at most kProofRadius) and half an ulp of Hi (below 1e-80 at magnitude 4) of the exact
+/// value, and a comparison combines at most four of them.
+inline Hi truth_error() { return (Hi(truth::kProofRadius) + Hi(1e-80)) * 4; }
 
 template <class T>
 variants::Vec3<T> vec(const std::array<double, 3>& a) {

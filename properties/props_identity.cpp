@@ -73,7 +73,8 @@ void add_identity_properties(std::vector<PropertyDef>& out) {
       "approx_dp: (2(1 + |delta|) + 3)u|U||V|(1 + delta^2)(1 + 32u) (both end points and the "
       "dot, see budgets.hpp); exact_dp: 2(lib + (2 + |delta|)u) + 3u likewise; cross_product: "
       "the two end-point errors only (the dot is taken in 80 digits); unitized_endpoints: 0; "
-      "plus 4e-60 for the truth (rungs 1 and 2 agree to 1e-60)",
+      "plus 4(1e-60 + 1e-80) for the truth (each quantity proven within 1e-60 by its Arb ball, "
+      "then rounded to 80 digits)",
       {Scalar::mp},
       [](const Entry& e) { return known_role(e.role); },
       [](const Entry&) { return Expectation::holds; },

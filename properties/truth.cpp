@@ -1,11 +1,15 @@
 #include "properties/truth.hpp"
 
+#include <arb.h>
+
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <ios>
 #include <mutex>
 #include <unordered_map>
 
+#include "oracle/ball.hpp"
 #include "oracle/memo_equations.hpp"
 #include "variants/decimal.hpp"
 
@@ -13,7 +17,6 @@ namespace dpcheck::properties::truth {
 
 namespace {
 
-using Check = oracle::MpfrRung<2>;
 namespace eq = oracle::eq;
 
 template <std::size_t N>
@@ -54,21 +57,68 @@ class Cache {
 
 std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 
-/// Compares one quantity computed at rungs 1 and 2; records the first disagreement.
-class Agreement {
+/// Reads one quantity's enclosure: its midpoint rounded to nearest into Hi, and the first
+/// quantity whose ball is not finite or wider than kProofRadius is recorded (the truth is
+/// then not certified). A certified Hi is within radius + half an ulp of Hi (2^-269
+/// relative, below 1e-80 for quantities of magnitude at most 4) of the exact value.
+class Enclosure {
  public:
-  void operator()(const char* what, const Hi& lo, const Check& hi) {
-    using std::abs;
-    const Check diff = abs(Check(lo) - hi);
-    if (!(diff <= Check(kAgreement)) && note_.empty())
-      note_ = std::string(what) + ": rungs 1 and 2 differ by " + diff.str(3) + " (needed <= 1e-60)";
+  explicit Enclosure(long bits) : bits_(bits) {}
+  Hi operator()(const char* what, const oracle::Ball& b) {
+    Hi h;
+    arf_get_mpfr(h.backend().data(), arb_midref(b.get()), MPFR_RNDN);
+    if (!note_.empty()) return h;
+    if (!arb_is_finite(b.get())) {
+      note_ = std::string(what) + ": no finite enclosure at " + std::to_string(bits_) + " bits";
+      return h;
+    }
+    arf_t r, bound;
+    arf_init(r);
+    arf_init(bound);
+    arf_set_mag(r, arb_radref(b.get()));
+    arf_set_d(bound, kProofRadius);
+    if (arf_cmp(r, bound) > 0)
+      note_ = std::string(what) + ": enclosure radius " + ball_radius_text(r) + " at " +
+              std::to_string(bits_) + " bits (needed <= 1e-60)";
+    arf_clear(r);
+    arf_clear(bound);
+    return h;
   }
   bool ok() const { return note_.empty(); }
   const std::string& note() const { return note_; }
 
  private:
+  static std::string ball_radius_text(const arf_t r) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", arf_get_d(r, ARF_RND_UP));
+    return buf;
+  }
+  long bits_;
   std::string note_;
 };
+
+/// Evaluates a truth on balls at kProofBits, and once more at four times that when an
+/// enclosure is too wide (a cancellation the first precision could not absorb); the
+/// result of the last evaluation is kept, certified or not.
+/// A truth of type Truth filled by fill(enclosure, truth) from balls at `bits`, certified
+/// when every enclosure it read proves kProofRadius.
+template <class Truth, class Fill>
+Truth enclosed(long bits, Fill&& fill) {
+  const oracle::BallPrecision working(bits);
+  Enclosure e(bits);
+  Truth t;
+  fill(e, t);
+  t.certified = e.ok();
+  t.note = e.note();
+  return t;
+}
+
+template <class Make>
+auto proven(Make&& make) {
+  auto t = make(kProofBits);
+  if (!t.certified) t = make(4 * kProofBits);
+  return t;
+}
 
 template <class R>
 oracle::RVec3<R> vec(const std::array<double, 3>& a) {
@@ -159,88 +209,63 @@ Cache<4, VectorTruth>& vector_cache() {
 
 }  // namespace
 
+PairTruth pair_at(const PassCase& c, long bits) {
+  return enclosed<PairTruth>(bits, [&](Enclosure& e, PairTruth& t) {
+    const auto a = pair_in<oracle::Ball>(c);
+    t.theta = e("theta", a.theta);
+    t.cos_theta = e("cos theta", a.cos_theta);
+    t.sin_theta = e("sin theta", a.sin_theta);
+    t.dot = e("U.V", a.dot);
+    t.xy = e("U1V1+U2V2", a.xy);
+    t.nu = e("|U|", a.nu);
+    t.nv = e("|V|", a.nv);
+    t.theta_tol = e("acos TOL12", a.theta_tol);
+    t.sin_tol = e("sin acos TOL12", a.sin_tol);
+    t.theta_eq5 = e("eq5 angle", a.theta_eq5);
+    t.theta_max5 = e("max5 angle", a.theta_max5);
+    t.delta = e("delta", a.delta);
+    t.d2 = e("delta^2", a.d2);
+    t.t = e("TOL12", a.t);
+    t.one_minus_t = e("1 - TOL12", a.one_minus_t);
+  });
+}
+
 std::shared_ptr<const PairTruth> pair(const PassCase& c) {
   const Key<8> k{bits(c.delta), bits(c.tol12), bits(c.u[0]), bits(c.u[1]),
                  bits(c.u[2]),  bits(c.v[0]),  bits(c.v[1]), bits(c.v[2])};
-  return pair_cache().get(k, [&] {
-    const auto a = pair_in<Hi>(c);
-    const auto b = pair_in<Check>(c);
-    Agreement agree;
-    agree("theta", a.theta, b.theta);
-    agree("cos theta", a.cos_theta, b.cos_theta);
-    agree("sin theta", a.sin_theta, b.sin_theta);
-    agree("U.V", a.dot, b.dot);
-    agree("U1V1+U2V2", a.xy, b.xy);
-    agree("|U|", a.nu, b.nu);
-    agree("|V|", a.nv, b.nv);
-    agree("acos TOL12", a.theta_tol, b.theta_tol);
-    agree("sin acos TOL12", a.sin_tol, b.sin_tol);
-    agree("eq5 angle", a.theta_eq5, b.theta_eq5);
-    agree("max5 angle", a.theta_max5, b.theta_max5);
-    PairTruth t;
-    t.certified = agree.ok();
-    t.note = agree.note();
-    t.delta = a.delta;
-    t.d2 = a.d2;
-    t.t = a.t;
-    t.one_minus_t = a.one_minus_t;
-    t.nu = a.nu;
-    t.nv = a.nv;
-    t.dot = a.dot;
-    t.xy = a.xy;
-    t.theta = a.theta;
-    t.cos_theta = a.cos_theta;
-    t.sin_theta = a.sin_theta;
-    t.theta_tol = a.theta_tol;
-    t.sin_tol = a.sin_tol;
-    t.theta_eq5 = a.theta_eq5;
-    t.theta_max5 = a.theta_max5;
-    return t;
+  return pair_cache().get(k, [&] { return proven([&](long b) { return pair_at(c, b); }); });
+}
+
+DeltaTruth delta_at(double d, long bits) {
+  return enclosed<DeltaTruth>(bits, [&](Enclosure& e, DeltaTruth& t) {
+    const auto a = delta_in<oracle::Ball>(d);
+    t.eq1 = e("eq1", a.eq1);
+    t.sphere_max = e("sphere max", a.sphere_max);
+    t.eq3 = e("eq3", a.eq3);
+    t.los_max = e("LOS max", a.los_max);
+    t.delta = e("delta", a.delta);
   });
 }
 
 std::shared_ptr<const DeltaTruth> delta(double d) {
-  return delta_cache().get(Key<1>{bits(d)}, [&] {
-    const auto a = delta_in<Hi>(d);
-    const auto b = delta_in<Check>(d);
-    Agreement agree;
-    agree("eq1", a.eq1, b.eq1);
-    agree("sphere max", a.sphere_max, b.sphere_max);
-    agree("eq3", a.eq3, b.eq3);
-    agree("LOS max", a.los_max, b.los_max);
-    DeltaTruth t;
-    t.certified = agree.ok();
-    t.note = agree.note();
-    t.delta = a.delta;
-    t.eq1 = a.eq1;
-    t.sphere_max = a.sphere_max;
-    t.eq3 = a.eq3;
-    t.los_max = a.los_max;
-    return t;
+  return delta_cache().get(Key<1>{bits(d)},
+                           [&] { return proven([&](long b) { return delta_at(d, b); }); });
+}
+
+VectorTruth vector_at(double d, const std::array<double, 3>& v, long bits) {
+  return enclosed<VectorTruth>(bits, [&](Enclosure& e, VectorTruth& t) {
+    const auto a = vector_in<oracle::Ball>(d, v);
+    t.exact = {e("exact x", a.exact.x), e("exact y", a.exact.y), e("exact z", a.exact.z)};
+    t.norm = e("|v|", a.norm);
+    t.approx_norm = e("|approx v|", a.approx_norm);
+    t.direction_error = e("direction error", a.direction_error);
+    t.v = {e("v x", a.v.x), e("v y", a.v.y), e("v z", a.v.z)};
   });
 }
 
 std::shared_ptr<const VectorTruth> vector(double d, const std::array<double, 3>& v) {
   const Key<4> k{bits(d), bits(v[0]), bits(v[1]), bits(v[2])};
-  return vector_cache().get(k, [&] {
-    const auto a = vector_in<Hi>(d, v);
-    const auto b = vector_in<Check>(d, v);
-    Agreement agree;
-    agree("exact x", a.exact.x, b.exact.x);
-    agree("exact y", a.exact.y, b.exact.y);
-    agree("|v|", a.norm, b.norm);
-    agree("|approx v|", a.approx_norm, b.approx_norm);
-    agree("direction error", a.direction_error, b.direction_error);
-    VectorTruth t;
-    t.certified = agree.ok();
-    t.note = agree.note();
-    t.v = a.v;
-    t.exact = a.exact;
-    t.norm = a.norm;
-    t.approx_norm = a.approx_norm;
-    t.direction_error = a.direction_error;
-    return t;
-  });
+  return vector_cache().get(k, [&] { return proven([&](long b) { return vector_at(d, v, b); }); });
 }
 
 template <class T>

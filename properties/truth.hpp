@@ -3,14 +3,19 @@
 // oracle/real_vec.hpp) for the exact input values of the case (already rounded into the
 // scalar under test, so truth and variant see the same numbers).
 //
-// Precision. Certifying every quantity of every case through oracle::certify would cost
-// milliseconds per case, so truth is evaluated at a fixed rung of the oracle's ladder,
-// Hi = MpfrRung<1> (80 decimal digits), and re-evaluated at the next rung, MpfrRung<2>
-// (160 digits). A truth is `certified` when the two rungs agree on every quantity to
-// 1e-60 absolute (kAgreement; all quantities are at most 4 in magnitude). The smallest
-// tolerance any property compares against is of the order of the unit roundoff of Mp
-// (cpp_bin_float<50>, ~1e-50), so a certified truth is exact to ten orders of magnitude
-// below every tolerance; properties discard an uncertified case instead of judging it.
+// Precision and proof. Certifying every quantity of every case through oracle::certify (to
+// a decimal) would cost milliseconds per case, so each truth is evaluated once on Arb balls
+// (oracle/ball.hpp) at kProofBits, which enclose the exact value of every quantity; a truth
+// is `certified` when every enclosure is finite and its radius at most kProofRadius = 1e-60
+// (all quantities are at most 4 in magnitude), and each quantity is then stored in
+// Hi = MpfrRung<1> (80 decimal digits, ~268 bits) as its ball's midpoint rounded to nearest:
+// within 1e-60 + 2^-269 * 4 of the exact value, proven. An enclosure that is too wide gets
+// one more evaluation at 4 * kProofBits; a truth still not certified is discarded by the
+// properties, not judged. The smallest tolerance any property compares against is of the
+// order of the unit roundoff of Mp (cpp_bin_float<50>, ~1e-50), so a certified truth is
+// exact to ten orders of magnitude below every tolerance. (Until issue 23 the truth was
+// evaluated in MPFR at 80 and at 160 digits and "certified" when the two agreed to 1e-60:
+// an agreement, not a proof, and ten times the cost.)
 //
 // Caching. Each truth is computed once per distinct input and kept in a process-wide
 // cache keyed by the exact bits of the inputs (so float-rounded cases, whose bits differ,
@@ -33,8 +38,12 @@ namespace dpcheck::properties::truth {
 using Hi = oracle::MpfrRung<1>;
 using HiVec = oracle::RVec3<Hi>;
 inline constexpr int kHiDigits = 80;
-/// Absolute agreement of rungs 1 and 2 required for a truth to be certified.
-inline constexpr double kAgreement = 1e-60;
+/// The largest enclosure radius of a certified quantity (absolute).
+inline constexpr double kProofRadius = 1e-60;
+/// The balls' working precision: Hi's 268 bits and 32 guard bits, so that a midpoint carries
+/// more bits than Hi keeps and the radius (about 2^-290 per operation, times the operations'
+/// conditioning) stays far below kProofRadius.
+inline constexpr long kProofBits = 300;
 inline constexpr std::size_t kCacheLimit = 1 << 16;
 
 /// Truth about the pair (U, V) = samples 1 and 21 and the test limit.
@@ -79,6 +88,12 @@ struct VectorTruth {
 std::shared_ptr<const PairTruth> pair(const PassCase& c);
 std::shared_ptr<const DeltaTruth> delta(double d);
 std::shared_ptr<const VectorTruth> vector(double delta, const std::array<double, 3>& v);
+
+/// The same truths evaluated once at a given ball precision, uncached (for tests: a
+/// precision too low to prove kProofRadius gives a truth that is not certified).
+PairTruth pair_at(const PassCase& c, long bits);
+DeltaTruth delta_at(double d, long bits);
+VectorTruth vector_at(double delta, const std::array<double, 3>& v, long bits);
 
 /// A value of a variant's scalar type in Hi, exactly (Hi holds every float, double,
 /// long double, Mp and hfp value: 80 digits are ~266 bits, Mp has ~168, hfp64 56).

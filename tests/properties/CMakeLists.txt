@@ -4,7 +4,7 @@
 dpcheck_add_test(test_properties
                  SOURCES test_properties.cpp test_generators.cpp test_domain.cpp
                          test_outcome_codec.cpp test_corpus.cpp
-                         test_resolution.cpp
+                         test_resolution.cpp test_truth.cpp
                  LIBS dpcheck::properties LABELS properties)
 target_compile_definitions(test_properties
                            PRIVATE DPCHECK_CORPUS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/corpus.txt")
