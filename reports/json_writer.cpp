@@ -341,6 +341,11 @@ void fields(is<SensitivitySection> auto& s, auto&& f) {
   f("alternatives", s.alternatives);
   f("rows", s.rows);
 }
+void fields(is<RecordPart> auto& p, auto&& f) {
+  f("figures", p.figures);
+  f("accuracy", p.accuracy);
+  f("metrics", p.metrics);
+}
 void fields(is<RunRecord> auto& r, auto&& f) {
   f("schema", r.schema);
   f("case_name", r.case_name);
@@ -545,6 +550,22 @@ void from_json(const Json& j, const std::string& path, T& out) {
 }
 
 }  // namespace
+
+std::string to_part_json(const RecordPart& p) {
+  return to_json(p).dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+RecordPart from_part_json(std::string_view text) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw std::runtime_error(std::string("record part: not valid JSON: ") + e.what());
+  }
+  RecordPart p;
+  from_json(j, "$", p);
+  return p;
+}
 
 std::string to_results_json(const RunRecord& r) {
   // Invalid UTF-8 in a config string is replaced, not fatal: the report must still be written.

@@ -18,4 +18,9 @@ std::string to_results_json(const RunRecord& r);
 /// type. Unknown keys are ignored, so a reader tolerates a newer writer's additions.
 RunRecord from_results_json(std::string_view text);
 
+/// A record part as one line of JSON and back, with results.json's field lists (the same
+/// values bit for bit); from_part_json throws std::runtime_error naming the field.
+std::string to_part_json(const RecordPart& p);
+RecordPart from_part_json(std::string_view text);
+
 }  // namespace dpcheck::reports

@@ -397,6 +397,15 @@ struct SensitivitySection {
   std::vector<SensitivityRow> rows;
 };
 
+/// A part of a record computed apart from the run that assembles it (verify's analysis
+/// units, which run in the workers and travel in shards): the figures, the variant
+/// comparison's rows, and the metrics they give.
+struct RecordPart {
+  std::vector<Figure> figures;
+  std::vector<AccuracyStats> accuracy;
+  std::map<std::string, double> metrics;
+};
+
 struct RunRecord {
   std::string schema = "dpcheck-run/1";
   std::string case_name;           ///< from the configuration

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -14,6 +15,8 @@
 #include "verify/accuracy.hpp"
 #include "verify/evidence.hpp"
 #include "verify/figures.hpp"
+#include "verify/run_units.hpp"
+#include "reports/json_writer.hpp"
 
 namespace dpcheck::verify {
 
@@ -189,40 +192,11 @@ std::vector<CheckResult> los_angle_checks(const Config& config, const variants::
 
 }  // namespace
 
-std::vector<CheckResult> check_accuracy(const Config& config, const variants::Registry& reg,
-                                        Progress& progress, reports::RunRecord& record) {
-  auto ticker = [&](std::string_view step, int done, int total) {
-    progress.report(std::string(step), done, total);
-  };
-  progress.begin("variant comparison", 0);
-  const VariantComparison cmp = compare_variants(config, ticker, reg);
-  progress.end();
-  record.accuracy = cmp.stats;
-  auto& m = record.metrics;
-  for (const auto& s : cmp.stats) {
-    const std::string k = "accuracy." + s.variant + "." + s.scalar + ".";
-    m[k + "max_err_ulps"] = s.max_err_ulps;
-    m[k + "rms_err_ulps"] = s.rms_err_ulps;
-    m[k + "max_err_arcsec"] = s.max_err_arcsec;
-    m[k + "max_norm_deviation"] = s.max_norm_deviation;
-    m[k + "cosines_above_one"] = s.cosines_above_one;
-  }
-  std::vector<CheckResult> out = endpoint_norm_checks(reg, cmp);
-  for (auto& c : los_angle_checks(config, reg, cmp)) out.push_back(std::move(c));
-  return out;
-}
-
-std::vector<CheckResult> run_analyses(const Config& config, const variants::Registry& reg,
-                                      Progress& progress, reports::RunRecord& record) {
-  auto ticker = [&](std::string_view step, int done, int total) {
-    progress.report(std::string(step), done, total);
-  };
-  progress.begin("figures", 0);
+reports::RecordPart figures_part(const Config& config) {
   FigureExtras extras;
-  record.figures = make_figures(config, &extras, ticker);
-  progress.end();
-
-  auto& m = record.metrics;
+  reports::RecordPart part;
+  part.figures = make_figures(config, &extras, nullptr);
+  auto& m = part.metrics;
   m["figure1.max_rel_dev_v3_zero"] = extras.figure1.max_abs_rel_dev_v3_zero;
   m["figure1.max_rel_dev_sphere"] = extras.figure1.max_abs_rel_dev_sphere;
   m["figure2.max_rel_dev"] = extras.figure2.max_abs_rel_dev;
@@ -235,16 +209,85 @@ std::vector<CheckResult> run_analyses(const Config& config, const variants::Regi
   m["eq3_construction.plane_rad"] = extras.eps_los_plane_at_delta_rad;
   m["eq3_construction.straddle_rad"] = extras.eps_los_straddle_at_delta_rad;
   m["eq3_construction.straddle_excess_rel"] = extras.eps_los_straddle_excess_rel;
+  return part;
+}
 
-  std::vector<CheckResult> out = check_accuracy(config, reg, progress, record);
-  out.push_back(bound_check("FIGURE-1-FROM-VARIANT", extras.figure1.max_abs_rel_dev_v3_zero,
+reports::RecordPart comparison_part(const Config& config, const variants::Registry& reg) {
+  reports::RecordPart part;
+  part.accuracy = compare_variants(config, nullptr, reg).stats;
+  auto& m = part.metrics;
+  for (const auto& s : part.accuracy) {
+    const std::string k = "accuracy." + s.variant + "." + s.scalar + ".";
+    m[k + "max_err_ulps"] = s.max_err_ulps;
+    m[k + "rms_err_ulps"] = s.rms_err_ulps;
+    m[k + "max_err_arcsec"] = s.max_err_arcsec;
+    m[k + "max_norm_deviation"] = s.max_norm_deviation;
+    m[k + "cosines_above_one"] = s.cosines_above_one;
+  }
+  return part;
+}
+
+namespace {
+namespace analyses_step {
+
+/// The comparison's checks, from its rows.
+std::vector<CheckResult> comparison_checks(const Config& config, const variants::Registry& reg,
+                                           const reports::RecordPart& part) {
+  VariantComparison cmp;
+  cmp.stats = part.accuracy;
+  std::vector<CheckResult> out = endpoint_norm_checks(reg, cmp);
+  for (auto& c : los_angle_checks(config, reg, cmp)) out.push_back(std::move(c));
+  return out;
+}
+
+/// Adds a part's figures, rows and metrics to the record.
+void assemble(reports::RecordPart&& part, reports::RunRecord& record) {
+  for (auto& f : part.figures) record.figures.push_back(std::move(f));
+  for (auto& a : part.accuracy) record.accuracy.push_back(std::move(a));
+  for (const auto& [k, v] : part.metrics) record.metrics[k] = v;
+}
+
+/// The unit's part when the run computed it apart, else computed here.
+reports::RecordPart part_of(const UnitResults* units, const std::string& key,
+                            const std::function<reports::RecordPart()>& compute) {
+  if (units == nullptr) return compute();
+  return reports::from_part_json(unit_result(*units, key));
+}
+
+}  // namespace analyses_step
+}  // namespace
+
+std::vector<CheckResult> check_accuracy(const Config& config, const variants::Registry& reg,
+                                        Progress& progress, reports::RunRecord& record) {
+  progress.begin("variant comparison", 0);
+  reports::RecordPart part = comparison_part(config, reg);
+  progress.end();
+  std::vector<CheckResult> out = analyses_step::comparison_checks(config, reg, part);
+  record.accuracy.clear();
+  analyses_step::assemble(std::move(part), record);
+  return out;
+}
+
+std::vector<CheckResult> run_analyses(const Config& config, const variants::Registry& reg,
+                                      reports::RunRecord& record, const UnitResults* units) {
+  reports::RecordPart figures = analyses_step::part_of(
+      units, kFiguresUnit, [&] { return figures_part(config); });
+  reports::RecordPart comparison = analyses_step::part_of(
+      units, kComparisonUnit, [&] { return comparison_part(config, reg); });
+  std::vector<CheckResult> out = analyses_step::comparison_checks(config, reg, comparison);
+  const auto& m = figures.metrics;
+  out.push_back(bound_check("FIGURE-1-FROM-VARIANT", m.at("figure1.max_rel_dev_v3_zero"),
                             kFigure1Bound,
                             "approx_dp's measured direction error at V3 = 0 (Figure 1)"));
-  out.push_back(bound_check("FIGURE-2-FROM-VARIANT", extras.figure2.max_abs_rel_dev, kFigure2Bound,
+  out.push_back(bound_check("FIGURE-2-FROM-VARIANT", m.at("figure2.max_rel_dev"), kFigure2Bound,
                             "approx_dp's eq. (3) construction (Figure 2)"));
-  out.push_back(bound_check("FIGURE-3-FROM-VARIANT", extras.figure3.max_abs_rel_dev_eq5,
+  out.push_back(bound_check("FIGURE-3-FROM-VARIANT", m.at("figure3.max_rel_dev_eq5"),
                             kFigure3Bound,
                             "approx_dp's measured lambda against eq. (5) (Figure 3)"));
+  record.figures.clear();
+  record.accuracy.clear();
+  analyses_step::assemble(std::move(figures), record);
+  analyses_step::assemble(std::move(comparison), record);
   return out;
 }
 

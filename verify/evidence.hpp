@@ -75,10 +75,17 @@ std::vector<CheckResult> check_mutants(const properties::RunSettings& settings,
                                        const UnitResults* units = nullptr);
 
 /// Step 5: the figures (harness checks) and the variant comparison of every variant of reg
-/// (verify/analyses.cpp); check_accuracy is the comparison alone.
+/// (verify/analyses.cpp), read from the run's units kFiguresUnit and kComparisonUnit (computed
+/// in the workers or the shards) or, without units, computed here; check_accuracy is the
+/// comparison alone, computed here (the candidate gate).
 std::vector<CheckResult> run_analyses(const Config& config, const variants::Registry& reg,
-                                      Progress& progress, reports::RunRecord& record);
+                                      reports::RunRecord& record, const UnitResults* units);
 std::vector<CheckResult> check_accuracy(const Config& config, const variants::Registry& reg,
                                         Progress& progress, reports::RunRecord& record);
+/// The two analysis units' results: Figures 1-3 with the metrics they give (figure1.*,
+/// figure2.*, figure3.*, simulation.*, eq3_construction.*), and the variant comparison's rows
+/// with their accuracy.* metrics.
+reports::RecordPart figures_part(const Config& config);
+reports::RecordPart comparison_part(const Config& config, const variants::Registry& reg);
 
 }  // namespace dpcheck::verify

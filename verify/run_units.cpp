@@ -116,6 +116,7 @@ UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
     std::vector<Requirement> reqs;
     properties::RunSettings settings;
     properties::RunSettings mutant_settings;
+    Config config;
   };
   auto u = std::make_shared<Units>();
   u->reqs = reqs;
@@ -125,8 +126,13 @@ UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
   u->mutant_settings = properties::RunSettings{config.seed, std::min(config.cases, kMutantCases)};
 
   UnitPlan plan;
-  // The self-check's candidates first: they are the largest units, and handing them out
-  // first keeps the workers evenly loaded at the end.
+  // The analyses first: the comparison grows with --cases, and either would otherwise be
+  // what the parent computes alone after the workers finish (issue 23, item 2).
+  u->config = config;
+  plan.keys.push_back(kFiguresUnit);
+  plan.keys.push_back(kComparisonUnit);
+  // The self-check's candidates next: they are the largest units, and handing them out
+  // early keeps the workers evenly loaded at the end.
   for (const auto& e : mutants::registry().entries()) u->candidates.push_back(e);
   for (const auto& e : mutants::benign_registry().entries()) u->candidates.push_back(e);
   for (const auto& e : u->candidates) plan.keys.push_back(mutant_unit_key(e.name));
@@ -148,6 +154,9 @@ UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
           plan.keys.push_back(property_unit_key(def.id, e.name, properties::name(s)));
         }
   plan.compute = [u](std::size_t i) -> std::string {
+    if (i == 0) return reports::to_part_json(figures_part(u->config));
+    if (i == 1) return reports::to_part_json(comparison_part(u->config, u->reg));
+    i -= 2;
     if (i < u->candidates.size()) {
       const mutants::DomainOf domain_of = [&](const std::string& id) -> const properties::Domain& {
         return domain_of_check(u->reqs, id);
@@ -168,6 +177,8 @@ UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
                                                        domain_of_check(u->reqs, r.def->id)));
   };
   plan.fault = [u](std::size_t i, const std::string& text) -> std::string {
+    if (i < 2) return analysis_unit_fault(text, i == 0, u->config, u->reg);
+    i -= 2;
     if (i < u->candidates.size())
       return mutant_unit_fault(text, u->candidates[i], u->mutant_settings.cases);
     i -= u->candidates.size();

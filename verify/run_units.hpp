@@ -34,6 +34,11 @@ struct UnitPlan {
   std::function<std::string(std::size_t, const std::string&)> fault;
 };
 
+/// The analyses that are not checks but feed them, as units: Figures 1-3 (with the simulation
+/// and the eq. (3) construction) and the variant comparison (reports::RecordPart as JSON).
+inline constexpr const char* kFiguresUnit = "analysis/figures";
+inline constexpr const char* kComparisonUnit = "analysis/comparison";
+
 std::string property_unit_key(const std::string& property_id, std::string_view variant,
                               std::string_view scalar);
 std::string mutant_unit_key(std::string_view candidate);

@@ -168,7 +168,7 @@ reports::RunRecord run_verify(const Config& config, const VerifyOptions& options
   add(check_properties(settings, reqs, reg, progress, r, nullptr, units, &config));
   const properties::RunSettings mutant_settings{config.seed, std::min(config.cases, kMutantCases)};
   add(check_mutants(mutant_settings, reqs, progress, r, units));
-  add(run_analyses(config, reg, progress, r));
+  add(run_analyses(config, reg, r, units));
   add(check_system(config, reg, progress, r, units));
   progress.begin("arithmetic plans: lambda, TOL12 design", 1);
   add(check_plans(config, reg, r));

@@ -3,10 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <set>
+#include <vector>
 #include <exception>
 
 #include "mutants/judge.hpp"
 #include "properties/outcome_codec.hpp"
+#include "properties/scalar.hpp"
+#include "reports/json_writer.hpp"
 #include "verify/run_units.hpp"
 
 namespace dpcheck::verify {
@@ -230,6 +235,68 @@ std::string monte_carlo_unit_fault(const std::string& result, const analysis::Mc
               b, a * variants + k, acc, c.excess[i], c.missed[i], ideal);
       }
     if (!f.empty()) return f;
+  }
+  return "";
+}
+
+std::string analysis_unit_fault(const std::string& result, bool figures, const Config& config,
+                                const variants::Registry& reg) {
+  reports::RecordPart p;
+  try {
+    p = reports::from_part_json(result);
+  } catch (const std::exception& e) {
+    return cut(e.what());
+  }
+  std::set<std::string> want;
+  if (figures) {
+    if (!p.accuracy.empty()) return "accuracy: rows in the figures' unit";
+    std::vector<std::string> ids;
+    for (const auto& f : p.figures) {
+      ids.push_back(f.id);
+      for (const auto& series : f.series)
+        for (const auto& [x, y] : series.points)
+          if (!std::isfinite(x) || !std::isfinite(y))
+            return fmt::format("figures: {} '{}' has a point that is not finite", f.id,
+                               cut(series.label));
+    }
+    const std::vector<std::string> expected{"figure-1", "figure-2", "figure-3"};
+    if (ids != expected) return "figures: not figure-1, figure-2, figure-3 in order";
+    for (const char* k : {"figure1.max_rel_dev_v3_zero", "figure1.max_rel_dev_sphere",
+                          "figure2.max_rel_dev", "figure3.max_rel_dev_eq5",
+                          "figure3.max_rel_dev_ideal", "figure3.max_rel_dev_cross",
+                          "simulation.mean_error_rad", "simulation.max_error_rad",
+                          "simulation.fraction_cos_above_1", "eq3_construction.plane_rad",
+                          "eq3_construction.straddle_rad", "eq3_construction.straddle_excess_rel"})
+      want.insert(k);
+  } else {
+    if (!p.figures.empty()) return "figures: figures in the comparison's unit";
+    const auto entries = reg.entries();
+    const std::size_t rows = entries.size() * properties::kAllScalars.size();
+    if (p.accuracy.size() != rows)
+      return fmt::format("accuracy: {} rows, the run has {}", p.accuracy.size(), rows);
+    for (std::size_t i = 0; i < rows; ++i) {
+      const auto& a = p.accuracy[i];
+      const std::string v(entries[i / properties::kAllScalars.size()].name);
+      const std::string sc(
+          properties::name(properties::kAllScalars[i % properties::kAllScalars.size()]));
+      if (a.variant != v || a.scalar != sc)
+        return fmt::format("accuracy[{}]: {} in {}, the run's row is {} in {}", i, cut(a.variant),
+                           cut(a.scalar), v, sc);
+      if (a.samples < 0 || a.interrupted < 0 || a.samples + a.interrupted != config.cases)
+        return fmt::format("accuracy[{}]: {} samples and {} interrupted, the run drew {}", i,
+                           a.samples, a.interrupted, config.cases);
+      for (const char* m : {"max_err_ulps", "rms_err_ulps", "max_err_arcsec", "max_norm_deviation",
+                            "cosines_above_one"})
+        want.insert("accuracy." + v + "." + sc + "." + m);
+    }
+  }
+  std::set<std::string> got;
+  for (const auto& [k, v] : p.metrics) got.insert(k);
+  if (got != want) {
+    for (const auto& k : got)
+      if (!want.count(k)) return "metrics: '" + cut(k) + "' is not one the unit gives";
+    for (const auto& k : want)
+      if (!got.count(k)) return "metrics: '" + k + "' missing";
   }
   return "";
 }

@@ -11,6 +11,7 @@
 #include "properties/driver.hpp"
 #include "properties/property.hpp"
 #include "variants/registry.hpp"
+#include "verify/config.hpp"
 
 namespace dpcheck::verify {
 
@@ -32,5 +33,12 @@ std::string mutant_unit_fault(const std::string& result, const variants::Entry& 
 /// each bin receives (trial i in bin i mod bins), and every count within its bin's trials.
 std::string monte_carlo_unit_fault(const std::string& result, const analysis::McConfig& mc,
                                    std::int64_t begin, std::int64_t end);
+
+/// An analysis unit's record part (figures: true for kFiguresUnit, else kComparisonUnit):
+/// JSON that decodes; Figures 1-3 with finite points and exactly the metrics the figures
+/// give, or one comparison row per variant of reg and scalar in order, each with samples and
+/// interrupted pairs summing to config.cases and its five metrics.
+std::string analysis_unit_fault(const std::string& result, bool figures, const Config& config,
+                                const variants::Registry& reg);
 
 }  // namespace dpcheck::verify

@@ -228,6 +228,26 @@ TEST(ShardMerge, ATamperedOrCorruptedShardExitsTwoNamingTheFileAndTheField) {
     return dv::encode(c);
   });
   refused("unit '" + block + "': interrupted[0] is ");
+  // The analysis units (issue 23, item 2): a comparison row that drew fewer pairs than the
+  // run, a figure metric dropped, a figure point that is not finite.
+  forge(file, dv::kComparisonUnit, [](const std::string& text) {
+    auto p = dpcheck::reports::from_part_json(text);
+    p.accuracy.at(0).samples -= 1;
+    return dpcheck::reports::to_part_json(p);
+  });
+  refused(std::string("unit '") + dv::kComparisonUnit + "': accuracy[0]: ");
+  forge(file, dv::kFiguresUnit, [](const std::string& text) {
+    auto p = dpcheck::reports::from_part_json(text);
+    p.metrics.erase("figure2.max_rel_dev");
+    return dpcheck::reports::to_part_json(p);
+  });
+  refused(std::string("unit '") + dv::kFiguresUnit + "': metrics: 'figure2.max_rel_dev' missing");
+  forge(file, dv::kFiguresUnit, [](const std::string& text) {
+    auto p = dpcheck::reports::from_part_json(text);
+    p.figures.at(1).series.at(0).points.at(0).second = 1e308 * 10;
+    return dpcheck::reports::to_part_json(p);
+  });
+  refused(std::string("unit '") + dv::kFiguresUnit + "': ");
   forge(file, property, [](const std::string& text) {
     auto o = dpcheck::properties::decode_outcome(text);
     o.cases_requested = 1;
