@@ -11,12 +11,12 @@
 #include "flight/hfp.hpp"
 #include "properties/lambda_window.hpp"
 #include "properties/scalar.hpp"
+#include "reports/json_writer.hpp"
 #include "variants/registry.hpp"
 #include "verify/accuracy.hpp"
 #include "verify/evidence.hpp"
 #include "verify/figures.hpp"
 #include "verify/run_units.hpp"
-#include "reports/json_writer.hpp"
 
 namespace dpcheck::verify {
 
@@ -270,10 +270,10 @@ std::vector<CheckResult> check_accuracy(const Config& config, const variants::Re
 
 std::vector<CheckResult> run_analyses(const Config& config, const variants::Registry& reg,
                                       reports::RunRecord& record, const UnitResults* units) {
-  reports::RecordPart figures = analyses_step::part_of(
-      units, kFiguresUnit, [&] { return figures_part(config); });
-  reports::RecordPart comparison = analyses_step::part_of(
-      units, kComparisonUnit, [&] { return comparison_part(config, reg); });
+  reports::RecordPart figures =
+      analyses_step::part_of(units, kFiguresUnit, [&] { return figures_part(config); });
+  reports::RecordPart comparison =
+      analyses_step::part_of(units, kComparisonUnit, [&] { return comparison_part(config, reg); });
   std::vector<CheckResult> out = analyses_step::comparison_checks(config, reg, comparison);
   const auto& m = figures.metrics;
   out.push_back(bound_check("FIGURE-1-FROM-VARIANT", m.at("figure1.max_rel_dev_v3_zero"),
@@ -281,8 +281,7 @@ std::vector<CheckResult> run_analyses(const Config& config, const variants::Regi
                             "approx_dp's measured direction error at V3 = 0 (Figure 1)"));
   out.push_back(bound_check("FIGURE-2-FROM-VARIANT", m.at("figure2.max_rel_dev"), kFigure2Bound,
                             "approx_dp's eq. (3) construction (Figure 2)"));
-  out.push_back(bound_check("FIGURE-3-FROM-VARIANT", m.at("figure3.max_rel_dev_eq5"),
-                            kFigure3Bound,
+  out.push_back(bound_check("FIGURE-3-FROM-VARIANT", m.at("figure3.max_rel_dev_eq5"), kFigure3Bound,
                             "approx_dp's measured lambda against eq. (5) (Figure 3)"));
   record.figures.clear();
   record.accuracy.clear();

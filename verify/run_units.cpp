@@ -201,9 +201,9 @@ UnitResults compute_units(const UnitPlan& plan, int jobs, std::chrono::milliseco
   std::vector<std::size_t> mine;
   for (std::size_t i = 0; i < plan.keys.size(); ++i)
     if (shard == nullptr || shard->owns(i)) mine.push_back(i);
-  progress.begin(jobs > 1 ? "properties, mutant self-check, Monte Carlo (" + std::to_string(jobs) +
-                                " processes)"
-                          : std::string("properties, mutant self-check, Monte Carlo"),
+  progress.begin(jobs > 1 ? "figures, comparison, properties, self-check, Monte Carlo (" +
+                                std::to_string(jobs) + " processes)"
+                          : std::string("figures, comparison, properties, self-check, Monte Carlo"),
                  static_cast<int>(mine.size()));
   distribute::PoolOptions pool;
   pool.stall_timeout = stall_timeout;

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <set>
 #include <vector>
-#include <exception>
 
 #include "mutants/judge.hpp"
 #include "properties/outcome_codec.hpp"
@@ -261,12 +261,12 @@ std::string analysis_unit_fault(const std::string& result, bool figures, const C
     }
     const std::vector<std::string> expected{"figure-1", "figure-2", "figure-3"};
     if (ids != expected) return "figures: not figure-1, figure-2, figure-3 in order";
-    for (const char* k : {"figure1.max_rel_dev_v3_zero", "figure1.max_rel_dev_sphere",
-                          "figure2.max_rel_dev", "figure3.max_rel_dev_eq5",
-                          "figure3.max_rel_dev_ideal", "figure3.max_rel_dev_cross",
-                          "simulation.mean_error_rad", "simulation.max_error_rad",
-                          "simulation.fraction_cos_above_1", "eq3_construction.plane_rad",
-                          "eq3_construction.straddle_rad", "eq3_construction.straddle_excess_rel"})
+    for (const char* k :
+         {"figure1.max_rel_dev_v3_zero", "figure1.max_rel_dev_sphere", "figure2.max_rel_dev",
+          "figure3.max_rel_dev_eq5", "figure3.max_rel_dev_ideal", "figure3.max_rel_dev_cross",
+          "simulation.mean_error_rad", "simulation.max_error_rad",
+          "simulation.fraction_cos_above_1", "eq3_construction.plane_rad",
+          "eq3_construction.straddle_rad", "eq3_construction.straddle_excess_rel"})
       want.insert(k);
   } else {
     if (!p.figures.empty()) return "figures: figures in the comparison's unit";
