@@ -16,6 +16,7 @@
 #include "verify/accuracy.hpp"
 #include "verify/evidence.hpp"
 #include "verify/figures.hpp"
+#include "verify/metric_keys.hpp"
 #include "verify/run_units.hpp"
 
 namespace dpcheck::verify {
@@ -197,18 +198,18 @@ reports::RecordPart figures_part(const Config& config) {
   reports::RecordPart part;
   part.figures = make_figures(config, &extras, nullptr);
   auto& m = part.metrics;
-  m["figure1.max_rel_dev_v3_zero"] = extras.figure1.max_abs_rel_dev_v3_zero;
-  m["figure1.max_rel_dev_sphere"] = extras.figure1.max_abs_rel_dev_sphere;
-  m["figure2.max_rel_dev"] = extras.figure2.max_abs_rel_dev;
-  m["figure3.max_rel_dev_eq5"] = extras.figure3.max_abs_rel_dev_eq5;
-  m["figure3.max_rel_dev_ideal"] = extras.figure3.max_abs_rel_dev_ideal;
-  m["figure3.max_rel_dev_cross"] = extras.figure3.max_abs_rel_dev_cross;
-  m["simulation.mean_error_rad"] = extras.simulation_at_delta.mean_error_rad;
-  m["simulation.max_error_rad"] = extras.simulation_at_delta.max_error_rad;
-  m["simulation.fraction_cos_above_1"] = extras.simulation_at_delta.fraction_above_one;
-  m["eq3_construction.plane_rad"] = extras.eps_los_plane_at_delta_rad;
-  m["eq3_construction.straddle_rad"] = extras.eps_los_straddle_at_delta_rad;
-  m["eq3_construction.straddle_excess_rel"] = extras.eps_los_straddle_excess_rel;
+  m[metric_key::kFigure1V3Zero] = extras.figure1.max_abs_rel_dev_v3_zero;
+  m[metric_key::kFigure1Sphere] = extras.figure1.max_abs_rel_dev_sphere;
+  m[metric_key::kFigure2] = extras.figure2.max_abs_rel_dev;
+  m[metric_key::kFigure3Eq5] = extras.figure3.max_abs_rel_dev_eq5;
+  m[metric_key::kFigure3Ideal] = extras.figure3.max_abs_rel_dev_ideal;
+  m[metric_key::kFigure3Cross] = extras.figure3.max_abs_rel_dev_cross;
+  m[metric_key::kSimulationMean] = extras.simulation_at_delta.mean_error_rad;
+  m[metric_key::kSimulationMax] = extras.simulation_at_delta.max_error_rad;
+  m[metric_key::kSimulationAboveOne] = extras.simulation_at_delta.fraction_above_one;
+  m[metric_key::kEq3Plane] = extras.eps_los_plane_at_delta_rad;
+  m[metric_key::kEq3Straddle] = extras.eps_los_straddle_at_delta_rad;
+  m[metric_key::kEq3StraddleExcess] = extras.eps_los_straddle_excess_rel;
   return part;
 }
 
@@ -217,12 +218,11 @@ reports::RecordPart comparison_part(const Config& config, const variants::Regist
   part.accuracy = compare_variants(config, nullptr, reg).stats;
   auto& m = part.metrics;
   for (const auto& s : part.accuracy) {
-    const std::string k = "accuracy." + s.variant + "." + s.scalar + ".";
-    m[k + "max_err_ulps"] = s.max_err_ulps;
-    m[k + "rms_err_ulps"] = s.rms_err_ulps;
-    m[k + "max_err_arcsec"] = s.max_err_arcsec;
-    m[k + "max_norm_deviation"] = s.max_norm_deviation;
-    m[k + "cosines_above_one"] = s.cosines_above_one;
+    const double values[] = {s.max_err_ulps, s.rms_err_ulps, s.max_err_arcsec, s.max_norm_deviation,
+                             static_cast<double>(s.cosines_above_one)};
+    static_assert(std::size(values) == metric_key::kAccuracyFields.size());
+    for (std::size_t f = 0; f < std::size(values); ++f)
+      m[metric_key::accuracy(s.variant, s.scalar, metric_key::kAccuracyFields[f])] = values[f];
   }
   return part;
 }
@@ -276,12 +276,12 @@ std::vector<CheckResult> run_analyses(const Config& config, const variants::Regi
       analyses_step::part_of(units, kComparisonUnit, [&] { return comparison_part(config, reg); });
   std::vector<CheckResult> out = analyses_step::comparison_checks(config, reg, comparison);
   const auto& m = figures.metrics;
-  out.push_back(bound_check("FIGURE-1-FROM-VARIANT", m.at("figure1.max_rel_dev_v3_zero"),
+  out.push_back(bound_check("FIGURE-1-FROM-VARIANT", m.at(metric_key::kFigure1V3Zero),
                             kFigure1Bound,
                             "approx_dp's measured direction error at V3 = 0 (Figure 1)"));
-  out.push_back(bound_check("FIGURE-2-FROM-VARIANT", m.at("figure2.max_rel_dev"), kFigure2Bound,
+  out.push_back(bound_check("FIGURE-2-FROM-VARIANT", m.at(metric_key::kFigure2), kFigure2Bound,
                             "approx_dp's eq. (3) construction (Figure 2)"));
-  out.push_back(bound_check("FIGURE-3-FROM-VARIANT", m.at("figure3.max_rel_dev_eq5"), kFigure3Bound,
+  out.push_back(bound_check("FIGURE-3-FROM-VARIANT", m.at(metric_key::kFigure3Eq5), kFigure3Bound,
                             "approx_dp's measured lambda against eq. (5) (Figure 3)"));
   record.figures.clear();
   record.accuracy.clear();

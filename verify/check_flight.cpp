@@ -2,10 +2,9 @@
 // add/subtract, at the memo's point; the emulator's policy example as a self-check.
 #include <fmt/format.h>
 
+#include <boost/math/constants/constants.hpp>
 #include <cmath>
 #include <limits>
-
-#include <boost/math/constants/constants.hpp>
 
 #include "flight/hfp.hpp"
 #include "properties/lambda_window.hpp"
@@ -14,6 +13,7 @@
 #include "variants/registry.hpp"
 #include "verify/assumptions.hpp"
 #include "verify/evidence.hpp"
+#include "verify/metric_keys.hpp"
 
 namespace dpcheck::verify {
 
@@ -165,10 +165,10 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
       const auto idealized_long = measure<variants::hfp64>(e, role, a, policy, true);
       flight::events() = counted;
       for (const auto* i : {&idealized, &idealized_long}) {
-        const std::string suffix =
-            i->variant + "." + i->scalar + "." + i->add_policy + ".idealized";
-        record.metrics["lambda." + suffix] = i->lambda_deg_s;
-        record.metrics["lambda_excess." + suffix] = i->excess;
+        record.metrics[metric_key::lambda(i->variant, i->scalar, i->add_policy, true)] =
+            i->lambda_deg_s;
+        record.metrics[metric_key::lambda_excess(i->variant, i->scalar, i->add_policy, true)] =
+            i->excess;
       }
       namespace as = assumption;
       for (auto l : {measure<variants::hfp32>(e, role, a, policy),
@@ -186,10 +186,8 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
           if (idealized.lambda_deg_s != l.lambda_deg_s)
             for (auto id : {as::sqrt, as::unit, as::abval, as::cross}) l.rests_on.emplace_back(id);
         }
-        const std::string key = "lambda." + l.variant + "." + l.scalar + "." + l.add_policy;
-        record.metrics[key] = l.lambda_deg_s;
-        record.metrics["lambda_excess." + l.variant + "." + l.scalar + "." + l.add_policy] =
-            l.excess;
+        record.metrics[metric_key::lambda(l.variant, l.scalar, l.add_policy)] = l.lambda_deg_s;
+        record.metrics[metric_key::lambda_excess(l.variant, l.scalar, l.add_policy)] = l.excess;
         c.measured +=
             fmt::format("{}{} {} {}: {:.9g} deg/s ({:+.4g} %)", c.measured.empty() ? "" : "; ",
                         l.variant, l.scalar, l.add_policy, l.lambda_deg_s, l.excess * 100);

@@ -8,6 +8,7 @@
 #include "properties/sensitivity.hpp"
 #include "variants/registry.hpp"
 #include "verify/evidence.hpp"
+#include "verify/metric_keys.hpp"
 #include "verify/plan.hpp"
 #include "verify/system.hpp"
 
@@ -125,8 +126,8 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
       if (!m.m.ok) {  // no boundary found: nothing to compare, and the requirement is not met
         c.passed = false;
         const double nan = std::numeric_limits<double>::quiet_NaN();
-        record.metrics["lambda." + std::string(e.name) + "." + sn] = nan;
-        record.metrics["lambda_excess." + std::string(e.name) + "." + sn] = nan;
+        record.metrics[metric_key::lambda(e.name, sn)] = nan;
+        record.metrics[metric_key::lambda_excess(e.name, sn)] = nan;
         c.measured += fmt::format("{}{}: not measurable", c.measured.empty() ? "" : "; ", sn);
         c.margin += fmt::format("{}{}: none", c.margin.empty() ? "" : "; ", sn);
         c.detail += fmt::format("{}: {}: {}; ", sn, kNotMeasurable, m.m.note);
@@ -140,11 +141,10 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
       const Mp below = allowance > Mp(tol.rel()) ? allowance : Mp(tol.rel());
       const bool ok = excess <= allowance && excess >= -below;
       c.passed = c.passed && ok;
-      record.metrics["lambda." + std::string(e.name) + "." + sn] = m.m.lambda_deg_s_value;
-      record.metrics["lambda_excess." + std::string(e.name) + "." + sn] =
-          excess.convert_to<double>();
-      c.measured += fmt::format("{}{}: {:.9g} deg/s ({:+.4g} %)", c.measured.empty() ? "" : "; ", sn,
-                                m.m.lambda_deg_s_value, (excess * 100).convert_to<double>());
+      record.metrics[metric_key::lambda(e.name, sn)] = m.m.lambda_deg_s_value;
+      record.metrics[metric_key::lambda_excess(e.name, sn)] = excess.convert_to<double>();
+      c.measured += fmt::format("{}{}: {:.9g} deg/s ({:+.4g} %)", c.measured.empty() ? "" : "; ",
+                                sn, m.m.lambda_deg_s_value, (excess * 100).convert_to<double>());
       c.margin += fmt::format("{}{}: {:+.3g}", c.margin.empty() ? "" : "; ", sn,
                               std::min((allowance - excess).convert_to<double>(),
                                        (excess + below).convert_to<double>()));

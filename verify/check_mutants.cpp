@@ -18,7 +18,9 @@ namespace dpcheck::verify {
 
 namespace {
 
-std::string percent(int k, int n) { return n == 0 ? "n/a" : fmt::format("{:.1f} %", 100.0 * k / n); }
+std::string percent(int k, int n) {
+  return n == 0 ? "n/a" : fmt::format("{:.1f} %", 100.0 * k / n);
+}
 
 }  // namespace
 

@@ -152,8 +152,7 @@ void judge(reports::PlanVerdict& v, const reports::SystemAcceptance* c, const Fl
          fmt::format("{} trials more than the tolerance below the limit rejected where the "
                      "ideal test accepts ({:.3g} % of debris)",
                      v.far_missed_trials, v.far_missed * 100));
-  if (v.far_excess_trials + v.far_missed_trials > 0)
-    v.margin = std::min(v.margin, -0.0);
+  if (v.far_excess_trials + v.far_missed_trials > 0) v.margin = std::min(v.margin, -0.0);
 }
 
 std::string lambda_text(const reports::PlanVerdict& v) {

@@ -17,6 +17,7 @@
 #include "verify/assumptions.hpp"
 #include "verify/evidence.hpp"
 #include "verify/figures.hpp"
+#include "verify/metric_keys.hpp"
 #include "verify/plan.hpp"
 #include "verify/run_units.hpp"
 #include "verify/system.hpp"
@@ -224,9 +225,9 @@ CheckResult record_monte_carlo(const Config& config, const variants::Registry& r
       for (auto id : {as::add, as::constants, as::routines, as::sqrt, as::unit, as::abval,
                       as::cross, as::los_precision, as::chain_precision})
         rests.emplace_back(id);
-    const std::string key = "system.debris." + c.variant + "." + c.arithmetic;
-    record.metrics[key + ".rate50_deg_s"] = c.rate50.rate_deg_s;
-    record.metrics[key + ".debris_fraction"] = c.debris.p;
+    record.metrics[metric_key::debris(c.variant, c.arithmetic, "rate50_deg_s")] =
+        c.rate50.rate_deg_s;
+    record.metrics[metric_key::debris(c.variant, c.arithmetic, "debris_fraction")] = c.debris.p;
   }
   auto out = [](const std::vector<std::int64_t>& v) {
     return std::vector<std::uint64_t>(v.begin(), v.end());
@@ -332,11 +333,13 @@ std::vector<CheckResult> check_system(const Config& config, const variants::Regi
     sys.lambdas.push_back({c.variant, c.tracker, c.at0_deg_s, c.at90_deg_s, c.worst_deg_s,
                            c.worst_outer_roll_deg, c.mean_deg_s, c.derived_worst_deg_s,
                            c.derived_mean_deg_s, c.max_rel_dev, c.checked, c.within_window});
-    const std::string key = "system.lambda." + c.variant + "." + c.tracker;
-    record.metrics[key + ".outer_roll_0_deg_s"] = c.at0_deg_s;
-    record.metrics[key + ".outer_roll_90_deg_s"] = c.at90_deg_s;
-    record.metrics[key + ".worst_deg_s"] = c.worst_deg_s;
-    record.metrics[key + ".mean_deg_s"] = c.mean_deg_s;
+    auto key = [&](std::string_view f) {
+      return metric_key::attitude_lambda(c.variant, c.tracker, f);
+    };
+    record.metrics[key("outer_roll_0_deg_s")] = c.at0_deg_s;
+    record.metrics[key("outer_roll_90_deg_s")] = c.at90_deg_s;
+    record.metrics[key("worst_deg_s")] = c.worst_deg_s;
+    record.metrics[key("mean_deg_s")] = c.mean_deg_s;
     if (!c.checked) continue;
     // A checked production variant the harness cannot measure leaves the derivation
     // unchecked: the harness's failure. Any other variant's is its own (LAMBDA-MEASURABLE,

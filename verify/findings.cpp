@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "verify/assumptions.hpp"
+#include "verify/metric_keys.hpp"
 #include "verify/sensitivity.hpp"
 
 namespace dpcheck::verify {
@@ -31,8 +32,8 @@ const reports::PropertyRun* first_failure(const reports::RunRecord& r, const std
 std::string flight_degradation(const reports::RunRecord& r) {
   std::string out;
   for (const char* s : {"hfp32", "hfp64"}) {
-    const auto g = metric(r, std::string("lambda_excess.approx_dp.") + s + ".guard-digit");
-    const auto w = metric(r, std::string("lambda_excess.approx_dp.") + s + ".wide");
+    const auto g = metric(r, metric_key::lambda_excess("approx_dp", s, "guard-digit"));
+    const auto w = metric(r, metric_key::lambda_excess("approx_dp", s, "wide"));
     if (!g || !w) continue;
     out += fmt::format("{}{} {:.3f} % (guard digit) / {:.3f} % (wide add)", out.empty() ? "" : ", ",
                        s, *g * 100, *w * 100);
@@ -50,8 +51,8 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
   const auto ideal = metric(r, "memo.lambda_ideal_deg_s");
 
   // Memo conclusion: the approximation makes the LOS rate test less sensitive.
-  if (const auto lam = metric(r, "lambda.approx_dp.double"); lam && ideal) {
-    const double excess = *metric(r, "lambda_excess.approx_dp.double");
+  if (const auto lam = metric(r, metric_key::lambda("approx_dp", "double")); lam && ideal) {
+    const double excess = *metric(r, metric_key::lambda_excess("approx_dp", "double"));
     out.push_back(
         {"M-1", "The small-angle DP matrix degrades the LOS rate test",
          fmt::format(
@@ -77,7 +78,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
     std::string text;
     bool all = true;
     for (const char* v : {"exact_dp", "unitized_endpoints", "cross_product"}) {
-      const auto ex = metric(r, std::string("lambda_excess.") + v + ".double");
+      const auto ex = metric(r, metric_key::lambda_excess(v, "double"));
       if (!ex) continue;
       text +=
           fmt::format("{}{}: lambda/lambda_ideal - 1 = {:+.3g}", text.empty() ? "" : "; ", v, *ex);
@@ -127,24 +128,25 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
     const auto* p = first_failure(r, "P-DIR-EQ1", "approx_dp");
     out.push_back(
         {"F-1", "The direction error is not greatest for V3 = 0",
-         fmt::format("The memo (section 2.1) bounds the direction error by eq. (1), its value for "
-                     "V3 = 0: {:.4g} "
-                     "arcsec at delta = 0.002 rad. Out of that plane the small-angle matrix also "
-                     "tilts the vector "
-                     "(x-y stretched by sqrt(1 + delta^2), z not): the true maximum, near 45 deg "
-                     "elevation, is "
-                     "{:.4g} arcsec ({:.1e} rad, about delta^2/4), {:.0f} times eq. (1){}. It remains far "
-                     "below the STS-1 "
-                     "alignment accuracy "
-                     "of 68 arcsec (1 sigma per axis), so the memo's conclusion that alignment is "
-                     "not degraded "
-                     "stands; its bound does not.",
-                     *eq1, *sphere, *sphere_rad, *sphere / *eq1,
-                     p ? "; property P-DIR-EQ1 counterexample: " + p->counterexample : ""),
+         fmt::format(
+             "The memo (section 2.1) bounds the direction error by eq. (1), its value for "
+             "V3 = 0: {:.4g} "
+             "arcsec at delta = 0.002 rad. Out of that plane the small-angle matrix also "
+             "tilts the vector "
+             "(x-y stretched by sqrt(1 + delta^2), z not): the true maximum, near 45 deg "
+             "elevation, is "
+             "{:.4g} arcsec ({:.1e} rad, about delta^2/4), {:.0f} times eq. (1){}. It remains far "
+             "below the STS-1 "
+             "alignment accuracy "
+             "of 68 arcsec (1 sigma per axis), so the memo's conclusion that alignment is "
+             "not degraded "
+             "stands; its bound does not.",
+             *eq1, *sphere, *sphere_rad, *sphere / *eq1,
+             p ? "; property P-DIR-EQ1 counterexample: " + p->counterexample : ""),
          false});
   }
   // Finding F-2: U3 = V3 = 0 is not the worst case of the LOS rate test either.
-  if (const auto excess = metric(r, "eq3_construction.straddle_excess_rel"); excess) {
+  if (const auto excess = metric(r, metric_key::kEq3StraddleExcess); excess) {
     const auto* p = first_failure(r, "P-LOS-ERR-EQ3", "approx_dp");
     const auto* q = first_failure(r, "P-DECIDE-EQ5", "approx_dp");
     out.push_back(
@@ -164,7 +166,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
          false});
   }
   // Not in the memo: the cross-product test with the small-angle matrix.
-  if (const auto ex = metric(r, "lambda_excess.cross_product.double"); ex) {
+  if (const auto ex = metric(r, metric_key::lambda_excess("cross_product", "double")); ex) {
     out.push_back({"F-3",
                    "The cross-product test is slightly stricter than ideal, not exactly ideal",
                    fmt::format("With the small-angle matrix |U x V| is stretched by (1 + delta^2), "
@@ -177,28 +179,29 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
                    true});
   }
   // The memo's "inherently inaccurate" inner product, in the AP-101's short format.
-  if (const auto he = metric(r, "lambda_excess.exact_dp.hfp32.guard-digit"),
-      hw = metric(r, "lambda_excess.exact_dp.hfp32.wide"),
-      hc = metric(r, "lambda_excess.cross_product.hfp32.guard-digit"),
-      fe = metric(r, "lambda_excess.exact_dp.float"),
-      fc = metric(r, "lambda_excess.cross_product.float");
+  if (const auto he = metric(r, metric_key::lambda_excess("exact_dp", "hfp32", "guard-digit")),
+      hw = metric(r, metric_key::lambda_excess("exact_dp", "hfp32", "wide")),
+      hc = metric(r, metric_key::lambda_excess("cross_product", "hfp32", "guard-digit")),
+      fe = metric(r, metric_key::lambda_excess("exact_dp", "float")),
+      fc = metric(r, metric_key::lambda_excess("cross_product", "float"));
       he && hw && hc && fe && fc) {
     out.push_back(
         {"F-4",
          "In the flight computer's short format the inner-product test is coarse; the "
          "cross product is not",
-         fmt::format("In the AP-101's hexadecimal short format (hfp32, truncating), exact_dp's "
-                     "measured lambda deviates from lambda_ideal by {:+.3g} % with one guard "
-                     "digit ({:+.3g} % with the wide add), cross_product's by {:+.3g} %. Near TOL12 "
-                     "one step of the short format (2^-24) in cos rho moves the limit angle by "
-                     "{:.3g} % of lambda. IEEE float, which rounds, gives {:+.3g} % and {:+.3g} %. "
-                     "Agrees with the memo's words on the two tests (sec. 2.2: \"the present "
-                     "inner product algorithm is inherently inaccurate\"; \"The cross product "
-                     "algorithm has proved to be very accurate\"); not with its dashed curve, "
-                     "\"the LOS rate sensitivity that could be obtained by using the exact DP "
-                     "matrix\", which is lambda_ideal: exact_dp misses it by the deviation above.",
-                     *he * 100, *hw * 100, *hc * 100, r.flight.cosine_step_fraction * 100,
-                     *fe * 100, *fc * 100),
+         fmt::format(
+             "In the AP-101's hexadecimal short format (hfp32, truncating), exact_dp's "
+             "measured lambda deviates from lambda_ideal by {:+.3g} % with one guard "
+             "digit ({:+.3g} % with the wide add), cross_product's by {:+.3g} %. Near TOL12 "
+             "one step of the short format (2^-24) in cos rho moves the limit angle by "
+             "{:.3g} % of lambda. IEEE float, which rounds, gives {:+.3g} % and {:+.3g} %. "
+             "Agrees with the memo's words on the two tests (sec. 2.2: \"the present "
+             "inner product algorithm is inherently inaccurate\"; \"The cross product "
+             "algorithm has proved to be very accurate\"); not with its dashed curve, "
+             "\"the LOS rate sensitivity that could be obtained by using the exact DP "
+             "matrix\", which is lambda_ideal: exact_dp misses it by the deviation above.",
+             *he * 100, *hw * 100, *hc * 100, r.flight.cosine_step_fraction * 100, *fe * 100,
+             *fc * 100),
          true});
   }
   // A memo fix that does not restore λ in the flight computer's own arithmetic: its λ
@@ -210,8 +213,8 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
     bool unitized = false;
     const double step = r.flight.cosine_step_fraction;
     for (const char* v : {"exact_dp", "unitized_endpoints", "cross_product"}) {
-      const auto g = metric(r, std::string("lambda_excess.") + v + ".hfp32.guard-digit");
-      const auto w = metric(r, std::string("lambda_excess.") + v + ".hfp32.wide");
+      const auto g = metric(r, metric_key::lambda_excess(v, "hfp32", "guard-digit"));
+      const auto w = metric(r, metric_key::lambda_excess(v, "hfp32", "wide"));
       if (!g || !w || step <= 0 || std::max(*g, *w) <= step) continue;
       unitized = unitized || std::string_view(v) == "unitized_endpoints";
       named.emplace_back(v);
@@ -220,9 +223,11 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
           "beyond lambda_ideal",
           text.empty() ? "" : "; ", v, *g * 100, *w * 100);
     }
-    const auto ud = metric(r, "lambda_excess.unitized_endpoints.double");
-    const auto ig = metric(r, "lambda_excess.unitized_endpoints.hfp32.guard-digit.idealized");
-    const auto iw = metric(r, "lambda_excess.unitized_endpoints.hfp32.wide.idealized");
+    const auto ud = metric(r, metric_key::lambda_excess("unitized_endpoints", "double"));
+    const auto ig =
+        metric(r, metric_key::lambda_excess("unitized_endpoints", "hfp32", "guard-digit", true));
+    const auto iw =
+        metric(r, metric_key::lambda_excess("unitized_endpoints", "hfp32", "wide", true));
     std::string why;
     if (unitized && ud && ig && iw)
       why = fmt::format(
@@ -253,8 +258,9 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
            false});
   }
   // Unitizing restores lengths, not directions.
-  if (const auto ue = metric(r, "accuracy.unitized_endpoints.double.max_err_arcsec"),
-      ee = metric(r, "accuracy.exact_dp.double.max_err_arcsec");
+  if (const auto ue =
+          metric(r, metric_key::accuracy("unitized_endpoints", "double", "max_err_arcsec")),
+      ee = metric(r, metric_key::accuracy("exact_dp", "double", "max_err_arcsec"));
       ue && ee) {
     out.push_back(
         {"F-5", "Unitized end points still carry the small-angle matrix's direction distortion",

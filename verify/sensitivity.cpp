@@ -14,6 +14,7 @@
 #include "variants/registry.hpp"
 #include "verify/assumptions.hpp"
 #include "verify/evidence.hpp"
+#include "verify/metric_keys.hpp"
 #include "verify/plan.hpp"
 #include "verify/system.hpp"
 
@@ -260,9 +261,9 @@ void record_sensitivity(const Config& config, const variants::Registry& reg,
       row.alternatives[kColWide] = lambda_cell(excess_of(wide), t);
       const bool h32 = std::string_view(scalar) == "hfp32";
       if (h32) {
-        const auto lam = record_metric(record, "lambda." + v + ".hfp32.guard-digit.idealized");
+        const auto lam = record_metric(record, metric_key::lambda(v, "hfp32", "guard-digit", true));
         const auto ex =
-            record_metric(record, "lambda_excess." + v + ".hfp32.guard-digit.idealized");
+            record_metric(record, metric_key::lambda_excess(v, "hfp32", "guard-digit", true));
         row.alternatives[kColRoutines] =
             lambda_cell(lam && std::isfinite(*lam) ? ex : std::nullopt, t);
       } else {

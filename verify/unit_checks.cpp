@@ -12,6 +12,7 @@
 #include "properties/outcome_codec.hpp"
 #include "properties/scalar.hpp"
 #include "reports/json_writer.hpp"
+#include "verify/metric_keys.hpp"
 #include "verify/run_units.hpp"
 
 namespace dpcheck::verify {
@@ -261,13 +262,7 @@ std::string analysis_unit_fault(const std::string& result, bool figures, const C
     }
     const std::vector<std::string> expected{"figure-1", "figure-2", "figure-3"};
     if (ids != expected) return "figures: not figure-1, figure-2, figure-3 in order";
-    for (const char* k :
-         {"figure1.max_rel_dev_v3_zero", "figure1.max_rel_dev_sphere", "figure2.max_rel_dev",
-          "figure3.max_rel_dev_eq5", "figure3.max_rel_dev_ideal", "figure3.max_rel_dev_cross",
-          "simulation.mean_error_rad", "simulation.max_error_rad",
-          "simulation.fraction_cos_above_1", "eq3_construction.plane_rad",
-          "eq3_construction.straddle_rad", "eq3_construction.straddle_excess_rel"})
-      want.insert(k);
+    for (const char* k : metric_key::kFigureKeys) want.insert(k);
   } else {
     if (!p.figures.empty()) return "figures: figures in the comparison's unit";
     const auto entries = reg.entries();
@@ -285,9 +280,7 @@ std::string analysis_unit_fault(const std::string& result, bool figures, const C
       if (a.samples < 0 || a.interrupted < 0 || a.samples + a.interrupted != config.cases)
         return fmt::format("accuracy[{}]: {} samples and {} interrupted, the run drew {}", i,
                            a.samples, a.interrupted, config.cases);
-      for (const char* m : {"max_err_ulps", "rms_err_ulps", "max_err_arcsec", "max_norm_deviation",
-                            "cosines_above_one"})
-        want.insert("accuracy." + v + "." + sc + "." + m);
+      for (const char* m : metric_key::kAccuracyFields) want.insert(metric_key::accuracy(v, sc, m));
     }
   }
   std::set<std::string> got;
