@@ -1,7 +1,9 @@
 # Google Benchmark target: figures next to their references, not part of the tests.
 add_executable(dpcheck_bench main.cpp ratio_reporter.cpp los_inputs.cpp los_bench.cpp
-                             angle_bench.cpp mpfr_c.cpp certify_bench.cpp hfp_bench.cpp mc_bench.cpp)
-target_link_libraries(dpcheck_bench PRIVATE dpcheck::variants dpcheck::oracle dpcheck::analysis MPFR::MPFR
+                             angle_bench.cpp mpfr_c.cpp certify_bench.cpp hfp_bench.cpp mc_bench.cpp
+                             truth_bench.cpp)
+target_link_libraries(dpcheck_bench PRIVATE dpcheck::variants dpcheck::oracle dpcheck::analysis dpcheck::properties
+                                            MPFR::MPFR
                                             benchmark::benchmark)
 # The references (float, double, the plain loops) are timed as the optimizer makes them
 # fastest: at -O2 GCC 12 does not vectorize the float loops, which slows the reference by
@@ -16,4 +18,5 @@ target_compile_definitions(dpcheck_bench PRIVATE DPCHECK_BENCH_BUILD_TYPE="${CMA
 set_target_properties(dpcheck_bench PROPERTIES UNITY_BUILD_MODE GROUP)
 set_source_files_properties(los_bench.cpp hfp_bench.cpp los_inputs.cpp PROPERTIES UNITY_GROUP variant_loops)
 set_source_files_properties(main.cpp ratio_reporter.cpp angle_bench.cpp mpfr_c.cpp certify_bench.cpp mc_bench.cpp
+                            truth_bench.cpp
                             PROPERTIES UNITY_GROUP other)

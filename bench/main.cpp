@@ -21,6 +21,7 @@
 #include "bench/los_bench.hpp"
 #include "bench/mc_bench.hpp"
 #include "bench/ratio_reporter.hpp"
+#include "bench/truth_bench.hpp"
 
 #ifndef DPCHECK_BENCH_BUILD_TYPE
 #define DPCHECK_BENCH_BUILD_TYPE "unknown"
@@ -80,7 +81,7 @@ int main(int user_argc, char** user_argv) {
   for (auto* family :
        {&dpcheck::bench::register_los_benchmarks, &dpcheck::bench::register_angle_benchmarks,
         &dpcheck::bench::register_certify_benchmarks, &dpcheck::bench::register_hfp_benchmarks,
-        &dpcheck::bench::register_mc_benchmarks}) {
+        &dpcheck::bench::register_mc_benchmarks, &dpcheck::bench::register_truth_benchmarks}) {
     const auto c = family(kSeed);
     comparisons.insert(comparisons.end(), c.begin(), c.end());
   }

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -93,6 +94,17 @@ const std::vector<std::string> kArgs = {"eval", "--lambda-ideal", "0.041", "--in
 // memory by then exceeds a one-pair run's by less than a quarter of the input's size (the
 // whole input held once would exceed it; it used to be held 37 times, with every answer).
 TEST(EvalStream, MemoryDoesNotGrowWithTheInputAndTheFirstAnswerArrivesEarly) {
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer keeps freed blocks in a quarantine (256 MB by default) to catch a use
+  // after free, and the peak RSS counts them: an 8 MB input's per-line temporaries grew it
+  // by 439 MB. The children run without the quarantine, so the peak measures what eval
+  // holds, as in the other builds (measured: under 2 MB growth).
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string options =
+      (asan != nullptr && *asan != '\0' ? std::string(asan) + ":" : std::string()) +
+      "quarantine_size_mb=0:thread_local_quarantine_size_kb=0";
+  setenv("ASAN_OPTIONS", options.c_str(), 1);
+#endif
   const std::string one = write_csv("dpcheck_eval_one.csv", 1);
   Child small = start(kArgs, one);
   ASSERT_NE(first_line(small, std::chrono::seconds(60)), "");
