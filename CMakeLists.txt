@@ -75,6 +75,7 @@ if(DPCHECK_SANITIZE)
 endif()
 target_include_directories(dpcheck_options INTERFACE "${PROJECT_SOURCE_DIR}")
 
+add_subdirectory(text)
 add_subdirectory(distribute)
 add_subdirectory(flight)
 add_subdirectory(variants)

@@ -72,13 +72,14 @@ std::vector<LambdaAttitude> lambda_vs_outer_roll(const AttitudeConfig& c,
       LambdaAttitude la;
       la.variant = std::string(v->name);
       la.tracker = std::string(geometry::name(tr));
-      la.checked = v->role == "approx_dp" || v->role == "exact_dp";
+      la.checked =
+          v->design() == variants::Design::approx_dp || v->design() == variants::Design::exact_dp;
       double sum = 0, dsum = 0;
       for (int k = 0; k <= c.outer_roll_steps; ++k) {
         const double deg = 360.0 * k / c.outer_roll_steps;
         const double phi = deg * kDeg;
         const double rho = accepted_limit_rad(*v, tr, phi, c);
-        const Hi derived = v->role == "approx_dp"
+        const Hi derived = v->design() == variants::Design::approx_dp
                                ? oracle::symmetric_pair_limit_rad(t, d, stretch_weight(tr, phi))
                                : ideal_rad;
         const double dr = derived.convert_to<double>();

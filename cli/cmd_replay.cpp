@@ -8,6 +8,7 @@
 #include "cli/command.hpp"
 #include "mutants/registry.hpp"
 #include "properties/corpus.hpp"
+#include "properties/replay.hpp"
 #include "variants/registry.hpp"
 
 namespace dpcheck::cli {

@@ -17,7 +17,7 @@
 #include "distribute/process_pool.hpp"
 #include "distribute/shard.hpp"
 #include "verify/baseline.hpp"
-#include "verify/plan.hpp"
+#include "verify/run_plans.hpp"
 #include "verify/run_verify.hpp"
 
 namespace dpcheck::cli {

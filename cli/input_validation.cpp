@@ -7,7 +7,7 @@
 
 #include "cli/command.hpp"
 #include "flight/hfp.hpp"
-#include "verify/json_text.hpp"
+#include "text/utf8.hpp"
 
 namespace dpcheck::cli {
 namespace {
@@ -112,7 +112,7 @@ std::string DecimalValue::to_string() const {
 
 std::string printable(std::string_view value) {
   constexpr std::size_t kMax = 80;
-  std::string out = verify::printable_text(value.substr(0, kMax));
+  std::string out = text::printable_text(value.substr(0, kMax));
   if (value.size() > kMax) out += "...";
   return out;
 }

@@ -47,7 +47,7 @@ struct Number {
 using Where = std::string_view;
 
 /// The value as it may appear inside a one-line message: control characters and bytes that
-/// are not UTF-8 escaped as \xHH (verify::printable_text), values over 80 bytes shortened.
+/// are not UTF-8 escaped as \xHH (text::printable_text), values over 80 bytes shortened.
 std::string printable(std::string_view value);
 
 /// Throws the one-line UsageError "<where> '<value>': <problem>; accepted: <accepted>".

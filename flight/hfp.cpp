@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "flight/hfp_reference.hpp"
 
 namespace dpcheck::flight {
 

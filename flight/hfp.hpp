@@ -542,6 +542,18 @@ hfp64 acos(const hfp64& x);
 hfp64 asin(const hfp64& x);
 hfp64 tan(const hfp64& x);
 
+namespace reference {
+/// The short elementary functions through MPFR alone (flight/hfp.cpp), as before the binary64
+/// shortcut: the exact value, truncated at 4D + 24 bits with its inexact flag, converted by
+/// the constant policy. The reference the shortcut is checked against (flight/hfp_reference.hpp
+/// holds the rest of the reference; tests only).
+hfp32 cos(const hfp32& x);
+hfp32 sin(const hfp32& x);
+hfp32 acos(const hfp32& x);
+hfp32 asin(const hfp32& x);
+hfp32 tan(const hfp32& x);
+}  // namespace reference
+
 /// "X'40FFFFD4'" (short) or "X'40FFFFD400000000'" (long).
 template <int D>
 std::string hex_word(const Hfp<D>& x);

@@ -182,16 +182,8 @@ inline hfp64 exact_product(const hfp32& a, const hfp32& b) { return mul(to_long(
 
 }  // namespace dpcheck::flight::reference
 
-namespace dpcheck::flight::reference {
-/// The short elementary functions through MPFR alone (flight/hfp.cpp), as before the binary64
-/// shortcut: the exact value, truncated at 4D + 24 bits with its inexact flag, converted by
-/// the constant policy.
-hfp32 cos(const hfp32& x);
-hfp32 sin(const hfp32& x);
-hfp32 acos(const hfp32& x);
-hfp32 asin(const hfp32& x);
-hfp32 tan(const hfp32& x);
-}  // namespace dpcheck::flight::reference
+// The short elementary functions through MPFR alone, as before the binary64 shortcut, are
+// declared in flight/hfp.hpp (reference::cos, ...), beside the functions they check.
 
 namespace dpcheck::flight::reference {
 /// A binary64 value into D digits by the thread's constant policy, through frexp and the

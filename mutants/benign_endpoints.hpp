@@ -38,7 +38,7 @@ struct NormalizedEndpoints {
 struct OkReciprocalRoot
     : vb::Assembled<vb::SmallAngleMatrix, benign::ReciprocalRootEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "ok_unitized_reciprocal_root";
-  static constexpr std::string_view role = "unitized_endpoints";
+  using impersonates = ::dpcheck::variants::UnitizedEndpointsDp;
   static constexpr std::string_view summary =
       "unitized_endpoints multiplying by 1/sqrt(r.r) instead of dividing by sqrt(r.r)";
 };
@@ -47,7 +47,7 @@ DPCHECK_REGISTER_BENIGN(310, OkReciprocalRoot);
 struct OkNormalized
     : vb::Assembled<vb::SmallAngleMatrix, benign::NormalizedEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "ok_unitized_normalized";
-  static constexpr std::string_view role = "unitized_endpoints";
+  using impersonates = ::dpcheck::variants::UnitizedEndpointsDp;
   static constexpr std::string_view summary = "unitized_endpoints using Eigen's normalized()";
 };
 DPCHECK_REGISTER_BENIGN(320, OkNormalized);

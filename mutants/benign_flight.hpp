@@ -64,7 +64,7 @@ struct ComponentProductEndpoints {
 
 struct OkComponentDot : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::ComponentDotTest> {
   static constexpr std::string_view name = "ok_exact_dot_by_components";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp with U.V written out by components (SCALAR: DOUBLE partial sums, as VV6S3): "
       "bit-identical in hfp32 and hfp64";
@@ -74,7 +74,7 @@ DPCHECK_REGISTER_BENIGN(610, OkComponentDot);
 struct OkComponentRotation
     : vb::Assembled<vb::ExactMatrix, benign::ComponentProductEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "ok_exact_rotation_by_components";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp rotating the end points with the matrix product written out by components, "
       "row by row: bit-identical in hfp32 and hfp64";

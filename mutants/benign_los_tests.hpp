@@ -150,7 +150,7 @@ struct HandCrossTest {
 struct OkReversedDot
     : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::DotTest<benign::ReversedDot>> {
   static constexpr std::string_view name = "ok_exact_dot_reversed";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary = "exact_dp summing U.V from z to x";
 };
 DPCHECK_REGISTER_BENIGN(210, OkReversedDot);
@@ -158,7 +158,7 @@ DPCHECK_REGISTER_BENIGN(210, OkReversedDot);
 struct OkFmaDot
     : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::DotTest<benign::FmaDot>> {
   static constexpr std::string_view name = "ok_exact_fma_dot";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary = "exact_dp computing U.V with fused multiply-adds";
 };
 DPCHECK_REGISTER_BENIGN(220, OkFmaDot);
@@ -166,7 +166,7 @@ DPCHECK_REGISTER_BENIGN(220, OkFmaDot);
 struct OkWideDot
     : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::DotTest<benign::WideDot>> {
   static constexpr std::string_view name = "ok_exact_wide_dot";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp accumulating U.V in long double, rounded once, then compared";
 };
@@ -174,14 +174,14 @@ DPCHECK_REGISTER_BENIGN(230, OkWideDot);
 
 struct OkNotLessEqual : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::NotLessEqualTest> {
   static constexpr std::string_view name = "ok_exact_not_le";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary = "exact_dp accepting when !(U.V <= TOL12)";
 };
 DPCHECK_REGISTER_BENIGN(240, OkNotLessEqual);
 
 struct OkVersine : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::VersineTest> {
   static constexpr std::string_view name = "ok_exact_versine";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp accepting when 1 - U.V < 1 - TOL12 (exact for TOL12 in [1/2, 1))";
 };
@@ -189,7 +189,7 @@ DPCHECK_REGISTER_BENIGN(250, OkVersine);
 
 struct OkGreaterEqual : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::GreaterEqualTest> {
   static constexpr std::string_view name = "ok_exact_threshold_ge";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp accepting when U.V >= TOL12 (not >): differs only at a tie, within one unit at "
       "the limit (was mut_threshold_ge)";
@@ -199,7 +199,7 @@ DPCHECK_REGISTER_BENIGN(252, OkGreaterEqual);
 struct OkVersineLessEqual
     : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::VersineLessEqualTest> {
   static constexpr std::string_view name = "ok_exact_versine_le";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp accepting when 1 - U.V <= 1 - TOL12: the versine form breaking ties the other "
       "way (was mut_versine_le)";
@@ -209,7 +209,7 @@ DPCHECK_REGISTER_BENIGN(254, OkVersineLessEqual);
 struct OkGuarded
     : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, benign::GuardedInnerProductTest> {
   static constexpr std::string_view name = "ok_exact_hemisphere_guard";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp accepting when U.V > 0 and U.V > TOL12 (the same for TOL12 >= 0)";
 };
@@ -218,7 +218,7 @@ DPCHECK_REGISTER_BENIGN(260, OkGuarded);
 struct OkEigenNormCross
     : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, benign::EigenNormCrossTest> {
   static constexpr std::string_view name = "ok_cross_eigen_norm";
-  static constexpr std::string_view role = "cross_product";
+  using impersonates = ::dpcheck::variants::CrossProduct;
   static constexpr std::string_view summary =
       "cross_product with |UxV| as Eigen's cross().norm(), guard tested first";
 };
@@ -226,7 +226,7 @@ DPCHECK_REGISTER_BENIGN(270, OkEigenNormCross);
 
 struct OkHandCross : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, benign::HandCrossTest> {
   static constexpr std::string_view name = "ok_cross_by_hand";
-  static constexpr std::string_view role = "cross_product";
+  using impersonates = ::dpcheck::variants::CrossProduct;
   static constexpr std::string_view summary =
       "cross_product with UxV written out by component and the squares summed in another order";
 };

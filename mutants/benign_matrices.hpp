@@ -62,7 +62,7 @@ struct HalfAngleMatrix {
 struct OkAngleAxis
     : vb::Assembled<benign::AngleAxisMatrix, vb::RawEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "ok_exact_angle_axis";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp with the rotation built by Eigen::AngleAxis about z";
 };
@@ -71,7 +71,7 @@ DPCHECK_REGISTER_BENIGN(110, OkAngleAxis);
 struct OkCosFromSin
     : vb::Assembled<benign::CosFromSinMatrix, vb::RawEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "ok_exact_cos_from_sin";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp with CDP computed as sqrt((1 - SDP)(1 + SDP))";
   static constexpr auto judged_in = arithmetics::all_but_hfp64;
@@ -85,7 +85,7 @@ DPCHECK_REGISTER_BENIGN(120, OkCosFromSin);
 struct OkHalfAngle
     : vb::Assembled<benign::HalfAngleMatrix, vb::RawEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "ok_exact_half_angle";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp with CDP and SDP from t = tan(d/2): (1 - t^2)/(1 + t^2), 2t/(1 + t^2)";
 };

@@ -53,7 +53,7 @@ struct UnitizedUOnlyInnerProductTest {
 struct UnitizationDropped
     : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "mut_unitization_dropped";
-  static constexpr std::string_view role = "unitized_endpoints";
+  using impersonates = ::dpcheck::variants::UnitizedEndpointsDp;
   static constexpr std::string_view summary =
       "unitized_endpoints without the unitizing: U and V used as rotated";
   static constexpr auto judged_in = arithmetics::all_but_hfp32;
@@ -64,7 +64,7 @@ DPCHECK_REGISTER_MUTANT(210, UnitizationDropped);
 struct OnlyUUnitized
     : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, blocks::UnitizedUOnlyInnerProductTest> {
   static constexpr std::string_view name = "mut_only_u_unitized";
-  static constexpr std::string_view role = "unitized_endpoints";
+  using impersonates = ::dpcheck::variants::UnitizedEndpointsDp;
   static constexpr std::string_view summary =
       "unitized_endpoints with only U unitized; V enters the dot product stretched";
   static constexpr auto judged_in = arithmetics::all_but_hfp32;
@@ -75,7 +75,7 @@ DPCHECK_REGISTER_MUTANT(220, OnlyUUnitized);
 struct UnitizeBySquaredNorm
     : vb::Assembled<vb::SmallAngleMatrix, blocks::SquaredNormEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "mut_unitize_by_norm_squared";
-  static constexpr std::string_view role = "unitized_endpoints";
+  using impersonates = ::dpcheck::variants::UnitizedEndpointsDp;
   static constexpr std::string_view summary =
       "unitized_endpoints dividing by r.r instead of sqrt(r.r)";
   static constexpr auto judged_in = arithmetics::all_but_hfp32;
@@ -86,7 +86,7 @@ DPCHECK_REGISTER_MUTANT(230, UnitizeBySquaredNorm);
 struct AlignmentNotUnitized : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints,
                                             vb::InnerProductTest, blocks::RawAlignment> {
   static constexpr std::string_view name = "mut_alignment_not_unitized";
-  static constexpr std::string_view role = "approx_dp";
+  using impersonates = ::dpcheck::variants::ApproxDp;
   static constexpr std::string_view summary =
       "approx_dp whose alignment vector skips the aberration-correction unitization";
   static constexpr auto judged_in = arithmetics::all_but_hfp32;
@@ -100,7 +100,7 @@ struct LastSampleTwenty : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, vb::I
   static constexpr int first_sample = 0;
   static constexpr int last_sample = 19;
   static constexpr std::string_view name = "mut_samples_1_and_20";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp taking its end points from samples 1 and 20 instead of 1 and 21";
   static constexpr auto judged_in = arithmetics::all_but_hfp32;

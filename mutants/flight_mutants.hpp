@@ -65,7 +65,7 @@ struct FlightEstimatedRoot
     : vb::Assembled<vb::SmallAngleMatrix, blocks::FlightEstimatedRootEndpoints,
                     vb::InnerProductTest> {
   static constexpr std::string_view name = "mut_flight_root_estimate";
-  static constexpr std::string_view role = "unitized_endpoints";
+  using impersonates = ::dpcheck::variants::UnitizedEndpointsDp;
   static constexpr std::string_view summary =
       "unitized_endpoints whose flight build (hfp) unitizes with a 12-bit reciprocal-root "
       "estimate, |U| off by up to 2.4e-4: only the AP-101 arithmetic runs that code";
@@ -77,7 +77,7 @@ DPCHECK_REGISTER_MUTANT(510, FlightEstimatedRoot);
 struct FlightShortCompare
     : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::FlightShortCompareTest> {
   static constexpr std::string_view name = "mut_flight_compare_2_digits_short";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp whose flight build (hfp) compares U.V with TOL12 after clearing U.V's last two "
       "hex digits (up to 1.5e-5 in hfp32): only the AP-101 arithmetic runs that code";

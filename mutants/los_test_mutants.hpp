@@ -98,7 +98,7 @@ struct Tol12NoGuardCrossTest : vb::CrossProductTest {
 struct Tol12ComparedInFloat
     : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::FloatCompareInnerProductTest> {
   static constexpr std::string_view name = "mut_tol12_float_compare";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp comparing U.V with TOL12 after casting both to float";
   static constexpr auto judged_in = arithmetics::all_but_float_and_hfp32;
@@ -116,7 +116,7 @@ DPCHECK_REGISTER_MUTANT(310, Tol12ComparedInFloat);
 struct ThresholdBias64
     : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::BiasedInnerProductTest<64>> {
   static constexpr std::string_view name = "mut_threshold_64ulp_low";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary = "exact_dp with TOL12 lowered by 64 ulps";
   static constexpr std::array judged_in{properties::Scalar::f32, properties::Scalar::f64,
                                         properties::Scalar::f80, properties::Scalar::h32,
@@ -129,7 +129,7 @@ DPCHECK_REGISTER_MUTANT(335, ThresholdBias64);
 
 struct MissingZ : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::XyOnlyInnerProductTest> {
   static constexpr std::string_view name = "mut_dot_missing_z";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary = "exact_dp whose dot product drops the z terms";
 };
 DPCHECK_REGISTER_MUTANT(340, MissingZ);
@@ -137,7 +137,7 @@ DPCHECK_REGISTER_MUTANT(340, MissingZ);
 struct DotForCross
     : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, blocks::DotForCrossTest> {
   static constexpr std::string_view name = "mut_dot_for_cross";
-  static constexpr std::string_view role = "cross_product";
+  using impersonates = ::dpcheck::variants::CrossProduct;
   static constexpr std::string_view summary = "cross_product computing U.V where |UxV| was meant";
 };
 DPCHECK_REGISTER_MUTANT(350, DotForCross);
@@ -145,7 +145,7 @@ DPCHECK_REGISTER_MUTANT(350, DotForCross);
 struct SinTolInFloat
     : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, blocks::FloatSinTolCrossTest> {
   static constexpr std::string_view name = "mut_sin_tol_float";
-  static constexpr std::string_view role = "cross_product";
+  using impersonates = ::dpcheck::variants::CrossProduct;
   static constexpr std::string_view summary =
       "cross_product with sin(acos TOL12) derived on board in float as sqrt(1-TOL12^2)";
 };
@@ -154,7 +154,7 @@ DPCHECK_REGISTER_MUTANT(360, SinTolInFloat);
 struct NoHemisphereCheck
     : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, blocks::NoHemisphereCrossTest> {
   static constexpr std::string_view name = "mut_no_hemisphere_check";
-  static constexpr std::string_view role = "cross_product";
+  using impersonates = ::dpcheck::variants::CrossProduct;
   static constexpr std::string_view summary =
       "cross_product without the U.V > 0 guard: antiparallel pairs accepted";
 };
@@ -163,7 +163,7 @@ DPCHECK_REGISTER_MUTANT(370, NoHemisphereCheck);
 struct CrossTol12NoGuard
     : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, blocks::Tol12NoGuardCrossTest> {
   static constexpr std::string_view name = "mut_cross_no_guard";
-  static constexpr std::string_view role = "cross_product";
+  using impersonates = ::dpcheck::variants::CrossProduct;
   static constexpr std::string_view summary =
       "cross_product comparing |UxV| with TOL12 (not sin(acos TOL12)), without the U.V > 0 "
       "guard: lambda not measurable";

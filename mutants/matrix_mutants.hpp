@@ -86,7 +86,7 @@ struct FloatCalibrationExactMatrix {
 struct DeltaSignFlipped
     : vb::Assembled<blocks::NegatedSmallAngleMatrix, vb::RawEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "mut_delta_sign_flipped";
-  static constexpr std::string_view role = "approx_dp";
+  using impersonates = ::dpcheck::variants::ApproxDp;
   static constexpr std::string_view summary =
       "approx_dp with the sign of delta flipped: [[1,d,0],[-d,1,0],[0,0,1]]";
 };
@@ -95,7 +95,7 @@ DPCHECK_REGISTER_MUTANT(110, DeltaSignFlipped);
 struct TransposedMatrix
     : vb::Assembled<blocks::TransposedExactMatrix, vb::RawEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "mut_transposed";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary = "exact_dp with the DP matrix transposed (R(-d))";
 };
 DPCHECK_REGISTER_MUTANT(120, TransposedMatrix);
@@ -103,7 +103,7 @@ DPCHECK_REGISTER_MUTANT(120, TransposedMatrix);
 struct SinCosSwapped
     : vb::Assembled<blocks::SinCosSwappedExactMatrix, vb::RawEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "mut_sin_cos_swapped";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp with SDP and CDP swapped: [[sin d,-cos d,0],[cos d,sin d,0],[0,0,1]]";
 };
@@ -112,7 +112,7 @@ DPCHECK_REGISTER_MUTANT(130, SinCosSwapped);
 struct DeltaTwice
     : vb::Assembled<blocks::SquaredSmallAngleMatrix, vb::RawEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "mut_delta_twice";
-  static constexpr std::string_view role = "approx_dp";
+  using impersonates = ::dpcheck::variants::ApproxDp;
   static constexpr std::string_view summary =
       "approx_dp with the DP matrix applied twice (matrix squared)";
 };
@@ -121,7 +121,7 @@ DPCHECK_REGISTER_MUTANT(140, DeltaTwice);
 struct DeltaInDegrees
     : vb::Assembled<blocks::DegreesExactMatrix, vb::RawEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "mut_delta_degrees";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp with delta (rad) read as degrees: rotates by d*pi/180";
 };
@@ -130,7 +130,7 @@ DPCHECK_REGISTER_MUTANT(150, DeltaInDegrees);
 struct FloatCalibration
     : vb::Assembled<blocks::FloatCalibrationExactMatrix, vb::RawEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "mut_float_sdp_cdp";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp with SDP and CDP computed in float, then widened (no-op in float)";
   static constexpr auto judged_in = arithmetics::all_but_float_and_hfp32;

@@ -1,6 +1,7 @@
 #pragma once
 // The registry of mutants: deliberately broken copies of the production
-// variants, each naming (Entry::role) the variant whose requirements it must fail.
+// variants, each naming (impersonates) the variant whose requirements it must fail; it
+// carries that variant's traits and its name as Entry::role.
 // Only the self-check of `dpcheck verify` and tests/mutants iterate it: no mutant is ever
 // in variants::registry(), so none can be a candidate, an eval row or a figure series.
 #include <array>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "properties/scalar.hpp"
+#include "variants/all.hpp"
 #include "variants/registry.hpp"
 
 namespace dpcheck::mutants {
@@ -71,18 +73,18 @@ variants::Registry& benign_registry();
 
 }  // namespace dpcheck::mutants
 
-/// Registers mutant struct Type (which must set role) in the mutant registry.
-#define DPCHECK_REGISTER_MUTANT(order, Type)                                \
-  static_assert(                                                            \
-      requires { Type::role; }, #Type " must name the variant it breaks");  \
-  DPCHECK_REGISTER_VARIANT_IN(::dpcheck::mutants::registry(), order, Type); \
-  inline const bool dpcheck_judged_in_##Type =                              \
+/// Registers mutant struct Type (which must name the production variant it impersonates).
+#define DPCHECK_REGISTER_MUTANT(order, Type)                                                \
+  static_assert(                                                                            \
+      requires { typename Type::impersonates; }, #Type " must name the variant it breaks"); \
+  DPCHECK_REGISTER_VARIANT_IN(::dpcheck::mutants::registry(), order, Type);                 \
+  inline const bool dpcheck_judged_in_##Type =                                              \
       ::dpcheck::mutants::register_judged_in(Type::name, ::dpcheck::mutants::judged_in_of<Type>())
 
-/// Registers benign candidate struct Type (which must set role) in the benign list.
-#define DPCHECK_REGISTER_BENIGN(order, Type)                                       \
-  static_assert(                                                                   \
-      requires { Type::role; }, #Type " must name the variant it re-implements");  \
-  DPCHECK_REGISTER_VARIANT_IN(::dpcheck::mutants::benign_registry(), order, Type); \
-  inline const bool dpcheck_judged_in_##Type =                                     \
+/// Registers benign candidate struct Type (which must name the variant it re-implements).
+#define DPCHECK_REGISTER_BENIGN(order, Type)                                                       \
+  static_assert(                                                                                   \
+      requires { typename Type::impersonates; }, #Type " must name the variant it re-implements"); \
+  DPCHECK_REGISTER_VARIANT_IN(::dpcheck::mutants::benign_registry(), order, Type);                 \
+  inline const bool dpcheck_judged_in_##Type =                                                     \
       ::dpcheck::mutants::register_judged_in(Type::name, ::dpcheck::mutants::judged_in_of<Type>())

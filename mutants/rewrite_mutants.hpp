@@ -81,7 +81,7 @@ struct FloatReciprocalRootEndpoints {
 
 struct GuardAt09 : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, blocks::GuardAt09Test> {
   static constexpr std::string_view name = "mut_guard_cos_0_9";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp accepting only when U.V > 0.9 as well: wrong for mission limits below 0.9";
 };
@@ -90,7 +90,7 @@ DPCHECK_REGISTER_MUTANT(420, GuardAt09);
 struct SquaredSine
     : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, blocks::SquaredSineCrossTest> {
   static constexpr std::string_view name = "mut_cross_sine_squared";
-  static constexpr std::string_view role = "cross_product";
+  using impersonates = ::dpcheck::variants::CrossProduct;
   static constexpr std::string_view summary =
       "cross_product comparing |UxV|^2 (no root) with sin(acos TOL12)";
 };
@@ -99,7 +99,7 @@ DPCHECK_REGISTER_MUTANT(440, SquaredSine);
 struct RowsSwapped
     : vb::Assembled<blocks::RowsSwappedExactMatrix, vb::RawEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "mut_rows_swapped";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp with the DP matrix's first two rows swapped (a reflection)";
 };
@@ -108,7 +108,7 @@ DPCHECK_REGISTER_MUTANT(450, RowsSwapped);
 struct HalfAngleMissingTwo
     : vb::Assembled<blocks::HalfAngleMissingTwoMatrix, vb::RawEndpoints, vb::InnerProductTest> {
   static constexpr std::string_view name = "mut_half_angle_missing_2";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary =
       "exact_dp's half-angle form with sin d = t/(1 + t^2) (factor 2 lost)";
 };
@@ -118,7 +118,7 @@ struct FloatReciprocalRoot
     : vb::Assembled<vb::SmallAngleMatrix, blocks::FloatReciprocalRootEndpoints,
                     vb::InnerProductTest> {
   static constexpr std::string_view name = "mut_reciprocal_root_float";
-  static constexpr std::string_view role = "unitized_endpoints";
+  using impersonates = ::dpcheck::variants::UnitizedEndpointsDp;
   static constexpr std::string_view summary =
       "unitized_endpoints multiplying by 1/sqrt(r.r) computed in float (no-op in float)";
   static constexpr auto judged_in = arithmetics::all_but_float_and_hfp32;

@@ -9,7 +9,7 @@ target_sources(dpcheck_properties PRIVATE domain.cpp driver.cpp outcome_codec.cp
 target_link_libraries(dpcheck_properties PUBLIC dpcheck::oracle rapidcheck)
 
 # The property catalogue (issue 3): generators, oracle truth, one file per memo theme, corpus.
-target_sources(dpcheck_properties PRIVATE generators.cpp truth.cpp pass_inputs.cpp catalogue.cpp corpus.cpp props_norms.cpp props_anomaly.cpp props_direction.cpp props_identity.cpp props_los_error.cpp props_alignment.cpp props_decisions.cpp props_degradation.cpp)
+target_sources(dpcheck_properties PRIVATE generators.cpp truth.cpp pass_inputs.cpp catalogue.cpp corpus.cpp replay.cpp props_norms.cpp props_anomaly.cpp props_direction.cpp props_identity.cpp props_los_error.cpp props_alignment.cpp props_decisions.cpp props_degradation.cpp)
 target_link_libraries(dpcheck_properties PRIVATE nlohmann_json::nlohmann_json)
 
 # The flight geometry (issue 10): the memo's claims through TNB_CL and the two trackers.

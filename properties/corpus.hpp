@@ -43,13 +43,4 @@ std::optional<CorpusLine> parse_corpus_line(std::string_view line, std::string* 
 /// "line N: ...").
 std::vector<CorpusLine> parse_corpus(std::string_view text, std::vector<std::string>* errors);
 
-/// Re-checks one record against the named property and variant (looked up in reg).
-/// nullopt with *error set when the line is malformed or names an unknown property,
-/// variant or scalar, or a scalar or variant the property does not apply to.
-std::optional<Verdict> replay_line(std::string_view line, const variants::Registry& reg,
-                                   std::string* error);
-/// The same for a parsed record.
-std::optional<Verdict> replay(const CorpusLine& c, const variants::Registry& reg,
-                              std::string* error);
-
 }  // namespace dpcheck::properties

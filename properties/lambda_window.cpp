@@ -28,7 +28,7 @@ Mp deg_s_to_rad(const Mp& deg_s, const Mp& interval) {
 }  // namespace
 
 template <class T>
-std::optional<Window> window_for(std::string_view role, const std::string& delta_decimal,
+std::optional<Window> window_for(variants::Design design, const std::string& delta_decimal,
                                  const oracle::MemoAnswer& a, const std::string& interval_s) {
   const Mp interval(interval_s), d(delta_decimal), t(a.tol12.decimal);
   constexpr bool hex = variants::is_hfp_v<T>;
@@ -38,7 +38,7 @@ std::optional<Window> window_for(std::string_view role, const std::string& delta
   // The variants receive TOL12 as the oracle's decimal: correctly rounded to its digits.
   const Mp text = half_unit_last_place(a.tol12.decimal);
   const Mp rho = deg_s_to_rad(Mp(a.lambda_ideal_deg_s.decimal), interval);
-  if (role == "cross_product") {
+  if (design == variants::Design::cross_product) {
     const Mp stretch = 1 + d * d;
     const Mp s = sin(rho) / stretch;
     // sin_tol = sqrt((1 − t)(1 + t)) in Mp from the text: dsin/dt = −t/sin, and Mp's own
@@ -50,30 +50,30 @@ std::optional<Window> window_for(std::string_view role, const std::string& delta
                      op_unit<Mp>() / (2 * (1 - t));
     return sine_window(rho, oracle_rel(a.lambda_ideal_deg_s), stretch, e_rel);
   }
-  double k = hex ? hfp_cosine_budget(role) : cosine_budget(role);
+  double k = hex ? hfp_cosine_budget(design) : cosine_budget(design);
   if (k < 0) return std::nullopt;
-  if (role == "unitized_endpoints") k += hfp_unitized_root_excess<T>();
+  if (design == variants::Design::unitized_endpoints) k += hfp_unitized_root_excess<T>();
   const Mp e = Mp(k) * u + text;
-  if (role == "approx_dp")
+  if (design == variants::Design::approx_dp)
     return cosine_window(deg_s_to_rad(Mp(a.lambda_approx_deg_s.decimal), interval),
                          oracle_rel(a.lambda_approx_deg_s), 1 + d * d, e);
   return cosine_window(rho, oracle_rel(a.lambda_ideal_deg_s), Mp(1), e);
 }
 
-template std::optional<Window> window_for<float>(std::string_view, const std::string&,
+template std::optional<Window> window_for<float>(variants::Design, const std::string&,
                                                  const oracle::MemoAnswer&, const std::string&);
-template std::optional<Window> window_for<double>(std::string_view, const std::string&,
+template std::optional<Window> window_for<double>(variants::Design, const std::string&,
                                                   const oracle::MemoAnswer&, const std::string&);
-template std::optional<Window> window_for<long double>(std::string_view, const std::string&,
+template std::optional<Window> window_for<long double>(variants::Design, const std::string&,
                                                        const oracle::MemoAnswer&,
                                                        const std::string&);
-template std::optional<Window> window_for<Mp>(std::string_view, const std::string&,
+template std::optional<Window> window_for<Mp>(variants::Design, const std::string&,
                                               const oracle::MemoAnswer&, const std::string&);
 
-template std::optional<Window> window_for<variants::hfp32>(std::string_view, const std::string&,
+template std::optional<Window> window_for<variants::hfp32>(variants::Design, const std::string&,
                                                            const oracle::MemoAnswer&,
                                                            const std::string&);
-template std::optional<Window> window_for<variants::hfp64>(std::string_view, const std::string&,
+template std::optional<Window> window_for<variants::hfp64>(variants::Design, const std::string&,
                                                            const oracle::MemoAnswer&,
                                                            const std::string&);
 

@@ -21,6 +21,7 @@
 #include "oracle/oracle.hpp"
 #include "properties/scalar_units.hpp"
 #include "variants/types.hpp"
+#include "variants/variant.hpp"
 
 namespace dpcheck::properties {
 
@@ -41,9 +42,9 @@ Mp op_unit() {
 
 /// k such that |fl(U·V) − fl(TOL12) − (U·V − TOL12)| <= k·u for an inner-product variant:
 /// the computed margin of the decision against the exact margin of the exact geometry.
-inline double cosine_budget(std::string_view variant) {
-  // variant is an Entry::role: mutants are judged by the budget of the code they copy.
-  if (variant == "approx_dp") {
+inline double cosine_budget(variants::Design design) {
+  // design is Entry::design(): mutants are judged by the budget of the code they copy.
+  if (design == variants::Design::approx_dp) {
     // U = (1, δ, 0) exactly (products with 1 and 0). V1 = fl(c − fl(δs)), V2 tiny-weighted.
     //   c = fl(cos θ) < 1 ............................................. 0.5
     //   V1 subtraction, result < 1 ..................................... 0.5
@@ -53,7 +54,7 @@ inline double cosine_budget(std::string_view variant) {
     //   δ rounded into T: moves (1+δ²) by 2δ²u ......................... tiny
     return 2.0 + 0.05;
   }
-  if (variant == "exact_dp") {
+  if (design == variants::Design::exact_dp) {
     // Δ = [[C, −S], [S, C]] with C = cos δ, S = sin δ from T's libm (glibc documents
     // <= 1 ulp for cos and sin in float, double and long double on x86-64). U = (C, S, 0)
     // exactly; exact U·V for the rounded entries is (C² + S²)·c.
@@ -65,7 +66,7 @@ inline double cosine_budget(std::string_view variant) {
     //   TOL12 rounded into T ............................................ 0.5
     return 5.0 + 0.05;
   }
-  if (variant == "unitized_endpoints") {
+  if (design == variants::Design::unitized_endpoints) {
     // Unitizing makes the input lengths irrelevant; errors of V1 and V2 before unitizing
     // only turn V by <= (error)·θ, which moves the dot by a tiny amount. What counts is
     // how far |Û| and |V̂| are from 1, and the final dot.
@@ -106,19 +107,19 @@ inline double sine_budget(double abs_delta_over_sin) {
 /// matrix product truncates each product and adds short with a guard digit (MV6S3), whose
 /// shifted operand loses < U/16 more for a result below 1. Constants and the inputs
 /// cos θ, sin θ enter truncated (< U below 1).
-inline double hfp_cosine_budget(std::string_view variant) {
-  if (variant == "approx_dp") {
+inline double hfp_cosine_budget(variants::Design design) {
+  if (design == variants::Design::approx_dp) {
     // U = (1, δ, 0) exactly. V1 = c − fl(δs): c truncated 1, the guard-digit subtraction
     // 1 + 1/16; the dot's one truncation (result TOL12 < 1) 1; TOL12 1; δ-weighted tiny.
     return 4.0625 + 0.05;
   }
-  if (variant == "exact_dp") {
+  if (design == variants::Design::exact_dp) {
     // C, S truncated: C² + S² − 1 moves the dot by 2 (C < 1 errs < U; S's error is
     // δ-weighted); c 1; V1 = fl(fl(C·c) − fl(S·s)): product 1, subtraction 1 + 1/16; the
     // dot's truncation 1; TOL12 1.
     return 7.0625 + 0.05;
   }
-  if (variant == "unitized_endpoints") {
+  if (design == variants::Design::unitized_endpoints) {
     // Lengths near 1 + δ²/2 sit just above 1, where the spacing is 16 U: for each end point
     // r·r stored short 16 (halved by sqrt: 8), the root (in [1, 16)) 16, the division
     // (result < 1) 1: 25 each; the dot's truncation 1; TOL12 1.
@@ -127,7 +128,7 @@ inline double hfp_cosine_budget(std::string_view variant) {
   return -1;
 }
 
-/// What hfp_cosine_budget("unitized_endpoints") adds in hfp64 when UNIT is VV10D3 with DSQRT
+/// What hfp_cosine_budget(Design::unitized_endpoints) adds in hfp64 when UNIT is VV10D3 with DSQRT
 /// as coded (flight/halsrt.hpp), in units U = 16^-14: the budget above counts a root in
 /// [1, 16) as 16 U and one division as 1; DSQRT errs by < 2^-30 relative (RT-DSQRT) of a
 /// root below 1.01, i.e. < 1.01·2^26 U, and VV10D3's reciprocal and product count 2. For
@@ -201,12 +202,12 @@ Mp half_unit_last_place(const std::string& sci);
 /// Relative uncertainty of a certified oracle decimal: one unit in its last certified digit.
 Mp oracle_rel(const oracle::Certified& c);
 
-/// The derived window for the λ boundary of a variant with role `role` in scalar T at
-/// delta (decimal), for the oracle answer a at that δ and TOL12, over interval_s seconds.
-/// Valid for |δ| ≤ 0.01 (the budgets above treat δ-weighted terms as tiny). Returns
-/// nullopt for a role without a derived budget.
+/// The derived window for the λ boundary of a variant of the memo's design `design` in
+/// scalar T at delta (decimal), for the oracle answer a at that δ and TOL12, over interval_s
+/// seconds. Valid for |δ| ≤ 0.01 (the budgets above treat δ-weighted terms as tiny). Returns
+/// nullopt for Design::generic, which has no derived budget.
 template <class T>
-std::optional<Window> window_for(std::string_view role, const std::string& delta_decimal,
+std::optional<Window> window_for(variants::Design design, const std::string& delta_decimal,
                                  const oracle::MemoAnswer& a, const std::string& interval_s);
 
 }  // namespace dpcheck::properties

@@ -11,12 +11,9 @@ namespace {
 
 using variants::Entry;
 
-/// The production exact_dp: the reference every small-angle variant is compared with.
-const Entry* exact_reference() {
-  for (const Entry& e : variants::registry().entries())
-    if (e.role == role::exact_dp && e.name == e.role) return &e;
-  return nullptr;
-}
+/// The production variant of the exact_dp design: the reference every small-angle variant
+/// is compared with.
+const Entry* exact_reference() { return variants::registry().first_of(Design::exact_dp); }
 
 template <class T>
 Verdict alignment_of(const Entry& e, const Entry& ref, const PassCase& c,
@@ -76,7 +73,7 @@ void add_alignment_properties(std::vector<PropertyDef>& out) {
       "single vectors (U and V of generated passes), weighted to the 45-degree ring and the "
       "plane; delta mostly +-0.002; the variant against the production exact_dp in the same "
       "scalar; roles with the small-angle matrix",
-      kAlignmentTolerance, kEveryScalar, [](const Entry& e) { return small_angle_role(e.role); },
+      kAlignmentTolerance, kEveryScalar, [](const Entry& e) { return small_angle_design(e); },
       [](const Entry&) { return Expectation::finding; },
       [] { return gen::pass_case(alignment_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {
@@ -94,7 +91,7 @@ void add_alignment_properties(std::vector<PropertyDef>& out) {
       "delta^2/4 (1.0e-6 rad at delta = 0.002), still far below the 68 arcsec (3.3e-4 rad) "
       "STS-1 alignment accuracy, so the memo's conclusion stands",
       "memo 2.1, 3.0; oracle/memo_equations.hpp direction_error_sphere_max", "as P-ALIGN-EQ1",
-      kAlignmentTolerance, kEveryScalar, [](const Entry& e) { return small_angle_role(e.role); },
+      kAlignmentTolerance, kEveryScalar, [](const Entry& e) { return small_angle_design(e); },
       [](const Entry&) { return Expectation::holds; },
       [] { return gen::pass_case(alignment_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {

@@ -21,7 +21,7 @@ gen::Weights anomaly_weights() {
 /// The largest cosine the variant's exact arithmetic can give, times 1 + its rounding, for
 /// end points of lengths n1, n2 (the inputs are unit only to their rounding).
 template <class T>
-Hi cosine_ceiling(std::string_view r, const Hi& n1, const Hi& n2, const Hi& abs_delta) {
+Hi cosine_ceiling(Design d, const Hi& n1, const Hi& n2, const Hi& abs_delta) {
   const Hi nn = n1 * n2 > 1 ? n1 * n2 : Hi(1);
   // A norm-keeping matrix: cos ≤ |U||V| exactly; budget::exact_dot is the rounding. This is
   // also the ceiling approx_dp is held to: "beyond rounding" as if its matrix kept norms.
@@ -29,8 +29,8 @@ Hi cosine_ceiling(std::string_view r, const Hi& n1, const Hi& n2, const Hi& abs_
   // Unit end points: cos ≤ 1 exactly; the lengths' errors and the dot are the rounding.
   const Hi unit = (1 + budget::unitized_norm<T>()) * (1 + budget::unitized_norm<T>()) *
                   (1 + 3 * budget::u<T>() * budget::second_order<T>());
-  if (r == role::unitized) return unit;
-  if (known_role(r)) return raw;
+  if (d == Design::unitized_endpoints) return unit;
+  if (d != Design::generic) return raw;
   return raw > unit ? raw : unit;
 }
 
@@ -41,7 +41,8 @@ Verdict check_cos_le_1(const Entry& e, const PassCase& c) {
   const auto m = o.dp(in.delta);
   const Hi cosine = truth::widen(o.los_value(o.endpoint(m, in.first), o.endpoint(m, in.last)));
   const HiVec f = truth::widen(in.first), l = truth::widen(in.last);
-  const Hi ceiling = cosine_ceiling<T>(e.role, oracle::norm(f), oracle::norm(l), abs(Hi(c.delta)));
+  const Hi ceiling =
+      cosine_ceiling<T>(e.design(), oracle::norm(f), oracle::norm(l), abs(Hi(c.delta)));
   if (cosine <= ceiling) return Verdict::ok();
   return Verdict::fail("LOS rate cosine U.V = " + s(cosine) +
                        " > 1: exceeds the rounding ceiling " + s(ceiling) + " by " +
@@ -66,7 +67,7 @@ void add_anomaly_properties(std::vector<PropertyDef>& out) {
       "above it is the anomaly, not rounding; a user-added cosine variant gets the larger one",
       kEveryScalar, [](const Entry& e) { return e.kind == variants::LosKind::cosine; },
       [](const Entry& e) {
-        return e.role == role::approx_dp ? Expectation::anomaly_expected : Expectation::holds;
+        return e.design() == Design::approx_dp ? Expectation::anomaly_expected : Expectation::holds;
       },
       [] { return gen::pass_case(anomaly_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {

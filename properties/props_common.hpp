@@ -1,15 +1,16 @@
 #pragma once
 // Shared pieces of the property themes (props_*.cpp).
 //
-// Applicability rule. Properties key on Entry::role, never on the name: a test-only mutant
-// carries the role of the production variant it impersonates and is judged exactly like
-// it. The four roles of the memo are approx_dp, exact_dp, unitized_endpoints and
-// cross_product. A role outside these is a user-added variant whose formulas dpcheck does
-// not know: it gets the generic properties only (P-NORM-UNIT on its alignment vectors,
-// P-COS-LE-1 if its LOS test is a cosine, P-DIR-SPHERE, P-DECIDE-ORACLE, P-DECIDE-RULE,
-// P-DEGRADATION, and in the flight geometry P-GEO-DECIDE-ORACLE),
-// judged against the memo's goal for a fixed variant with the widest allowance any of the
-// memo's fixes of its LOS kind needs.
+// Applicability rule. Properties key on the variant's traits (Entry::traits, read from its
+// type), never on its name: a test-only mutant carries the traits of the production variant
+// it impersonates and is judged exactly like it. The memo's four designs are the trait
+// combinations approx_dp, exact_dp, unitized_endpoints and cross_product (variants::Design).
+// Any other combination, or a variant built from pieces dpcheck does not know, is
+// Design::generic: dpcheck has derived no formulas for it, and it gets the generic
+// properties only (P-NORM-UNIT on its alignment vectors, P-COS-LE-1 if its LOS test is a
+// cosine, P-DIR-SPHERE, P-DECIDE-ORACLE, P-DECIDE-RULE, P-DEGRADATION, and in the flight
+// geometry P-GEO-DECIDE-ORACLE), judged against the memo's goal for a fixed variant with the
+// widest allowance any of the memo's fixes of its LOS kind needs.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,18 +21,18 @@
 
 namespace dpcheck::properties::detail {
 
-namespace role = variants::role;
+using variants::Design;
 
-inline bool known_role(std::string_view r) {
-  return r == role::approx_dp || r == role::exact_dp || r == role::unitized || r == role::cross;
+/// One of the memo's four designs (not Design::generic).
+inline bool memo_design(const variants::Entry& e) { return e.design() != Design::generic; }
+/// The memo's designs whose DP matrix is the small-angle form (all but exact_dp).
+inline bool small_angle_design(const variants::Entry& e) {
+  return memo_design(e) && e.traits.matrix == variants::MatrixForm::small_angle;
 }
-/// Roles whose DP matrix is the small-angle form (all but exact_dp).
-inline bool small_angle_role(std::string_view r) {
-  return r == role::approx_dp || r == role::unitized || r == role::cross;
-}
-/// Roles whose LOS test takes the rotated end points un-unitized through the small-angle form.
-inline bool raw_small_angle_role(std::string_view r) {
-  return r == role::approx_dp || r == role::cross;
+/// The memo's designs whose LOS test takes the end points un-unitized through the small-angle
+/// form (approx_dp, cross_product).
+inline bool raw_small_angle_design(const variants::Entry& e) {
+  return small_angle_design(e) && e.traits.endpoints == variants::EndpointForm::raw;
 }
 
 inline const std::vector<Scalar> kEveryScalar{kAllScalars.begin(), kAllScalars.end()};

@@ -58,7 +58,7 @@ struct Margin {
 
 /// Margin for a cosine test, in the cosine.
 template <class T>
-Margin cosine_margin(std::string_view r, const truth::PairTruth& pt) {
+Margin cosine_margin(Design design, const truth::PairTruth& pt) {
   const Hi ad = abs(pt.delta), nn = pt.nu * pt.nv;
   const Hi lengths = abs(nn - 1);  // the inputs are unit only to their rounding
   // exact_dp: a rotation keeps U·V = |U||V| cos ρ̄; e = lengths + the dot budget.
@@ -69,10 +69,10 @@ Margin cosine_margin(std::string_view r, const truth::PairTruth& pt) {
   const Hi d = pt.d2 / 2 * (1 + pt.d2 / 2) * pt.theta;
   const Hi unit_design = d * (pt.theta + d < 1 ? pt.theta + d : Hi(1));
   const Hi unit = budget::unitized_dot<T>(ad);
-  if (r == role::exact_dp) return {Hi(0), exact};
-  if (r == role::unitized) return {unit_design, unit};
+  if (design == Design::exact_dp) return {Hi(0), exact};
+  if (design == Design::unitized_endpoints) return {unit_design, unit};
   // approx_dp is held to rounding only: its δ² stretch is what P-DECIDE-ORACLE exposes.
-  if (r == role::approx_dp)
+  if (design == Design::approx_dp)
     return {Hi(0), lengths + budget::small_angle_dot<T>(ad) * nn * (1 + pt.d2)};
   return {unit_design, exact > unit ? exact : unit};
 }
@@ -105,7 +105,7 @@ Verdict check_oracle(const Entry& e, const PassCase& c) {
   const bool ideal = pt->theta < pt->theta_tol;
   Hi distance, allowance;
   if (e.kind == variants::LosKind::cosine) {
-    const Margin m = cosine_margin<T>(e.role, *pt);
+    const Margin m = cosine_margin<T>(e.design(), *pt);
     distance = abs(pt->cos_theta - pt->t);
     allowance = m.design + m.rounding + truth_error();
   } else if (pt->theta >= boost::math::constants::half_pi<Hi>()) {
@@ -194,7 +194,7 @@ Verdict check_rule(const Entry& e, const PassCase& c, const Domain& d) {
   // The sine test also needs U.V > 0: judged only on pairs well inside the hemisphere.
   if (!cosine && pt->theta > 1) return Verdict::discard("rho_bar > 1 rad: U.V > 0 not certain");
   const Hi margin =
-      (cosine ? cosine_margin<T>(e.role, *pt).rounding : sine_margin<T>(*pt).rounding) +
+      (cosine ? cosine_margin<T>(e.design(), *pt).rounding : sine_margin<T>(*pt).rounding) +
       truth_error();
   // x -/+ the margin, rounded in T and stepped outward until strictly beyond it.
   const T guess = static_cast<T>(static_cast<double>(margin) * 1.0625);
@@ -249,7 +249,7 @@ void add_decision_properties(std::vector<PropertyDef>& out) {
       "e = cross budget + (u + Mp's) sin_tol; approx_dp: A = 0, e its dot budget; all x (1 + 32u)",
       kEveryScalar, [](const Entry&) { return true; },
       [](const Entry& e) {
-        return e.role == role::approx_dp ? Expectation::anomaly_expected : Expectation::holds;
+        return e.design() == Design::approx_dp ? Expectation::anomaly_expected : Expectation::holds;
       },
       [] { return gen::pass_case(decision_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {
@@ -305,7 +305,7 @@ void add_decision_properties(std::vector<PropertyDef>& out) {
       "cosine) hides the ~1e-11 excess of F-2, so there only P-DECIDE-MAX is checked",
       eq5_tolerance,
       {Scalar::f64, Scalar::f80, Scalar::mp},
-      [](const Entry& e) { return e.role == role::approx_dp; },
+      [](const Entry& e) { return e.design() == Design::approx_dp; },
       [](const Entry&) { return Expectation::finding; },
       [] { return gen::pass_case(eq5_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {
@@ -319,7 +319,7 @@ void add_decision_properties(std::vector<PropertyDef>& out) {
       "/ 3.2 s is accepted; in the V3 = 0 plane eq. (5) is reached",
       "memo 2.2, eqs. (2), (5); derivation in properties/props_los_error.cpp",
       "as P-DECIDE-EQ5, every scalar", eq5_tolerance, kEveryScalar,
-      [](const Entry& e) { return e.role == role::approx_dp; },
+      [](const Entry& e) { return e.design() == Design::approx_dp; },
       [](const Entry&) { return Expectation::holds; }, [] { return gen::pass_case(eq5_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {
         return check_eq5<decltype(t)>(e, c, false);

@@ -54,8 +54,8 @@ template <class T>
 Hi theta_star(const Entry& e, const PassCase& c) {
   static std::mutex mutex;
   static std::map<std::string, Hi> memo;
-  const std::string key = std::string(e.name) + "|" + std::string(e.role) + "|" +
-                          std::to_string(std::bit_cast<std::uint64_t>(c.delta)) + "|" +
+  const std::string key = std::string(e.name) + "|" + std::string(variants::to_string(e.design())) +
+                          "|" + std::to_string(std::bit_cast<std::uint64_t>(c.delta)) + "|" +
                           std::to_string(std::bit_cast<std::uint64_t>(c.tol12));
   {
     std::lock_guard lock(mutex);
@@ -96,7 +96,7 @@ Window boundary_window(const Entry& e, const truth::PairTruth& pt) {
     return Window{acos(clamp1((t + err) / stretch)), acos(clamp1((t - err) / stretch)),
                   std::move(limit)};
   };
-  const std::string_view r = e.role;
+  const Design r = e.design();
   Window w;
   if (e.kind == variants::LosKind::sine) {
     const Hi s = pt.sin_tol;
@@ -104,16 +104,16 @@ Window boundary_window(const Entry& e, const truth::PairTruth& pt) {
                    2 * u * k2 * s +
                    (u + budget::sq<variants::Mp>() + 3 * budget::u<variants::Mp>()) * s;
     // A user-added sine test is allowed anything from the cross product's limit to λ_ideal.
-    const Hi top = r == role::cross ? (s + err) / k2 : s + err;
-    w = Window{
-        asin(clamp1((s - err) / k2)), asin(clamp1(top)),
-        r == role::cross ? "asin(sin(acos TOL12)/(1 + delta^2))" : "between that and acos(TOL12)"};
-  } else if (r == role::approx_dp) {
+    const Hi top = r == Design::cross_product ? (s + err) / k2 : s + err;
+    w = Window{asin(clamp1((s - err) / k2)), asin(clamp1(top)),
+               r == Design::cross_product ? "asin(sin(acos TOL12)/(1 + delta^2))"
+                                          : "between that and acos(TOL12)"};
+  } else if (r == Design::approx_dp) {
     w = cos_window(k2, (2 * u + budget::small_angle_dot<T>(ad)) * k2,
                    "eq. (5) acos(TOL12/(1 + delta^2))");
-  } else if (r == role::exact_dp) {
+  } else if (r == Design::exact_dp) {
     w = cos_window(Hi(1), 2 * u + budget::exact_dot<T>(ad), "eq. (4) acos(TOL12)");
-  } else if (r == role::unitized) {
+  } else if (r == Design::unitized_endpoints) {
     // In the plane the small-angle form is k times a rotation: unitizing restores it exactly.
     w = cos_window(Hi(1), 2 * u + budget::unitized_dot<T>(ad), "eq. (4) acos(TOL12)");
   } else {
@@ -186,7 +186,7 @@ void add_degradation_properties(std::vector<PropertyDef>& out) {
       "|degradation - 0.59| <= 0.005 (the claim's own precision) and theta* inside "
       "P-DEGRADATION's window",
       {Scalar::f64, Scalar::f80, Scalar::mp},
-      [](const Entry& e) { return e.role == role::approx_dp; },
+      [](const Entry& e) { return e.design() == Design::approx_dp; },
       [](const Entry&) { return Expectation::holds; },
       [] { return degradation_case(true); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {

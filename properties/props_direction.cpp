@@ -24,13 +24,13 @@ gen::Weights direction_weights() {
   return w;
 }
 
-/// The rounding allowance on ε for the variant's matrix form (unknown role: the larger).
+/// The rounding allowance on ε for the variant's matrix form (a generic design: the larger).
 template <class T>
-Hi direction_tolerance(std::string_view r, const Hi& abs_delta) {
+Hi direction_tolerance(const Entry& e, const Hi& abs_delta) {
   const Hi sa = budget::small_angle_direction<T>(abs_delta);
   const Hi ex = budget::exact_direction<T>(abs_delta);
-  if (small_angle_role(r)) return sa + truth_error();
-  if (r == role::exact_dp) return ex + truth_error();
+  if (small_angle_design(e)) return sa + truth_error();
+  if (e.design() == Design::exact_dp) return ex + truth_error();
   return (sa > ex ? sa : ex) + truth_error();
 }
 
@@ -46,7 +46,7 @@ Verdict direction_of(const Entry& e, const PassCase& c, const std::array<double,
   const auto& o = e.ops<T>();
   const HiVec al = truth::widen(o.alignment(o.dp(static_cast<T>(c.delta)), vec<T>(a)));
   const Hi eps = oracle::angle_between(al, vt->exact);
-  const Hi tol = direction_tolerance<T>(e.role, abs(Hi(c.delta)));
+  const Hi tol = direction_tolerance<T>(e, abs(Hi(c.delta)));
   const Hi limit = bound == Bound::eq1 ? dt->eq1 : bound == Bound::sphere ? dt->sphere_max : Hi(0);
   const char* limit_name = bound == Bound::eq1      ? "eq. (1)"
                            : bound == Bound::sphere ? "the sphere maximum"
@@ -57,7 +57,7 @@ Verdict direction_of(const Entry& e, const PassCase& c, const std::array<double,
                          " (V3 = " + s(Hi(a[2])) + ", oracle's epsilon for this vector " +
                          s(vt->direction_error) + ")");
   // In the V3 = 0 plane the small-angle form turns v by atan δ instead of δ: ε = eq. (1).
-  if (bound != Bound::zero && a[2] == 0 && small_angle_role(e.role) && abs(eps - dt->eq1) > tol)
+  if (bound != Bound::zero && a[2] == 0 && small_angle_design(e) && abs(eps - dt->eq1) > tol)
     return Verdict::fail(std::string("direction error of in-plane ") + which + " = " + s(eps) +
                          " rad, expected eq. (1) = " + s(dt->eq1) + " within " + s(tol));
   return Verdict::ok();
@@ -89,7 +89,7 @@ void add_direction_properties(std::vector<PropertyDef>& out) {
       "eq. (1) = acos[(cos d + d sin d)/sqrt(1 + d^2)] for every vector, with equality for "
       "V3 = 0 (finding F-1: false out of the plane, epsilon reaches ~delta^2/4 at 45 degrees)",
       "memo 2.1, eq. (1), Figure 1", kDomain, kDirectionTolerance, kEveryScalar,
-      [](const Entry& e) { return small_angle_role(e.role); },
+      [](const Entry& e) { return small_angle_design(e); },
       [](const Entry&) { return Expectation::finding; },
       [] { return gen::pass_case(direction_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {
@@ -118,7 +118,8 @@ void add_direction_properties(std::vector<PropertyDef>& out) {
       "with the exact matrix (the memo's recommendation) the alignment vector's direction is "
       "the exact rotation's: epsilon = 0 up to rounding",
       "memo 3.0 (recommendation: replace the approximation by the exact matrix)", kDomain,
-      kDirectionTolerance, kEveryScalar, [](const Entry& e) { return e.role == role::exact_dp; },
+      kDirectionTolerance, kEveryScalar,
+      [](const Entry& e) { return e.design() == Design::exact_dp; },
       [](const Entry&) { return Expectation::holds; },
       [] { return gen::pass_case(direction_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {

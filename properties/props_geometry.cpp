@@ -39,13 +39,13 @@ gen::FlightWeights flight_decision_weights() {
   return w;
 }
 
-oracle::DpForm form_of(std::string_view r) {
-  return r == role::exact_dp ? oracle::DpForm::exact : oracle::DpForm::small_angle;
+oracle::DpForm form_of(variants::MatrixForm m) {
+  return m == variants::MatrixForm::exact ? oracle::DpForm::exact : oracle::DpForm::small_angle;
 }
 
-oracle::ChainAngles<Hi> angles(const PassCase& c, std::string_view r) {
+oracle::ChainAngles<Hi> angles(const PassCase& c, variants::MatrixForm m) {
   const auto& g = *c.gimbals;
-  return {Hi(c.delta), Hi(g[0]), Hi(g[1]), Hi(g[2]), Hi(g[3]), form_of(r)};
+  return {Hi(c.delta), Hi(g[0]), Hi(g[1]), Hi(g[2]), Hi(g[3]), form_of(m)};
 }
 
 /// The pass as variant e sees it through the chain in T.
@@ -65,22 +65,23 @@ ChainInputs<T> through_chain(const Entry& e, const PassCase& c) {
   return r;
 }
 
-/// The role's LOS value for the exact end points (truth): through the oracle's chain.
-Hi true_los_value(std::string_view r, const oracle::ChainAngles<Hi>& g, const HiVec& a,
+/// The variant's LOS value for the exact end points (truth), by its end-point treatment and
+/// its test: through the oracle's chain.
+Hi true_los_value(const variants::Traits& t, const oracle::ChainAngles<Hi>& g, const HiVec& a,
                   const HiVec& b) {
   HiVec x = oracle::to_cluster(g, a), y = oracle::to_cluster(g, b);
-  if (r == role::unitized) {
+  if (t.endpoints == variants::EndpointForm::unitized) {
     x = oracle::scaled(x, Hi(1) / oracle::norm(x));
     y = oracle::scaled(y, Hi(1) / oracle::norm(y));
   }
-  if (r == role::cross) return oracle::norm(oracle::cross(x, y));
+  if (t.test == variants::LosKind::sine) return oracle::norm(oracle::cross(x, y));
   return oracle::dot(x, y);
 }
 
 template <class T>
 Verdict check_stretch(const Entry& e, const PassCase& c) {
   const auto ci = through_chain<T>(e, c);
-  const auto g = angles(c, e.role);
+  const auto g = angles(c, e.traits.matrix);
   const Hi ad = abs(Hi(c.delta));
   const std::pair<const variants::Vec3<T>*, const variants::Vec3<T>*> ends[2] = {
       {&ci.in.first, &ci.first}, {&ci.in.last, &ci.last}};
@@ -88,10 +89,10 @@ Verdict check_stretch(const Entry& e, const PassCase& c) {
     const HiVec x = truth::widen(*ends[k].first);
     const Hi measured = oracle::norm(truth::widen(*ends[k].second));
     Hi expected, tol;
-    if (e.role == role::unitized) {
+    if (e.traits.endpoints == variants::EndpointForm::unitized) {
       expected = Hi(1);
       tol = budget::unitized_norm<T>();
-    } else if (e.role == role::exact_dp) {
+    } else if (e.traits.matrix == variants::MatrixForm::exact) {
       expected = oracle::norm(x);
       tol = budget::chain_vector<T>(ad) * expected;
     } else {
@@ -110,12 +111,12 @@ Verdict check_stretch(const Entry& e, const PassCase& c) {
   return Verdict::ok();
 }
 
-/// The rounding allowance of a role's LOS value through the chain, in its own units.
+/// The rounding allowance of a memo design's LOS value through the chain, in its own units.
 template <class T>
-Hi los_allowance(std::string_view r, const Hi& ad, const Hi& n1, const Hi& n2, const Hi& value) {
+Hi los_allowance(Design d, const Hi& ad, const Hi& n1, const Hi& n2, const Hi& value) {
   const Hi k2 = 1 + ad * ad;
-  if (r == role::unitized) return budget::chain_unitized_dot<T>(ad);
-  if (r == role::cross)
+  if (d == Design::unitized_endpoints) return budget::chain_unitized_dot<T>(ad);
+  if (d == Design::cross_product)
     return budget::chain_cross_abs<T>(ad) * k2 * n1 * n2 +
            budget::cross_rel<T>(ad) * (abs(value) + budget::chain_cross_abs<T>(ad) * k2 * n1 * n2);
   return budget::chain_dot<T>(ad) * k2 * n1 * n2;
@@ -124,12 +125,12 @@ Hi los_allowance(std::string_view r, const Hi& ad, const Hi& n1, const Hi& n2, c
 template <class T>
 Verdict check_los_value(const Entry& e, const PassCase& c) {
   const auto ci = through_chain<T>(e, c);
-  const auto g = angles(c, e.role);
+  const auto g = angles(c, e.traits.matrix);
   const HiVec a = truth::widen(ci.in.first), b = truth::widen(ci.in.last);
   const Hi measured = truth::widen(e.ops<T>().los_value(ci.first, ci.last));
-  const Hi expected = true_los_value(e.role, g, a, b);
+  const Hi expected = true_los_value(e.traits, g, a, b);
   Hi memo_form = expected;
-  if (raw_small_angle_role(e.role) && e.kind == variants::LosKind::cosine) {
+  if (raw_small_angle_design(e) && e.kind == variants::LosKind::cosine) {
     // Memo eq. (2) in the Δ frame; the oracle's chain must give the same number.
     const HiVec wa = oracle::after_outer_roll(g, a), wb = oracle::after_outer_roll(g, b);
     memo_form = oracle::dot(a, b) + Hi(c.delta) * Hi(c.delta) * (wa.x * wb.x + wa.y * wb.y);
@@ -138,7 +139,7 @@ Verdict check_los_value(const Entry& e, const PassCase& c) {
                            ", memo eq. (2) in the Delta frame " + s(memo_form));
   }
   const Hi tol =
-      los_allowance<T>(e.role, abs(Hi(c.delta)), oracle::norm(a), oracle::norm(b), expected) +
+      los_allowance<T>(e.design(), abs(Hi(c.delta)), oracle::norm(a), oracle::norm(b), expected) +
       truth_error();
   if (abs(measured - expected) <= tol) return Verdict::ok();
   return Verdict::fail("LOS value through TNB_CL " + s(measured) + ", oracle's chain " +
@@ -160,10 +161,10 @@ Verdict check_decision(const Entry& e, const PassCase& c) {
     // As P-DECIDE-ORACLE, with the chain's rounding: approx_dp and exact_dp A = 0 (approx_dp
     // is held to rounding only, so its δ² stretch shows); unitized A = d·min(1, ρ̄ + d).
     const Hi d = pt->d2 / 2 * (1 + pt->d2 / 2) * pt->theta;
-    const Hi design = e.role == role::unitized || !known_role(e.role)
+    const Hi design = e.design() == Design::unitized_endpoints || !memo_design(e)
                           ? d * (pt->theta + d < 1 ? pt->theta + d : Hi(1))
                           : Hi(0);
-    const Hi rounding = e.role == role::unitized
+    const Hi rounding = e.design() == Design::unitized_endpoints
                             ? budget::chain_unitized_dot<T>(ad)
                             : lengths + budget::chain_dot<T>(ad) * nn * (1 + pt->d2);
     allowance = design + rounding + truth_error();
@@ -241,7 +242,7 @@ void add_geometry_properties(std::vector<PropertyDef>& out) {
       "|len - expected| <= chain_vector = (3(20 lib + 23u)(1 + |delta|)^2 + 5.2u(1 + |delta|))"
       "(1 + 32u)^2 relative (entrywise error of the four products of rotations formed from T's "
       "sin and cos, then M v; properties/budgets.hpp); unitized: (2.5u + sq)(1 + 32u)",
-      kEveryScalar, [](const Entry& e) { return known_role(e.role); },
+      kEveryScalar, [](const Entry& e) { return memo_design(e); },
       [](const Entry&) { return Expectation::holds; },
       [] { return gen::flight_case(stretch_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {
@@ -264,7 +265,7 @@ void add_geometry_properties(std::vector<PropertyDef>& out) {
       "+ 2(chain_vector + u) + 3u)(1 + 32u); sine: (2 chain_vector + 1.4143u)(1 + 32u)(1 + "
       "delta^2)|U||V| plus (2.5u + sq)(1 + 32u) of the value (the cross budget with the chain's "
       "vector error)",
-      kEveryScalar, [](const Entry& e) { return known_role(e.role); },
+      kEveryScalar, [](const Entry& e) { return memo_design(e); },
       [](const Entry&) { return Expectation::holds; },
       [] { return gen::flight_case(stretch_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {
@@ -291,7 +292,7 @@ void add_geometry_properties(std::vector<PropertyDef>& out) {
       "with the chain's cross budget",
       kEveryScalar, [](const Entry&) { return true; },
       [](const Entry& e) {
-        return e.role == role::approx_dp ? Expectation::anomaly_expected : Expectation::holds;
+        return e.design() == Design::approx_dp ? Expectation::anomaly_expected : Expectation::holds;
       },
       [] { return gen::flight_case(flight_decision_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {

@@ -28,13 +28,13 @@ Verdict check_identity(const Entry& e, const PassCase& c) {
   const Hi ad = abs(pt->delta);
   const Hi scale = pt->nu * pt->nv * (1 + pt->d2);  // ≥ |ΔU||ΔV|
   Hi p, tol;
-  if (e.role == role::approx_dp || e.role == role::exact_dp) {
+  if (e.design() == Design::approx_dp || e.design() == Design::exact_dp) {
     // The variant's own LOS cosine is P: its rounding is the dot budget of its form.
     p = truth::widen(o.los_value(o.endpoint(m, u), o.endpoint(m, v)));
-    tol =
-        (e.role == role::approx_dp ? budget::small_angle_dot<Mp>(ad) : budget::exact_dot<Mp>(ad)) *
-        scale;
-  } else if (e.role == role::cross) {
+    tol = (e.design() == Design::approx_dp ? budget::small_angle_dot<Mp>(ad)
+                                           : budget::exact_dot<Mp>(ad)) *
+          scale;
+  } else if (e.design() == Design::cross_product) {
     // cross_product's LOS value is a sine; P is formed here (80 digits) from its end points.
     p = oracle::dot(truth::widen(o.endpoint(m, u)), truth::widen(o.endpoint(m, v)));
     tol = 2 * budget::small_angle_vector<Mp>(ad) * scale;
@@ -45,13 +45,13 @@ Verdict check_identity(const Entry& e, const PassCase& c) {
     tol = Hi(0);
   }
   tol += truth_error();
-  const Hi expected = e.role == role::exact_dp ? Hi(0) : pt->d2 * pt->xy;
+  const Hi expected = e.design() == Design::exact_dp ? Hi(0) : pt->d2 * pt->xy;
   const Hi measured = p - pt->dot;
   if (abs(measured - expected) <= tol) return Verdict::ok();
-  return Verdict::fail(
-      "P - P_bar = " + s(measured) + ", expected " +
-      (e.role == role::exact_dp ? std::string("0") : "delta^2 (U1V1 + U2V2) = " + s(expected)) +
-      ", |difference| " + s(abs(measured - expected)) + " > tolerance " + s(tol));
+  return Verdict::fail("P - P_bar = " + s(measured) + ", expected " +
+                       (e.design() == Design::exact_dp ? std::string("0")
+                                                       : "delta^2 (U1V1 + U2V2) = " + s(expected)) +
+                       ", |difference| " + s(abs(measured - expected)) + " > tolerance " + s(tol));
 }
 
 }  // namespace
@@ -76,7 +76,7 @@ void add_identity_properties(std::vector<PropertyDef>& out) {
       "plus 4(1e-60 + 1e-80) for the truth (each quantity proven within 1e-60 by its Arb ball, "
       "then rounded to 80 digits)",
       {Scalar::mp},
-      [](const Entry& e) { return known_role(e.role); },
+      [](const Entry& e) { return memo_design(e); },
       [](const Entry&) { return Expectation::holds; },
       [w] { return gen::pass_case(w); },
       [](const Entry& e, Scalar, const PassCase& c) { return check_identity(e, c); }});

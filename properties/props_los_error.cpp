@@ -120,7 +120,7 @@ void add_los_error_properties(std::vector<PropertyDef>& out) {
       "excess, so there only P-LOS-ERR-MAX is checked",
       kApproxTolerance,
       {Scalar::f64, Scalar::f80, Scalar::mp},
-      [](const Entry& e) { return e.role == role::approx_dp; },
+      [](const Entry& e) { return e.design() == Design::approx_dp; },
       [](const Entry&) { return Expectation::finding; },
       [] { return gen::pass_case(los_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {
@@ -133,7 +133,7 @@ void add_los_error_properties(std::vector<PropertyDef>& out) {
       "pair's LOS error exceeds that",
       "memo 2.2, eqs. (2), (3); derivation in properties/props_los_error.cpp",
       "as P-LOS-ERR-EQ3, every scalar", kApproxTolerance, kEveryScalar,
-      [](const Entry& e) { return e.role == role::approx_dp; },
+      [](const Entry& e) { return e.design() == Design::approx_dp; },
       [](const Entry&) { return Expectation::holds; }, [] { return gen::pass_case(los_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {
         return check_los_approx<decltype(t)>(e, c, false);
@@ -152,7 +152,7 @@ void add_los_error_properties(std::vector<PropertyDef>& out) {
       "sin rho_bar, e = (2(1 + |delta|) + 1.4143)u|Delta U||Delta V| + (2.5u + sq) s_computed "
       "(end-point errors, the cross product's two products and difference per component, the "
       "dot and root of the length; budgets.hpp)",
-      kEveryScalar, [](const Entry& e) { return e.role == role::cross; },
+      kEveryScalar, [](const Entry& e) { return e.design() == Design::cross_product; },
       [](const Entry&) { return Expectation::holds; },
       [] { return gen::pass_case(cross_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {

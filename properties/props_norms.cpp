@@ -66,13 +66,18 @@ Verdict unit_norms_of(const Entry& e, const PassCase& c, const std::array<double
                             std::string("alignment vector of ") + which);
   if (v.kind != Verdict::Kind::holds) return v;
   const Hi endpoint = oracle::norm(truth::widen(o.endpoint(m, x)));
-  if (e.role == role::exact_dp)
-    // A rotation keeps the input's length |v|, itself 1 only to the input's rounding.
-    return length_within(endpoint, vt->norm, budget::exact_vector<T>(ad) * vt->norm + truth_error(),
-                         std::string("exact_dp end point ") + which);
-  if (e.role == role::unitized)
+  // By the end-point treatment and the matrix form alone (a generic design included):
+  // unitizing bounds the length whatever the matrix; raw end points keep the input's length
+  // only through a rotation.
+  if (e.traits.endpoints == variants::EndpointForm::unitized)
     return length_within(endpoint, Hi(1), budget::unitized_norm<T>() + truth_error(),
                          std::string("unitized end point ") + which);
+  if (e.traits.endpoints == variants::EndpointForm::raw &&
+      e.traits.matrix == variants::MatrixForm::exact)
+    // A rotation keeps the input's length |v|, itself 1 only to the input's rounding.
+    return length_within(endpoint, vt->norm, budget::exact_vector<T>(ad) * vt->norm + truth_error(),
+                         std::string(e.design() == Design::exact_dp ? "exact_dp" : "rotated") +
+                             " end point " + which);
   return Verdict::ok();
 }
 
@@ -99,7 +104,7 @@ void add_norm_properties(std::vector<PropertyDef>& out) {
       "|fl(Delta v)| within (1 + |delta|) u (1 + 32u) relative of the oracle's value (u = unit "
       "roundoff of the scalar): per x-y component one product delta*y and one sum round, the z "
       "row and the products with 1 and 0 are exact; lengths are measured in 80 digits",
-      kEveryScalar, [](const Entry& e) { return raw_small_angle_role(e.role); },
+      kEveryScalar, [](const Entry& e) { return raw_small_angle_design(e); },
       [](const Entry&) { return Expectation::holds; },
       [] { return gen::pass_case(vector_weights()); },
       by_scalar([](auto t, const Entry& e, const PassCase& c) {
@@ -110,8 +115,9 @@ void add_norm_properties(std::vector<PropertyDef>& out) {
       "alignment vectors are unitized (not corrupted in length) for every variant; exact_dp's "
       "rotation keeps |v|; unitized_endpoints' end points have length 1",
       "memo 2.1 ('unitized in the aberration correction equations'); section 3.0 (fixes)",
-      "U and V of generated passes as for P-NORM-APPROX; every role (a user-added variant gets "
-      "the alignment check)",
+      "U and V of generated passes as for P-NORM-APPROX; every variant, by its traits (any "
+      "design with unitized end points gets the unit check, an exact matrix with raw end "
+      "points the |v| check, every other the alignment check)",
       "unitized: |len - 1| <= (2.5u + sq)(1 + 32u): the 3-term dot (3u, halved by the root), "
       "the root (sq = u for IEEE types, 1024 ulp assumed for Mp) and one division per "
       "component; exact_dp end point: |len - |v|| <= (lib + (2 + |delta|)u)(1 + 32u)|v|, lib "

@@ -18,4 +18,4 @@ add_library(dpcheck_reports
   report_dir.cpp)
 add_library(dpcheck::reports ALIAS dpcheck_reports)
 target_link_libraries(dpcheck_reports
-  PUBLIC dpcheck::options nlohmann_json::nlohmann_json fmt::fmt)
+  PUBLIC dpcheck::options dpcheck::text nlohmann_json::nlohmann_json fmt::fmt)

@@ -10,12 +10,6 @@
 
 namespace dpcheck::reports {
 
-/// Length (1 to 4) of the well-formed UTF-8 sequence at s[i], with its code point in cp; 0
-/// when it is not one (a stray or missing continuation byte, an overlong form, a surrogate,
-/// a value above U+10FFFF). The one UTF-8 reader of the project: the configuration and
-/// shard readers and the CLI's error excerpts use it too.
-std::size_t utf8_decode(std::string_view s, std::size_t i, std::uint32_t& cp);
-
 /// Valid UTF-8 with every character XML 1.0 allows; invalid byte sequences and forbidden
 /// control characters (all C0 except tab, LF, CR; U+FFFE, U+FFFF) become U+FFFD.
 std::string sanitize_text(std::string_view s);

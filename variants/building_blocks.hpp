@@ -6,6 +6,7 @@
 
 #include "flight/halsrt.hpp"
 #include "variants/types.hpp"
+#include "variants/variant.hpp"
 
 namespace dpcheck::variants::blocks {
 
@@ -34,6 +35,7 @@ Vec3<T> hal_cross(const Vec3<T>& u, const Vec3<T>& v) {
 
 /// Flight software as built: the small-angle form, which is not orthogonal.
 struct SmallAngleMatrix {
+  static constexpr MatrixForm form = MatrixForm::small_angle;
   template <class T>
   static Mat3<T> dp(const T& delta) {
     Mat3<T> m;
@@ -45,6 +47,7 @@ struct SmallAngleMatrix {
 /// The memo's recommendation: the exact rotation, with SDP and CDP as supplied by the
 /// ground calibration software (here: the scalar type's own sin and cos).
 struct ExactMatrix {
+  static constexpr MatrixForm form = MatrixForm::exact;
   template <class T>
   static Mat3<T> dp(const T& delta) {
     const T c = cos(delta);
@@ -57,6 +60,7 @@ struct ExactMatrix {
 
 /// End points used as rotated, un-unitized: what the STS-1 LOS rate test does.
 struct RawEndpoints {
+  static constexpr EndpointForm treatment = EndpointForm::raw;
   template <class T>
   static Vec3<T> endpoint(const Mat3<T>& dp, const Vec3<T>& v) {
     return dp * v;
@@ -65,6 +69,7 @@ struct RawEndpoints {
 
 /// End points unitized after rotation, before the LOS test (memo fix 2), as HAL/S UNIT.
 struct UnitizedEndpoints {
+  static constexpr EndpointForm treatment = EndpointForm::unitized;
   template <class T>
   static Vec3<T> endpoint(const Mat3<T>& dp, const Vec3<T>& v) {
     const Vec3<T> r = dp * v;
@@ -108,10 +113,27 @@ struct CrossProductTest {
   }
 };
 
-/// A variant assembled from one matrix form, one end-point treatment and one LOS test.
+template <class Matrix>
+constexpr MatrixForm form_of() {
+  if constexpr (requires { Matrix::form; })
+    return Matrix::form;
+  else
+    return MatrixForm::other;
+}
+template <class Endpoints>
+constexpr EndpointForm treatment_of() {
+  if constexpr (requires { Endpoints::treatment; })
+    return Endpoints::treatment;
+  else
+    return EndpointForm::other;
+}
+
+/// A variant assembled from one matrix form, one end-point treatment and one LOS test; its
+/// traits are the pieces' own (a piece that declares none is "other").
 /// The end points are samples 1 and 21 of the 21-sample pass (0-based 0 and 20).
 template <class Matrix, class Endpoints, class Test, class Alignment = UnitizedAlignment>
 struct Assembled : Matrix, Endpoints, Test, Alignment {
+  static constexpr Traits traits{form_of<Matrix>(), treatment_of<Endpoints>(), Test::kind};
   using Alignment::alignment;
   using Endpoints::endpoint;
   using Matrix::dp;

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "variants/all.hpp"  // instantiates and registers every production variant
-
 namespace dpcheck::variants {
 
 bool Registry::add(int order, Entry e) {
@@ -22,6 +20,17 @@ const Entry* Registry::find(std::string_view name) const {
   return nullptr;
 }
 
+const Entry* Registry::first_of(Design d) const {
+  for (const Entry& e : entries_)
+    if (e.design() == d) return &e;
+  return nullptr;
+}
+
+Design Registry::design_of(std::string_view name) const {
+  const Entry* e = find(name);
+  return e == nullptr ? Design::generic : e->design();
+}
+
 std::string Registry::names() const {
   std::string out;
   for (const Entry& e : entries_) {
@@ -29,11 +38,6 @@ std::string Registry::names() const {
     out += e.name;
   }
   return out;
-}
-
-Registry& registry() {
-  static Registry r;
-  return r;
 }
 
 }  // namespace dpcheck::variants

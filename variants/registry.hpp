@@ -19,6 +19,11 @@ class Registry {
   std::span<const Entry> entries() const { return entries_; }
   /// The entry called name, or nullptr.
   const Entry* find(std::string_view name) const;
+  /// The first entry (in listing order) whose traits make it design d, or nullptr: the
+  /// production variant of that design, whatever it is called.
+  const Entry* first_of(Design d) const;
+  /// The design of the entry called name; Design::generic for a name not registered.
+  Design design_of(std::string_view name) const;
   /// Registered names joined with ", ": for error messages that list what is accepted.
   std::string names() const;
 

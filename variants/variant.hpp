@@ -11,16 +11,50 @@
 
 namespace dpcheck::variants {
 
-/// The memo's four roles (Entry::role). Code that treats a variant by what it is asks its
-/// role, never its name: a test-only mutant carries the role of the production variant it
-/// is a broken copy of, and a user-added variant has a role of its own that none of these
-/// matches (properties/props_common.hpp states the rule for the properties).
-namespace role {
-inline constexpr std::string_view approx_dp = "approx_dp";
-inline constexpr std::string_view exact_dp = "exact_dp";
-inline constexpr std::string_view unitized = "unitized_endpoints";
-inline constexpr std::string_view cross = "cross_product";
-}  // namespace role
+/// What a variant is, read from its type: the matrix form, the end-point treatment and the
+/// LOS test it is assembled from (variants/building_blocks.hpp). Code that treats a variant
+/// by what it is asks these, never its name: a test-only mutant declares the production
+/// variant it impersonates and carries that variant's traits; a variant built from pieces
+/// dpcheck does not know has MatrixForm::other or EndpointForm::other.
+enum class MatrixForm { small_angle, exact, other };
+enum class EndpointForm { raw, unitized, other };
+struct Traits {
+  MatrixForm matrix;
+  EndpointForm endpoints;
+  LosKind test;
+  friend constexpr bool operator==(const Traits&, const Traits&) = default;
+};
+
+/// The memo's four designs, each one combination of traits, and generic for every other
+/// combination (for example the exact matrix with unitized end points): the budgets derived
+/// for the memo's designs are not claimed for it, and it gets the generic checks.
+enum class Design { approx_dp, exact_dp, unitized_endpoints, cross_product, generic };
+
+constexpr Design design_of(const Traits& t) {
+  using M = MatrixForm;
+  using E = EndpointForm;
+  if (t == Traits{M::small_angle, E::raw, LosKind::cosine}) return Design::approx_dp;
+  if (t == Traits{M::exact, E::raw, LosKind::cosine}) return Design::exact_dp;
+  if (t == Traits{M::small_angle, E::unitized, LosKind::cosine}) return Design::unitized_endpoints;
+  if (t == Traits{M::small_angle, E::raw, LosKind::sine}) return Design::cross_product;
+  return Design::generic;
+}
+
+constexpr std::string_view to_string(Design d) {
+  switch (d) {
+    case Design::approx_dp:
+      return "approx_dp";
+    case Design::exact_dp:
+      return "exact_dp";
+    case Design::unitized_endpoints:
+      return "unitized_endpoints";
+    case Design::cross_product:
+      return "cross_product";
+    case Design::generic:
+      break;
+  }
+  return "generic";
+}
 
 /// Everything a variant computes, in one scalar type T.
 template <class T>
@@ -41,10 +75,12 @@ struct Ops {
 struct Entry {
   std::string_view name;
   /// The production variant whose requirements this entry must meet: its own name, or,
-  /// for a test-only mutant, the variant it is a broken copy of.
+  /// for a test-only mutant, the variant it is a broken copy of. A label for readers and
+  /// shard identity; what the entry is comes from traits.
   std::string_view role;
   std::string_view summary;
   LosKind kind;
+  Traits traits;
   int first_sample;  ///< 0-based index of U in the 21-sample pass
   int last_sample;   ///< 0-based index of V in the 21-sample pass
   /// The arithmetic plan it is judged in by default (verify/plan.hpp): the HAL/S
@@ -52,6 +88,9 @@ struct Entry {
   std::string_view plan;
   std::tuple<Ops<float>, Ops<double>, Ops<long double>, Ops<Mp>, Ops<hfp32>, Ops<hfp64>>
       ops_by_scalar;
+
+  /// The memo design its traits make it, or Design::generic.
+  constexpr Design design() const { return design_of(traits); }
 
   template <class T>
   const Ops<T>& ops() const {
@@ -73,23 +112,38 @@ constexpr std::string_view plan_of() {
     return "SCALAR";
 }
 
+/// A variant's traits: those of the production variant it impersonates (a mutant), else
+/// the ones its building blocks declare, else none known (MatrixForm/EndpointForm::other).
+template <class V>
+constexpr Traits traits_of() {
+  if constexpr (requires { typename V::impersonates; }) {
+    static_assert(V::impersonates::kind == V::kind, "a mutant keeps the LOS kind it copies");
+    return traits_of<typename V::impersonates>();
+  } else if constexpr (requires { V::traits; }) {
+    return V::traits;
+  } else {
+    return Traits{MatrixForm::other, EndpointForm::other, V::kind};
+  }
+}
+
 template <class V>
 constexpr std::string_view role_of() {
-  if constexpr (requires { V::role; })
-    return V::role;
+  if constexpr (requires { typename V::impersonates; })
+    return V::impersonates::name;
   else
     return V::name;
 }
 
 /// Instantiates variant struct V (static members name, summary, kind, dp, endpoint,
-/// los_value, accepts, alignment, first_sample, last_sample; optional role and plan) for every
-/// scalar type.
+/// los_value, accepts, alignment, first_sample, last_sample; optional traits, plan and, for a
+/// mutant, the type it impersonates) for every scalar type.
 template <class V>
 Entry make_entry() {
   return Entry{V::name,
                role_of<V>(),
                V::summary,
                V::kind,
+               traits_of<V>(),
                V::first_sample,
                V::last_sample,
                plan_of<V>(),

@@ -20,14 +20,14 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_req_json}")
 file(READ "${_req_json}" DPCHECK_REQUIREMENTS_JSON)
 configure_file(requirements_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp" @ONLY)
 
-add_library(dpcheck_verify plan.cpp assumptions.cpp memo_inputs.cpp json_text.cpp input_limits.cpp config.cpp sha256.cpp provenance.cpp requirements.cpp requirement_domain.cpp progress.cpp
+add_library(dpcheck_verify plan.cpp run_plans.cpp candidates.cpp assumptions.cpp memo_inputs.cpp input_limits.cpp config.cpp sha256.cpp provenance.cpp requirements.cpp requirement_domain.cpp progress.cpp
                            check_memo.cpp check_lambda.cpp check_flight.cpp check_properties.cpp analyses.cpp findings.cpp
-                           baseline.cpp run_verify.cpp run_units.cpp shard_record.cpp check_mutants.cpp
+                           baseline.cpp run_verify.cpp run_units.cpp unit_results.cpp shard_record.cpp check_mutants.cpp
                            "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp" ${_git_info})
 add_library(dpcheck::verify ALIAS dpcheck_verify)
 add_dependencies(dpcheck_verify dpcheck_git_info)
 target_link_libraries(dpcheck_verify PRIVATE OpenSSL::Crypto)
-target_link_libraries(dpcheck_verify PUBLIC dpcheck::options dpcheck::distribute dpcheck::oracle dpcheck::properties dpcheck::variants
+target_link_libraries(dpcheck_verify PUBLIC dpcheck::options dpcheck::text dpcheck::distribute dpcheck::oracle dpcheck::properties dpcheck::variants
                                             nlohmann_json::nlohmann_json
                                             fmt::fmt CLI11::CLI11 Eigen3::Eigen)
 target_compile_definitions(dpcheck_verify PRIVATE

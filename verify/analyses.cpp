@@ -17,7 +17,7 @@
 #include "verify/evidence.hpp"
 #include "verify/figures.hpp"
 #include "verify/metric_keys.hpp"
-#include "verify/run_units.hpp"
+#include "verify/unit_results.hpp"
 
 namespace dpcheck::verify {
 
@@ -101,11 +101,12 @@ std::vector<CheckResult> endpoint_norm_checks(const variants::Registry& reg,
     for (const auto& s : cmp.stats) {
       if (s.variant != e.name) continue;
       // Unitized end points in hfp64: DSQRT's own 2^-30 on top (RT-DSQRT, RT-UNIT-LONG).
-      const double bound = kEndpointNormUlps * unit_roundoff(s.scalar) +
-                           (s.scalar == "hfp64" && e.role == "unitized_endpoints" &&
-                                    flight::policy().sqrt == flight::SqrtModel::as_coded
-                                ? flight::kDsqrtRelativeError
-                                : 0.0);
+      const double bound =
+          kEndpointNormUlps * unit_roundoff(s.scalar) +
+          (s.scalar == "hfp64" && e.traits.endpoints == variants::EndpointForm::unitized &&
+                   flight::policy().sqrt == flight::SqrtModel::as_coded
+               ? flight::kDsqrtRelativeError
+               : 0.0);
       const bool ok = s.max_norm_deviation <= bound;
       c.passed = c.passed && ok;
       c.measured +=
@@ -137,10 +138,15 @@ std::vector<CheckResult> los_angle_checks(const Config& config, const variants::
   const double rho_max = std::pow(10.0, kComparisonLowDecade + kComparisonDecades);
   constexpr double kArcsecPerRad = 206264.80624709636;
   for (const variants::Entry& e : reg.entries()) {
-    if (e.kind != variants::LosKind::cosine || e.role == "approx_dp")
+    const variants::Design d = e.design();
+    if (e.kind != variants::LosKind::cosine || d == variants::Design::approx_dp)
       continue;  // P-LOS-ERR-MAX covers it
-    const bool unitized = e.role != "exact_dp";
-    const double k = properties::cosine_budget(unitized ? "unitized_endpoints" : "exact_dp");
+    // A generic cosine design gets the widest allowance of the memo's cosine fixes:
+    // unitized_endpoints' budget (above exact_dp's in every format) and its distortion bound.
+    const bool unitized = d != variants::Design::exact_dp;
+    const auto budget_of =
+        unitized ? variants::Design::unitized_endpoints : variants::Design::exact_dp;
+    const double k = properties::cosine_budget(budget_of);
     const double distortion =
         unitized ? (delta * delta / 2) * (1 + delta * delta / 2) * rho_max : 0.0;
     CheckResult c{"LOS-ANGLE-ERR",
@@ -167,9 +173,7 @@ std::vector<CheckResult> los_angle_checks(const Config& config, const variants::
                                      ? properties::hfp_unitized_root_excess<variants::hfp64>()
                                      : 0.0;
       const double eps =
-          hex ? (properties::hfp_cosine_budget(unitized ? "unitized_endpoints" : "exact_dp") +
-                 root_excess) *
-                        hex_unit(s.scalar) +
+          hex ? (properties::hfp_cosine_budget(budget_of) + root_excess) * hex_unit(s.scalar) +
                     3 * u
               : (k + 3 + (s.scalar == "mp50" ? 1024 : 0)) * u;
       const double bound_rad =

@@ -1,9 +1,12 @@
 #include "verify/baseline.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "oracle/backends.hpp"
 #include "reports/json_writer.hpp"
 #include "verify/config_diff.hpp"
 #include "verify/input_limits.hpp"
@@ -83,6 +86,27 @@ void check_baseline_configuration(const reports::RunRecord& baseline,
                            "; accepted: a results.json of a run with the same configuration "
                            "(only case_name, change_request, change_title, change_description and "
                            "baseline_rel_tolerance may differ)");
+}
+
+BaselineGate baseline_gate(const Config& config, const reports::RunRecord& baseline,
+                           const reports::RunRecord& current, const std::string& source) {
+  const double rel = oracle::Exact::parse_decimal(config.baseline_rel_tolerance)
+                         ->to<oracle::MpfrRung<0>>()
+                         .convert_to<double>();
+  BaselineGate out{compare_with_baseline(baseline, current, rel),
+                   {"baseline: " + source, true, ""}};
+  reports::Gate& g = out.gate;
+  int regressed = 0;
+  for (const auto& b : out.comparisons)
+    if (b.regressed) {
+      ++regressed;
+      if (regressed <= 5) g.detail += (g.detail.empty() ? "regressed: " : ", ") + b.metric;
+    }
+  g.passed = regressed == 0;
+  g.detail = g.passed
+                 ? fmt::format("{} metrics within tolerance", out.comparisons.size())
+                 : g.detail + (regressed > 5 ? fmt::format(" and {} more", regressed - 5) : "");
+  return out;
 }
 
 }  // namespace dpcheck::verify

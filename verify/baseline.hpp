@@ -27,6 +27,16 @@ std::vector<reports::BaselineComparison> compare_with_baseline(const reports::Ru
 /// (a baseline that compares nothing would pass every run).
 reports::RunRecord read_baseline(const std::filesystem::path& path);
 
+/// The baseline gate: current compared with baseline under config's baseline_rel_tolerance
+/// (compare_with_baseline), passed when no metric regressed; its detail names the first five
+/// that did. source names the baseline for the gate's id ("baseline: <source>").
+struct BaselineGate {
+  std::vector<reports::BaselineComparison> comparisons;
+  reports::Gate gate;
+};
+BaselineGate baseline_gate(const Config& config, const reports::RunRecord& baseline,
+                           const reports::RunRecord& current, const std::string& source);
+
 /// The configuration fields a baseline may differ in: labels and the comparison's own
 /// tolerance, none of which moves a metric.
 inline const std::vector<std::string> kBaselineFreeFields = {

@@ -80,7 +80,7 @@ flight::Policy policy_of(flight::AddPolicy add, bool idealized) {
 }
 
 template <class T>
-reports::FlightLambda measure(const variants::Entry& e, std::string_view role,
+reports::FlightLambda measure(const variants::Entry& e, variants::Design role,
                               const oracle::MemoAnswer& a, flight::AddPolicy policy,
                               bool idealized = false) {
   const flight::PolicyScope scope(policy_of(policy, idealized));
@@ -153,7 +153,7 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
                 "window of the accept decision, hexadecimal budgets",
                 ""};
   for (const variants::Entry& e : variants::registry().entries()) {
-    const std::string_view role = e.role;
+    const variants::Design role = e.design();
     for (const auto policy : kPolicies) {
       // The same λ with the idealized run-time forms (exact root truncated, V / sqrt(V.V),
       // short cross product): the sensitivity to RT-SQRT, RT-UNIT, RT-CROSS. A λ that moves

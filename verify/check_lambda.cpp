@@ -9,7 +9,7 @@
 #include "variants/registry.hpp"
 #include "verify/evidence.hpp"
 #include "verify/metric_keys.hpp"
-#include "verify/plan.hpp"
+#include "verify/run_plans.hpp"
 #include "verify/system.hpp"
 
 namespace dpcheck::verify {
@@ -19,11 +19,12 @@ namespace {
 using properties::Mp;
 using properties::Scalar;
 
-/// The role whose rounding budget bounds an ideal implementation of e's test: a variant
-/// of unknown role gets the largest budget derived for its kind of test.
-std::string_view budget_role(const variants::Entry& e) {
-  if (properties::cosine_budget(e.role) >= 0 || e.role == "cross_product") return e.role;
-  return e.kind == variants::LosKind::cosine ? "unitized_endpoints" : "cross_product";
+/// The design whose rounding budget bounds an ideal implementation of e's test: a generic
+/// design gets the largest budget derived for its kind of test.
+variants::Design budget_design(const variants::Entry& e) {
+  if (e.design() != variants::Design::generic) return e.design();
+  return e.kind == variants::LosKind::cosine ? variants::Design::unitized_endpoints
+                                             : variants::Design::cross_product;
 }
 
 struct Measured {
@@ -32,13 +33,13 @@ struct Measured {
 };
 
 template <class T>
-Measured measure(const variants::Entry& e, std::string_view role, const std::string& delta,
+Measured measure(const variants::Entry& e, variants::Design role, const std::string& delta,
                  const oracle::MemoAnswer& a, const std::string& interval) {
   return {properties::measure_lambda<T>(e, delta, a.tol12.decimal, interval),
           properties::window_for<T>(role, delta, a, interval)};
 }
 
-Measured measure_in(Scalar s, const variants::Entry& e, std::string_view role,
+Measured measure_in(Scalar s, const variants::Entry& e, variants::Design role,
                     const std::string& delta, const oracle::MemoAnswer& a,
                     const std::string& interval) {
   return properties::dispatch(
@@ -49,7 +50,7 @@ Measured measure_in(Scalar s, const variants::Entry& e, std::string_view role,
 
 std::vector<CheckResult> check_anomaly_lambda() {
   std::vector<CheckResult> out;
-  const variants::Entry* approx = variants::registry().find("approx_dp");
+  const variants::Entry* approx = variants::registry().first_of(variants::Design::approx_dp);
 
   // ANOMALY-LAMBDA: at the memo's point, the flight-software variant's own decisions must
   // land on eq. (5) in every scalar: the harness sees the bug it was built for.
@@ -70,7 +71,8 @@ std::vector<CheckResult> check_anomaly_lambda() {
     if (approx == nullptr) c.detail = "approx_dp is not registered";
     for (Scalar s : properties::kAllScalars) {
       if (approx == nullptr) break;
-      const Measured m = measure_in(s, *approx, "approx_dp", kMemoDelta, a, kMemoInterval);
+      const Measured m =
+          measure_in(s, *approx, variants::Design::approx_dp, kMemoDelta, a, kMemoInterval);
       const bool inside = m.m.ok && m.window && m.window->contains(m.m.theta_star);
       c.passed = c.passed && inside;
       c.measured += fmt::format("{}{}: {:.9g} deg/s", c.measured.empty() ? "" : "; ",
@@ -108,12 +110,13 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
                   "",
                   "",
                   ""};
-    const std::string_view role = budget_role(e);
+    const variants::Design role = budget_design(e);
     for (Scalar s : properties::kAllScalars) {
       // The allowance is the rounding half-width an exact implementation of this kind of
       // test has in s, not the variant's own window (approx_dp's window sits around eq. (5)).
-      const std::string_view ideal_role =
-          e.kind == variants::LosKind::cosine ? "unitized_endpoints" : "cross_product";
+      const variants::Design ideal_role = e.kind == variants::LosKind::cosine
+                                              ? variants::Design::unitized_endpoints
+                                              : variants::Design::cross_product;
       const Measured m = measure_in(s, e, role, config.delta_rad, a, config.interval_s);
       const auto ideal_window = properties::dispatch(s, [&](auto t) {
         return properties::window_for<decltype(t)>(ideal_role, config.delta_rad, a,

@@ -12,7 +12,7 @@
 #include "mutants/judge.hpp"
 #include "mutants/registry.hpp"
 #include "verify/evidence.hpp"
-#include "verify/run_units.hpp"
+#include "verify/unit_results.hpp"
 
 namespace dpcheck::verify {
 

@@ -15,7 +15,7 @@
 #include "properties/sensitivity.hpp"
 #include "variants/registry.hpp"
 #include "verify/evidence.hpp"
-#include "verify/plan.hpp"
+#include "verify/run_plans.hpp"
 #include "verify/requirements.hpp"
 #include "verify/system.hpp"
 

@@ -5,8 +5,8 @@
 #include "variants/registry.hpp"
 #include "verify/config.hpp"
 #include "verify/evidence.hpp"
-#include "verify/plan.hpp"
-#include "verify/run_units.hpp"
+#include "verify/run_plans.hpp"
+#include "verify/unit_results.hpp"
 
 namespace dpcheck::verify {
 

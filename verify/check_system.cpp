@@ -18,8 +18,8 @@
 #include "verify/evidence.hpp"
 #include "verify/figures.hpp"
 #include "verify/metric_keys.hpp"
-#include "verify/plan.hpp"
-#include "verify/run_units.hpp"
+#include "verify/run_plans.hpp"
+#include "verify/unit_results.hpp"
 #include "verify/system.hpp"
 
 namespace dpcheck::verify {
@@ -49,8 +49,8 @@ reports::Figure lambda_figure(const std::vector<analysis::LambdaAttitude>& curve
     f.series.push_back(std::move(s));
   }
   for (const auto& c : curves) {
-    if (c.variant != "approx_dp") continue;
-    reports::Series s{"derived " + c.tracker + " (approx_dp)", true, {}};
+    if (variants::registry().design_of(c.variant) != variants::Design::approx_dp) continue;
+    reports::Series s{"derived " + c.tracker + " (" + c.variant + ")", true, {}};
     style_by_variant(s, "derived");
     s.marker = c.tracker == "-Y" ? 0 : 1;
     for (const auto& p : c.points) s.points.emplace_back(p.outer_roll_deg, p.derived_deg_s);
@@ -355,7 +355,7 @@ std::vector<CheckResult> check_system(const Config& config, const variants::Regi
       lam.detail += fmt::format("{} {}: {:.3g} relative off the derivation; ", c.variant, c.tracker,
                                 c.max_rel_dev);
     }
-    if (c.variant == "approx_dp") {
+    if (variants::registry().design_of(c.variant) == variants::Design::approx_dp) {
       // The worst case over attitudes against eq. (5), certified by the oracle.
       const double eq5 = a.lambda_approx_deg_s.value;
       const double dev = std::abs(c.derived_worst_deg_s / eq5 - 1);

@@ -8,11 +8,18 @@
 
 #include "oracle/backends.hpp"
 #include "oracle/exact.hpp"
+#include "text/json_text.hpp"
+#include "text/utf8.hpp"
 #include "verify/input_limits.hpp"
-#include "verify/json_text.hpp"
 #include "verify/plan.hpp"
 
 namespace dpcheck::verify {
+
+using text::first_invalid_utf8;
+using text::JsonSyntaxError;
+using text::JsonValue;
+using text::parse_json_text;
+using text::printable_text;
 
 namespace {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "text/utf8.hpp"
 #include "verify/input_limits.hpp"
-#include "verify/json_text.hpp"
 
 namespace dpcheck::verify {
 
@@ -14,7 +14,8 @@ using Json = nlohmann::ordered_json;
 
 // A value in a one-line message: printable, at most 60 bytes of it.
 std::string cut(std::string_view s) {
-  return printable_text(s.size() > 60 ? std::string(s.substr(0, 57)) + "..." : std::string(s));
+  return text::printable_text(s.size() > 60 ? std::string(s.substr(0, 57)) + "..."
+                                            : std::string(s));
 }
 std::string excerpt(const Json& v) {
   return cut(v.dump(-1, ' ', false, Json::error_handler_t::replace));

@@ -11,10 +11,10 @@
 #include "reports/run_record.hpp"
 #include "variants/registry.hpp"
 #include "verify/config.hpp"
+#include "verify/memo_inputs.hpp"  // memo_at, kOracleDigits
 #include "verify/progress.hpp"
 #include "verify/requirements.hpp"
-#include "verify/run_units.hpp"
-#include "verify/memo_inputs.hpp"  // memo_at, kOracleDigits
+#include "verify/unit_results.hpp"
 
 namespace dpcheck::verify {
 
@@ -53,8 +53,8 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record);
 /// the domain of the requirement naming it (domain_of_check). With only, just those
 /// property ids, and no harness checks. With plans (the run's configuration), a property
 /// that a candidate-gated requirement names also gates in the scalar of the plan each
-/// variant reports (verify/plan.hpp, reported_plan and property_scalar) wherever it
-/// resolves its effect there; a run not resolvable there is reported and gates nothing.
+/// variant reports (verify/run_plans.hpp reported_plan, verify/plan.hpp property_scalar) wherever
+/// it resolves its effect there; a run not resolvable there is reported and gates nothing.
 std::vector<CheckResult> check_properties(const properties::RunSettings& settings,
                                           const std::vector<Requirement>& reqs,
                                           const variants::Registry& reg, Progress& progress,

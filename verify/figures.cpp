@@ -26,13 +26,12 @@ namespace {
 using R = TruthReal;
 using reports::format_number;
 
-oracle::RVec3<R> to_truth_vec(const variants::Vec3<Mp>& v) {
-  return {to_truth(v[0]), to_truth(v[1]), to_truth(v[2])};
-}
-
-const variants::Entry& entry(std::string_view name) {
-  const variants::Entry* e = variants::registry().find(name);
-  if (e == nullptr) throw std::runtime_error("variant not registered: " + std::string(name));
+/// The production variant of design d (the first registered with its traits).
+const variants::Entry& entry(variants::Design d) {
+  const variants::Entry* e = variants::registry().first_of(d);
+  if (e == nullptr)
+    throw std::runtime_error("no variant of design " + std::string(variants::to_string(d)) +
+                             " registered");
   return *e;
 }
 
@@ -45,45 +44,24 @@ double rel_dev(const R& measured, const std::string& reference_decimal) {
   return static_cast<double>(measured / ref - 1);
 }
 
-/// One variant's alignment error with its DP matrix and the exact δ set up once.
-class AlignmentProbe {
- public:
-  AlignmentProbe(const variants::Entry& e, const std::string& delta_decimal)
-      : ops_(e.ops<Mp>()),
-        dp_(ops_.dp(variants::from_decimal<Mp>(delta_decimal))),
-        delta_(delta_decimal) {}
-
-  R operator()(const variants::Vec3<Mp>& v) const {
-    const oracle::RVec3<R> truth = oracle::eq::exact_dp(delta_, to_truth_vec(v));
-    return oracle::angle_between(to_truth_vec(ops_.alignment(dp_, v)), truth);
-  }
-
- private:
-  const variants::Ops<Mp>& ops_;
-  variants::Mat3<Mp> dp_;
-  R delta_;
-};
-
-variants::Vec3<Mp> at_elevation(const Mp& phi) { return {cos(phi), Mp(0), sin(phi)}; }
-
 std::string case_label(const TolCaseConfig& tc) {
   return tc.name + (tc.assumption ? " (assumption)" : "");
 }
 
-/// The oracle reference for a variant's measured λ, by its role in the memo (a mutant is
-/// held to the reference of the variant it impersonates; a user-added role has none).
-const oracle::Certified* lambda_reference(std::string_view role, const oracle::MemoAnswer& a,
+/// The oracle reference for a variant's measured λ, by its design in the memo (a mutant is
+/// held to the reference of the variant it impersonates; a generic design has none).
+const oracle::Certified* lambda_reference(variants::Design d, const oracle::MemoAnswer& a,
                                           std::string& name) {
-  namespace vr = variants::role;
-  if (role == vr::approx_dp) {
+  using variants::Design;
+  if (d == Design::approx_dp) {
     name = "eq. (5)";
     return &a.lambda_approx_deg_s;
   }
-  if (role == vr::exact_dp || role == vr::unitized) {
+  if (d == Design::exact_dp || d == Design::unitized_endpoints) {
     name = "eq. (4)";
     return &a.lambda_ideal_deg_s;
   }
-  if (role == vr::cross) {
+  if (d == Design::cross_product) {
     name = "cross-product bound";
     return &a.lambda_cross_deg_s;
   }
@@ -92,103 +70,6 @@ const oracle::Certified* lambda_reference(std::string_view role, const oracle::M
 }
 
 }  // namespace
-
-TruthReal alignment_error(const variants::Entry& e, const std::string& delta_decimal,
-                          const variants::Vec3<Mp>& v) {
-  return AlignmentProbe(e, delta_decimal)(v);
-}
-
-ElevationMax max_alignment_error(const variants::Entry& e, const std::string& delta_decimal) {
-  const AlignmentProbe probe(e, delta_decimal);
-  const Mp inv_phi = (sqrt(Mp(5)) - 1) / 2;
-  const Mp width_stop = ldexp(Mp(1), -80);
-  Mp a = 0, b = boost::math::constants::half_pi<Mp>();
-  Mp x1 = b - inv_phi * (b - a), x2 = a + inv_phi * (b - a);
-  R f1 = probe(at_elevation(x1)), f2 = probe(at_elevation(x2));
-  ElevationMax best{f1 >= f2 ? x1 : x2, f1 >= f2 ? f1 : f2};
-  while (b - a > width_stop) {
-    if (f1 < f2) {
-      a = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = a + inv_phi * (b - a);
-      f2 = probe(at_elevation(x2));
-      if (f2 > best.error_rad) best = {x2, f2};
-    } else {
-      b = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = b - inv_phi * (b - a);
-      f1 = probe(at_elevation(x1));
-      if (f1 > best.error_rad) best = {x1, f1};
-    }
-  }
-  return best;
-}
-
-namespace {
-
-/// largest_angle_read_as_zero with the variant run in T: the true end points are built in
-/// mp50 and rounded once into T, as measured vectors reach the flight computer.
-template <class T>
-Mp largest_angle_read_as_zero_in(const variants::Entry& e, const std::string& delta_decimal,
-                                 LosGeometry g) {
-  if (e.kind != variants::LosKind::cosine)
-    throw std::invalid_argument("largest_angle_read_as_zero: " + std::string(e.name) +
-                                " does not compute a cosine");
-  const variants::Ops<T>& o = e.ops<T>();
-  const Mp delta = variants::from_decimal<Mp>(delta_decimal);
-  // Without a stretch only rounding reads an angle as zero: nothing of the DP matrix to see.
-  if (delta == 0) return Mp(0);
-  const variants::Mat3<T> m = o.dp(variants::from_decimal<T>(delta_decimal));
-  auto in_t = [](const variants::Vec3<Mp>& x) {
-    return variants::Vec3<T>{variants::from_mp<T>(x[0]), variants::from_mp<T>(x[1]),
-                             variants::from_mp<T>(x[2])};
-  };
-  auto reads_zero = [&](const Mp& rho) {
-    variants::Vec3<Mp> u, v;
-    if (g == LosGeometry::memo_plane) {
-      u = {Mp(1), Mp(0), Mp(0)};
-      v = {cos(rho), sin(rho), Mp(0)};
-    } else {
-      const Mp c = cos(rho / 2), s = sin(rho / 2);
-      u = {c, Mp(0), s};
-      v = {c, Mp(0), -s};
-    }
-    return o.los_value(o.endpoint(m, in_t(u)), o.endpoint(m, in_t(v))) >= T(1);
-  };
-  Mp lo = 0, hi = boost::math::constants::half_pi<Mp>();
-  if (!reads_zero(lo)) return Mp(0);  // not even parallel end points read above 1
-  // The smallest angle T can tell from 0 at the input: its cosine is the value below 1. If
-  // that already reads as non-zero, only exactly parallel end points read as zero (the
-  // stretch is smaller than T's resolution), and the bisection would return its own floor.
-  if constexpr (!std::is_same_v<T, Mp>) {
-    const long double gap = static_cast<long double>(T(1) - properties::step_down(T(1)));
-    if (!reads_zero(sqrt(2 * Mp(gap)))) return Mp(0);
-  }
-  if (reads_zero(hi))
-    throw std::runtime_error("largest_angle_read_as_zero: " + std::string(e.name) +
-                             " reads a right angle as zero");
-  const Mp eps = std::numeric_limits<Mp>::epsilon();
-  for (int i = 0; i < 400 && hi - lo > hi * eps; ++i) {
-    const Mp mid = (lo + hi) / 2;
-    if (mid <= lo || mid >= hi) break;
-    (reads_zero(mid) ? lo : hi) = mid;
-  }
-  return lo;
-}
-
-}  // namespace
-
-Mp largest_angle_read_as_zero(const variants::Entry& e, const std::string& delta_decimal,
-                              LosGeometry g) {
-  return largest_angle_read_as_zero_in<Mp>(e, delta_decimal, g);
-}
-
-Mp largest_angle_read_as_zero_hfp32(const variants::Entry& e, const std::string& delta_decimal,
-                                    LosGeometry g) {
-  return largest_angle_read_as_zero_in<variants::hfp32>(e, delta_decimal, g);
-}
 
 std::size_t omit_unmeasurable(reports::Series& s) {
   const std::size_t all = s.points.size();
@@ -202,21 +83,34 @@ std::size_t omit_unmeasurable(reports::Series& s) {
 }
 
 void style_by_variant(reports::Series& s, std::string_view variant) {
-  struct Style {
-    std::string_view variant;
-    int hue, dash;
-  };
-  static constexpr std::array<Style, 6> kStyles = {{{"approx_dp", 5, 0},
-                                                    {"exact_dp", 4, 1},
-                                                    {"unitized_endpoints", 3, 2},
-                                                    {"cross_product", 1, 3},
-                                                    {"ideal", 0, 0},
-                                                    {"derived", 2, 4}}};
-  for (const Style& st : kStyles) {
-    if (st.variant == variant) {
-      s.hue = st.hue;
-      s.dash = st.dash;
-    }
+  // The oracle's own curves by their names; a variant's by its design (a generic design
+  // keeps the series' default style).
+  if (variant == "ideal") {
+    s.hue = 0;
+    s.dash = 0;
+    return;
+  }
+  if (variant == "derived") {
+    s.hue = 2;
+    s.dash = 4;
+    return;
+  }
+  using variants::Design;
+  switch (variants::registry().design_of(variant)) {
+    case Design::approx_dp:
+      s.hue = 5, s.dash = 0;
+      break;
+    case Design::exact_dp:
+      s.hue = 4, s.dash = 1;
+      break;
+    case Design::unitized_endpoints:
+      s.hue = 3, s.dash = 2;
+      break;
+    case Design::cross_product:
+      s.hue = 1, s.dash = 3;
+      break;
+    case Design::generic:
+      break;
   }
 }
 
@@ -244,7 +138,7 @@ std::pair<double, double> fit_rate_axis(reports::Figure& f) {
 
 Figure1Result figure1(const Config& c, const AnalysisProgress& progress) {
   const auto grid = log_delta_grid(c.delta_max_rad, c.delta_points);
-  const variants::Entry& approx = entry(kAsBuiltVariant);
+  const variants::Entry& approx = entry(kAsBuiltDesign);
   Figure1Result r;
   reports::Series eq1{"eq. (1), V3 = 0 (oracle)", false, {}};
   reports::Series meas{"approx_dp measured at V3 = 0 (mp50)", true, {}};
@@ -335,7 +229,7 @@ std::string flight_caption(const std::vector<LosErrorPoint>& points,
 
 Figure2Result figure2(const Config& c, const AnalysisProgress& progress) {
   const auto grid = log_delta_grid(c.delta_max_rad, c.delta_points);
-  const variants::Entry& approx = entry(kAsBuiltVariant);
+  const variants::Entry& approx = entry(kAsBuiltDesign);
   Figure2Result r;
   const Mp rho_ref = simulation_rho_ref(c);
   r.rho_ref_rad = static_cast<double>(rho_ref);
@@ -424,13 +318,13 @@ int case_hue(const Config& c, const TolCaseConfig& tc) {
 int case_dash(const Config& c, const TolCaseConfig& tc) {
   return case_index(c, tc) % 3;  // solid, dashed, dotted; dash-dot is the AP-101's
 }
-/// The marker of a variant's curves, by its role: a user-added role gets the fifth.
-int variant_marker(std::string_view role) {
-  namespace vr = variants::role;
-  if (role == vr::approx_dp) return 0;
-  if (role == vr::exact_dp) return 1;
-  if (role == vr::unitized) return 2;
-  if (role == vr::cross) return 3;
+/// The marker of a variant's curves, by its design: a generic design gets the fifth.
+int variant_marker(variants::Design d) {
+  using variants::Design;
+  if (d == Design::approx_dp) return 0;
+  if (d == Design::exact_dp) return 1;
+  if (d == Design::unitized_endpoints) return 2;
+  if (d == Design::cross_product) return 3;
   return 4;
 }
 
@@ -463,10 +357,10 @@ Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
       curve.test = tc.test;
       curve.tol12_decimal = tol12;
       curve.variant = std::string(e.name);
-      curve.dashed = kind == variants::LosKind::cosine && e.role != variants::role::approx_dp;
+      curve.dashed = kind == variants::LosKind::cosine && e.design() != variants::Design::approx_dp;
       reports::Series s{case_label(tc) + ": " + curve.variant, case_dash(c, tc), {}};
       s.hue = case_hue(c, tc);
-      s.marker = variant_marker(e.role);
+      s.marker = variant_marker(e.design());
       for (std::size_t k = 0; k < grid.size(); ++k) {
         const auto m = properties::measure_lambda<double>(e, grid[k], tol12, c.interval_s);
         if (!m.ok) {  // not measurable here: omitted from the curve, counted in its label
@@ -480,7 +374,7 @@ Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
         p.delta_rad = variants::from_decimal<double>(grid[k]);
         p.measured_deg_s = m.lambda_deg_s_value;
         p.monotone = m.monotone();
-        if (const auto* ref = lambda_reference(e.role, answers[k], curve.reference)) {
+        if (const auto* ref = lambda_reference(e.design(), answers[k], curve.reference)) {
           certified(*ref, "lambda");
           p.reference_deg_s = ref->value;
           p.rel_dev = static_cast<double>(m.lambda_deg_s / Mp(ref->decimal) - 1);
@@ -504,7 +398,7 @@ Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
         reports::Series h{
             case_label(tc) + ": " + std::string(e.name) + " (AP-101 hfp32)", kFlightDash, {}};
         h.hue = kFlightHue;
-        h.marker = variant_marker(e.name);
+        h.marker = variant_marker(e.design());
         for (const std::string& d : grid) {
           const auto m = properties::measure_lambda<variants::hfp32>(e, d, tol12, c.interval_s);
           if (m.ok) h.points.emplace_back(variants::from_decimal<double>(d), m.lambda_deg_s_value);
@@ -559,7 +453,7 @@ std::vector<reports::Figure> make_figures(const Config& c, FigureExtras* extras,
   x.figure2 = figure2(c, progress);
   x.figure3 = figure3(c, progress);
   x.simulation_at_delta = simulate_los_error(c, {c.delta_rad}).front();
-  const variants::Entry& approx = entry(kAsBuiltVariant);
+  const variants::Entry& approx = entry(kAsBuiltDesign);
   const Mp plane = largest_angle_read_as_zero(approx, c.delta_rad, LosGeometry::memo_plane);
   const Mp straddle = largest_angle_read_as_zero(approx, c.delta_rad, LosGeometry::straddle);
   x.eps_los_plane_at_delta_rad = static_cast<double>(plane);

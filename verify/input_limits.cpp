@@ -3,7 +3,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "verify/json_text.hpp"
+#include "text/utf8.hpp"
 
 namespace dpcheck::verify {
 
@@ -60,13 +60,13 @@ int json_too_deep_line(std::string_view text, int max_depth) {
 
 std::string excerpt(std::string_view s) {
   const bool cut = s.size() > kMaxExcerpt;
-  std::string out = printable_text(s.substr(0, kMaxExcerpt));
+  std::string out = text::printable_text(s.substr(0, kMaxExcerpt));
   return cut ? out + "..." : out;
 }
 
 std::string clip_message(std::string_view s) {
   if (s.size() <= kMaxMessage) return std::string(s);
-  return printable_text(s.substr(0, kMaxMessage)) + "... (" +
+  return text::printable_text(s.substr(0, kMaxMessage)) + "... (" +
          std::to_string(s.size() - kMaxMessage) + " more bytes)";
 }
 

@@ -32,16 +32,10 @@ const Plan* find_plan(std::string_view id);
 std::string plan_names();
 
 /// The plan a candidate is judged in: the configuration's override if set, else the
-/// variant's own default.
+/// variant's own default. (What a run's configuration makes of the catalogue:
+/// verify/run_plans.hpp.)
 std::string_view candidate_plan(std::string_view variant_default, const std::string& override_id);
 
-struct Config;
-/// The candidate's plan for config (its --plan or `plan`, else the candidate's default).
-const Plan& candidate_plan(const Config& config);
-/// The plan a variant's requirement rows report: the candidate's plan for the candidate,
-/// every other variant's own default.
-const Plan& reported_plan(const Config& config, std::string_view variant,
-                          std::string_view variant_default);
 /// The scalar in which a property run judges plan p, if any: the LOS test's scalar; for a
 /// property that forms TNB_CL and the test in one scalar (through_chain), only when the plan
 /// forms TNB_CL in that scalar too (MIXED has no such scalar).
@@ -49,20 +43,6 @@ std::optional<properties::Scalar> property_scalar(const Plan& p, bool through_ch
 /// Why plan p has no property_scalar for a through-chain property.
 inline constexpr std::string_view kMixedChainNote =
     "the property forms TNB_CL and the test in one scalar; the plan forms them in two";
-
-/// The plans a run judges in: the configuration's `plans`, then the candidate's plan if
-/// it is not among them.
-std::vector<const Plan*> judged_plans(const Config& config);
-
-/// The flight-arithmetic tolerance on lambda (R-LOS-SENS in a plan, R-LOS-CHAIN's band):
-/// `steps` steps of the short format's cosine at the reference TOL12. One step, 16^-6 in
-/// cos rho, moves rho by 16^-6 / sin rho; as a fraction of rho: `step`.
-struct FlightTolerance {
-  int steps = 0;
-  double step = 0;  ///< 16^-6 / (sin rho rho) at the reference TOL12
-  double rel() const { return steps * step; }
-};
-FlightTolerance flight_tolerance(const Config& config);
 
 /// How far past its tolerance a 50 % rate's ratio to the ideal test's may be read (R-LOS-CHAIN,
 /// the sensitivity table): two standard errors (the ratio's error treats the two 50 % rates as

@@ -1,8 +1,5 @@
 #include "verify/run_units.hpp"
 
-#include <nlohmann/json.hpp>
-#include <stdexcept>
-
 #include "distribute/process_pool.hpp"
 #include "mutants/judge.hpp"
 #include "mutants/registry.hpp"
@@ -15,85 +12,6 @@
 #include "verify/unit_checks.hpp"
 
 namespace dpcheck::verify {
-
-std::string property_unit_key(const std::string& property_id, std::string_view variant,
-                              std::string_view scalar) {
-  return "property/" + property_id + "/" + std::string(variant) + "/" + std::string(scalar);
-}
-
-std::string mutant_unit_key(std::string_view candidate) {
-  return "mutant/" + std::string(candidate);
-}
-
-std::vector<std::pair<std::int64_t, std::int64_t>> monte_carlo_blocks(std::int64_t trials) {
-  std::vector<std::pair<std::int64_t, std::int64_t>> out;
-  for (std::int64_t b = 0; b < trials; b += kMonteCarloBlock)
-    out.emplace_back(b, std::min(trials, b + kMonteCarloBlock));
-  return out;
-}
-
-std::string monte_carlo_unit_key(std::int64_t begin, std::int64_t end) {
-  return "montecarlo/" + std::to_string(begin) + "-" + std::to_string(end);
-}
-
-std::string encode(const analysis::McCounts& c) {
-  nlohmann::json j;
-  j["bins"] = c.bins;
-  j["variants"] = c.variants;
-  j["arithmetics"] = c.arithmetics;
-  j["trials"] = c.trials;
-  j["ideal"] = c.ideal;
-  j["accepted"] = c.accepted;
-  j["excess"] = c.excess;
-  j["missed"] = c.missed;
-  j["near_limit"] = c.near_limit;
-  j["far_excess"] = c.far_excess;
-  j["far_missed"] = c.far_missed;
-  j["interrupted"] = c.interrupted;
-  return j.dump();
-}
-
-analysis::McCounts decode_counts(const std::string& text) {
-  try {
-    const nlohmann::json j = nlohmann::json::parse(text);
-    analysis::McCounts c;
-    c.bins = j.at("bins").get<int>();
-    c.variants = j.at("variants").get<int>();
-    c.arithmetics = j.at("arithmetics").get<int>();
-    c.trials = j.at("trials").get<std::vector<std::int64_t>>();
-    c.ideal = j.at("ideal").get<std::vector<std::int64_t>>();
-    c.accepted = j.at("accepted").get<std::vector<std::int64_t>>();
-    c.excess = j.at("excess").get<std::vector<std::int64_t>>();
-    c.missed = j.at("missed").get<std::vector<std::int64_t>>();
-    c.near_limit = j.at("near_limit").get<std::vector<std::int64_t>>();
-    c.far_excess = j.at("far_excess").get<std::vector<std::int64_t>>();
-    c.far_missed = j.at("far_missed").get<std::vector<std::int64_t>>();
-    c.interrupted = j.at("interrupted").get<std::vector<std::int64_t>>();
-    return c;
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(std::string("encoded Monte Carlo counts: ") + e.what());
-  }
-}
-
-analysis::McCounts monte_carlo_counts(const Config& config, const UnitResults& units) {
-  return summed_counts(config.system.trials, units, monte_carlo_unit_key);
-}
-
-analysis::McCounts summed_counts(
-    std::int64_t trials, const UnitResults& units,
-    const std::function<std::string(std::int64_t, std::int64_t)>& key_of) {
-  analysis::McCounts sum;
-  bool first = true;
-  for (const auto& [b, e] : monte_carlo_blocks(trials)) {
-    const analysis::McCounts c = decode_counts(unit_result(units, key_of(b, e)));
-    if (first)
-      sum = c;
-    else
-      sum += c;
-    first = false;
-  }
-  return sum;
-}
 
 UnitPlan plan_units(const Config& config, const std::vector<Requirement>& reqs,
                     const variants::Registry& reg) {
@@ -214,12 +132,6 @@ UnitResults compute_units(const UnitPlan& plan, int jobs, std::chrono::milliseco
   UnitResults out;
   for (std::size_t k = 0; k < mine.size(); ++k) out.emplace(plan.keys[mine[k]], results[k]);
   return out;
-}
-
-const std::string& unit_result(const UnitResults& units, const std::string& key) {
-  const auto it = units.find(key);
-  if (it == units.end()) throw std::runtime_error("no result for unit " + key);
-  return it->second;
 }
 
 }  // namespace dpcheck::verify

@@ -11,9 +11,9 @@
 #include "verify/baseline.hpp"
 #include "verify/evidence.hpp"
 #include "verify/findings.hpp"
-#include "verify/plan.hpp"
 #include "verify/provenance.hpp"
 #include "verify/requirements.hpp"
+#include "verify/run_plans.hpp"
 #include "verify/sensitivity.hpp"
 #include "verify/sha256.hpp"
 #include "verify/system.hpp"
@@ -39,23 +39,6 @@ Config resolve_config(const VerifyOptions& options) {
         " (production), or a test candidate: " + mutants::benign_registry().names() + ", " +
         mutants::registry().names());
   return c;
-}
-
-const variants::Entry* find_candidate(const std::string& name) {
-  if (const auto* e = variants::registry().find(name)) return e;
-  if (const auto* e = mutants::benign_registry().find(name)) return e;
-  return mutants::registry().find(name);
-}
-
-variants::Registry run_registry(const std::string& candidate) {
-  variants::Registry reg;
-  int order = 0;
-  for (const auto& e : variants::registry().entries()) reg.add(order++, e);
-  // A test candidate (benign rewrite or mutant) is evaluated beside the production
-  // variants, after them, and only in the run that gates it.
-  if (!variants::registry().find(candidate))
-    if (const auto* e = find_candidate(candidate)) reg.add(order, *e);
-  return reg;
 }
 
 namespace {
@@ -191,24 +174,10 @@ reports::RunRecord run_verify(const Config& config, const VerifyOptions& options
               [&](const reports::RequirementResult& q) { return q.variant == config.candidate; }));
   name_plan(r.gates.back(), r.plans, config.candidate);
   if (options.baseline_record) {
-    const reports::RunRecord& base = *options.baseline_record;
-    const double rel = oracle::Exact::parse_decimal(config.baseline_rel_tolerance)
-                           ->to<oracle::MpfrRung<0>>()
-                           .convert_to<double>();
-    r.baseline = compare_with_baseline(base, r, rel);
-    reports::Gate g{"baseline: " + (options.baseline ? options.baseline->string() : "given"), true,
-                    ""};
-    int regressed = 0;
-    for (const auto& b : r.baseline)
-      if (b.regressed) {
-        ++regressed;
-        if (regressed <= 5) g.detail += (g.detail.empty() ? "regressed: " : ", ") + b.metric;
-      }
-    g.passed = regressed == 0;
-    g.detail = g.passed
-                   ? fmt::format("{} metrics within tolerance", r.baseline.size())
-                   : g.detail + (regressed > 5 ? fmt::format(" and {} more", regressed - 5) : "");
-    r.gates.push_back(g);
+    BaselineGate b = baseline_gate(config, *options.baseline_record, r,
+                                   options.baseline ? options.baseline->string() : "given");
+    r.baseline = std::move(b.comparisons);
+    r.gates.push_back(std::move(b.gate));
   }
   r.passed = true;
   for (const auto& g : r.gates) r.passed = r.passed && g.passed;

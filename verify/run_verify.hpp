@@ -11,6 +11,7 @@
 #include "distribute/process_pool.hpp"
 #include "reports/run_record.hpp"
 #include "variants/registry.hpp"
+#include "verify/candidates.hpp"
 #include "verify/config.hpp"
 #include "verify/progress.hpp"
 #include "verify/run_units.hpp"
@@ -36,11 +37,6 @@ struct VerifyOptions {
   const UnitResults* units = nullptr;
 };
 
-/// Bad usage or input found before any work: one line, exit 2.
-struct VerifyUsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 /// The effective configuration: file (or built-in default) with the flags applied.
 /// Throws ConfigError or VerifyUsageError.
 Config resolve_config(const VerifyOptions& options);
@@ -48,15 +44,6 @@ Config resolve_config(const VerifyOptions& options);
 /// Runs the whole verification for config. The record's `passed` is the gate verdict.
 reports::RunRecord run_verify(const Config& config, const VerifyOptions& options,
                               Progress& progress);
-
-/// The variant --candidate name selects: a production variant, else a test candidate from
-/// mutants/ (a benign rewrite, mutants::benign_registry(), or a mutant); nullptr if none.
-/// A test candidate is never in the default report: it joins only the run that gates it.
-const variants::Entry* find_candidate(const std::string& name);
-
-/// The variants a run evaluates: the production registry, plus the candidate if it is a
-/// test candidate.
-variants::Registry run_registry(const std::string& candidate);
 
 /// The candidate gate alone: every check behind a candidate-gated requirement, run for
 /// candidate only, by the same functions and on the same domains as run_verify, and traced

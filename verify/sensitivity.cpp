@@ -15,7 +15,7 @@
 #include "verify/assumptions.hpp"
 #include "verify/evidence.hpp"
 #include "verify/metric_keys.hpp"
-#include "verify/plan.hpp"
+#include "verify/run_plans.hpp"
 #include "verify/system.hpp"
 
 namespace dpcheck::verify {

@@ -22,7 +22,7 @@
 #include "reports/run_record.hpp"
 #include "variants/registry.hpp"
 #include "verify/config.hpp"
-#include "verify/run_units.hpp"
+#include "verify/unit_results.hpp"
 
 namespace dpcheck::verify {
 

@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "text/utf8.hpp"
 #include "verify/config_diff.hpp"
 #include "verify/input_limits.hpp"
-#include "verify/json_text.hpp"
 #include "verify/provenance.hpp"
 #include "verify/requirements.hpp"
 #include "verify/run_verify.hpp"
@@ -32,7 +32,7 @@ constexpr const char* kFields[] = {"shard",        "tool_version",  "git_commit"
 
 // A name from the file in a one-line message: printable, short.
 std::string quoted(const std::string& s) {
-  return "'" + printable_text(s.size() > 80 ? s.substr(0, 77) + "..." : s) + "'";
+  return "'" + text::printable_text(s.size() > 80 ? s.substr(0, 77) + "..." : s) + "'";
 }
 
 // A field's digest covers its JSON text; a unit's, its result text.
@@ -214,7 +214,7 @@ void check_units(const std::vector<ShardRecord>& shards, const Config& config) {
         throw bad("belongs to shard " + std::to_string(it->second % s.shard.count) + "/" +
                   std::to_string(s.shard.count) + ", not " + s.shard.text());
       if (const std::string f = plan.fault(it->second, result); !f.empty())
-        throw bad(printable_text(f));
+        throw bad(text::printable_text(f));
     }
 }
 

@@ -9,7 +9,7 @@
 #include "verify/config.hpp"
 #include "verify/progress.hpp"
 #include "verify/requirements.hpp"
-#include "verify/run_units.hpp"
+#include "verify/unit_results.hpp"
 
 namespace dpcheck::verify {
 

@@ -13,7 +13,7 @@
 #include "properties/scalar.hpp"
 #include "reports/json_writer.hpp"
 #include "verify/metric_keys.hpp"
-#include "verify/run_units.hpp"
+#include "verify/unit_results.hpp"
 
 namespace dpcheck::verify {
 

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "analysis/lambda_attitude.hpp"
+#include "variants/all.hpp"
 #include "variants/building_blocks.hpp"
 #include "variants/registry.hpp"
 
@@ -72,7 +73,7 @@ struct RejectsParallelTest : vb::InnerProductTest {
 };
 struct NoLambda : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, RejectsParallelTest> {
   static constexpr std::string_view name = "no_lambda";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary = "exact_dp accepting U.V < TOL12";
 };
 

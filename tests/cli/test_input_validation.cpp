@@ -60,7 +60,7 @@ TEST(InputValidation, RejectionIsOneLineNamingFlagValueAndRange) {
     EXPECT_NE(m.find("'0.7'"), std::string::npos);
     EXPECT_NE(m.find(cli::kDeltaAccepted), std::string::npos);
   }
-  // One escaping for every error line (verify::printable_text): control bytes and bytes that
+  // One escaping for every error line (text::printable_text): control bytes and bytes that
   // are not UTF-8 as \xHH; well-formed UTF-8 kept.
   EXPECT_EQ(cli::printable("a\nb"), "a\\x0Ab");
   EXPECT_EQ(cli::printable("δ\xFF"), "δ\\xFF");

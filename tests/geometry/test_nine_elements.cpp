@@ -96,7 +96,9 @@ void check_scalar(const char* name) {
     const orc::CompareReal ptol(budget::chain_entry<T>(ad));
     for (const auto& e : dpcheck::variants::registry().entries()) {
       const auto m = geo::tnb_cl(e, d, geo::gimbals_in<T>(r.angles));
-      EXPECT_LE(distance(m, e.role == "exact_dp" ? exact : small), ptol)
+      EXPECT_LE(
+          distance(m, e.traits.matrix == dpcheck::variants::MatrixForm::exact ? exact : small),
+          ptol)
           << name << " " << e.name << ", " << g.region;
     }
     ++checked;

@@ -50,7 +50,8 @@ const dv::Entry& variant(std::string_view name) {
 template <class T>
 Window window_for(std::string_view name, char sign) {
   const std::string delta = (sign == '-' ? "-" : "") + memo_test::kDelta;
-  const auto w = dp::window_for<T>(name, delta, memo_test::sts1(sign), memo_test::kInterval);
+  const auto w = dp::window_for<T>(dpcheck::variants::registry().design_of(name), delta,
+                                   memo_test::sts1(sign), memo_test::kInterval);
   if (!w) throw std::runtime_error("no derived window for " + std::string(name));
   return *w;
 }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "properties/corpus.hpp"
+#include "properties/replay.hpp"
 #include "properties/driver.hpp"
 
 namespace dp = dpcheck::properties;

@@ -11,6 +11,7 @@
 
 #include "properties/driver.hpp"
 #include "properties/generators.hpp"
+#include "variants/all.hpp"
 #include "variants/building_blocks.hpp"
 #include "variants/registry.hpp"
 
@@ -31,12 +32,12 @@ struct GuardedTest : vb::InnerProductTest {
 };
 struct Guarded : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, GuardedTest<0>> {
   static constexpr std::string_view name = "guarded";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary = "test: U.V > 0 and U.V > TOL12";
 };
 struct Guarded09 : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, GuardedTest<9>> {
   static constexpr std::string_view name = "guarded_0_9";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary = "test: U.V > 0.9 and U.V > TOL12";
 };
 

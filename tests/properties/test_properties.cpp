@@ -152,11 +152,14 @@ TEST(Catalogue, EveryVariantIsCoveredByADecisionProperty) {
 
 namespace {
 
-/// A user-added variant: exact_dp's arithmetic under a role dpcheck does not know.
+/// A user-added variant: exact_dp's arithmetic built from pieces that declare no form, so
+/// its traits make no design of the memo.
 dpcheck::variants::Entry user_variant() {
-  dpcheck::variants::Entry e = *dpcheck::variants::registry().find("exact_dp");
+  namespace vs = dpcheck::variants;
+  vs::Entry e = *vs::registry().find("exact_dp");
   e.name = "user_variant";
   e.role = "user_variant";
+  e.traits = {vs::MatrixForm::other, vs::EndpointForm::other, vs::LosKind::cosine};
   return e;
 }
 
@@ -185,7 +188,7 @@ TEST(Applicability, AnUnknownRoleWithCorrectArithmeticPassesThem) {
   }
 }
 
-TEST(Applicability, MutantsAreJudgedByRoleNotName) {
+TEST(Applicability, MutantsAreJudgedByTraitsNotName) {
   // A copy of approx_dp under another name keeps approx_dp's expectations.
   dpcheck::variants::Entry e = *dpcheck::variants::registry().find("approx_dp");
   e.name = "approx_dp_copy";

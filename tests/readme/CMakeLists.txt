@@ -1,7 +1,8 @@
 # README.md checked against the program: the usage blocks' flags against each command's
 # --help, each flag accepted with a valid value and refused empty (test_readme); the CI
 # snippets parsed as YAML and checked for their CI system's structure (readme_yaml); the
-# figures the README quotes re-derived from the command it names (readme_figures).
+# figures the README quotes re-derived from the command it names (readme_figures); the
+# layout drawing against the code's #include lines (readme_layout).
 dpcheck_add_test(test_readme SOURCES test_readme_flags.cpp LIBS dpcheck::cli LABELS readme)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -14,8 +15,12 @@ add_test(NAME readme_figures
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_figures.py
                  --dpcheck $<TARGET_FILE:dpcheck> --readme ${_readme}
                  --work ${CMAKE_CURRENT_BINARY_DIR}/figures)
-set_tests_properties(readme_yaml readme_yaml_negative_controls readme_figures
-                     PROPERTIES LABELS readme)
+add_test(NAME readme_layout COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layout.py
+                                    --root ${PROJECT_SOURCE_DIR} --readme ${_readme})
+add_test(NAME readme_layout_negative_controls
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layout.py --self-test)
+set_tests_properties(readme_yaml readme_yaml_negative_controls readme_figures readme_layout
+                     readme_layout_negative_controls PROPERTIES LABELS readme)
 
 # The debris Monte Carlo paragraph's own command (10^6 trials, ~15 s of CPU more): not in
 # the default suite. cmake --preset ci -DDPCHECK_README_EVIDENCE=ON, then

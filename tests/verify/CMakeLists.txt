@@ -9,3 +9,6 @@ dpcheck_add_test(test_verify
                          test_output_disk.cpp
                  LIBS dpcheck::cli dpcheck::verify dpcheck::reports dpcheck_reports_testing
                  LABELS verify)
+# Registers a variant of a new kind in its process's production registry: its own executable.
+dpcheck_add_test(test_new_kind SOURCES test_new_kind.cpp
+                 LIBS dpcheck::cli dpcheck::verify dpcheck::reports LABELS verify)

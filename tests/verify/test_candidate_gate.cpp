@@ -20,7 +20,7 @@
 #include "variants/registry.hpp"
 #include "verify/config.hpp"
 #include "verify/figures.hpp"
-#include "verify/plan.hpp"
+#include "verify/run_plans.hpp"
 #include "verify/requirements.hpp"
 #include "verify/run_verify.hpp"
 
@@ -282,7 +282,7 @@ struct InvertedCrossTest : vb::CrossProductTest {
 struct LambdaNotMeasurable
     : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, InvertedCrossTest> {
   static constexpr std::string_view name = "test_lambda_nan";
-  static constexpr std::string_view role = "cross_product";
+  using impersonates = ::dpcheck::variants::CrossProduct;
   static constexpr std::string_view summary = "cross_product accepting |UxV| > sin_tol";
 };
 
@@ -392,7 +392,7 @@ struct OverflowingTest : vb::InnerProductTest {
 };
 struct OverflowsInFlight : vb::Assembled<vb::ExactMatrix, vb::RawEndpoints, OverflowingTest> {
   static constexpr std::string_view name = "test_hfp_overflow";
-  static constexpr std::string_view role = "exact_dp";
+  using impersonates = ::dpcheck::variants::ExactDp;
   static constexpr std::string_view summary = "exact_dp scaling its test by 10^80";
 };
 

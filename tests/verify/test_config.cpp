@@ -1,10 +1,11 @@
 #include <gtest/gtest.h>
 
 #include "reports/run_record.hpp"
+#include "text/json_text.hpp"
+#include "text/utf8.hpp"
 #include "verify/baseline.hpp"
 #include "verify/config.hpp"
 #include "verify/config_diff.hpp"
-#include "verify/json_text.hpp"
 #include "verify/sha256.hpp"
 
 namespace dv = dpcheck::verify;
@@ -33,8 +34,8 @@ TEST(Sha256, MatchesFips180Vectors) {
 }
 
 TEST(JsonText, KeepsNumbersAsWrittenAndLines) {
-  const auto v =
-      dv::parse_json_text("{\n  \"a\": 0.1000000000000000000001,\n  \"b\": [1, -2e-3]\n}");
+  const auto v = dpcheck::text::parse_json_text(
+      "{\n  \"a\": 0.1000000000000000000001,\n  \"b\": [1, -2e-3]\n}");
   ASSERT_EQ(v.members.size(), 2u);
   EXPECT_EQ(v.members[0].second.text, "0.1000000000000000000001");
   EXPECT_EQ(v.member_lines[0], 2);
@@ -46,7 +47,7 @@ TEST(JsonText, RejectsMalformedDocuments) {
   for (const char* bad :
        {"", "{", "{\"a\":}", "{\"a\":1,}", "[01]", "{\"a\":1} x", "{\"a\":1,\"a\":2}", "\"\\x\"",
         "[1.]", "[.5]", "[nan]", "{\"a\":\"\\ud800\"}"})
-    EXPECT_THROW(dv::parse_json_text(bad), dv::JsonSyntaxError) << bad;
+    EXPECT_THROW(dpcheck::text::parse_json_text(bad), dpcheck::text::JsonSyntaxError) << bad;
 }
 
 TEST(Config, AByteOrderMarkReadsAsNothing) {
@@ -62,14 +63,14 @@ TEST(Config, InvalidUtf8IsNamedWhereItIs) {
   EXPECT_EQ(error_of("{\n\"note\": 1,\n\"case_name\": \"a\xe2\x82\"\n}"),
             "cfg.json:3: case_name: invalid UTF-8 (byte 0xE2 at byte 2 of the string); "
             "accepted: text in UTF-8");
-  EXPECT_EQ(dv::first_invalid_utf8("δ ε \xF0\x9F\x98\x80"), std::string::npos);
-  EXPECT_EQ(dv::first_invalid_utf8("a\xC1\x81"), 1u);           // overlong
-  EXPECT_EQ(dv::first_invalid_utf8("ab\xF4\x90\x80\x80"), 2u);  // above U+10FFFF
-  EXPECT_EQ(dv::printable_text(std::string("a\0b\n\xff", 5)), "a\\x00b\\x0A\\xFF");
+  EXPECT_EQ(dpcheck::text::first_invalid_utf8("δ ε \xF0\x9F\x98\x80"), std::string::npos);
+  EXPECT_EQ(dpcheck::text::first_invalid_utf8("a\xC1\x81"), 1u);           // overlong
+  EXPECT_EQ(dpcheck::text::first_invalid_utf8("ab\xF4\x90\x80\x80"), 2u);  // above U+10FFFF
+  EXPECT_EQ(dpcheck::text::printable_text(std::string("a\0b\n\xff", 5)), "a\\x00b\\x0A\\xFF");
 }
 
 TEST(JsonText, DecodesEscapes) {
-  const auto v = dv::parse_json_text("\"\\u03b4 \\\"q\\\" \\ud83d\\ude80\"");
+  const auto v = dpcheck::text::parse_json_text("\"\\u03b4 \\\"q\\\" \\ud83d\\ude80\"");
   EXPECT_EQ(v.text, "\xce\xb4 \"q\" \xf0\x9f\x9a\x80");
 }
 

@@ -132,12 +132,13 @@ TEST(Figure2, InTheFlightFormatTheBoundaryLiesWithinTheTruncationBudgetOfEquatio
   const auto& f = extras().figure2().figure;
   EXPECT_NE(f.series.back().label.find("(AP-101 hfp32)"), std::string::npos);
   // approx_dp's computed cosine at the boundary is (1 + δ²) cos ρ̄ with at most
-  // k = hfp_cosine_budget("approx_dp") units U = 16^-6 of truncation (its derivation counts
-  // the dot, c, s and the guard-digit subtraction, plus TOL12's unit, which only widens
-  // it). The boundary, where the computed value reaches 1, therefore lies between
-  // acos((1 + kU)/(1 + δ²)) and acos((1 − kU)/(1 + δ²)); where the lower end is not real
-  // (kU > δ²) a boundary of 0, no point drawn, is allowed.
-  const double kU = dpcheck::properties::hfp_cosine_budget("approx_dp") * std::pow(16.0, -6);
+  // k = hfp_cosine_budget(dpcheck::variants::Design::approx_dp) units U = 16^-6 of truncation (its
+  // derivation counts the dot, c, s and the guard-digit subtraction, plus TOL12's unit, which only
+  // widens it). The boundary, where the computed value reaches 1, therefore lies between acos((1 +
+  // kU)/(1 + δ²)) and acos((1 − kU)/(1 + δ²)); where the lower end is not real (kU > δ²) a boundary
+  // of 0, no point drawn, is allowed.
+  const double kU = dpcheck::properties::hfp_cosine_budget(dpcheck::variants::Design::approx_dp) *
+                    std::pow(16.0, -6);
   int drawn = 0;
   for (const auto& p : extras().figure2().points) {
     SCOPED_TRACE("delta " + p.delta_decimal);
@@ -231,8 +232,8 @@ TEST(Figure3, MeasuredSensitivityIsTheOraclesWithinTheRoundingWindow) {
     for (const auto& p : curve.points) {
       SCOPED_TRACE(curve.case_name + " " + curve.variant + " delta " + p.delta_decimal);
       const auto a = dv::memo_at(p.delta_decimal, *tc, c.interval_s);
-      const auto w =
-          dpcheck::properties::window_for<double>(curve.variant, p.delta_decimal, a, c.interval_s);
+      const auto w = dpcheck::properties::window_for<double>(
+          dpcheck::variants::registry().design_of(curve.variant), p.delta_decimal, a, c.interval_s);
       ASSERT_TRUE(w.has_value());
       // rel_dev is against the same oracle value the window is centred on.
       EXPECT_LE(std::abs(p.rel_dev), static_cast<double>(w->rel_halfwidth()) * (1 + 1e-6));

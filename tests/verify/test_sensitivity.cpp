@@ -15,7 +15,7 @@
 #include "verify/config.hpp"
 #include "verify/evidence.hpp"
 #include "verify/findings.hpp"
-#include "verify/plan.hpp"
+#include "verify/run_plans.hpp"
 #include "verify/sensitivity.hpp"
 #include "verify/system.hpp"
 

@@ -1,10 +1,10 @@
-#include "verify/json_text.hpp"
+#include "text/json_text.hpp"
 
 #include <cstdint>
 
-#include "reports/text_escape.hpp"
+#include "text/utf8.hpp"
 
-namespace dpcheck::verify {
+namespace dpcheck::text {
 
 const char* JsonValue::type_name() const {
   switch (type) {
@@ -266,39 +266,4 @@ class Reader {
 
 JsonValue parse_json_text(std::string_view text) { return Reader(text).document(); }
 
-namespace {
-std::size_t utf8_length(std::string_view s, std::size_t i) {
-  std::uint32_t code_point = 0;
-  return reports::utf8_decode(s, i, code_point);
-}
-}  // namespace
-
-std::size_t first_invalid_utf8(std::string_view s) {
-  for (std::size_t i = 0; i < s.size();) {
-    const std::size_t n = utf8_length(s, i);
-    if (n == 0) return i;
-    i += n;
-  }
-  return std::string_view::npos;
-}
-
-std::string printable_text(std::string_view s) {
-  static constexpr char kHex[] = "0123456789ABCDEF";
-  std::string out;
-  for (std::size_t i = 0; i < s.size();) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    const std::size_t n = utf8_length(s, i);
-    if (n == 0 || c < 0x20 || c == 0x7F) {
-      out += "\\x";
-      out += kHex[c >> 4];
-      out += kHex[c & 0xF];
-      ++i;
-    } else {
-      out += s.substr(i, n);
-      i += n;
-    }
-  }
-  return out;
-}
-
-}  // namespace dpcheck::verify
+}  // namespace dpcheck::text

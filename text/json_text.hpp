@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-namespace dpcheck::verify {
+namespace dpcheck::text {
 
 struct JsonValue {
   enum class Type { null, boolean, number, string, array, object } type = Type::null;
@@ -32,15 +32,7 @@ struct JsonSyntaxError : std::runtime_error {
 };
 
 /// Parses a whole JSON document (RFC 8259; duplicate keys are an error). Strings are kept
-/// as their bytes; check them with first_invalid_utf8.
+/// as their bytes; check them with first_invalid_utf8 (text/utf8.hpp).
 JsonValue parse_json_text(std::string_view text);
 
-/// The offset of the first byte that does not start or continue a well-formed UTF-8
-/// sequence (RFC 3629: no overlong forms, no surrogates, nothing above U+10FFFF), or npos.
-std::size_t first_invalid_utf8(std::string_view s);
-
-/// s for a one-line error message: control characters and bytes that are not UTF-8 as
-/// \xNN escapes, so a NUL or a newline from a file cannot cut or forge the line.
-std::string printable_text(std::string_view s);
-
-}  // namespace dpcheck::verify
+}  // namespace dpcheck::text
