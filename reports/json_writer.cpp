@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "reports/counts_fields.hpp"
+
 namespace dpcheck::reports {
 namespace {
 
@@ -279,20 +281,7 @@ void fields(is<PlanSection> auto& s, auto&& f) {
   f("derivation", s.derivation);
   f("verdicts", s.verdicts);
 }
-void fields(is<SystemCounts> auto& c, auto&& f) {
-  f("bins", c.bins);
-  f("variants", c.variants);
-  f("arithmetics", c.arithmetics);
-  f("trials", c.trials);
-  f("ideal", c.ideal);
-  f("accepted", c.accepted);
-  f("excess", c.excess);
-  f("missed", c.missed);
-  f("near_limit", c.near_limit);
-  f("far_excess", c.far_excess);
-  f("far_missed", c.far_missed);
-  f("interrupted", c.interrupted);
-}
+void fields(is<SystemCounts> auto& c, auto&& f) { counts_fields(c, f); }
 void fields(is<SystemAnalysis> auto& a, auto&& f) {
   f("ran", a.ran);
   f("assumptions", a.assumptions);

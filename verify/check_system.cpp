@@ -12,6 +12,7 @@
 #include "analysis/monte_carlo.hpp"
 #include "geometry/conventions.hpp"
 #include "oracle/backends.hpp"
+#include "reports/counts_fields.hpp"
 #include "reports/number_format.hpp"
 #include "variants/registry.hpp"
 #include "verify/assumptions.hpp"
@@ -19,8 +20,8 @@
 #include "verify/figures.hpp"
 #include "verify/metric_keys.hpp"
 #include "verify/run_plans.hpp"
-#include "verify/unit_results.hpp"
 #include "verify/system.hpp"
+#include "verify/unit_results.hpp"
 
 namespace dpcheck::verify {
 
@@ -181,24 +182,7 @@ analysis::McConfig monte_carlo_config(const Config& config, const variants::Regi
 }
 
 analysis::McCounts system_counts_of(const reports::RunRecord& record) {
-  const reports::SystemCounts& c = record.system.counts;
-  analysis::McCounts n;
-  n.bins = c.bins;
-  n.variants = c.variants;
-  n.arithmetics = c.arithmetics;
-  auto in = [](const std::vector<std::uint64_t>& v) {
-    return std::vector<std::int64_t>(v.begin(), v.end());
-  };
-  n.trials = in(c.trials);
-  n.ideal = in(c.ideal);
-  n.accepted = in(c.accepted);
-  n.excess = in(c.excess);
-  n.missed = in(c.missed);
-  n.near_limit = in(c.near_limit);
-  n.far_excess = in(c.far_excess);
-  n.far_missed = in(c.far_missed);
-  n.interrupted = in(c.interrupted);
-  return n;
+  return reports::copy_counts<analysis::McCounts>(record.system.counts);
 }
 
 CheckResult record_monte_carlo(const Config& config, const variants::Registry& reg,
@@ -229,21 +213,7 @@ CheckResult record_monte_carlo(const Config& config, const variants::Registry& r
         c.rate50.rate_deg_s;
     record.metrics[metric_key::debris(c.variant, c.arithmetic, "debris_fraction")] = c.debris.p;
   }
-  auto out = [](const std::vector<std::int64_t>& v) {
-    return std::vector<std::uint64_t>(v.begin(), v.end());
-  };
-  sys.counts = {counts.bins,
-                counts.variants,
-                counts.arithmetics,
-                out(counts.trials),
-                out(counts.ideal),
-                out(counts.accepted),
-                out(counts.excess),
-                out(counts.missed),
-                out(counts.near_limit),
-                out(counts.far_excess),
-                out(counts.far_missed),
-                out(counts.interrupted)};
+  sys.counts = reports::copy_counts<reports::SystemCounts>(counts);
   std::erase_if(record.figures, [](const reports::Figure& f) { return f.id == "figure-5"; });
   record.figures.push_back(acceptance_figure(s, config.system, candidate_plan(config).id, config));
   return CheckResult{

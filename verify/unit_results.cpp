@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "reports/counts_fields.hpp"
+
 namespace dpcheck::verify {
 
 std::string property_unit_key(const std::string& property_id, std::string_view variant,
@@ -26,30 +28,9 @@ std::string monte_carlo_unit_key(std::int64_t begin, std::int64_t end) {
   return "montecarlo/" + std::to_string(begin) + "-" + std::to_string(end);
 }
 
-namespace {
-
-/// McCounts' fields, listed once for both directions.
-template <class Counts, class F>
-void counts_fields(Counts& c, F&& f) {
-  f("bins", c.bins);
-  f("variants", c.variants);
-  f("arithmetics", c.arithmetics);
-  f("trials", c.trials);
-  f("ideal", c.ideal);
-  f("accepted", c.accepted);
-  f("excess", c.excess);
-  f("missed", c.missed);
-  f("near_limit", c.near_limit);
-  f("far_excess", c.far_excess);
-  f("far_missed", c.far_missed);
-  f("interrupted", c.interrupted);
-}
-
-}  // namespace
-
 std::string encode(const analysis::McCounts& c) {
   nlohmann::json j;
-  counts_fields(c, [&](const char* key, const auto& v) { j[key] = v; });
+  reports::counts_fields(c, [&](const char* key, const auto& v) { j[key] = v; });
   return j.dump();
 }
 
@@ -57,7 +38,7 @@ analysis::McCounts decode_counts(const std::string& text) {
   try {
     const nlohmann::json j = nlohmann::json::parse(text);
     analysis::McCounts c;
-    counts_fields(
+    reports::counts_fields(
         c, [&](const char* key, auto& v) { v = j.at(key).get<std::decay_t<decltype(v)>>(); });
     return c;
   } catch (const nlohmann::json::exception& e) {
