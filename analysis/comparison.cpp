@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 #include <type_traits>
 
 #include "analysis/pair_sampler.hpp"
@@ -263,6 +264,12 @@ struct ScalarSetup {
       : delta(variants::from_decimal<T>(c.delta_rad)), th(variants::make_thresholds<T>(tol12)) {}
 };
 
+template <class... T>
+std::tuple<ScalarSetup<T>...> setups_for(variants::TypeList<T...>, const ComparisonInputs& c,
+                                         const std::string& tol12) {
+  return {ScalarSetup<T>(c, tol12)...};
+}
+
 }  // namespace
 
 VariantComparison compare_variants(const ComparisonInputs& c, const variants::Registry& reg,
@@ -271,12 +278,8 @@ VariantComparison compare_variants(const ComparisonInputs& c, const variants::Re
   const auto entries = reg.entries();
   constexpr std::size_t kScalars = properties::kAllScalars.size();
   std::vector<Cell> cells(entries.size() * kScalars);
-  const ScalarSetup<float> f32(c, tol12);
-  const ScalarSetup<double> f64(c, tol12);
-  const ScalarSetup<long double> f80(c, tol12);
-  const ScalarSetup<Mp> mp(c, tol12);
-  const ScalarSetup<variants::hfp32> h32(c, tol12);
-  const ScalarSetup<variants::hfp64> h64(c, tol12);
+  // One setup per scalar type, in variants::ScalarTypes' order (= properties::kAllScalars').
+  const auto setups = setups_for(variants::ScalarTypes{}, c, tol12);
 
   // One pass over the samples, each drawn once and judged in every cell: memory stays
   // constant however many cases are asked for.
@@ -287,31 +290,24 @@ VariantComparison compare_variants(const ComparisonInputs& c, const variants::Re
     const MpVec w = sampler.perpendicular(u);
     const Mp rho = pow(Mp(10), Mp(kDecades) * Mp(sampler.uniform01()) + kLowDecade);
     const MpVec v = PairSampler::turned(u, w, rho);
-    const auto in32 = round_into<float>(u, v);
-    const auto in64 = round_into<double>(u, v);
-    const auto in80 = round_into<long double>(u, v);
-    const auto inmp = round_into<Mp>(u, v);
-    const auto inh32 = round_into<variants::hfp32>(u, v);
-    const auto inh64 = round_into<variants::hfp64>(u, v);
-    for (std::size_t k = 0; k < entries.size(); ++k) {
-      Cell* row = &cells[k * kScalars];
-      accumulate(entries[k], in32, f32.delta, f32.th, row[0]);
-      accumulate(entries[k], in64, f64.delta, f64.th, row[1]);
-      accumulate(entries[k], in80, f80.delta, f80.th, row[2]);
-      accumulate(entries[k], inmp, mp.delta, mp.th, row[3]);
-      accumulate(entries[k], inh32, h32.delta, h32.th, row[4]);
-      accumulate(entries[k], inh64, h64.delta, h64.th, row[5]);
-    }
+    // Each scalar type's column: the pair rounded into it once, then every variant.
+    std::apply(
+        [&](const auto&... setup) {
+          std::size_t j = 0;
+          (
+              [&](const auto& st) {
+                using T = std::decay_t<decltype(st.delta)>;
+                const auto in = round_into<T>(u, v);
+                for (std::size_t k = 0; k < entries.size(); ++k)
+                  accumulate(entries[k], in, st.delta, st.th, cells[k * kScalars + j]);
+                ++j;
+              }(setup),
+              ...);
+        },
+        setups);
     if (progress && ((i + 1) % step == 0 || i + 1 == c.cases))
       progress("variant comparison: samples", i + 1, c.cases);
   }
-  static_assert(properties::kAllScalars[0] == properties::Scalar::f32 &&
-                properties::kAllScalars[1] == properties::Scalar::f64 &&
-                properties::kAllScalars[2] == properties::Scalar::f80 &&
-                properties::kAllScalars[3] == properties::Scalar::mp &&
-                properties::kAllScalars[4] == properties::Scalar::h32 &&
-                properties::kAllScalars[5] == properties::Scalar::h64);
-
   VariantComparison out;
   const int total = static_cast<int>(cells.size());
   for (std::size_t k = 0; k < entries.size(); ++k) {

@@ -26,7 +26,17 @@
 namespace dpcheck::cli {
 namespace {
 
-constexpr std::string_view kScalarAccepted = "float, double, long-double, mp50, hfp32 or hfp64";
+/// "float, double, ... or hfp64": every scalar type's name, from properties::kAllScalars.
+std::string scalar_accepted() {
+  std::string out;
+  const auto& all = properties::kAllScalars;
+  for (std::size_t k = 0; k < all.size(); ++k)
+    out += std::string(k == 0                ? ""
+                       : k + 1 == all.size() ? " or "
+                                             : ", ") +
+           std::string(properties::name(all[k]));
+  return out;
+}
 constexpr std::string_view kAddPolicyAccepted = "guard-digit or wide";
 constexpr std::string_view kInputAccepted =
     "a readable CSV file (or - for stdin) of lines delta,ux,uy,uz,vx,vy,vz";
@@ -60,7 +70,7 @@ using properties::Scalar;
 
 Scalar parse_scalar(const std::string& text) {
   if (const auto s = properties::parse_scalar(text)) return *s;
-  reject("--scalar", text, "unknown scalar type", kScalarAccepted);
+  reject("--scalar", text, "unknown scalar type", scalar_accepted());
 }
 
 /// The hexadecimal formats' add/subtract reading (flight/hfp.hpp); ignored by IEEE scalars.
@@ -468,7 +478,7 @@ Command make_eval_command() {
                                  "(50 decimal digits), or the AP-101's hexadecimal hfp32 (short) "
                                  "or hfp64 (long)")
                       ->type_name("TYPE"),
-                  std::string(kScalarAccepted));
+                  scalar_accepted());
         non_empty(sub.add_option("--add-policy", f->add_policy,
                                  "hfp32/hfp64 add and subtract: guard-digit (one guard digit, "
                                  "S/360; default) or wide (exact sum truncated once)")

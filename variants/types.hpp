@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <boost/multiprecision/eigen.hpp>
+#include <cstddef>
 #include <string_view>
 
 #include "flight/hfp_eigen.hpp"
@@ -19,6 +20,31 @@ using Mp = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<50
 
 using flight::hfp32;
 using flight::hfp64;
+
+/// A list of types.
+template <class... T>
+struct TypeList {
+  static constexpr std::size_t size = sizeof...(T);
+};
+
+/// Every scalar type a variant is instantiated in: the one list. The registry's Ops tuple
+/// (variants/variant.hpp), properties::Scalar and its dispatch (properties/scalar.hpp, in
+/// this order, checked at compile time) and the variant comparison derive from it.
+using ScalarTypes = TypeList<float, double, long double, Mp, hfp32, hfp64>;
+
+namespace detail {
+template <std::size_t I, class L>
+struct NthType;
+template <std::size_t I, class T, class... R>
+struct NthType<I, TypeList<T, R...>> : NthType<I - 1, TypeList<R...>> {};
+template <class T, class... R>
+struct NthType<0, TypeList<T, R...>> {
+  using type = T;
+};
+}  // namespace detail
+/// The I-th type of list L.
+template <std::size_t I, class L>
+using nth_type = typename detail::NthType<I, L>::type;
 
 template <class T>
 using Vec3 = Eigen::Matrix<T, 3, 1>;

@@ -71,6 +71,16 @@ struct Ops {
   Vec3<T> (*alignment)(const Mat3<T>& dp, const Vec3<T>& v);
 };
 
+template <class L>
+struct OpsTupleOf;
+template <class... T>
+struct OpsTupleOf<TypeList<T...>> {
+  using type = std::tuple<Ops<T>...>;
+};
+/// One Ops per type of list L.
+template <class L>
+using OpsTuple = typename OpsTupleOf<L>::type;
+
 /// A registered variant: its identity and its instantiations in every scalar type.
 struct Entry {
   std::string_view name;
@@ -86,8 +96,7 @@ struct Entry {
   /// The arithmetic plan it is judged in by default (verify/plan.hpp): the HAL/S
   /// precision its code declares. Production variants: "SCALAR" (assumption A-PLAN).
   std::string_view plan;
-  std::tuple<Ops<float>, Ops<double>, Ops<long double>, Ops<Mp>, Ops<hfp32>, Ops<hfp64>>
-      ops_by_scalar;
+  OpsTuple<ScalarTypes> ops_by_scalar;
 
   /// The memo design its traits make it, or Design::generic.
   constexpr Design design() const { return design_of(traits); }
@@ -102,6 +111,11 @@ template <class V, class T>
 Ops<T> make_ops() {
   return Ops<T>{&V::template dp<T>, &V::template endpoint<T>, &V::template los_value<T>,
                 &V::template accepts<T>, &V::template alignment<T>};
+}
+
+template <class V, class... T>
+std::tuple<Ops<T>...> make_all_ops(TypeList<T...>) {
+  return {make_ops<V, T>()...};
 }
 
 template <class V>
@@ -139,16 +153,9 @@ constexpr std::string_view role_of() {
 /// mutant, the type it impersonates) for every scalar type.
 template <class V>
 Entry make_entry() {
-  return Entry{V::name,
-               role_of<V>(),
-               V::summary,
-               V::kind,
-               traits_of<V>(),
-               V::first_sample,
-               V::last_sample,
-               plan_of<V>(),
-               {make_ops<V, float>(), make_ops<V, double>(), make_ops<V, long double>(),
-                make_ops<V, Mp>(), make_ops<V, hfp32>(), make_ops<V, hfp64>()}};
+  return Entry{V::name,        role_of<V>(),   V::summary,
+               V::kind,        traits_of<V>(), V::first_sample,
+               V::last_sample, plan_of<V>(),   make_all_ops<V>(ScalarTypes{})};
 }
 
 /// One end-point pair run through a variant: what the LOS test saw and decided.
