@@ -6,9 +6,6 @@ dpcheck_add_test(test_verify
                  SOURCES test_config.cpp test_provenance.cpp test_requirements.cpp test_figures.cpp
                          test_accuracy.cpp test_simulation.cpp test_system.cpp test_verify_run.cpp
                          test_candidate_gate.cpp test_shard_merge.cpp test_findings.cpp test_sensitivity.cpp
-                         test_output_disk.cpp
+                         test_output_disk.cpp test_new_kind.cpp
                  LIBS dpcheck::cli dpcheck::verify dpcheck::reports dpcheck_reports_testing
                  LABELS verify)
-# Registers a variant of a new kind in its process's production registry: its own executable.
-dpcheck_add_test(test_new_kind SOURCES test_new_kind.cpp
-                 LIBS dpcheck::cli dpcheck::verify dpcheck::reports LABELS verify)

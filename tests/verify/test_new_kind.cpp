@@ -2,7 +2,8 @@
 // matrix with unitized end points. Every property, figure and analysis must treat it by its
 // traits (variants::Traits): not as exact_dp, not as unitized_endpoints, but as the generic
 // design, with the checks that follow from its end-point treatment and matrix form alone.
-// Its own executable: the registration below adds it to this process's production registry.
+// Each test adds it to the production registry for its own duration (the fixture), as a
+// user's registration line would at start-up.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,11 +33,10 @@ struct ExactUnitized
   static constexpr std::string_view summary =
       "Exact DP rotation and unitized end points, accept when U.V > TOL12";
 };
-DPCHECK_REGISTER_VARIANT(50, ExactUnitized);
-
 }  // namespace dpcheck::variants
 
 namespace {
+namespace new_kind_test {  // named: the unity build puts the verify tests in one unit
 
 namespace dv = dpcheck::verify;
 namespace dp = dpcheck::properties;
@@ -59,13 +59,25 @@ struct ClaimsUnitized : vs::blocks::Assembled<vs::blocks::ExactMatrix, Stretched
                                      vs::LosKind::cosine};
 };
 
+/// The production registry with the new kind added, for one test; restored after it.
+class NewKind : public ::testing::Test {
+ protected:
+  NewKind() : saved_(vs::registry()) {
+    vs::registry().add(50, vs::make_entry<vs::ExactUnitized>());
+  }
+  ~NewKind() override { vs::registry() = saved_; }
+
+ private:
+  vs::Registry saved_;
+};
+
 const vs::Entry& new_kind() {
   const vs::Entry* e = vs::registry().find("exact_unitized");
   if (e == nullptr) throw std::runtime_error("exact_unitized not registered");
   return *e;
 }
 
-TEST(NewKind, ItsTraitsComeFromItsPiecesAndMakeNoMemoDesign) {
+TEST_F(NewKind, ItsTraitsComeFromItsPiecesAndMakeNoMemoDesign) {
   const vs::Entry& e = new_kind();
   EXPECT_EQ(e.traits,
             (vs::Traits{vs::MatrixForm::exact, vs::EndpointForm::unitized, vs::LosKind::cosine}));
@@ -85,7 +97,7 @@ TEST(NewKind, ItsTraitsComeFromItsPiecesAndMakeNoMemoDesign) {
             vs::Design::generic);
 }
 
-TEST(NewKind, GetsTheGenericPropertiesAndPassesThem) {
+TEST_F(NewKind, GetsTheGenericPropertiesAndPassesThem) {
   const vs::Entry& e = new_kind();
   std::vector<std::string> applied;
   for (const dp::PropertyDef& p : dp::catalogue())
@@ -109,7 +121,7 @@ TEST(NewKind, GetsTheGenericPropertiesAndPassesThem) {
   }
 }
 
-TEST(NewKind, PNormUnitHoldsItsEndPointsToTheTreatmentItDeclares) {
+TEST_F(NewKind, PNormUnitHoldsItsEndPointsToTheTreatmentItDeclares) {
   // Declared unitized, stretched by 1e-3: P-NORM-UNIT's unit check (by the end-point trait)
   // finds it; its alignment vectors alone would pass.
   const vs::Entry bad = vs::make_entry<ClaimsUnitized>();
@@ -125,7 +137,7 @@ TEST(NewKind, PNormUnitHoldsItsEndPointsToTheTreatmentItDeclares) {
       << o.counterexample->message;
 }
 
-TEST(NewKind, Figure3DrawsItWithTheFifthMarkerAndNoMemoReference) {
+TEST_F(NewKind, Figure3DrawsItWithTheFifthMarkerAndNoMemoReference) {
   dv::Config c = dv::default_config();
   c.delta_points = 3;
   const dv::Figure3Result r = dv::figure3(c);
@@ -155,7 +167,7 @@ TEST(NewKind, Figure3DrawsItWithTheFifthMarkerAndNoMemoReference) {
   EXPECT_GE(markers, 1);
 }
 
-TEST(NewKind, TheAnalysesGiveItTheWidestCosineAllowanceAndItPasses) {
+TEST_F(NewKind, TheAnalysesGiveItTheWidestCosineAllowanceAndItPasses) {
   vs::Registry reg;
   reg.add(0, vs::make_entry<vs::ExactUnitized>());
   dv::Config c = dv::default_config();
@@ -187,7 +199,7 @@ TEST(NewKind, TheAnalysesGiveItTheWidestCosineAllowanceAndItPasses) {
   }
 }
 
-TEST(NewKind, TheGatePassesItAndFailsItsBrokenCopy) {
+TEST_F(NewKind, TheGatePassesItAndFailsItsBrokenCopy) {
   dv::Config c = dv::default_config();
   c.cases = 200;
   c.plan = "DOUBLE";
@@ -204,4 +216,5 @@ TEST(NewKind, TheGatePassesItAndFailsItsBrokenCopy) {
   EXPECT_NE(bad.gate.detail.find("P-NORM-UNIT fails"), std::string::npos) << bad.gate.detail;
 }
 
+}  // namespace new_kind_test
 }  // namespace
