@@ -82,9 +82,36 @@ std::size_t omit_unmeasurable(reports::Series& s) {
   return omitted;
 }
 
+namespace {
+
+/// How a design's curves are drawn, in every figure: colour and line (Figures 4 and 5), marker
+/// (Figure 3). A generic design keeps the series' default colour and line and gets the fifth
+/// marker.
+struct DesignStyle {
+  bool styled;
+  int hue, dash, marker;
+};
+constexpr DesignStyle style_of(variants::Design d) {
+  using variants::Design;
+  switch (d) {
+    case Design::approx_dp:
+      return {true, 5, 0, 0};
+    case Design::exact_dp:
+      return {true, 4, 1, 1};
+    case Design::unitized_endpoints:
+      return {true, 3, 2, 2};
+    case Design::cross_product:
+      return {true, 1, 3, 3};
+    case Design::generic:
+      break;
+  }
+  return {false, 0, 0, 4};
+}
+
+}  // namespace
+
 void style_by_variant(reports::Series& s, std::string_view variant) {
-  // The oracle's own curves by their names; a variant's by its design (a generic design
-  // keeps the series' default style).
+  // The oracle's own curves by their names; a variant's by its design.
   if (variant == "ideal") {
     s.hue = 0;
     s.dash = 0;
@@ -95,22 +122,9 @@ void style_by_variant(reports::Series& s, std::string_view variant) {
     s.dash = 4;
     return;
   }
-  using variants::Design;
-  switch (variants::registry().design_of(variant)) {
-    case Design::approx_dp:
-      s.hue = 5, s.dash = 0;
-      break;
-    case Design::exact_dp:
-      s.hue = 4, s.dash = 1;
-      break;
-    case Design::unitized_endpoints:
-      s.hue = 3, s.dash = 2;
-      break;
-    case Design::cross_product:
-      s.hue = 1, s.dash = 3;
-      break;
-    case Design::generic:
-      break;
+  if (const DesignStyle st = style_of(variants::registry().design_of(variant)); st.styled) {
+    s.hue = st.hue;
+    s.dash = st.dash;
   }
 }
 
@@ -318,15 +332,6 @@ int case_hue(const Config& c, const TolCaseConfig& tc) {
 int case_dash(const Config& c, const TolCaseConfig& tc) {
   return case_index(c, tc) % 3;  // solid, dashed, dotted; dash-dot is the AP-101's
 }
-/// The marker of a variant's curves, by its design: a generic design gets the fifth.
-int variant_marker(variants::Design d) {
-  using variants::Design;
-  if (d == Design::approx_dp) return 0;
-  if (d == Design::exact_dp) return 1;
-  if (d == Design::unitized_endpoints) return 2;
-  if (d == Design::cross_product) return 3;
-  return 4;
-}
 
 }  // namespace
 
@@ -360,7 +365,7 @@ Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
       curve.dashed = kind == variants::LosKind::cosine && e.design() != variants::Design::approx_dp;
       reports::Series s{case_label(tc) + ": " + curve.variant, case_dash(c, tc), {}};
       s.hue = case_hue(c, tc);
-      s.marker = variant_marker(e.design());
+      s.marker = style_of(e.design()).marker;
       for (std::size_t k = 0; k < grid.size(); ++k) {
         const auto m = properties::measure_lambda<double>(e, grid[k], tol12, c.interval_s);
         if (!m.ok) {  // not measurable here: omitted from the curve, counted in its label
@@ -398,7 +403,7 @@ Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {
         reports::Series h{
             case_label(tc) + ": " + std::string(e.name) + " (AP-101 hfp32)", kFlightDash, {}};
         h.hue = kFlightHue;
-        h.marker = variant_marker(e.design());
+        h.marker = style_of(e.design()).marker;
         for (const std::string& d : grid) {
           const auto m = properties::measure_lambda<variants::hfp32>(e, d, tol12, c.interval_s);
           if (m.ok) h.points.emplace_back(variants::from_decimal<double>(d), m.lambda_deg_s_value);
