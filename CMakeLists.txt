@@ -85,6 +85,7 @@ add_subdirectory(properties)
 add_subdirectory(mutants)
 add_subdirectory(analysis)
 add_subdirectory(reports)
+add_subdirectory(narrative)
 add_subdirectory(verify)
 add_subdirectory(cli)
 

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "analysis/step_progress.hpp"
 #include "oracle/oracle.hpp"
 #include "reports/run_record.hpp"
 #include "variants/registry.hpp"
@@ -58,9 +59,6 @@ struct ComparisonInputs {
   std::uint64_t seed = 0;
   int cases = 0;
 };
-
-/// Called with the phase's name and (done, total).
-using StepProgress = std::function<void(std::string_view step, int done, int total)>;
 
 /// Runs c.cases pairs through every variant of reg in float, double, long-double and
 /// mp50 at δ = c.delta_rad with the reference TOL12 (the first case):

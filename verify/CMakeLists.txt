@@ -20,8 +20,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_req_json}")
 file(READ "${_req_json}" DPCHECK_REQUIREMENTS_JSON)
 configure_file(requirements_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp" @ONLY)
 
-add_library(dpcheck_verify plan.cpp run_plans.cpp candidates.cpp assumptions.cpp memo_inputs.cpp input_limits.cpp config.cpp sha256.cpp provenance.cpp requirements.cpp requirement_domain.cpp progress.cpp
-                           check_memo.cpp check_lambda.cpp check_flight.cpp check_properties.cpp analyses.cpp findings.cpp
+add_library(dpcheck_verify plan.cpp run_plans.cpp candidates.cpp memo_inputs.cpp input_limits.cpp config.cpp sha256.cpp provenance.cpp requirements.cpp requirement_domain.cpp progress.cpp
+                           check_memo.cpp check_lambda.cpp check_flight.cpp check_properties.cpp analyses.cpp
                            baseline.cpp run_verify.cpp run_units.cpp unit_results.cpp shard_record.cpp check_mutants.cpp
                            "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp" ${_git_info})
 add_library(dpcheck::verify ALIAS dpcheck_verify)
@@ -44,4 +44,4 @@ target_link_libraries(dpcheck_verify PUBLIC dpcheck::mutants)
 target_sources(dpcheck_verify PRIVATE unit_checks.cpp config_diff.cpp)
 # The flight geometry (issue 10).
 target_sources(dpcheck_verify PRIVATE check_system.cpp check_plans.cpp sensitivity.cpp)
-target_link_libraries(dpcheck_verify PUBLIC dpcheck::analysis)
+target_link_libraries(dpcheck_verify PUBLIC dpcheck::analysis dpcheck::narrative)

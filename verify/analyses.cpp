@@ -12,11 +12,11 @@
 #include "properties/lambda_window.hpp"
 #include "properties/scalar.hpp"
 #include "reports/json_writer.hpp"
+#include "reports/metric_keys.hpp"
 #include "variants/registry.hpp"
 #include "verify/accuracy.hpp"
 #include "verify/evidence.hpp"
 #include "verify/figures.hpp"
-#include "verify/metric_keys.hpp"
 #include "verify/unit_results.hpp"
 
 namespace dpcheck::verify {
@@ -202,18 +202,18 @@ reports::RecordPart figures_part(const Config& config) {
   reports::RecordPart part;
   part.figures = make_figures(config, &extras, nullptr);
   auto& m = part.metrics;
-  m[metric_key::kFigure1V3Zero] = extras.figure1.max_abs_rel_dev_v3_zero;
-  m[metric_key::kFigure1Sphere] = extras.figure1.max_abs_rel_dev_sphere;
-  m[metric_key::kFigure2] = extras.figure2.max_abs_rel_dev;
-  m[metric_key::kFigure3Eq5] = extras.figure3.max_abs_rel_dev_eq5;
-  m[metric_key::kFigure3Ideal] = extras.figure3.max_abs_rel_dev_ideal;
-  m[metric_key::kFigure3Cross] = extras.figure3.max_abs_rel_dev_cross;
-  m[metric_key::kSimulationMean] = extras.simulation_at_delta.mean_error_rad;
-  m[metric_key::kSimulationMax] = extras.simulation_at_delta.max_error_rad;
-  m[metric_key::kSimulationAboveOne] = extras.simulation_at_delta.fraction_above_one;
-  m[metric_key::kEq3Plane] = extras.eps_los_plane_at_delta_rad;
-  m[metric_key::kEq3Straddle] = extras.eps_los_straddle_at_delta_rad;
-  m[metric_key::kEq3StraddleExcess] = extras.eps_los_straddle_excess_rel;
+  m[reports::metric_key::kFigure1V3Zero] = extras.figure1.max_abs_rel_dev_v3_zero;
+  m[reports::metric_key::kFigure1Sphere] = extras.figure1.max_abs_rel_dev_sphere;
+  m[reports::metric_key::kFigure2] = extras.figure2.max_abs_rel_dev;
+  m[reports::metric_key::kFigure3Eq5] = extras.figure3.max_abs_rel_dev_eq5;
+  m[reports::metric_key::kFigure3Ideal] = extras.figure3.max_abs_rel_dev_ideal;
+  m[reports::metric_key::kFigure3Cross] = extras.figure3.max_abs_rel_dev_cross;
+  m[reports::metric_key::kSimulationMean] = extras.simulation_at_delta.mean_error_rad;
+  m[reports::metric_key::kSimulationMax] = extras.simulation_at_delta.max_error_rad;
+  m[reports::metric_key::kSimulationAboveOne] = extras.simulation_at_delta.fraction_above_one;
+  m[reports::metric_key::kEq3Plane] = extras.eq3_at_delta.plane_rad;
+  m[reports::metric_key::kEq3Straddle] = extras.eq3_at_delta.straddle_rad;
+  m[reports::metric_key::kEq3StraddleExcess] = extras.eq3_at_delta.straddle_excess_rel;
   return part;
 }
 
@@ -224,9 +224,10 @@ reports::RecordPart comparison_part(const Config& config, const variants::Regist
   for (const auto& s : part.accuracy) {
     const double values[] = {s.max_err_ulps, s.rms_err_ulps, s.max_err_arcsec, s.max_norm_deviation,
                              static_cast<double>(s.cosines_above_one)};
-    static_assert(std::size(values) == metric_key::kAccuracyFields.size());
+    static_assert(std::size(values) == reports::metric_key::kAccuracyFields.size());
     for (std::size_t f = 0; f < std::size(values); ++f)
-      m[metric_key::accuracy(s.variant, s.scalar, metric_key::kAccuracyFields[f])] = values[f];
+      m[reports::metric_key::accuracy(s.variant, s.scalar,
+                                      reports::metric_key::kAccuracyFields[f])] = values[f];
   }
   return part;
 }
@@ -280,12 +281,13 @@ std::vector<CheckResult> run_analyses(const Config& config, const variants::Regi
       analyses_step::part_of(units, kComparisonUnit, [&] { return comparison_part(config, reg); });
   std::vector<CheckResult> out = analyses_step::comparison_checks(config, reg, comparison);
   const auto& m = figures.metrics;
-  out.push_back(bound_check("FIGURE-1-FROM-VARIANT", m.at(metric_key::kFigure1V3Zero),
+  out.push_back(bound_check("FIGURE-1-FROM-VARIANT", m.at(reports::metric_key::kFigure1V3Zero),
                             kFigure1Bound,
                             "approx_dp's measured direction error at V3 = 0 (Figure 1)"));
-  out.push_back(bound_check("FIGURE-2-FROM-VARIANT", m.at(metric_key::kFigure2), kFigure2Bound,
-                            "approx_dp's eq. (3) construction (Figure 2)"));
-  out.push_back(bound_check("FIGURE-3-FROM-VARIANT", m.at(metric_key::kFigure3Eq5), kFigure3Bound,
+  out.push_back(bound_check("FIGURE-2-FROM-VARIANT", m.at(reports::metric_key::kFigure2),
+                            kFigure2Bound, "approx_dp's eq. (3) construction (Figure 2)"));
+  out.push_back(bound_check("FIGURE-3-FROM-VARIANT", m.at(reports::metric_key::kFigure3Eq5),
+                            kFigure3Bound,
                             "approx_dp's measured lambda against eq. (5) (Figure 3)"));
   record.figures.clear();
   record.accuracy.clear();

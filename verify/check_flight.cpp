@@ -7,13 +7,13 @@
 #include <limits>
 
 #include "flight/hfp.hpp"
+#include "narrative/assumptions.hpp"
 #include "properties/lambda_window.hpp"
 #include "properties/sensitivity.hpp"
+#include "reports/metric_keys.hpp"
 #include "variants/decimal.hpp"
 #include "variants/registry.hpp"
-#include "verify/assumptions.hpp"
 #include "verify/evidence.hpp"
-#include "verify/metric_keys.hpp"
 
 namespace dpcheck::verify {
 
@@ -165,15 +165,15 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
       const auto idealized_long = measure<variants::hfp64>(e, role, a, policy, true);
       flight::events() = counted;
       for (const auto* i : {&idealized, &idealized_long}) {
-        record.metrics[metric_key::lambda(i->variant, i->scalar, i->add_policy, true)] =
+        record.metrics[reports::metric_key::lambda(i->variant, i->scalar, i->add_policy, true)] =
             i->lambda_deg_s;
-        record.metrics[metric_key::lambda_excess(i->variant, i->scalar, i->add_policy, true)] =
-            i->excess;
+        record.metrics[reports::metric_key::lambda_excess(i->variant, i->scalar, i->add_policy,
+                                                          true)] = i->excess;
       }
-      namespace as = assumption;
+      namespace as = narrative::assumption;
       for (auto l : {measure<variants::hfp32>(e, role, a, policy),
                      measure<variants::hfp64>(e, role, a, policy)}) {
-        l.rests_on = ids({as::add, as::constants, as::routines, as::los_precision});
+        l.rests_on = narrative::ids({as::add, as::constants, as::routines, as::los_precision});
         if (l.scalar == "hfp64") {
           l.rests_on.emplace_back(as::long_ops);
           l.idealized_lambda_deg_s = idealized_long.lambda_deg_s;
@@ -186,8 +186,10 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
           if (idealized.lambda_deg_s != l.lambda_deg_s)
             for (auto id : {as::sqrt, as::unit, as::abval, as::cross}) l.rests_on.emplace_back(id);
         }
-        record.metrics[metric_key::lambda(l.variant, l.scalar, l.add_policy)] = l.lambda_deg_s;
-        record.metrics[metric_key::lambda_excess(l.variant, l.scalar, l.add_policy)] = l.excess;
+        record.metrics[reports::metric_key::lambda(l.variant, l.scalar, l.add_policy)] =
+            l.lambda_deg_s;
+        record.metrics[reports::metric_key::lambda_excess(l.variant, l.scalar, l.add_policy)] =
+            l.excess;
         c.measured +=
             fmt::format("{}{} {} {}: {:.9g} deg/s ({:+.4g} %)", c.measured.empty() ? "" : "; ",
                         l.variant, l.scalar, l.add_policy, l.lambda_deg_s, l.excess * 100);

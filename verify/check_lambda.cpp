@@ -6,9 +6,9 @@
 #include "properties/lambda_window.hpp"
 #include "properties/scalar.hpp"
 #include "properties/sensitivity.hpp"
+#include "reports/metric_keys.hpp"
 #include "variants/registry.hpp"
 #include "verify/evidence.hpp"
-#include "verify/metric_keys.hpp"
 #include "verify/run_plans.hpp"
 #include "verify/system.hpp"
 
@@ -129,8 +129,8 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
       if (!m.m.ok) {  // no boundary found: nothing to compare, and the requirement is not met
         c.passed = false;
         const double nan = std::numeric_limits<double>::quiet_NaN();
-        record.metrics[metric_key::lambda(e.name, sn)] = nan;
-        record.metrics[metric_key::lambda_excess(e.name, sn)] = nan;
+        record.metrics[reports::metric_key::lambda(e.name, sn)] = nan;
+        record.metrics[reports::metric_key::lambda_excess(e.name, sn)] = nan;
         c.measured += fmt::format("{}{}: not measurable", c.measured.empty() ? "" : "; ", sn);
         c.margin += fmt::format("{}{}: none", c.margin.empty() ? "" : "; ", sn);
         c.detail += fmt::format("{}: {}: {}; ", sn, kNotMeasurable, m.m.note);
@@ -144,8 +144,8 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
       const Mp below = allowance > Mp(tol.rel()) ? allowance : Mp(tol.rel());
       const bool ok = excess <= allowance && excess >= -below;
       c.passed = c.passed && ok;
-      record.metrics[metric_key::lambda(e.name, sn)] = m.m.lambda_deg_s_value;
-      record.metrics[metric_key::lambda_excess(e.name, sn)] = excess.convert_to<double>();
+      record.metrics[reports::metric_key::lambda(e.name, sn)] = m.m.lambda_deg_s_value;
+      record.metrics[reports::metric_key::lambda_excess(e.name, sn)] = excess.convert_to<double>();
       c.measured += fmt::format("{}{}: {:.9g} deg/s ({:+.4g} %)", c.measured.empty() ? "" : "; ",
                                 sn, m.m.lambda_deg_s_value, (excess * 100).convert_to<double>());
       c.margin += fmt::format("{}{}: {:+.3g}", c.margin.empty() ? "" : "; ", sn,

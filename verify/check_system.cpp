@@ -11,14 +11,14 @@
 #include "analysis/lambda_attitude.hpp"
 #include "analysis/monte_carlo.hpp"
 #include "geometry/conventions.hpp"
+#include "narrative/assumptions.hpp"
+#include "narrative/system_figures.hpp"
 #include "oracle/backends.hpp"
 #include "reports/counts_fields.hpp"
+#include "reports/metric_keys.hpp"
 #include "reports/number_format.hpp"
 #include "variants/registry.hpp"
-#include "verify/assumptions.hpp"
 #include "verify/evidence.hpp"
-#include "verify/figures.hpp"
-#include "verify/metric_keys.hpp"
 #include "verify/run_plans.hpp"
 #include "verify/system.hpp"
 #include "verify/unit_results.hpp"
@@ -31,93 +31,21 @@ double decimal(const std::string& text) {
   return oracle::Exact::parse_decimal(text)->to<oracle::MpfrRung<0>>().convert_to<double>();
 }
 
-reports::Figure lambda_figure(const std::vector<analysis::LambdaAttitude>& curves,
-                              const std::string& ref_name) {
-  reports::Figure f;
-  f.id = "figure-4";
-  f.title = "Figure 4. LOS rate sensitivity versus outer roll angle, both star trackers";
-  f.x_range = {0, 360};  // a whole turn of outer roll
-  f.x_step = 45;
-  f.x_label = "outer roll angle (deg)";
-  f.y_label = "lambda (deg/s)";
-  std::size_t unmeasurable = 0;
-  for (const auto& c : curves) {
-    reports::Series s{c.variant + " " + c.tracker, false, {}};
-    style_by_variant(s, c.variant);
-    s.marker = c.tracker == "-Y" ? 0 : 1;
-    for (const auto& p : c.points) s.points.emplace_back(p.outer_roll_deg, p.lambda_deg_s);
-    unmeasurable += omit_unmeasurable(s);
-    f.series.push_back(std::move(s));
-  }
-  for (const auto& c : curves) {
-    if (variants::registry().design_of(c.variant) != variants::Design::approx_dp) continue;
-    reports::Series s{"derived " + c.tracker + " (" + c.variant + ")", true, {}};
-    style_by_variant(s, "derived");
-    s.marker = c.tracker == "-Y" ? 0 : 1;
-    for (const auto& p : c.points) s.points.emplace_back(p.outer_roll_deg, p.derived_deg_s);
-    f.series.push_back(std::move(s));
-  }
-  f.caption =
-      "lambda measured from each variant's accept decisions through TNB_CL in double "
-      "(bisection on a pair symmetric about the tracker's boresight, moving along the field's "
-      "h axis, NB x), TOL12 of the reference case (" +
-      ref_name +
-      "); pitch 0.4, inner roll 0.003, azimuth -1.1 rad (any values give the same lambda: "
-      "only the outer roll acts before the DP matrix). Colour and line mark the variant, the "
-      "marker the tracker (circle -Y, square -Z); curves that coincide within a pixel are drawn "
-      "once, their legend entry naming each. Derived (sky blue): acos((TOL12 - "
-      "delta^2 (g - 1)/2)/(1 + delta^2 (g + 1)/2))/interval with g = cos^2 (outer roll) for "
-      "-Y and sin^2 for -Z; at g = 1 it is eq. (5).";
-  if (unmeasurable > 0)
-    f.caption += " " + std::to_string(unmeasurable) +
-                 " points omitted where a variant's lambda is not measurable (its decision "
-                 "does not bracket a boundary in [0, 0.1] rad); its legend says how many.";
-  return f;
-}
-
-reports::Figure acceptance_figure(const analysis::McSummary& s, const SystemConfig& sc,
-                                  std::string_view plan, const Config& config) {
-  reports::Figure f;
-  f.id = "figure-5";
-  f.title = "Figure 5. Debris acceptance P(accept | rate) through TNB_CL";
-  f.y_range = {-0.02, 1.02};  // the curves at 0 and 1 clear of the frame
-  f.x_label = "angular rate (deg/s)";
-  f.y_label = "P(accept)";
-  f.log_x = true;
-  for (const auto& c : s.curves) {
-    // Double and the candidate's plan: every plan's numbers are in the plan table.
-    if (c.variant != "ideal" && c.arithmetic != "double" && c.arithmetic != plan) continue;
-    reports::Series ser{
-        c.variant == "ideal" ? "ideal test (oracle's true angle)" : c.variant + " " + c.arithmetic,
-        c.variant == "ideal",
-        {}};
-    style_by_variant(ser, c.variant);
-    ser.marker = c.variant == "ideal" ? 3 : c.arithmetic == "double" ? 0 : 1;
-    for (const auto& p : c.points) ser.points.emplace_back(p.rate_deg_s, p.p);
-    f.series.push_back(std::move(ser));
-  }
-  const auto [lo, hi] = fit_rate_axis(f);
+/// What Figure 5 states of the configured scene, and λ_ideal of the reference case.
+narrative::AcceptanceSetup acceptance_setup(const Config& config) {
+  const SystemConfig& sc = config.system;
   const TolCaseConfig& ref = config.tol_cases.front();
-  const double lambda_ideal = std::acos(decimal(tol12_decimal(ref, config.interval_s))) /
-                              decimal(config.interval_s) * (180 / std::numbers::pi);
-  f.x_markers.push_back({lambda_ideal, "λ_ideal = " + reports::format_number(lambda_ideal, 3) +
-                                           " deg/s (" + ref.name + ")"});
-  f.caption = fmt::format(
-      "{} trials per variant and arithmetic (the same trials for all), {} rate bins of equal "
-      "log width over [{}, {}] deg/s; per trial: a random tracker, outer roll, pitch and "
-      "azimuth uniform, inner roll uniform within +-{} deg, a straight track at the rate over "
-      "the interval in a random direction wholly inside the 10 x 10 deg field, per-sample "
-      "Gaussian noise sigma = {} arcsec per field axis (assumption). The ideal test decides on "
-      "the oracle's true angle between the same noisy end points. Each point is a bin's "
-      "proportion; its 95 % Wilson interval is in results.json. Drawn: double and the "
-      "candidate's plan, {}; every plan's 50 % rates are in the plan table. Colour and line mark "
-      "the variant, the marker the arithmetic (circle double, square {}, diamond the ideal "
-      "test's oracle); curves that coincide within a pixel are drawn once, their legend entry "
-      "naming each. Drawn from {:.3g} to {:.3g} deg/s, where the curves change: below, every "
-      "curve's bins are at their first value, above at their last.",
-      s.trials, sc.rate_bins, sc.debris_rate_min_deg_s, sc.debris_rate_max_deg_s,
-      sc.inner_roll_max_deg, sc.noise_arcsec, plan, plan, lo, hi);
-  return f;
+  narrative::AcceptanceSetup a;
+  a.rate_bins = sc.rate_bins;
+  a.rate_min_deg_s = sc.debris_rate_min_deg_s;
+  a.rate_max_deg_s = sc.debris_rate_max_deg_s;
+  a.inner_roll_max_deg = sc.inner_roll_max_deg;
+  a.noise_arcsec = sc.noise_arcsec;
+  a.plan = std::string(candidate_plan(config).id);
+  a.lambda_ideal_deg_s = std::acos(decimal(tol12_decimal(ref, config.interval_s))) /
+                         decimal(config.interval_s) * (180 / std::numbers::pi);
+  a.reference_case = ref.name;
+  return a;
 }
 
 reports::SystemAcceptance acceptance_of(const analysis::AcceptanceCurve& c) {
@@ -198,24 +126,25 @@ CheckResult record_monte_carlo(const Config& config, const variants::Registry& r
   sys.rate_max_deg_s = mc.rate_max_deg_s;
   sys.rate_bins = mc.rate_bins;
   sys.acceptance.clear();
-  namespace as = assumption;
+  namespace as = narrative::assumption;
   for (const auto& c : s.curves) {
     sys.acceptance.push_back(acceptance_of(c));
     // Every row rests on the simulated scene; a row in the flight arithmetic also on the
     // emulation (the run's default policy: guard-digit add, SQRT and the routines as coded).
     auto& rests = sys.acceptance.back().rests_on;
-    rests = ids({as::noise, as::debris, as::trackers, as::chain});
+    rests = narrative::ids({as::noise, as::debris, as::trackers, as::chain});
     if (c.arithmetic.starts_with("hfp"))
       for (auto id : {as::add, as::constants, as::routines, as::sqrt, as::unit, as::abval,
                       as::cross, as::los_precision, as::chain_precision})
         rests.emplace_back(id);
-    record.metrics[metric_key::debris(c.variant, c.arithmetic, "rate50_deg_s")] =
+    record.metrics[reports::metric_key::debris(c.variant, c.arithmetic, "rate50_deg_s")] =
         c.rate50.rate_deg_s;
-    record.metrics[metric_key::debris(c.variant, c.arithmetic, "debris_fraction")] = c.debris.p;
+    record.metrics[reports::metric_key::debris(c.variant, c.arithmetic, "debris_fraction")] =
+        c.debris.p;
   }
   sys.counts = reports::copy_counts<reports::SystemCounts>(counts);
   std::erase_if(record.figures, [](const reports::Figure& f) { return f.id == "figure-5"; });
-  record.figures.push_back(acceptance_figure(s, config.system, candidate_plan(config).id, config));
+  record.figures.push_back(narrative::acceptance_figure(s, acceptance_setup(config)));
   return CheckResult{
       "SYSTEM-MONTE-CARLO",
       "harness",
@@ -304,7 +233,7 @@ std::vector<CheckResult> check_system(const Config& config, const variants::Regi
                            c.worst_outer_roll_deg, c.mean_deg_s, c.derived_worst_deg_s,
                            c.derived_mean_deg_s, c.max_rel_dev, c.checked, c.within_window});
     auto key = [&](std::string_view f) {
-      return metric_key::attitude_lambda(c.variant, c.tracker, f);
+      return reports::metric_key::attitude_lambda(c.variant, c.tracker, f);
     };
     record.metrics[key("outer_roll_0_deg_s")] = c.at0_deg_s;
     record.metrics[key("outer_roll_90_deg_s")] = c.at90_deg_s;
@@ -342,7 +271,7 @@ std::vector<CheckResult> check_system(const Config& config, const variants::Regi
       "through the chain moves the limiting angle theta by e/theta^2 relative); the derived worst "
       "case against eq. (5): 1e-12 relative (two double roundings of the same formula)";
   out.push_back(lam);
-  record.figures.push_back(lambda_figure(curves, config.tol_cases.front().name));
+  record.figures.push_back(narrative::lambda_figure(curves, config.tol_cases.front().name));
   progress.end();
 
   progress.begin(units != nullptr

@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
+#include "oracle/require_certified.hpp"
 #include "variants/types.hpp"
-#include "verify/require_certified.hpp"
 
 namespace dpcheck::verify {
 
@@ -50,7 +50,7 @@ oracle::MemoAnswer memo_at(const std::string& delta_decimal, const TolCaseConfig
 
 std::string tol12_decimal(const TolCaseConfig& tc, const std::string& interval_s) {
   if (tc.tol12) return *tc.tol12;
-  return certified(memo_at("0", tc, interval_s).tol12, "TOL12").decimal;
+  return oracle::certified(memo_at("0", tc, interval_s).tol12, "TOL12").decimal;
 }
 
 std::vector<std::string> linear_delta_grid(const std::string& delta_max, int n) {

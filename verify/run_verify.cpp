@@ -5,12 +5,12 @@
 #include <set>
 
 #include "mutants/registry.hpp"
+#include "narrative/assumptions.hpp"
+#include "narrative/findings.hpp"
 #include "oracle/backends.hpp"
 #include "variants/registry.hpp"
-#include "verify/assumptions.hpp"
 #include "verify/baseline.hpp"
 #include "verify/evidence.hpp"
-#include "verify/findings.hpp"
 #include "verify/provenance.hpp"
 #include "verify/requirements.hpp"
 #include "verify/run_plans.hpp"
@@ -181,8 +181,8 @@ reports::RunRecord run_verify(const Config& config, const VerifyOptions& options
   }
   r.passed = true;
   for (const auto& g : r.gates) r.passed = r.passed && g.passed;
-  r.assumption_register = assumption_register(r);
-  r.findings = write_findings(r);
+  r.assumption_register = narrative::assumption_register(r);
+  r.findings = narrative::write_findings(r);
   return r;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // The simulation behind Figure 2's ε_mean (analysis/los_simulation.hpp measures it) fed from
 // the configuration: ρ_ref and TOL12 from verify/memo_inputs.hpp (the oracle), the seed and
-// the pair count from the configuration. Its definition in words is simulation_definition().
+// the pair count from the configuration. Its definition in words is
+// narrative::simulation_definition(simulation_setup(c), ρ_ref).
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -11,6 +12,7 @@
 
 #include "analysis/los_simulation.hpp"
 #include "analysis/pair_sampler.hpp"
+#include "narrative/memo_figures.hpp"
 #include "variants/types.hpp"
 #include "verify/config.hpp"
 #include "verify/memo_inputs.hpp"
@@ -37,7 +39,7 @@ std::vector<SimulationPoint> simulate_los_error(const Config& c,
                                                 const std::vector<std::string>& deltas,
                                                 const AnalysisProgress& progress = {});
 
-/// The simulation's definition in words, with its parameters, for the caption of Figure 2.
-std::string simulation_definition(const Config& c, const Mp& rho_ref);
+/// What Figure 2's caption says of the simulation (narrative::simulation_definition).
+narrative::SimulationSetup simulation_setup(const Config& c);
 
 }  // namespace dpcheck::verify

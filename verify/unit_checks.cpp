@@ -12,7 +12,7 @@
 #include "properties/outcome_codec.hpp"
 #include "properties/scalar.hpp"
 #include "reports/json_writer.hpp"
-#include "verify/metric_keys.hpp"
+#include "reports/metric_keys.hpp"
 #include "verify/unit_results.hpp"
 
 namespace dpcheck::verify {
@@ -262,7 +262,7 @@ std::string analysis_unit_fault(const std::string& result, bool figures, const C
     }
     const std::vector<std::string> expected{"figure-1", "figure-2", "figure-3"};
     if (ids != expected) return "figures: not figure-1, figure-2, figure-3 in order";
-    for (const char* k : metric_key::kFigureKeys) want.insert(k);
+    for (const char* k : reports::metric_key::kFigureKeys) want.insert(k);
   } else {
     if (!p.figures.empty()) return "figures: figures in the comparison's unit";
     const auto entries = reg.entries();
@@ -280,7 +280,8 @@ std::string analysis_unit_fault(const std::string& result, bool figures, const C
       if (a.samples < 0 || a.interrupted < 0 || a.samples + a.interrupted != config.cases)
         return fmt::format("accuracy[{}]: {} samples and {} interrupted, the run drew {}", i,
                            a.samples, a.interrupted, config.cases);
-      for (const char* m : metric_key::kAccuracyFields) want.insert(metric_key::accuracy(v, sc, m));
+      for (const char* m : reports::metric_key::kAccuracyFields)
+        want.insert(reports::metric_key::accuracy(v, sc, m));
     }
   }
   std::set<std::string> got;

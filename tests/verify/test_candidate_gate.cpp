@@ -14,14 +14,14 @@
 #include <sstream>
 
 #include "mutants/registry.hpp"
+#include "narrative/figure_style.hpp"
 #include "reports/json_writer.hpp"
 #include "tests/verify/whole_run.hpp"
 #include "variants/building_blocks.hpp"
 #include "variants/registry.hpp"
 #include "verify/config.hpp"
-#include "verify/figures.hpp"
-#include "verify/run_plans.hpp"
 #include "verify/requirements.hpp"
+#include "verify/run_plans.hpp"
 #include "verify/run_verify.hpp"
 
 namespace dv = dpcheck::verify;
@@ -367,11 +367,11 @@ TEST(CandidateNotMeasurable, AVariantWithoutLambdaInTheRegistryDoesNotBreakOther
 
 TEST(CandidateNotMeasurable, FiguresOmitNonFinitePointsAndSaySo) {
   dpcheck::reports::Series s{"v -Y", false, {{0, 1}, {5, std::nan("")}, {10, 2}, {15, INFINITY}}};
-  EXPECT_EQ(dv::omit_unmeasurable(s), 2u);
+  EXPECT_EQ(dpcheck::narrative::omit_unmeasurable(s), 2u);
   EXPECT_EQ(s.points, (std::vector<std::pair<double, double>>{{0, 1}, {10, 2}}));
   EXPECT_EQ(s.label, "v -Y (not measurable at 2 of 4 points, omitted)");
   dpcheck::reports::Series all{"w", false, {{0, 1}}};
-  EXPECT_EQ(dv::omit_unmeasurable(all), 0u);
+  EXPECT_EQ(dpcheck::narrative::omit_unmeasurable(all), 0u);
   EXPECT_EQ(all.label, "w");
 }
 

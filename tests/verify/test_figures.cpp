@@ -277,19 +277,21 @@ TEST(Figures, ExtrasAtTheRequirementsDelta) {
   EXPECT_EQ(x.simulation_at_delta.delta_decimal, "0.002");
   EXPECT_GT(x.simulation_at_delta.fraction_above_one, 0);
   // δ²/4 to first order (see MirroredEndPointsExceedEquationThreeByTheClosedForm).
-  EXPECT_NEAR(x.eps_los_straddle_excess_rel / (0.002 * 0.002 / 4), 1.0, 1e-4);
-  EXPECT_NEAR(x.eps_los_plane_at_delta_rad, memo_test::sts1().eps_los_max_rad.value,
-              1e-15 * x.eps_los_plane_at_delta_rad);
+  EXPECT_NEAR(x.eq3_at_delta.straddle_excess_rel / (0.002 * 0.002 / 4), 1.0, 1e-4);
+  EXPECT_NEAR(x.eq3_at_delta.plane_rad, memo_test::sts1().eps_los_max_rad.value,
+              1e-15 * x.eq3_at_delta.plane_rad);
 }
 
 TEST(Measurements, ExactDpHasNoDirectionErrorAndNoZeroReading) {
   // The exact rotation's alignment vector is the oracle's up to mp50 rounding (cos δ and
   // sin δ from Boost, allowed 1024 ulp each).
   const auto& e = variant("exact_dp");
-  EXPECT_LT(dv::alignment_error(e, "0.002", {Mp(1), Mp(0), Mp(0)}), 4096 * kUMp);
+  EXPECT_LT(dpcheck::analysis::alignment_error(e, "0.002", {Mp(1), Mp(0), Mp(0)}), 4096 * kUMp);
   // Without the stretch only rounding reads an angle as zero: below sqrt(2·(few u)).
-  EXPECT_LT(dv::largest_angle_read_as_zero(e, "0.002", dv::LosGeometry::memo_plane), Mp("1e-23"));
-  EXPECT_THROW(dv::largest_angle_read_as_zero(variant("cross_product"), "0.002",
-                                              dv::LosGeometry::memo_plane),
+  EXPECT_LT(dpcheck::analysis::largest_angle_read_as_zero(
+                e, "0.002", dpcheck::analysis::LosGeometry::memo_plane),
+            Mp("1e-23"));
+  EXPECT_THROW(dpcheck::analysis::largest_angle_read_as_zero(
+                   variant("cross_product"), "0.002", dpcheck::analysis::LosGeometry::memo_plane),
                std::invalid_argument);
 }

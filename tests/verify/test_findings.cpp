@@ -4,9 +4,9 @@
 
 #include <algorithm>
 
+#include "narrative/findings.hpp"
 #include "reports/report_text.hpp"
 #include "reports/summary_document.hpp"
-#include "verify/findings.hpp"
 
 namespace {
 
@@ -31,7 +31,7 @@ TEST(Findings, F6StatesTheRoutinesAsCodedAndTheIdealizedFigure) {
   RunRecord r = f6_record();
   r.metrics["lambda_excess.unitized_endpoints.hfp32.guard-digit.idealized"] = 0.32309;
   r.metrics["lambda_excess.unitized_endpoints.hfp32.wide.idealized"] = 0.32309;
-  const auto fs = dpcheck::verify::write_findings(r);
+  const auto fs = dpcheck::narrative::write_findings(r);
   const Finding* f6 = finding_by_id(fs, "F-6");
   ASSERT_NE(f6, nullptr);
   EXPECT_NE(f6->text.find("+1.60 % (guard digit) / +1.15 % (wide add)"), std::string::npos)
@@ -46,7 +46,7 @@ TEST(Findings, F6StatesTheRoutinesAsCodedAndTheIdealizedFigure) {
 }
 
 TEST(Findings, F6WithoutTheIdealizedMeasurementClaimsNoCause) {
-  const auto fs = dpcheck::verify::write_findings(f6_record());
+  const auto fs = dpcheck::narrative::write_findings(f6_record());
   const Finding* f6 = finding_by_id(fs, "F-6");
   ASSERT_NE(f6, nullptr);
   EXPECT_EQ(f6->text.find("idealized"), std::string::npos) << f6->text;
@@ -83,7 +83,7 @@ TEST(Findings, F7NamesAFixThatRejectsStarPassesInTheShortFormatAndOnlyThat) {
                          row("fix_b", "SCALAR", 0.997, 0.0012, 0, 1e-4),  // within 4 se
                          row("defect", "double", 1.33, 0.0023, 0.056, 0),
                          row("defect", "SCALAR", 0.90, 0.0023, 0.04, 0.008)};  // not a fix
-  const auto fs = dpcheck::verify::write_findings(r);
+  const auto fs = dpcheck::narrative::write_findings(r);
   const Finding* f7 = finding_by_id(fs, "F-7");
   ASSERT_NE(f7, nullptr);
   // Without a sensitivity table no alternative is known to change it: no "Holds only if"
@@ -98,7 +98,7 @@ TEST(Findings, F7NamesAFixThatRejectsStarPassesInTheShortFormatAndOnlyThat) {
   EXPECT_FALSE(f7->memo_agrees);
   // Within the rounding of the ratio nothing is said.
   r.system.acceptance[2] = row("fix_a", "SCALAR", 0.999, 0.0012, 0, 1e-4);
-  EXPECT_EQ(finding_by_id(dpcheck::verify::write_findings(r), "F-7"), nullptr);
+  EXPECT_EQ(finding_by_id(dpcheck::narrative::write_findings(r), "F-7"), nullptr);
 }
 
 // Issue 22, item 2: a fix that passes in double and fails in SCALAR. Every place that speaks
@@ -123,7 +123,7 @@ TEST(Findings, AFixThatFailsInOnePlanIsNeverSaidToWorkEverywhere) {
   v.gating = true;
   r.plans.verdicts.push_back(v);
   r.plans.candidate_plan = "SCALAR";
-  r.findings = dpcheck::verify::write_findings(r);
+  r.findings = dpcheck::narrative::write_findings(r);
   const Finding* m3 = finding_by_id(r.findings, "M-3");
   ASSERT_NE(m3, nullptr);
   EXPECT_EQ(m3->text.find("every scalar type"), std::string::npos) << m3->text;
@@ -140,3 +140,50 @@ TEST(Findings, AFixThatFailsInOnePlanIsNeverSaidToWorkEverywhere) {
 }
 
 }  // namespace
+
+namespace findings_names_test {
+
+using dpcheck::narrative::MemoVariants;
+using dpcheck::narrative::write_findings;
+
+// The findings ask the registry which variant is which of the memo's designs; they spell no
+// variant's name. A record whose variants carry other names gets the same findings, naming
+// those, once they are passed in; the production names find nothing in it.
+RunRecord renamed_record() {
+  RunRecord r = f6_record();
+  r.metrics.clear();
+  r.metrics["lambda_excess.unit_b.hfp32.guard-digit"] = 0.01597;
+  r.metrics["lambda_excess.unit_b.hfp32.wide"] = 0.01146;
+  r.metrics["lambda_excess.unit_b.double"] = 3e-11;
+  r.metrics["accuracy.unit_b.double.max_err_arcsec"] = 0.0021;
+  r.metrics["accuracy.exact_b.double.max_err_arcsec"] = 1e-9;
+  return r;
+}
+
+TEST(Findings, NameTheVariantOfEachDesignAsTheRegistryGivesIt) {
+  const MemoVariants production = dpcheck::narrative::memo_variants(dpcheck::variants::registry());
+  EXPECT_EQ(production.approx, "approx_dp");
+  EXPECT_EQ(production.exact, "exact_dp");
+  EXPECT_EQ(production.unitized, "unitized_endpoints");
+  EXPECT_EQ(production.cross, "cross_product");
+
+  const RunRecord r = renamed_record();
+  const auto fs = write_findings(r, MemoVariants{"approx_b", "exact_b", "unit_b", "cross_b"});
+  const Finding* f5 = finding_by_id(fs, "F-5");
+  const Finding* f6 = finding_by_id(fs, "F-6");
+  ASSERT_NE(f5, nullptr);
+  ASSERT_NE(f6, nullptr);
+  EXPECT_NE(f5->text.find("unit_b' inferred LOS angle"), std::string::npos) << f5->text;
+  EXPECT_NE(f5->text.find("exact_b's by"), std::string::npos) << f5->text;
+  EXPECT_NE(f6->text.find("unit_b accepts LOS rates +1.60 %"), std::string::npos) << f6->text;
+  for (const Finding& f : fs)
+    for (const char* name : {"approx_dp", "exact_dp", "unitized_endpoints", "cross_product"})
+      EXPECT_EQ(f.text.find(name), std::string::npos) << f.id << " names " << name;
+
+  // The production names find none of these numbers.
+  const auto none = write_findings(r);
+  EXPECT_EQ(finding_by_id(none, "F-5"), nullptr);
+  EXPECT_EQ(finding_by_id(none, "F-6"), nullptr);
+}
+
+}  // namespace findings_names_test

@@ -8,13 +8,13 @@
 
 #include "analysis/monte_carlo.hpp"
 #include "flight/hfp.hpp"
+#include "narrative/findings.hpp"
 #include "properties/sensitivity.hpp"
 #include "reports/report_text.hpp"
 #include "reports/sensitivity_text.hpp"
 #include "variants/registry.hpp"
 #include "verify/config.hpp"
 #include "verify/evidence.hpp"
-#include "verify/findings.hpp"
 #include "verify/run_plans.hpp"
 #include "verify/sensitivity.hpp"
 #include "verify/system.hpp"
@@ -126,7 +126,7 @@ TEST(Sensitivity, VerdictsFailJustOutsideTheirTolerances) {
 // alternative flips the finding's rows.
 TEST(Sensitivity, AFlippedVerdictGivesTheFindingsHoldsOnlyIfAndTheReportsMark) {
   const RunRecord r = with_findings(flipped());
-  const auto fs = dpcheck::verify::write_findings(r);
+  const auto fs = dpcheck::narrative::write_findings(r);
   const Finding* f6 = finding_named(fs, "F-6");
   const Finding* f7 = finding_named(fs, "F-7");
   ASSERT_NE(f6, nullptr);
@@ -157,7 +157,7 @@ TEST(Sensitivity, AFlippedVerdictGivesTheFindingsHoldsOnlyIfAndTheReportsMark) {
     for (auto& c : q.alternatives)
       if (c.applicable) c = q.baseline;
   const RunRecord n = with_findings(none);
-  const auto nf = dpcheck::verify::write_findings(n);
+  const auto nf = dpcheck::narrative::write_findings(n);
   for (const auto& f : nf)
     EXPECT_EQ(f.text.find("Holds only if"), std::string::npos) << f.id << ": " << f.text;
   EXPECT_NE(finding_named(nf, "F-6")->text.find("It holds under every alternative the "
@@ -173,7 +173,7 @@ TEST(Sensitivity, AFlippedVerdictGivesTheFindingsHoldsOnlyIfAndTheReportsMark) {
   // A verdict that flips against the finding's claim (the ratio even lower) is no "only if".
   SensitivitySection lower = none;
   lower.rows[1].alternatives[1] = s_cell(0.5, 0.01, false);
-  for (const auto& f : dpcheck::verify::write_findings(with_findings(lower)))
+  for (const auto& f : dpcheck::narrative::write_findings(with_findings(lower)))
     EXPECT_EQ(f.text.find("Holds only if"), std::string::npos) << f.id << ": " << f.text;
   EXPECT_EQ(dpcheck::reports::to_markdown(n).find("changes: "), std::string::npos);
   EXPECT_EQ(dpcheck::reports::to_summary_markdown(n).find("Some conclusions change"),

@@ -202,7 +202,8 @@ TEST(Simulation, FractionOfCosinesAboveOneMatchesTheGeometry) {
 
 TEST(Simulation, DefinitionStatesItsParameters) {
   const dv::Config c = simulation_config();
-  const std::string d = dv::simulation_definition(c, dv::simulation_rho_ref(c));
+  const std::string d = dpcheck::narrative::simulation_definition(
+      dv::simulation_setup(c), static_cast<double>(dv::simulation_rho_ref(c)));
   EXPECT_NE(d.find("300 star pairs"), std::string::npos) << d;
   EXPECT_NE(d.find("uniform on the unit sphere"), std::string::npos);
   EXPECT_NE(d.find("read as ρ = 0"), std::string::npos);

@@ -5,13 +5,13 @@
 
 #include "oracle/certified.hpp"
 
-namespace dpcheck::verify {
+namespace dpcheck::oracle {
 
 /// c itself when certified; otherwise throws naming `what` and the oracle's note.
-inline const oracle::Certified& certified(const oracle::Certified& c, const char* what) {
+inline const Certified& certified(const Certified& c, const char* what) {
   if (!c.certified)
     throw std::runtime_error(std::string("oracle could not certify ") + what + ": " + c.note);
   return c;
 }
 
-}  // namespace dpcheck::verify
+}  // namespace dpcheck::oracle

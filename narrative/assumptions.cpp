@@ -1,4 +1,4 @@
-#include "verify/assumptions.hpp"
+#include "narrative/assumptions.hpp"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 #include "geometry/conventions.hpp"
 #include "reports/number_format.hpp"
 
-namespace dpcheck::verify {
+namespace dpcheck::narrative {
 
 std::vector<std::string> ids(std::initializer_list<std::string_view> list) {
   return {list.begin(), list.end()};
@@ -98,4 +98,4 @@ std::vector<reports::Assumption> assumption_register(const reports::RunRecord& r
   return out;
 }
 
-}  // namespace dpcheck::verify
+}  // namespace dpcheck::narrative

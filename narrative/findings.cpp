@@ -1,4 +1,4 @@
-#include "verify/findings.hpp"
+#include "narrative/findings.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -7,11 +7,12 @@
 #include <optional>
 #include <string_view>
 
-#include "verify/assumptions.hpp"
-#include "verify/metric_keys.hpp"
-#include "verify/sensitivity.hpp"
+#include "narrative/assumptions.hpp"
+#include "narrative/robustness.hpp"
+#include "reports/metric_keys.hpp"
+#include "variants/registry.hpp"
 
-namespace dpcheck::verify {
+namespace dpcheck::narrative {
 
 namespace {
 
@@ -29,11 +30,11 @@ const reports::PropertyRun* first_failure(const reports::RunRecord& r, const std
 }
 
 /// The degradation as the flight computer would have computed it, when measured.
-std::string flight_degradation(const reports::RunRecord& r) {
+std::string flight_degradation(const reports::RunRecord& r, const MemoVariants& n) {
   std::string out;
   for (const char* s : {"hfp32", "hfp64"}) {
-    const auto g = metric(r, metric_key::lambda_excess("approx_dp", s, "guard-digit"));
-    const auto w = metric(r, metric_key::lambda_excess("approx_dp", s, "wide"));
+    const auto g = metric(r, reports::metric_key::lambda_excess(n.approx, s, "guard-digit"));
+    const auto w = metric(r, reports::metric_key::lambda_excess(n.approx, s, "wide"));
     if (!g || !w) continue;
     out += fmt::format("{}{} {:.3f} % (guard digit) / {:.3f} % (wide add)", out.empty() ? "" : ", ",
                        s, *g * 100, *w * 100);
@@ -47,26 +48,30 @@ std::string flight_degradation(const reports::RunRecord& r) {
 }  // namespace
 
 std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
+  return write_findings(r, memo_variants(variants::registry()));
+}
+
+std::vector<reports::Finding> write_findings(const reports::RunRecord& r, const MemoVariants& n) {
   std::vector<reports::Finding> out;
   const auto ideal = metric(r, "memo.lambda_ideal_deg_s");
 
   // Memo conclusion: the approximation makes the LOS rate test less sensitive.
-  if (const auto lam = metric(r, metric_key::lambda("approx_dp", "double")); lam && ideal) {
-    const double excess = *metric(r, metric_key::lambda_excess("approx_dp", "double"));
+  if (const auto lam = metric(r, reports::metric_key::lambda(n.approx, "double")); lam && ideal) {
+    const double excess = *metric(r, reports::metric_key::lambda_excess(n.approx, "double"));
     out.push_back(
         {"M-1", "The small-angle DP matrix degrades the LOS rate test",
          fmt::format(
-             "Measured from approx_dp's own accept decisions (worst case U3 = V3 = 0, double), the "
+             "Measured from {approx}'s own accept decisions (worst case U3 = V3 = 0, double), the "
              "test accepts LOS rates up to {:.6g} deg/s against lambda_ideal = {:.6g} deg/s: "
              "{:.3f} % "
              "greater. The memo reports 0.065 deg/s and 59%; the oracle's eq. (5) gives {:.6g} "
              "deg/s.{}",
              *lam, *ideal, excess * 100, metric(r, "memo.lambda_approx_deg_s").value_or(0),
-             flight_degradation(r)),
+             flight_degradation(r, n), fmt::arg("approx", n.approx)),
          true});
   }
-  if (const auto* p = first_failure(r, "P-COS-LE-1", "approx_dp")) {
-    out.push_back({"M-2", "approx_dp computes LOS cosines greater than one",
+  if (const auto* p = first_failure(r, "P-COS-LE-1", n.approx)) {
+    out.push_back({"M-2", n.approx + " computes LOS cosines greater than one",
                    fmt::format("The property suite found and shrank an end-point pair whose "
                                "computed cosine exceeds 1 "
                                "({}): {}. This is the anomaly that started the memo (section 1.0).",
@@ -77,8 +82,8 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
   {
     std::string text;
     bool all = true;
-    for (const char* v : {"exact_dp", "unitized_endpoints", "cross_product"}) {
-      const auto ex = metric(r, metric_key::lambda_excess(v, "double"));
+    for (const std::string& v : n.fixes()) {
+      const auto ex = metric(r, reports::metric_key::lambda_excess(v, "double"));
       if (!ex) continue;
       text +=
           fmt::format("{}{}: lambda/lambda_ideal - 1 = {:+.3g}", text.empty() ? "" : "; ", v, *ex);
@@ -90,7 +95,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
     // What the same fixes do in the AP-101's arithmetic, from the plan verdicts: the finding
     // must not read as "works everywhere" beside a plan table that says otherwise.
     std::string flight;
-    for (const char* v : {"exact_dp", "unitized_endpoints", "cross_product"}) {
+    for (const std::string& v : n.fixes()) {
       std::string failed, passed;
       for (const auto& pv : r.plans.verdicts) {
         if (pv.variant != v) continue;
@@ -125,7 +130,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
       sphere = metric(r, "memo.eps_direction_sphere_max_arcsec"),
       sphere_rad = metric(r, "memo.eps_direction_sphere_max_rad");
       eq1 && sphere && sphere_rad) {
-    const auto* p = first_failure(r, "P-DIR-EQ1", "approx_dp");
+    const auto* p = first_failure(r, "P-DIR-EQ1", n.approx);
     out.push_back(
         {"F-1", "The direction error is not greatest for V3 = 0",
          fmt::format(
@@ -146,27 +151,28 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
          false});
   }
   // Finding F-2: U3 = V3 = 0 is not the worst case of the LOS rate test either.
-  if (const auto excess = metric(r, metric_key::kEq3StraddleExcess); excess) {
-    const auto* p = first_failure(r, "P-LOS-ERR-EQ3", "approx_dp");
-    const auto* q = first_failure(r, "P-DECIDE-EQ5", "approx_dp");
+  if (const auto excess = metric(r, reports::metric_key::kEq3StraddleExcess); excess) {
+    const auto* p = first_failure(r, "P-LOS-ERR-EQ3", n.approx);
+    const auto* q = first_failure(r, "P-DECIDE-EQ5", n.approx);
     out.push_back(
         {"F-2", "The LOS rate test error is not greatest for U3 = V3 = 0",
          fmt::format(
              "The memo (section 2.2) takes U3 = V3 = 0 as the worst case of P - P_ideal = delta^2 "
              "(U1 V1 + U2 V2). End points mirrored across the x-y plane (V3 = -U3) make U1 V1 + U2 "
              "V2 "
-             "larger than U.V: run on approx_dp, the memo's own construction of eq. (3) reads "
+             "larger than U.V: run on {approx}, the memo's own construction of eq. (3) reads "
              "angles "
              "up to {:.4g} relative beyond eq. (3) as zero{}{}. The excess is of order delta^2/4 "
              "relative, far too small to change the 59% degradation.",
              *excess, p ? "; P-LOS-ERR-EQ3 counterexample: " + p->counterexample : "",
-             q ? "; approx_dp also accepts a mirrored pair beyond eq. (5) (P-DECIDE-EQ5: " +
+             q ? "; " + n.approx + " also accepts a mirrored pair beyond eq. (5) (P-DECIDE-EQ5: " +
                      q->counterexample + ")"
-               : ""),
+               : "",
+             fmt::arg("approx", n.approx)),
          false});
   }
   // Not in the memo: the cross-product test with the small-angle matrix.
-  if (const auto ex = metric(r, metric_key::lambda_excess("cross_product", "double")); ex) {
+  if (const auto ex = metric(r, reports::metric_key::lambda_excess(n.cross, "double")); ex) {
     out.push_back({"F-3",
                    "The cross-product test is slightly stricter than ideal, not exactly ideal",
                    fmt::format("With the small-angle matrix |U x V| is stretched by (1 + delta^2), "
@@ -179,29 +185,29 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
                    true});
   }
   // The memo's "inherently inaccurate" inner product, in the AP-101's short format.
-  if (const auto he = metric(r, metric_key::lambda_excess("exact_dp", "hfp32", "guard-digit")),
-      hw = metric(r, metric_key::lambda_excess("exact_dp", "hfp32", "wide")),
-      hc = metric(r, metric_key::lambda_excess("cross_product", "hfp32", "guard-digit")),
-      fe = metric(r, metric_key::lambda_excess("exact_dp", "float")),
-      fc = metric(r, metric_key::lambda_excess("cross_product", "float"));
+  if (const auto he =
+          metric(r, reports::metric_key::lambda_excess(n.exact, "hfp32", "guard-digit")),
+      hw = metric(r, reports::metric_key::lambda_excess(n.exact, "hfp32", "wide")),
+      hc = metric(r, reports::metric_key::lambda_excess(n.cross, "hfp32", "guard-digit")),
+      fe = metric(r, reports::metric_key::lambda_excess(n.exact, "float")),
+      fc = metric(r, reports::metric_key::lambda_excess(n.cross, "float"));
       he && hw && hc && fe && fc) {
     out.push_back(
         {"F-4",
          "In the flight computer's short format the inner-product test is coarse; the "
          "cross product is not",
-         fmt::format(
-             "In the AP-101's hexadecimal short format (hfp32, truncating), exact_dp's "
-             "measured lambda deviates from lambda_ideal by {:+.3g} % with one guard "
-             "digit ({:+.3g} % with the wide add), cross_product's by {:+.3g} %. Near TOL12 "
-             "one step of the short format (2^-24) in cos rho moves the limit angle by "
-             "{:.3g} % of lambda. IEEE float, which rounds, gives {:+.3g} % and {:+.3g} %. "
-             "Agrees with the memo's words on the two tests (sec. 2.2: \"the present "
-             "inner product algorithm is inherently inaccurate\"; \"The cross product "
-             "algorithm has proved to be very accurate\"); not with its dashed curve, "
-             "\"the LOS rate sensitivity that could be obtained by using the exact DP "
-             "matrix\", which is lambda_ideal: exact_dp misses it by the deviation above.",
-             *he * 100, *hw * 100, *hc * 100, r.flight.cosine_step_fraction * 100, *fe * 100,
-             *fc * 100),
+         fmt::format("In the AP-101's hexadecimal short format (hfp32, truncating), {exact}'s "
+                     "measured lambda deviates from lambda_ideal by {:+.3g} % with one guard "
+                     "digit ({:+.3g} % with the wide add), {cross}'s by {:+.3g} %. Near TOL12 "
+                     "one step of the short format (2^-24) in cos rho moves the limit angle by "
+                     "{:.3g} % of lambda. IEEE float, which rounds, gives {:+.3g} % and {:+.3g} %. "
+                     "Agrees with the memo's words on the two tests (sec. 2.2: \"the present "
+                     "inner product algorithm is inherently inaccurate\"; \"The cross product "
+                     "algorithm has proved to be very accurate\"); not with its dashed curve, "
+                     "\"the LOS rate sensitivity that could be obtained by using the exact DP "
+                     "matrix\", which is lambda_ideal: {exact} misses it by the deviation above.",
+                     *he * 100, *hw * 100, *hc * 100, r.flight.cosine_step_fraction * 100,
+                     *fe * 100, *fc * 100, fmt::arg("exact", n.exact), fmt::arg("cross", n.cross)),
          true});
   }
   // A memo fix that does not restore λ in the flight computer's own arithmetic: its λ
@@ -212,22 +218,22 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
     std::vector<std::string> named;
     bool unitized = false;
     const double step = r.flight.cosine_step_fraction;
-    for (const char* v : {"exact_dp", "unitized_endpoints", "cross_product"}) {
-      const auto g = metric(r, metric_key::lambda_excess(v, "hfp32", "guard-digit"));
-      const auto w = metric(r, metric_key::lambda_excess(v, "hfp32", "wide"));
+    for (const std::string& v : n.fixes()) {
+      const auto g = metric(r, reports::metric_key::lambda_excess(v, "hfp32", "guard-digit"));
+      const auto w = metric(r, reports::metric_key::lambda_excess(v, "hfp32", "wide"));
       if (!g || !w || step <= 0 || std::max(*g, *w) <= step) continue;
-      unitized = unitized || std::string_view(v) == "unitized_endpoints";
+      unitized = unitized || v == n.unitized;
       named.emplace_back(v);
       text += fmt::format(
           "{}{} accepts LOS rates {:+.2f} % (guard digit) / {:+.2f} % (wide add) "
           "beyond lambda_ideal",
           text.empty() ? "" : "; ", v, *g * 100, *w * 100);
     }
-    const auto ud = metric(r, metric_key::lambda_excess("unitized_endpoints", "double"));
+    const auto ud = metric(r, reports::metric_key::lambda_excess(n.unitized, "double"));
     const auto ig =
-        metric(r, metric_key::lambda_excess("unitized_endpoints", "hfp32", "guard-digit", true));
+        metric(r, reports::metric_key::lambda_excess(n.unitized, "hfp32", "guard-digit", true));
     const auto iw =
-        metric(r, metric_key::lambda_excess("unitized_endpoints", "hfp32", "wide", true));
+        metric(r, reports::metric_key::lambda_excess(n.unitized, "hfp32", "wide", true));
     std::string why;
     if (unitized && ud && ig && iw)
       why = fmt::format(
@@ -235,13 +241,13 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
           "RT-SQRT, RT-UNIT): UNIT is VV10S3, and its SQRT adds one unit of the last digit "
           "before the last Newton pass, so in effect it rounds (X'41100004' gives X'41100002', "
           "where the exact root truncated is X'41100001'). With the idealized square root, the "
-          "exact root truncated, and UNIT as V/sqrt(V.V), unitized_endpoints accepts {:+.3g} % "
+          "exact root truncated, and UNIT as V/sqrt(V.V), {unitized} accepts {:+.3g} % "
           "(guard digit) / {:+.3g} % (wide add): unitized lengths sit near 1 + delta^2/2, just "
           "above 1, where the short format's spacing is 2^-20 (16 times its spacing below 1), "
           "and truncating r.r and its root leaves the end points longer than 1 by up to about "
           "2^-19, the order of the stretch that unitizing was to remove (delta^2 = 4e-6 against "
           "1 - TOL12 = 2.6e-6). In double the same code deviates by {:+.3g} %.",
-          *ig * 100, *iw * 100, *ud * 100);
+          *ig * 100, *iw * 100, *ud * 100, fmt::arg("unitized", n.unitized));
     // Its claim of each number: lambda beyond one step of the cosine above lambda_ideal.
     const Robustness f6_robust =
         robustness(r.sensitivity, "lambda_excess", "hfp32", named,
@@ -259,19 +265,19 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
   }
   // Unitizing restores lengths, not directions.
   if (const auto ue =
-          metric(r, metric_key::accuracy("unitized_endpoints", "double", "max_err_arcsec")),
-      ee = metric(r, metric_key::accuracy("exact_dp", "double", "max_err_arcsec"));
+          metric(r, reports::metric_key::accuracy(n.unitized, "double", "max_err_arcsec")),
+      ee = metric(r, reports::metric_key::accuracy(n.exact, "double", "max_err_arcsec"));
       ue && ee) {
     out.push_back(
         {"F-5", "Unitized end points still carry the small-angle matrix's direction distortion",
          fmt::format(
-             "In double, unitized_endpoints' inferred LOS angle is off by up to {:.3g} arcsec "
+             "In double, {unitized}' inferred LOS angle is off by up to {:.3g} arcsec "
              "against "
-             "the oracle, exact_dp's by {:.3g} arcsec: the small-angle matrix is not a rotation, "
+             "the oracle, {exact}'s by {:.3g} arcsec: the small-angle matrix is not a rotation, "
              "and "
              "unitizing corrects only the lengths. The distortion is of order delta^2 relative and "
              "vanishes in the memo's U3 = V3 = 0 geometry, where lambda is measured.",
-             *ue, *ee),
+             *ue, *ee, fmt::arg("unitized", n.unitized), fmt::arg("exact", n.exact)),
          true});
   }
   // Through the four-gimbal chain in the short format, a test that decides as the ideal test
@@ -356,4 +362,4 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
   return out;
 }
 
-}  // namespace dpcheck::verify
+}  // namespace dpcheck::narrative

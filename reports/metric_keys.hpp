@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace dpcheck::verify::metric_key {
+namespace dpcheck::reports::metric_key {
 
 namespace detail {
 inline std::string joined(std::string_view head, std::string_view a, std::string_view b,
@@ -69,4 +69,4 @@ inline constexpr std::array<const char*, 12> kFigureKeys{
     kFigure3Ideal,       kFigure3Cross,  kSimulationMean, kSimulationMax,
     kSimulationAboveOne, kEq3Plane,      kEq3Straddle,    kEq3StraddleExcess};
 
-}  // namespace dpcheck::verify::metric_key
+}  // namespace dpcheck::reports::metric_key

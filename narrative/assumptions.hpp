@@ -9,7 +9,7 @@
 
 #include "reports/run_record.hpp"
 
-namespace dpcheck::verify {
+namespace dpcheck::narrative {
 
 /// Ids, so that code naming an assumption cannot misspell one (each is in the register).
 namespace assumption {
@@ -46,4 +46,4 @@ std::vector<reports::Assumption> assumption_register(const reports::RunRecord& r
 /// The ids as strings, for the `rests_on` lists.
 std::vector<std::string> ids(std::initializer_list<std::string_view> list);
 
-}  // namespace dpcheck::verify
+}  // namespace dpcheck::narrative
