@@ -245,11 +245,11 @@ std::vector<CheckResult> comparison_checks(const Config& config, const variants:
   return out;
 }
 
-/// Adds a part's figures, rows and metrics to the record.
-void assemble(reports::RecordPart&& part, reports::RunRecord& record) {
-  for (auto& f : part.figures) record.figures.push_back(std::move(f));
-  for (auto& a : part.accuracy) record.accuracy.push_back(std::move(a));
-  for (const auto& [k, v] : part.metrics) record.metrics[k] = v;
+/// Adds a part's figures, rows and metrics to the step's.
+void add(reports::RecordPart&& part, Step<std::vector<reports::AccuracyStats>>& step) {
+  for (auto& f : part.figures) step.figures.push_back(std::move(f));
+  for (auto& a : part.accuracy) step.section.push_back(std::move(a));
+  for (const auto& [k, v] : part.metrics) step.metrics[k] = v;
 }
 
 /// The unit's part when the run computed it apart, else computed here.
@@ -262,24 +262,28 @@ reports::RecordPart part_of(const UnitResults* units, const std::string& key,
 }  // namespace analyses_step
 }  // namespace
 
-std::vector<CheckResult> check_accuracy(const Config& config, const variants::Registry& reg,
-                                        Progress& progress, reports::RunRecord& record) {
+Step<std::vector<reports::AccuracyStats>> check_accuracy(const Config& config,
+                                                         const variants::Registry& reg,
+                                                         Progress& progress) {
   progress.begin("variant comparison", 0);
   reports::RecordPart part = comparison_part(config, reg);
   progress.end();
-  std::vector<CheckResult> out = analyses_step::comparison_checks(config, reg, part);
-  record.accuracy.clear();
-  analyses_step::assemble(std::move(part), record);
-  return out;
+  Step<std::vector<reports::AccuracyStats>> step;
+  step.checks = analyses_step::comparison_checks(config, reg, part);
+  analyses_step::add(std::move(part), step);
+  return step;
 }
 
-std::vector<CheckResult> run_analyses(const Config& config, const variants::Registry& reg,
-                                      reports::RunRecord& record, const UnitResults* units) {
+Step<std::vector<reports::AccuracyStats>> run_analyses(const Config& config,
+                                                       const variants::Registry& reg,
+                                                       const UnitResults* units) {
   reports::RecordPart figures =
       analyses_step::part_of(units, kFiguresUnit, [&] { return figures_part(config); });
   reports::RecordPart comparison =
       analyses_step::part_of(units, kComparisonUnit, [&] { return comparison_part(config, reg); });
-  std::vector<CheckResult> out = analyses_step::comparison_checks(config, reg, comparison);
+  Step<std::vector<reports::AccuracyStats>> step;
+  std::vector<CheckResult>& out = step.checks;
+  out = analyses_step::comparison_checks(config, reg, comparison);
   const auto& m = figures.metrics;
   out.push_back(bound_check("FIGURE-1-FROM-VARIANT", m.at(reports::metric_key::kFigure1V3Zero),
                             kFigure1Bound,
@@ -289,11 +293,9 @@ std::vector<CheckResult> run_analyses(const Config& config, const variants::Regi
   out.push_back(bound_check("FIGURE-3-FROM-VARIANT", m.at(reports::metric_key::kFigure3Eq5),
                             kFigure3Bound,
                             "approx_dp's measured lambda against eq. (5) (Figure 3)"));
-  record.figures.clear();
-  record.accuracy.clear();
-  analyses_step::assemble(std::move(figures), record);
-  analyses_step::assemble(std::move(comparison), record);
-  return out;
+  analyses_step::add(std::move(figures), step);
+  analyses_step::add(std::move(comparison), step);
+  return step;
 }
 
 }  // namespace dpcheck::verify

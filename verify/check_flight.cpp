@@ -109,9 +109,10 @@ reports::FlightLambda measure(const variants::Entry& e, variants::Design role,
 
 }  // namespace
 
-std::vector<CheckResult> check_flight(reports::RunRecord& record) {
-  std::vector<CheckResult> out;
-  reports::FlightArithmetic& f = record.flight;
+Step<reports::FlightArithmetic> check_flight() {
+  Step<reports::FlightArithmetic> step;
+  std::vector<CheckResult>& out = step.checks;
+  reports::FlightArithmetic& f = step.section;
   f.semantics = semantics();
   const TolCaseConfig sts1{"STS-1", kMemoLambdaIdeal, std::nullopt, false, "", "inner_product"};
   const oracle::MemoAnswer a = memo_at(kMemoDelta, sts1, kMemoInterval);
@@ -165,10 +166,10 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
       const auto idealized_long = measure<variants::hfp64>(e, role, a, policy, true);
       flight::events() = counted;
       for (const auto* i : {&idealized, &idealized_long}) {
-        record.metrics[reports::metric_key::lambda(i->variant, i->scalar, i->add_policy, true)] =
+        step.metrics[reports::metric_key::lambda(i->variant, i->scalar, i->add_policy, true)] =
             i->lambda_deg_s;
-        record.metrics[reports::metric_key::lambda_excess(i->variant, i->scalar, i->add_policy,
-                                                          true)] = i->excess;
+        step.metrics[reports::metric_key::lambda_excess(i->variant, i->scalar, i->add_policy,
+                                                        true)] = i->excess;
       }
       namespace as = narrative::assumption;
       for (auto l : {measure<variants::hfp32>(e, role, a, policy),
@@ -186,9 +187,9 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
           if (idealized.lambda_deg_s != l.lambda_deg_s)
             for (auto id : {as::sqrt, as::unit, as::abval, as::cross}) l.rests_on.emplace_back(id);
         }
-        record.metrics[reports::metric_key::lambda(l.variant, l.scalar, l.add_policy)] =
+        step.metrics[reports::metric_key::lambda(l.variant, l.scalar, l.add_policy)] =
             l.lambda_deg_s;
-        record.metrics[reports::metric_key::lambda_excess(l.variant, l.scalar, l.add_policy)] =
+        step.metrics[reports::metric_key::lambda_excess(l.variant, l.scalar, l.add_policy)] =
             l.excess;
         c.measured +=
             fmt::format("{}{} {} {}: {:.9g} deg/s ({:+.4g} %)", c.measured.empty() ? "" : "; ",
@@ -209,7 +210,7 @@ std::vector<CheckResult> check_flight(reports::RunRecord& record) {
   out.push_back(std::move(c));
   f.underflows = flight::events().underflow;
   f.significance = flight::events().significance;
-  return out;
+  return step;
 }
 
 }  // namespace dpcheck::verify

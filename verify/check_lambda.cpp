@@ -85,9 +85,9 @@ std::vector<CheckResult> check_anomaly_lambda() {
   return out;
 }
 
-std::vector<CheckResult> check_lambda(const Config& config, const variants::Registry& reg,
-                                      reports::RunRecord& record) {
-  std::vector<CheckResult> out;
+Step<NoSection> check_lambda(const Config& config, const variants::Registry& reg) {
+  Step<NoSection> step;
+  std::vector<CheckResult>& out = step.checks;
   // LAMBDA-MEASURED: at the configured δ and reference TOL12, no variant may accept faster
   // motion than λ_ideal beyond what its rounding allows an exact implementation.
   const TolCaseConfig& ref = config.tol_cases.front();
@@ -129,8 +129,8 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
       if (!m.m.ok) {  // no boundary found: nothing to compare, and the requirement is not met
         c.passed = false;
         const double nan = std::numeric_limits<double>::quiet_NaN();
-        record.metrics[reports::metric_key::lambda(e.name, sn)] = nan;
-        record.metrics[reports::metric_key::lambda_excess(e.name, sn)] = nan;
+        step.metrics[reports::metric_key::lambda(e.name, sn)] = nan;
+        step.metrics[reports::metric_key::lambda_excess(e.name, sn)] = nan;
         c.measured += fmt::format("{}{}: not measurable", c.measured.empty() ? "" : "; ", sn);
         c.margin += fmt::format("{}{}: none", c.margin.empty() ? "" : "; ", sn);
         c.detail += fmt::format("{}: {}: {}; ", sn, kNotMeasurable, m.m.note);
@@ -144,8 +144,8 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
       const Mp below = allowance > Mp(tol.rel()) ? allowance : Mp(tol.rel());
       const bool ok = excess <= allowance && excess >= -below;
       c.passed = c.passed && ok;
-      record.metrics[reports::metric_key::lambda(e.name, sn)] = m.m.lambda_deg_s_value;
-      record.metrics[reports::metric_key::lambda_excess(e.name, sn)] = excess.convert_to<double>();
+      step.metrics[reports::metric_key::lambda(e.name, sn)] = m.m.lambda_deg_s_value;
+      step.metrics[reports::metric_key::lambda_excess(e.name, sn)] = excess.convert_to<double>();
       c.measured += fmt::format("{}{}: {:.9g} deg/s ({:+.4g} %)", c.measured.empty() ? "" : "; ",
                                 sn, m.m.lambda_deg_s_value, (excess * 100).convert_to<double>());
       c.margin += fmt::format("{}{}: {:+.3g}", c.margin.empty() ? "" : "; ", sn,
@@ -160,7 +160,7 @@ std::vector<CheckResult> check_lambda(const Config& config, const variants::Regi
     }
     out.push_back(c);
   }
-  return out;
+  return step;
 }
 
 }  // namespace dpcheck::verify

@@ -17,11 +17,11 @@ reports::Quantity quantity(const oracle::Certified& c, const std::string& unit,
 
 }  // namespace
 
-std::vector<CheckResult> check_memo(const std::vector<Requirement>& reqs,
-                                    reports::RunRecord& record) {
+Step<MemoValues> check_memo(const std::vector<Requirement>& reqs) {
+  Step<MemoValues> step;
   const TolCaseConfig sts1{"STS-1", kMemoLambdaIdeal, std::nullopt, false, "", "inner_product"};
   const oracle::MemoAnswer a = memo_at(kMemoDelta, sts1, kMemoInterval);
-  auto& v = record.memo_values;
+  auto& v = step.section;
   v["memo.tol12"] = quantity(a.tol12, "1", "eq. (4) TOL12 = cos(0.041 deg/s x 3.2 s), STS-1");
   v["memo.eps_direction_max_rad"] =
       quantity(a.eps_direction_max_rad, "rad", "eq. (1) direction error, V3 = 0");
@@ -50,7 +50,7 @@ std::vector<CheckResult> check_memo(const std::vector<Requirement>& reqs,
                "cross-product test sensitivity, small-angle matrix (not in the memo)");
   v["memo.degradation"] =
       quantity(a.degradation, "1", "degradation lambda/lambda_ideal - 1", "59% greater");
-  for (const auto& [k, q] : v) record.metrics[k] = q.value;
+  for (const auto& [k, q] : v) step.metrics[k] = q.value;
 
   std::vector<CheckResult> out;
   // Metric self-checks: the expected value and tolerance live in the reviewed catalogue.
@@ -112,7 +112,7 @@ std::vector<CheckResult> check_memo(const std::vector<Requirement>& reqs,
   }
   cert.measured = "fewest certified digits: " + std::to_string(min_digits);
   cert.margin = std::to_string(min_digits - 30) + " digits";
-  record.metrics["oracle.min_certified_digits"] = min_digits;
+  step.metrics["oracle.min_certified_digits"] = min_digits;
   out.push_back(cert);
 
   CheckResult cross{"ORACLE-CROSS-CHECK",
@@ -134,9 +134,10 @@ std::vector<CheckResult> check_memo(const std::vector<Requirement>& reqs,
           x.quantity + " memo form " + x.memo_form.decimal + " vs " + x.stable_form.decimal + "; ";
     }
   }
-  record.metrics["oracle.cross_checks_failed"] = failed;
+  step.metrics["oracle.cross_checks_failed"] = failed;
   out.push_back(cross);
-  return out;
+  step.checks = std::move(out);
+  return step;
 }
 
 }  // namespace dpcheck::verify

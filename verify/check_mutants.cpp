@@ -24,9 +24,10 @@ std::string percent(int k, int n) {
 
 }  // namespace
 
-std::vector<CheckResult> check_mutants(const properties::RunSettings& settings,
-                                       const std::vector<Requirement>& reqs, Progress& progress,
-                                       reports::RunRecord& record, const UnitResults* units) {
+Step<MutantSection> check_mutants(const properties::RunSettings& settings,
+                                  const std::vector<Requirement>& reqs, Progress& progress,
+                                  const UnitResults* units) {
+  Step<MutantSection> step;
   const auto harmful = mutants::registry().entries();
   const auto benign = mutants::benign_registry().entries();
   const mutants::DomainOf domain_of = [&reqs](const std::string& id) -> const properties::Domain& {
@@ -68,7 +69,7 @@ std::vector<CheckResult> check_mutants(const properties::RunSettings& settings,
       }
     }
     if (wrong) ++(is_benign ? false_positives : not_caught);
-    record.mutants.push_back(std::move(m));
+    step.section.runs.push_back(std::move(m));
   };
   for (const variants::Entry& e : harmful) run(e, false);
   for (const variants::Entry& e : benign) run(e, true);
@@ -89,33 +90,35 @@ std::vector<CheckResult> check_mutants(const properties::RunSettings& settings,
     if (!flagged[i].empty())
       flagged_detail += (flagged_detail.empty() ? "" : "; ") + r.arithmetic + ": " + flagged[i];
     const std::string key = "." + r.arithmetic + ".";
-    record.metrics["mutants" + key + "judged"] = r.mutants;
-    record.metrics["mutants" + key + "not_caught"] = r.mutants - r.mutants_caught;
-    record.metrics["benign" + key + "judged"] = r.benign;
-    record.metrics["benign" + key + "caught"] = r.benign_caught;
+    step.metrics["mutants" + key + "judged"] = r.mutants;
+    step.metrics["mutants" + key + "not_caught"] = r.mutants - r.mutants_caught;
+    step.metrics["benign" + key + "judged"] = r.benign;
+    step.metrics["benign" + key + "caught"] = r.benign_caught;
   }
-  record.mutant_rates = rates;
+  step.section.rates = rates;
   const int n = static_cast<int>(harmful.size()), b = static_cast<int>(benign.size());
-  record.metrics["mutants.total"] = n;
-  record.metrics["mutants.not_caught"] = not_caught;
-  record.metrics["benign.total"] = b;
-  record.metrics["benign.caught"] = false_positives;
-  return {CheckResult{"MUTANTS-CAUGHT", "harness", not_caught == 0 && n > 0,
-                      "every mutant caught by at least one property in every arithmetic it is "
-                      "meant to be harmful in",
-                      fmt::format("{} of {} mutants caught wherever judged; caught per "
-                                  "arithmetic: {}",
-                                  n - not_caught, n, caught_text),
-                      fmt::format("{} not caught", not_caught), "",
-                      missed_detail.empty() ? "" : "not caught: " + missed_detail},
-          CheckResult{"BENIGN-NOT-CAUGHT", "harness", false_positives == 0 && b > 0,
-                      "no benign candidate (a correct rewrite) caught by any property in any "
-                      "arithmetic it is meant to be correct in",
-                      fmt::format("{} of {} benign candidates caught somewhere; false positives "
-                                  "per arithmetic: {}",
-                                  false_positives, b, flagged_text),
-                      fmt::format("{} caught", false_positives), "",
-                      flagged_detail.empty() ? "" : "caught (false positives): " + flagged_detail}};
+  step.metrics["mutants.total"] = n;
+  step.metrics["mutants.not_caught"] = not_caught;
+  step.metrics["benign.total"] = b;
+  step.metrics["benign.caught"] = false_positives;
+  step.checks = {
+      CheckResult{"MUTANTS-CAUGHT", "harness", not_caught == 0 && n > 0,
+                  "every mutant caught by at least one property in every arithmetic it is "
+                  "meant to be harmful in",
+                  fmt::format("{} of {} mutants caught wherever judged; caught per "
+                              "arithmetic: {}",
+                              n - not_caught, n, caught_text),
+                  fmt::format("{} not caught", not_caught), "",
+                  missed_detail.empty() ? "" : "not caught: " + missed_detail},
+      CheckResult{"BENIGN-NOT-CAUGHT", "harness", false_positives == 0 && b > 0,
+                  "no benign candidate (a correct rewrite) caught by any property in any "
+                  "arithmetic it is meant to be correct in",
+                  fmt::format("{} of {} benign candidates caught somewhere; false positives "
+                              "per arithmetic: {}",
+                              false_positives, b, flagged_text),
+                  fmt::format("{} caught", false_positives), "",
+                  flagged_detail.empty() ? "" : "caught (false positives): " + flagged_detail}};
+  return step;
 }
 
 }  // namespace dpcheck::verify

@@ -15,8 +15,8 @@
 #include "properties/sensitivity.hpp"
 #include "variants/registry.hpp"
 #include "verify/evidence.hpp"
-#include "verify/run_plans.hpp"
 #include "verify/requirements.hpp"
+#include "verify/run_plans.hpp"
 #include "verify/system.hpp"
 
 namespace dpcheck::verify {
@@ -68,9 +68,9 @@ reports::PlanVerdict judge_lambda(const variants::Entry& e, const Plan& plan, co
   return v;
 }
 
-const reports::SystemAcceptance* curve(const reports::RunRecord& r, const std::string& variant,
-                                       std::string_view arithmetic) {
-  for (const auto& c : r.system.acceptance)
+const reports::SystemAcceptance* curve(const reports::SystemAnalysis& system,
+                                       const std::string& variant, std::string_view arithmetic) {
+  for (const auto& c : system.acceptance)
     if (c.variant == variant && c.arithmetic == arithmetic) return &c;
   return nullptr;
 }
@@ -84,8 +84,9 @@ void add_failure(reports::PlanVerdict& v, std::string_view id, const std::string
 /// The property runs that judge v's variant in plan p (those of candidate-gated
 /// requirements, in the plan's property scalar) and failed: each fails its requirement here.
 /// A run not resolvable in that scalar shows nothing and fails nothing.
-void judge_properties(reports::PlanVerdict& v, const Plan& p, const reports::RunRecord& r) {
-  for (const auto& run : r.properties) {
+void judge_properties(reports::PlanVerdict& v, const Plan& p,
+                      const std::vector<reports::PropertyRun>& properties) {
+  for (const auto& run : properties) {
     if (run.variant != v.variant || run.status != "failed") continue;
     const properties::PropertyDef* def = properties::find_property(run.property_id);
     const Requirement* q = candidate_requirement(requirements(), run.property_id);
@@ -173,13 +174,14 @@ std::string chain_text(const reports::PlanVerdict& v) {
 
 }  // namespace
 
-std::vector<CheckResult> check_plans(const Config& config, const variants::Registry& reg,
-                                     reports::RunRecord& record) {
+Step<reports::PlanSection> check_plans(const Config& config, const variants::Registry& reg,
+                                       const std::vector<reports::PropertyRun>& properties,
+                                       const reports::SystemAnalysis& system) {
+  Step<reports::PlanSection> step;
   const FlightTolerance tol = flight_tolerance(config);
   const oracle::MemoAnswer a =
       memo_at(config.delta_rad, config.tol_cases.front(), config.interval_s);
-  reports::PlanSection& s = record.plans;
-  s = {};
+  reports::PlanSection& s = step.section;
   const std::vector<const Plan*> plans = judged_plans(config);
   for (const Plan* p : plans)
     s.plans.push_back(std::string(p->id) + ": " + std::string(p->summary));
@@ -190,7 +192,7 @@ std::vector<CheckResult> check_plans(const Config& config, const variants::Regis
   s.tolerance = tol.rel();
   s.derivation = derivation(tol);
 
-  std::vector<CheckResult> out;
+  std::vector<CheckResult>& out = step.checks;
   for (const variants::Entry& e : reg.entries()) {
     const std::string name(e.name);
     const bool is_candidate = name == config.candidate;
@@ -240,8 +242,8 @@ std::vector<CheckResult> check_plans(const Config& config, const variants::Regis
       v.production = variants::registry().find(name) != nullptr;
       v.gating = is_candidate && p == &cand;
       v.reported = p->id == own;
-      judge(v, curve(record, name, p->id), tol);
-      judge_properties(v, *p, record);
+      judge(v, curve(system, name, p->id), tol);
+      judge_properties(v, *p, properties);
       v.passed = v.failing.empty();
       const bool reported = p->id == own;
       lam.measured +=
@@ -271,7 +273,7 @@ std::vector<CheckResult> check_plans(const Config& config, const variants::Regis
     out.push_back(std::move(lam));
     out.push_back(std::move(chain));
   }
-  return out;
+  return step;
 }
 
 }  // namespace dpcheck::verify

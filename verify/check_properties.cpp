@@ -55,12 +55,11 @@ std::string outside_note(const properties::Outcome& o) {
 
 }  // namespace
 
-std::vector<CheckResult> check_properties(const properties::RunSettings& settings,
-                                          const std::vector<Requirement>& reqs,
-                                          const variants::Registry& reg, Progress& progress,
-                                          reports::RunRecord& record,
-                                          const std::set<std::string>* only,
-                                          const UnitResults* units, const Config* plans) {
+Step<std::vector<reports::PropertyRun>> check_properties(
+    const properties::RunSettings& settings, const std::vector<Requirement>& reqs,
+    const variants::Registry& reg, Progress& progress, const std::set<std::string>* only,
+    const UnitResults* units, const Config* plans) {
+  Step<std::vector<reports::PropertyRun>> step;
   const auto& defs = properties::catalogue();
   const auto entries = reg.entries();
   auto selected = [&](const properties::PropertyDef& def) {
@@ -74,7 +73,7 @@ std::vector<CheckResult> check_properties(const properties::RunSettings& setting
   // judges them, and its line must not read as the properties' own time.
   progress.begin(units != nullptr ? "properties: judging the computed runs" : "properties", total);
 
-  std::vector<CheckResult> out;
+  std::vector<CheckResult>& out = step.checks;
   bool all_ran = true;
   std::string not_ran;
   bool anomaly_found = false;
@@ -105,7 +104,7 @@ std::vector<CheckResult> check_properties(const properties::RunSettings& setting
                                    *units, property_unit_key(def.id, e.name, properties::name(s))))
                              : properties::run_property(def, e, s, settings, domain);
         progress.tick(def.id + " " + std::string(e.name) + " " + std::string(properties::name(s)));
-        record.properties.push_back(flatten(def, o));
+        step.section.push_back(flatten(def, o));
         using Status = properties::Outcome::Status;
         const bool unresolved = o.status == Status::not_resolvable;
         // Not resolvable fails nothing, but shows nothing either: trace() makes a row whose
@@ -152,21 +151,20 @@ std::vector<CheckResult> check_properties(const properties::RunSettings& setting
                                        o.counterexample->fields);
           }
         }
-        record
-            .metrics[fmt::format("property.{}.{}.{}.failed", def.id, e.name, properties::name(s))] =
+        step.metrics[fmt::format("property.{}.{}.{}.failed", def.id, e.name, properties::name(s))] =
             o.status == properties::Outcome::Status::failed ? 1 : 0;
       }
       out.push_back(std::move(c));
     }
   }
   progress.end();
-  if (only != nullptr) return out;  // a partial run: the harness checks need every property
+  if (only != nullptr) return step;  // a partial run: the harness checks need every property
   out.push_back(CheckResult{"PROPERTIES-RAN", "harness", all_ran, "no property errored or gave up",
                             all_ran ? "all ran" : "some did not complete", "", "", not_ran});
   out.push_back(CheckResult{"ANOMALY-COSINE", "harness", anomaly_found,
                             "P-COS-LE-1 finds and shrinks a cosine above 1 for approx_dp",
                             anomaly_text, "", "", ""});
-  return out;
+  return step;
 }
 
 }  // namespace dpcheck::verify

@@ -114,10 +114,11 @@ analysis::McCounts system_counts_of(const reports::RunRecord& record) {
 }
 
 CheckResult record_monte_carlo(const Config& config, const variants::Registry& reg,
-                               const analysis::McCounts& counts, reports::RunRecord& record) {
+                               const analysis::McCounts& counts,
+                               Step<reports::SystemAnalysis>& step) {
   const analysis::McConfig mc = monte_carlo_config(config, reg);
   const analysis::McSummary s = analysis::summarise(mc, counts);
-  reports::SystemAnalysis& sys = record.system;
+  reports::SystemAnalysis& sys = step.section;
   sys.trials = static_cast<std::uint64_t>(s.trials);
   sys.near_limit = static_cast<std::uint64_t>(s.near_limit);
   sys.seed = mc.seed;
@@ -137,14 +138,14 @@ CheckResult record_monte_carlo(const Config& config, const variants::Registry& r
       for (auto id : {as::add, as::constants, as::routines, as::sqrt, as::unit, as::abval,
                       as::cross, as::los_precision, as::chain_precision})
         rests.emplace_back(id);
-    record.metrics[reports::metric_key::debris(c.variant, c.arithmetic, "rate50_deg_s")] =
+    step.metrics[reports::metric_key::debris(c.variant, c.arithmetic, "rate50_deg_s")] =
         c.rate50.rate_deg_s;
-    record.metrics[reports::metric_key::debris(c.variant, c.arithmetic, "debris_fraction")] =
+    step.metrics[reports::metric_key::debris(c.variant, c.arithmetic, "debris_fraction")] =
         c.debris.p;
   }
   sys.counts = reports::copy_counts<reports::SystemCounts>(counts);
-  std::erase_if(record.figures, [](const reports::Figure& f) { return f.id == "figure-5"; });
-  record.figures.push_back(narrative::acceptance_figure(s, acceptance_setup(config)));
+  std::erase_if(step.figures, [](const reports::Figure& f) { return f.id == "figure-5"; });
+  step.figures.push_back(narrative::acceptance_figure(s, acceptance_setup(config)));
   return CheckResult{
       "SYSTEM-MONTE-CARLO",
       "harness",
@@ -202,13 +203,13 @@ std::vector<CheckResult> check_measurable(const Config& config, const variants::
   return measurability_checks(analysis::lambda_vs_outer_roll(attitude_config(config), vs));
 }
 
-std::vector<CheckResult> check_system(const Config& config, const variants::Registry& reg,
-                                      Progress& progress, reports::RunRecord& record,
-                                      const UnitResults* units) {
-  std::vector<CheckResult> out;
+Step<reports::SystemAnalysis> check_system(const Config& config, const variants::Registry& reg,
+                                           Progress& progress, const UnitResults* units) {
+  Step<reports::SystemAnalysis> step;
+  std::vector<CheckResult>& out = step.checks;
   const oracle::MemoAnswer a =
       memo_at(config.delta_rad, config.tol_cases.front(), config.interval_s);
-  reports::SystemAnalysis& sys = record.system;
+  reports::SystemAnalysis& sys = step.section;
   sys.ran = true;
   sys.assumptions = {std::string(geometry::kConventions),
                      std::string(geometry::kTrackerAssumption)};
@@ -235,10 +236,10 @@ std::vector<CheckResult> check_system(const Config& config, const variants::Regi
     auto key = [&](std::string_view f) {
       return reports::metric_key::attitude_lambda(c.variant, c.tracker, f);
     };
-    record.metrics[key("outer_roll_0_deg_s")] = c.at0_deg_s;
-    record.metrics[key("outer_roll_90_deg_s")] = c.at90_deg_s;
-    record.metrics[key("worst_deg_s")] = c.worst_deg_s;
-    record.metrics[key("mean_deg_s")] = c.mean_deg_s;
+    step.metrics[key("outer_roll_0_deg_s")] = c.at0_deg_s;
+    step.metrics[key("outer_roll_90_deg_s")] = c.at90_deg_s;
+    step.metrics[key("worst_deg_s")] = c.worst_deg_s;
+    step.metrics[key("mean_deg_s")] = c.mean_deg_s;
     if (!c.checked) continue;
     // A checked production variant the harness cannot measure leaves the derivation
     // unchecked: the harness's failure. Any other variant's is its own (LAMBDA-MEASURABLE,
@@ -271,7 +272,7 @@ std::vector<CheckResult> check_system(const Config& config, const variants::Regi
       "through the chain moves the limiting angle theta by e/theta^2 relative); the derived worst "
       "case against eq. (5): 1e-12 relative (two double roundings of the same formula)";
   out.push_back(lam);
-  record.figures.push_back(narrative::lambda_figure(curves, config.tol_cases.front().name));
+  step.figures.push_back(narrative::lambda_figure(curves, config.tol_cases.front().name));
   progress.end();
 
   progress.begin(units != nullptr
@@ -284,10 +285,11 @@ std::vector<CheckResult> check_system(const Config& config, const variants::Regi
     const analysis::McConfig mc = monte_carlo_config(config, reg);
     return analysis::run_trials(mc, 0, mc.trials);
   };
-  out.push_back(record_monte_carlo(
-      config, reg, units != nullptr ? monte_carlo_counts(config, *units) : in_one_piece(), record));
+  CheckResult mc = record_monte_carlo(
+      config, reg, units != nullptr ? monte_carlo_counts(config, *units) : in_one_piece(), step);
+  out.push_back(std::move(mc));
   progress.end();
-  return out;
+  return step;
 }
 
 }  // namespace dpcheck::verify

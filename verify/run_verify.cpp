@@ -73,6 +73,18 @@ std::vector<reports::TolCase> tol_cases(const Config& c) {
   return out;
 }
 
+/// The one place the record is written from the steps: a step's checks join the run's, its
+/// metrics and figures the record's (in the order of the steps), and its section is returned
+/// for the caller to place.
+template <class Section>
+Section take(Step<Section>&& step, std::vector<CheckResult>& checks, reports::RunRecord& r) {
+  checks.insert(checks.end(), std::make_move_iterator(step.checks.begin()),
+                std::make_move_iterator(step.checks.end()));
+  for (auto& [k, v] : step.metrics) r.metrics[k] = v;
+  for (auto& f : step.figures) r.figures.push_back(std::move(f));
+  return std::move(step.section);
+}
+
 reports::Gate gate_of(const std::string& id, const std::vector<Requirement>& reqs,
                       const std::vector<reports::RequirementResult>& rows, auto&& selects) {
   reports::Gate g{id, true, ""};
@@ -127,18 +139,14 @@ reports::RunRecord run_verify(const Config& config, const VerifyOptions& options
   const auto& reqs = requirements();
 
   std::vector<CheckResult> checks;
-  auto add = [&](std::vector<CheckResult> more) {
-    checks.insert(checks.end(), std::make_move_iterator(more.begin()),
-                  std::make_move_iterator(more.end()));
-  };
   progress.begin("memo reproduction (oracle)", 1);
-  add(check_memo(reqs, r));
+  r.memo_values = take(check_memo(reqs), checks, r);
   progress.end();
   const variants::Registry reg = run_registry(config.candidate);
   progress.begin("sensitivity from variant decisions", 1);
-  add(check_anomaly_lambda());
-  add(check_lambda(config, reg, r));
-  add(check_flight(r));
+  for (auto& c : check_anomaly_lambda()) checks.push_back(std::move(c));
+  take(check_lambda(config, reg), checks, r);
+  r.flight = take(check_flight(), checks, r);
   progress.end();
   UnitResults computed;
   const UnitResults* units = options.units;
@@ -148,16 +156,19 @@ reports::RunRecord run_verify(const Config& config, const VerifyOptions& options
     units = &computed;
   }
   const properties::RunSettings settings{config.seed, config.cases};
-  add(check_properties(settings, reqs, reg, progress, r, nullptr, units, &config));
+  r.properties =
+      take(check_properties(settings, reqs, reg, progress, nullptr, units, &config), checks, r);
   const properties::RunSettings mutant_settings{config.seed, std::min(config.cases, kMutantCases)};
-  add(check_mutants(mutant_settings, reqs, progress, r, units));
-  add(run_analyses(config, reg, r, units));
-  add(check_system(config, reg, progress, r, units));
+  MutantSection mutants = take(check_mutants(mutant_settings, reqs, progress, units), checks, r);
+  r.mutants = std::move(mutants.runs);
+  r.mutant_rates = std::move(mutants.rates);
+  r.accuracy = take(run_analyses(config, reg, units), checks, r);
+  r.system = take(check_system(config, reg, progress, units), checks, r);
   progress.begin("arithmetic plans: lambda, TOL12 design", 1);
-  add(check_plans(config, reg, r));
+  r.plans = take(check_plans(config, reg, r.properties, r.system), checks, r);
   progress.end();
   // The headline flight numbers under the assumptions' alternatives (issue 19, item 4).
-  record_sensitivity(config, reg, *units, r);
+  r.sensitivity = sensitivity_section(config, reg, *units, r);
 
   std::vector<std::string> names;
   for (const auto& e : reg.entries()) names.emplace_back(e.name);
@@ -198,28 +209,32 @@ CandidateGate gate_candidate(const Config& config, const variants::Entry& candid
     }
   variants::Registry reg;
   reg.add(0, candidate);
-  reports::RunRecord scratch;
-  std::vector<CheckResult> results = check_lambda(config, reg, scratch);
+  std::vector<CheckResult> results = check_lambda(config, reg).checks;
+  auto keep = [&](std::vector<CheckResult>&& more) {
+    results.insert(results.end(), std::make_move_iterator(more.begin()),
+                   std::make_move_iterator(more.end()));
+  };
   // The plans are the candidate's (judged_plans, candidate_plan read config.candidate).
   Config as_candidate = config;
   as_candidate.candidate = std::string(candidate.name);
   const properties::RunSettings settings{config.seed, config.cases};
-  for (auto& c :
-       check_properties(settings, all, reg, progress, scratch, &checks, nullptr, &as_candidate))
-    results.push_back(std::move(c));
-  for (auto& c : check_accuracy(config, reg, progress, scratch)) results.push_back(std::move(c));
-  // The plans' checks read the Monte Carlo through TNB_CL in the candidate's plans.
-  // (its own checks are the self-check's, or LAMBDA-MEASURABLE, which check_lambda gave).
-  check_system(as_candidate, reg, progress, scratch, nullptr);
-  for (auto& c : check_plans(as_candidate, reg, scratch)) results.push_back(std::move(c));
+  auto properties = check_properties(settings, all, reg, progress, &checks, nullptr, &as_candidate);
+  keep(std::move(properties.checks));
+  keep(check_accuracy(config, reg, progress).checks);
+  // The plans' checks read the Monte Carlo through TNB_CL in the candidate's plans (the
+  // system step's own checks are the self-check's, or LAMBDA-MEASURABLE, which check_lambda
+  // gave).
+  const auto system = check_system(as_candidate, reg, progress, nullptr);
+  auto plans = check_plans(as_candidate, reg, properties.section, system.section);
+  keep(std::move(plans.checks));
   const std::string name(candidate.name);
   Traceability t = trace(gating, results, {name}, name);
   CandidateGate out;
   out.gate = gate_of("candidate: " + name, all, t.rows,
                      [&](const reports::RequirementResult& q) { return q.variant == name; });
-  name_plan(out.gate, scratch.plans, name);
+  name_plan(out.gate, plans.section, name);
   out.rows = std::move(t.rows);
-  out.properties = std::move(scratch.properties);
+  out.properties = std::move(properties.section);
   return out;
 }
 

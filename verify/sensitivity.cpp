@@ -191,11 +191,11 @@ std::vector<SensitivityMonteCarlo> sensitivity_monte_carlo(const Config& config,
   return out;
 }
 
-void record_sensitivity(const Config& config, const variants::Registry& reg,
-                        const UnitResults& units, reports::RunRecord& record) {
+reports::SensitivitySection sensitivity_section(const Config& config, const variants::Registry& reg,
+                                                const UnitResults& units,
+                                                const reports::RunRecord& record) {
   using namespace sensitivity_detail;
-  reports::SensitivitySection& s = record.sensitivity;
-  s = {};
+  reports::SensitivitySection s;
   const FlightTolerance tol = flight_tolerance(config);
   const double t = tol.rel();
   s.ran = true;
@@ -296,6 +296,7 @@ void record_sensitivity(const Config& config, const variants::Registry& reg,
   }
   for (auto& row : s.rows)
     for (auto& c : row.alternatives) c.changes = c.applicable && c.holds != row.baseline.holds;
+  return s;
 }
 
 }  // namespace dpcheck::verify

@@ -38,10 +38,12 @@ std::vector<SensitivityMonteCarlo> sensitivity_monte_carlo(const Config& config,
                                                            const variants::Registry& reg);
 std::string sensitivity_unit_key(const std::string& name, std::int64_t begin, std::int64_t end);
 
-/// Fills record.sensitivity from the record's flight λ, Monte Carlo rows and the units'
-/// sensitivity counts (runs after check_flight, check_system and check_plans).
-void record_sensitivity(const Config& config, const variants::Registry& reg,
-                        const UnitResults& units, reports::RunRecord& record);
+/// The Sensitivity table (record.sensitivity) from the record's flight λ, metrics and Monte
+/// Carlo rows, assembled so far (after check_flight, check_system and check_plans), and the
+/// units' sensitivity counts.
+reports::SensitivitySection sensitivity_section(const Config& config, const variants::Registry& reg,
+                                                const UnitResults& units,
+                                                const reports::RunRecord& record);
 
 /// Verdicts of the table's cells (also for tests): λ within the tolerance; the ratio within
 /// the tolerance read with kRatioSigmas standard errors; no far decision.

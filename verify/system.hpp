@@ -9,6 +9,7 @@
 #include "verify/config.hpp"
 #include "verify/progress.hpp"
 #include "verify/requirements.hpp"
+#include "verify/step.hpp"
 #include "verify/unit_results.hpp"
 
 namespace dpcheck::verify {
@@ -18,11 +19,12 @@ namespace dpcheck::verify {
 analysis::McConfig monte_carlo_config(const Config& config, const variants::Registry& reg);
 
 /// Summarises Monte Carlo counts (run_trials over [0, trials), or the sum of shards' counts)
-/// into record.system (acceptance curves, counts), figure-5 and the system.debris.* metrics,
+/// into the step's section (acceptance curves, counts), figure-5 and the system.debris.* metrics,
 /// and returns SYSTEM-MONTE-CARLO. A merge of shard records calls this with the summed
 /// counts (system_counts_of reads them back from a record).
 CheckResult record_monte_carlo(const Config& config, const variants::Registry& reg,
-                               const analysis::McCounts& counts, reports::RunRecord& record);
+                               const analysis::McCounts& counts,
+                               Step<reports::SystemAnalysis>& step);
 analysis::McCounts system_counts_of(const reports::RunRecord& record);
 
 /// The λ-versus-outer-roll settings of a verify run: δ, the reference case's TOL12, the
@@ -40,18 +42,19 @@ std::vector<CheckResult> measurability_checks(const std::vector<analysis::Lambda
 std::vector<CheckResult> check_measurable(const Config& config, const variants::Registry& reg);
 
 /// λ versus outer roll (SYSTEM-LAMBDA) and the debris Monte Carlo (SYSTEM-MONTE-CARLO);
-/// fills record.system, two figures (figure-4, figure-5) and the system.* metrics.
+/// its section is record.system, its figures figure-4 and figure-5, its metrics system.*.
 /// The Monte Carlo's counts come from units when given (the run's blocks, computed in
 /// worker processes or merged from shards), else are computed here in one piece.
 /// Every variant of reg judged in every plan of judged_plans(config) (issue 20): PLAN-LAMBDA
 /// (R-LOS-SENS) and PLAN-CHAIN (R-LOS-CHAIN) per variant, reporting the candidate's plan for
-/// the candidate and each other variant's default; every verdict in record.plans. Reads the
-/// Monte Carlo rows check_system recorded.
-std::vector<CheckResult> check_plans(const Config& config, const variants::Registry& reg,
-                                     reports::RunRecord& record);
+/// the candidate and each other variant's default; its section holds every verdict
+/// (record.plans). Reads the property runs of check_properties and the Monte Carlo rows of
+/// check_system.
+Step<reports::PlanSection> check_plans(const Config& config, const variants::Registry& reg,
+                                       const std::vector<reports::PropertyRun>& properties,
+                                       const reports::SystemAnalysis& system);
 
-std::vector<CheckResult> check_system(const Config& config, const variants::Registry& reg,
-                                      Progress& progress, reports::RunRecord& record,
-                                      const UnitResults* units = nullptr);
+Step<reports::SystemAnalysis> check_system(const Config& config, const variants::Registry& reg,
+                                           Progress& progress, const UnitResults* units = nullptr);
 
 }  // namespace dpcheck::verify

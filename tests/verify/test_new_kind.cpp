@@ -174,8 +174,7 @@ TEST_F(NewKind, TheAnalysesGiveItTheWidestCosineAllowanceAndItPasses) {
   c.cases = 200;
   std::ostringstream sink;
   dv::Progress quiet(sink, dv::Progress::Mode::quiet);
-  dpcheck::reports::RunRecord record;
-  const auto checks = dv::check_accuracy(c, reg, quiet, record);
+  const auto checks = dv::check_accuracy(c, reg, quiet).checks;
   bool norm = false, angle = false;
   for (const auto& k : checks) {
     if (k.variant != "exact_unitized") continue;

@@ -182,10 +182,10 @@ dpcheck::reports::RequirementResult stretch_row(const std::string& scalars) {
   dpcheck::variants::Registry reg;
   reg.add(0, *dpcheck::variants::registry().find("exact_dp"));
   dv::Progress quiet(std::cerr, dv::Progress::Mode::quiet);
-  dpcheck::reports::RunRecord record;
   const std::set<std::string> only{"P-GEO-STRETCH"};
-  const auto results = dv::check_properties(dpcheck::properties::RunSettings{19791001, 30}, reqs,
-                                            reg, quiet, record, &only);
+  const auto results =
+      dv::check_properties(dpcheck::properties::RunSettings{19791001, 30}, reqs, reg, quiet, &only)
+          .checks;
   const auto t = dv::trace(reqs, results, {"exact_dp"}, "exact_dp");
   EXPECT_EQ(t.rows.size(), 1u);
   return t.rows.at(0);

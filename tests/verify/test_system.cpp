@@ -11,11 +11,13 @@ namespace {
 
 namespace dv = dpcheck::verify;
 
-std::string system_json(const dpcheck::reports::RunRecord& r) {
+using SystemStep = dv::Step<dpcheck::reports::SystemAnalysis>;
+
+std::string system_json(const SystemStep& s) {
   dpcheck::reports::RunRecord only;
-  only.system = r.system;
-  only.figures = r.figures;
-  only.metrics = r.metrics;
+  only.system = s.section;
+  only.figures = s.figures;
+  only.metrics = s.metrics;
   return dpcheck::reports::to_results_json(only);
 }
 
@@ -24,7 +26,7 @@ TEST(SystemStep, ShardedCountsGiveTheUnshardedRecord) {
   config.system.trials = 4000;
   const auto reg = dv::run_registry(config.candidate);
   const auto mc = dv::monte_carlo_config(config, reg);
-  dpcheck::reports::RunRecord whole, merged;
+  SystemStep whole, merged;
   const auto c =
       dv::record_monte_carlo(config, reg, dpcheck::analysis::run_trials(mc, 0, 4000), whole);
   EXPECT_TRUE(c.passed);
@@ -36,7 +38,7 @@ TEST(SystemStep, ShardedCountsGiveTheUnshardedRecord) {
     EXPECT_EQ(system_json(merged), system_json(whole)) << n;
   }
   // Through results.json and back: the counts a merge would sum.
-  const auto back = dpcheck::reports::from_results_json(dpcheck::reports::to_results_json(whole));
+  const auto back = dpcheck::reports::from_results_json(system_json(whole));
   EXPECT_EQ(dv::system_counts_of(back), dpcheck::analysis::run_trials(mc, 0, 4000));
 }
 
