@@ -120,12 +120,12 @@ Figure3Data measure_figure3(const variants::Registry& reg, const std::vector<std
   int total = 0, done = 0;
   for (const Figure3Case& tc : cases)
     for (const variants::Entry& e : reg.entries())
-      if (e.kind == kind_of(tc)) total += static_cast<int>(grid.size());
+      if (e.kind() == kind_of(tc)) total += static_cast<int>(grid.size());
   for (std::size_t ci = 0; ci < cases.size(); ++ci) {
     const Figure3Case& tc = cases[ci];
     const auto kind = kind_of(tc);
     for (const variants::Entry& e : reg.entries()) {
-      if (e.kind != kind) continue;
+      if (e.kind() != kind) continue;
       LambdaCurve curve;
       curve.case_index = ci;
       curve.case_name = tc.name;

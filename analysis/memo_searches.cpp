@@ -83,7 +83,7 @@ namespace {
 template <class T>
 Mp largest_angle_read_as_zero_in(const variants::Entry& e, const std::string& delta_decimal,
                                  LosGeometry g) {
-  if (e.kind != variants::LosKind::cosine)
+  if (e.kind() != variants::LosKind::cosine)
     throw std::invalid_argument("largest_angle_read_as_zero: " + std::string(e.name) +
                                 " does not compute a cosine");
   const variants::Ops<T>& o = e.ops<T>();

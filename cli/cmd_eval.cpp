@@ -322,7 +322,7 @@ std::vector<VariantResult> run_variants(const PairInput& p, const std::string& t
   std::vector<VariantResult> out;
   for (const variants::Entry& e : variants::registry().entries()) {
     const variants::PairOutcome<T> r = variants::run_pair<T>(e, delta, u, v, th);
-    out.push_back(VariantResult{std::string(e.name), variants::to_string(e.kind),
+    out.push_back(VariantResult{std::string(e.name), variants::to_string(e.kind()),
                                 static_cast<double>(r.los_value), static_cast<double>(r.angle),
                                 value_text(r.los_value), value_text(r.angle), r.accepted});
   }

@@ -24,7 +24,7 @@ Command make_variants_command() {
             Json list = Json::array();
             for (const variants::Entry& e : entries)
               list.push_back(Json{{"name", e.name},
-                                  {"los_quantity", variants::to_string(e.kind)},
+                                  {"los_quantity", variants::to_string(e.kind())},
                                   {"summary", e.summary},
                                   {"first_sample", e.first_sample},
                                   {"last_sample", e.last_sample}});
@@ -33,7 +33,7 @@ Command make_variants_command() {
           }
           std::vector<std::vector<std::string>> rows{{"name", "los", "summary"}};
           for (const variants::Entry& e : entries)
-            rows.push_back({std::string(e.name), std::string(variants::to_string(e.kind)),
+            rows.push_back({std::string(e.name), std::string(variants::to_string(e.kind())),
                             std::string(e.summary)});
           io.out << format_table(rows);
           return 0;

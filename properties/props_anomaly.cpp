@@ -65,7 +65,7 @@ void add_anomaly_properties(std::vector<PropertyDef>& out) {
       "(both end-point errors, see P-NORM-UNIT, and the 3-term dot); unitized end points: "
       "(1 + (2.5u + sq))^2 (1 + 3u); approx_dp is held to the norm-keeping ceiling, so a cosine "
       "above it is the anomaly, not rounding; a user-added cosine variant gets the larger one",
-      kEveryScalar, [](const Entry& e) { return e.kind == variants::LosKind::cosine; },
+      kEveryScalar, [](const Entry& e) { return e.kind() == variants::LosKind::cosine; },
       [](const Entry& e) {
         return e.design() == Design::approx_dp ? Expectation::anomaly_expected : Expectation::holds;
       },

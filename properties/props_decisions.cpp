@@ -104,7 +104,7 @@ Verdict check_oracle(const Entry& e, const PassCase& c) {
   const bool accepted = o.accepts(o.endpoint(m, in.first), o.endpoint(m, in.last), in.th);
   const bool ideal = pt->theta < pt->theta_tol;
   Hi distance, allowance;
-  if (e.kind == variants::LosKind::cosine) {
+  if (e.kind() == variants::LosKind::cosine) {
     const Margin m = cosine_margin<T>(e.design(), *pt);
     distance = abs(pt->cos_theta - pt->t);
     allowance = m.design + m.rounding + truth_error();
@@ -190,7 +190,7 @@ Verdict check_rule(const Entry& e, const PassCase& c, const Domain& d) {
   const T x = o.los_value(a, b);
   using std::isfinite;
   if (!isfinite(x)) return Verdict::discard("LOS value not finite");
-  const bool cosine = e.kind == variants::LosKind::cosine;
+  const bool cosine = e.kind() == variants::LosKind::cosine;
   // The sine test also needs U.V > 0: judged only on pairs well inside the hemisphere.
   if (!cosine && pt->theta > 1) return Verdict::discard("rho_bar > 1 rad: U.V > 0 not certain");
   const Hi margin =

@@ -98,7 +98,7 @@ Window boundary_window(const Entry& e, const truth::PairTruth& pt) {
   };
   const Design r = e.design();
   Window w;
-  if (e.kind == variants::LosKind::sine) {
+  if (e.kind() == variants::LosKind::sine) {
     const Hi s = pt.sin_tol;
     const Hi err = budget::cross_abs<T>(ad) * k2 + budget::cross_rel<T>(ad) * 2 * s +
                    2 * u * k2 * s +

@@ -130,7 +130,7 @@ Verdict check_los_value(const Entry& e, const PassCase& c) {
   const Hi measured = truth::widen(e.ops<T>().los_value(ci.first, ci.last));
   const Hi expected = true_los_value(e.traits, g, a, b);
   Hi memo_form = expected;
-  if (raw_small_angle_design(e) && e.kind == variants::LosKind::cosine) {
+  if (raw_small_angle_design(e) && e.kind() == variants::LosKind::cosine) {
     // Memo eq. (2) in the Δ frame; the oracle's chain must give the same number.
     const HiVec wa = oracle::after_outer_roll(g, a), wb = oracle::after_outer_roll(g, b);
     memo_form = oracle::dot(a, b) + Hi(c.delta) * Hi(c.delta) * (wa.x * wb.x + wa.y * wb.y);
@@ -156,7 +156,7 @@ Verdict check_decision(const Entry& e, const PassCase& c) {
   const bool ideal = pt->theta < pt->theta_tol;
   const Hi ad = abs(pt->delta), nn = pt->nu * pt->nv, lengths = abs(nn - 1);
   Hi distance, allowance;
-  if (e.kind == variants::LosKind::cosine) {
+  if (e.kind() == variants::LosKind::cosine) {
     distance = abs(pt->cos_theta - pt->t);
     // As P-DECIDE-ORACLE, with the chain's rounding: approx_dp and exact_dp A = 0 (approx_dp
     // is held to rounding only, so its δ² stretch shows); unitized A = d·min(1, ρ̄ + d).

@@ -63,7 +63,7 @@ struct Ops {
   Mat3<T> (*dp)(const T& delta);
   /// A measured vector as the LOS test sees it after rotation through dp.
   Vec3<T> (*endpoint)(const Mat3<T>& dp, const Vec3<T>& v);
-  /// The LOS-rate quantity from the end points: cos ρ or sin ρ (see Entry::kind).
+  /// The LOS-rate quantity from the end points: cos ρ or sin ρ (see Entry::kind()).
   T (*los_value)(const Vec3<T>& u, const Vec3<T>& v);
   /// The flight-software accept decision for the end points.
   bool (*accepts)(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th);
@@ -89,7 +89,6 @@ struct Entry {
   /// shard identity; what the entry is comes from traits.
   std::string_view role;
   std::string_view summary;
-  LosKind kind;
   Traits traits;
   int first_sample;  ///< 0-based index of U in the 21-sample pass
   int last_sample;   ///< 0-based index of V in the 21-sample pass
@@ -100,6 +99,8 @@ struct Entry {
 
   /// The memo design its traits make it, or Design::generic.
   constexpr Design design() const { return design_of(traits); }
+  /// The LOS test's quantity, cos ρ or sin ρ: a trait like the others.
+  constexpr LosKind kind() const { return traits.test; }
 
   template <class T>
   const Ops<T>& ops() const {
@@ -153,9 +154,9 @@ constexpr std::string_view role_of() {
 /// mutant, the type it impersonates) for every scalar type.
 template <class V>
 Entry make_entry() {
-  return Entry{V::name,        role_of<V>(),   V::summary,
-               V::kind,        traits_of<V>(), V::first_sample,
-               V::last_sample, plan_of<V>(),   make_all_ops<V>(ScalarTypes{})};
+  static_assert(traits_of<V>().test == V::kind, "a variant's LOS trait is the test it runs");
+  return Entry{V::name,         role_of<V>(),   V::summary,   traits_of<V>(),
+               V::first_sample, V::last_sample, plan_of<V>(), make_all_ops<V>(ScalarTypes{})};
 }
 
 /// One end-point pair run through a variant: what the LOS test saw and decided.
@@ -180,7 +181,7 @@ PairOutcome<T> run_pair(const Entry& e, const T& delta, const Vec3<T>& u, const 
   r.los_value = o.los_value(r.u, r.v);
   // A cosine above 1 is the memo's anomaly; the angle it implies is clamped, not NaN.
   const T clamped = std::clamp(r.los_value, T(-1), T(1));
-  r.angle = e.kind == LosKind::cosine ? T(acos(clamped)) : T(asin(clamped));
+  r.angle = e.kind() == LosKind::cosine ? T(acos(clamped)) : T(asin(clamped));
   r.accepted = o.accepts(r.u, r.v, th);
   return r;
 }

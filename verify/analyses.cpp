@@ -87,7 +87,8 @@ std::vector<CheckResult> endpoint_norm_checks(const variants::Registry& reg,
                                               const VariantComparison& cmp) {
   std::vector<CheckResult> out;
   for (const variants::Entry& e : reg.entries()) {
-    if (e.kind != variants::LosKind::cosine) continue;  // the sine test does not assume unit length
+    if (e.kind() != variants::LosKind::cosine)
+      continue;  // the sine test does not assume unit length
     CheckResult c{"ENDPOINT-NORM",
                   std::string(e.name),
                   true,
@@ -139,7 +140,7 @@ std::vector<CheckResult> los_angle_checks(const Config& config, const variants::
   constexpr double kArcsecPerRad = 206264.80624709636;
   for (const variants::Entry& e : reg.entries()) {
     const variants::Design d = e.design();
-    if (e.kind != variants::LosKind::cosine || d == variants::Design::approx_dp)
+    if (e.kind() != variants::LosKind::cosine || d == variants::Design::approx_dp)
       continue;  // P-LOS-ERR-MAX covers it
     // A generic cosine design gets the widest allowance of the memo's cosine fixes:
     // unitized_endpoints' budget (above exact_dp's in every format) and its distortion bound.

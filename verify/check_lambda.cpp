@@ -23,8 +23,8 @@ using properties::Scalar;
 /// design gets the largest budget derived for its kind of test.
 variants::Design budget_design(const variants::Entry& e) {
   if (e.design() != variants::Design::generic) return e.design();
-  return e.kind == variants::LosKind::cosine ? variants::Design::unitized_endpoints
-                                             : variants::Design::cross_product;
+  return e.kind() == variants::LosKind::cosine ? variants::Design::unitized_endpoints
+                                               : variants::Design::cross_product;
 }
 
 struct Measured {
@@ -114,7 +114,7 @@ Step<NoSection> check_lambda(const Config& config, const variants::Registry& reg
     for (Scalar s : properties::kAllScalars) {
       // The allowance is the rounding half-width an exact implementation of this kind of
       // test has in s, not the variant's own window (approx_dp's window sits around eq. (5)).
-      const variants::Design ideal_role = e.kind == variants::LosKind::cosine
+      const variants::Design ideal_role = e.kind() == variants::LosKind::cosine
                                               ? variants::Design::unitized_endpoints
                                               : variants::Design::cross_product;
       const Measured m = measure_in(s, e, role, config.delta_rad, a, config.interval_s);

@@ -77,7 +77,7 @@ TEST(EvalCommand, JsonHasEveryVariantAndTheOracle) {
     SCOPED_TRACE(std::string(entries[i].name));
     EXPECT_EQ(v["name"], entries[i].name);
     EXPECT_EQ(v["scalar"], "double");  // the default
-    EXPECT_EQ(v["los_quantity"], dv::to_string(entries[i].kind));
+    EXPECT_EQ(v["los_quantity"], dv::to_string(entries[i].kind()));
     EXPECT_TRUE(v["los_value"].is_number());
     EXPECT_TRUE(v["angle_rad"].is_number());
     EXPECT_TRUE(v["accepted"].is_boolean());

@@ -18,7 +18,8 @@ TEST(VariantsCommand, ListsEveryRegistryEntryOnItsOwnLine) {
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const std::string& line = lines[i + 1];
     EXPECT_EQ(line.rfind(std::string(entries[i].name), 0), 0u) << line;
-    EXPECT_NE(line.find(" " + std::string(dv::to_string(entries[i].kind)) + " "), std::string::npos)
+    EXPECT_NE(line.find(" " + std::string(dv::to_string(entries[i].kind())) + " "),
+              std::string::npos)
         << line;
     EXPECT_NE(line.find(std::string(entries[i].summary)), std::string::npos) << line;
   }
@@ -32,7 +33,7 @@ TEST(VariantsCommand, JsonListsNameKindAndSummary) {
   ASSERT_EQ(j.size(), entries.size());
   for (std::size_t i = 0; i < entries.size(); ++i) {
     EXPECT_EQ(j[i]["name"], entries[i].name);
-    EXPECT_EQ(j[i]["los_quantity"], dv::to_string(entries[i].kind));
+    EXPECT_EQ(j[i]["los_quantity"], dv::to_string(entries[i].kind()));
     EXPECT_EQ(j[i]["summary"], entries[i].summary);
   }
 }

@@ -81,7 +81,7 @@ TEST(MutantRegistry, HoldsAtLeastTenMutantsEachBreakingAProductionVariant) {
     EXPECT_TRUE(seen.insert(e.name).second) << "duplicate mutant name";
     EXPECT_EQ(dv::registry().find(e.name), nullptr) << "mutant shadows a production name";
     ASSERT_NE(dv::registry().find(e.role), nullptr) << "role is not a production variant";
-    EXPECT_EQ(dv::registry().find(e.role)->kind, e.kind) << "role's LOS kind differs";
+    EXPECT_EQ(dv::registry().find(e.role)->kind(), e.kind()) << "role's LOS kind differs";
     EXPECT_FALSE(e.summary.empty());
   }
 }
