@@ -114,13 +114,13 @@ void fsync_file(const fs::path& p) {
   if (rc != 0) sys_fail("cannot fsync", p, err);
 }
 
-void fsync_dir(const fs::path& p) {
+void fsync_dir(const fs::path& p, const char* who = "report: ") {
   const int fd = ::open(p.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) sys_fail("cannot open directory", p);
+  if (fd < 0) fail_errno(who, "cannot open directory", p, errno);
   const int rc = ::fsync(fd);
   const int err = errno;
   ::close(fd);
-  if (rc != 0) sys_fail("cannot fsync directory", p, err);
+  if (rc != 0) fail_errno(who, "cannot fsync directory", p, err);
 }
 
 // Only an empty directory or a previous report may be replaced: `--out ~` must not delete
@@ -354,6 +354,32 @@ void write_report_dir(const RunRecord& r, const fs::path& out_dir,
   } catch (const std::exception&) {
     // A leftover that cannot be removed now is tried again by the next report.
   }
+}
+
+void write_file_durably(const fs::path& file, const std::string& text) {
+  const fs::path staged = file.string() + ".partial";
+  const fs::path dir = parent_of(file);
+  try {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) fail_errno("", "cannot create directory", dir, ec.value());
+    track(staged);
+    Fd f{::open(staged.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644)};
+    if (f.fd < 0) fail_errno("", "cannot create", staged, errno);
+    write_all(f.fd, text.data(), text.size(), staged, "");
+    // Data on disk before the rename publishes it, as for the report directory's files.
+    if (::fsync(f.fd) != 0) fail_errno("", "cannot write", staged, errno);
+    const int rc = ::close(f.fd);
+    f.fd = -1;
+    if (rc != 0) fail_errno("", "cannot write", staged, errno);
+    if (::rename(staged.c_str(), file.c_str()) != 0)
+      fail_errno("", "cannot rename to " + file.filename().string() + ":", staged, errno);
+  } catch (...) {
+    remove_tracked(staged);
+    throw;
+  }
+  untrack(staged);
+  fsync_dir(dir, "");  // make the rename itself durable
 }
 
 void check_report_target(const fs::path& out_dir) {

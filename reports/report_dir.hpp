@@ -52,6 +52,13 @@ void write_report_dir(const RunRecord& r, const std::filesystem::path& out_dir,
 /// std::runtime_error or std::invalid_argument naming what is wrong.
 void check_report_target(const std::filesystem::path& out_dir);
 
+/// One file published durably: text written to "FILE.partial" (truncated first), fsynced,
+/// renamed over file, then file's directory fsynced (created first when missing), so a reader
+/// finds the old file or the whole new one, also after a power cut. The same synced write as
+/// the report directory's files. Throws std::runtime_error "cannot write '<FILE.partial>':
+/// <errno text>" (or create, rename, fsync directory), the partial file removed.
+void write_file_durably(const std::filesystem::path& file, const std::string& text);
+
 /// The same for a directory that files are written into (a shard's --out): an existing
 /// directory in which a file can be created, or one that can be created.
 void check_directory_target(const std::filesystem::path& dir);

@@ -1,15 +1,11 @@
 #include "verify/shard_record.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "reports/report_dir.hpp"
 #include "text/utf8.hpp"
 #include "verify/config_diff.hpp"
 #include "verify/input_limits.hpp"
@@ -127,36 +123,7 @@ ShardRecord decode_shard(const std::string& text, const std::string& file) {
 }
 
 void write_shard_file(const std::filesystem::path& file, const std::string& text) {
-  namespace fs = std::filesystem;
-  const fs::path tmp = file.string() + ".partial";
-  const auto fail = [&](const std::string& what, int err) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw std::runtime_error(what + ": " + std::strerror(err));
-  };
-  std::error_code ec;
-  if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
-  if (ec) fail("cannot create directory " + file.parent_path().string(), ec.value());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail("cannot create " + tmp.filename().string(), errno);
-  for (std::size_t done = 0; done < text.size();) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const int err = errno;
-      ::close(fd);
-      fail("cannot write " + tmp.filename().string(), err);
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    const int err = errno;
-    ::close(fd);
-    fail("cannot write " + tmp.filename().string(), err);
-  }
-  if (::close(fd) != 0) fail("cannot write " + tmp.filename().string(), errno);
-  if (::rename(tmp.c_str(), file.c_str()) != 0)
-    fail("cannot rename " + tmp.filename().string() + " to " + file.filename().string(), errno);
+  reports::write_file_durably(file, text);
 }
 
 ShardRecord read_shard(const std::filesystem::path& path) {

@@ -35,9 +35,10 @@ std::string shard_file_name(const distribute::Shard& s);
 std::string encode(const ShardRecord& r);
 ShardRecord decode_shard(const std::string& text, const std::string& file);
 
-/// Writes text to file atomically and durably: FILE.partial written, fsynced and renamed
-/// over file, its directory created first. Throws std::runtime_error naming the step and
-/// the system's reason (strerror), with the partial file removed.
+/// Writes text to file atomically and durably, with the report directory's synced write
+/// (reports::write_file_durably: FILE.partial written, fsynced and renamed over file, the
+/// directory created first and fsynced after). Throws std::runtime_error naming the step, the
+/// file and the system's reason (strerror), with the partial file removed.
 void write_shard_file(const std::filesystem::path& file, const std::string& text);
 
 /// Reads a shard record from a file, or from the one shard-*.json in a directory.

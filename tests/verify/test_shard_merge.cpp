@@ -281,9 +281,9 @@ TEST(ShardMerge, AFullDiskDuringAShardWriteNamesTheSystemsReason) {
   fs::create_symlink("/dev/full", dir / "shard-0-of-2.json.partial");
   const Output r = verify_30({"--shard", "0/2", "--out", dir.string()}, "1");
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(
-      r.err.find("cannot write shard-0-of-2.json.partial: " + std::string(std::strerror(ENOSPC))),
-      std::string::npos)
+  EXPECT_NE(r.err.find("cannot write '" + (dir / "shard-0-of-2.json.partial").string() +
+                       "': " + std::string(std::strerror(ENOSPC))),
+            std::string::npos)
       << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(fs::exists(dir / "shard-0-of-2.json"));
