@@ -98,4 +98,33 @@ std::vector<reports::Assumption> assumption_register(const reports::RunRecord& r
   return out;
 }
 
+std::vector<reports::SensitivityAlternative> sensitivity_alternatives(double sigma) {
+  namespace a = assumption;
+  const std::string s = reports::format_number(sigma, 4);
+  return {
+      {std::string(a::add), "wide add (the exact sum truncated once)",
+       "the add keeps a guard digit (A-ADD)"},
+      {fmt::format("{}/{}/{}", a::sqrt, a::unit, a::cross),
+       "run-time routines idealized (exact root truncated, V / sqrt(V.V), short cross product)",
+       "SQRT, UNIT and the cross product are the run-time routines as coded (RT-SQRT, RT-UNIT, "
+       "RT-CROSS)"},
+      {std::string(a::constants), "constants rounded", "the constants are truncated (A-CONST)"},
+      {std::string(a::chain_precision), "TNB_CL formed in DOUBLE (the plan MIXED)",
+       "TNB_CL is formed in SCALAR (A-TNBCL-PREC)"},
+      {std::string(a::noise),
+       fmt::format("σ halved ({} arcsec)", reports::format_number(sigma / 2, 4)),
+       fmt::format("σ is {} arcsec, not {} (A-NOISE)", s, reports::format_number(sigma / 2, 4))},
+      {std::string(a::noise),
+       fmt::format("σ doubled ({} arcsec)", reports::format_number(sigma * 2, 4)),
+       fmt::format("σ is {} arcsec, not {} (A-NOISE)", s, reports::format_number(sigma * 2, 4))},
+  };
+}
+
+std::string sensitivity_baseline(double sigma) {
+  return fmt::format(
+      "guard-digit add, the run-time routines as coded, constants truncated, TNB_CL formed in "
+      "SCALAR (the plan SCALAR), σ = {} arcsec",
+      reports::format_number(sigma, 4));
+}
+
 }  // namespace dpcheck::narrative

@@ -43,6 +43,14 @@ inline constexpr std::string_view plan = "A-PLAN";
 /// rates, the TOL12 cases) written into their text by the caller's record.
 std::vector<reports::Assumption> assumption_register(const reports::RunRecord& record);
 
+/// The Sensitivity table's columns (issue 19, item 4), each an alternative to one assumption
+/// of the register, in this order: the wide add, the run-time routines idealized, constants
+/// rounded, TNB_CL in DOUBLE, σ halved, σ doubled (verify/sensitivity.cpp fills them in this
+/// order); sigma is the configured noise σ in arcsec.
+std::vector<reports::SensitivityAlternative> sensitivity_alternatives(double sigma);
+/// The conditions every alternative departs from, in words.
+std::string sensitivity_baseline(double sigma);
+
 /// The ids as strings, for the `rests_on` lists.
 std::vector<std::string> ids(std::initializer_list<std::string_view> list);
 

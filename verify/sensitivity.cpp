@@ -22,35 +22,14 @@ namespace dpcheck::verify {
 
 namespace sensitivity_detail {
 
-// The columns, in order. The Monte Carlo labels of the policy alternatives (plan SCALAR
-// otherwise) and of the plans the table reuses when the run judges them.
+// The columns, in the order of narrative::sensitivity_alternatives. The Monte Carlo labels
+// of the policy alternatives (plan SCALAR otherwise) and of the plans the table reuses when
+// the run judges them.
 enum Column { kColWide, kColRoutines, kColRounded, kColChain, kColHalf, kColDouble, kColumns };
 constexpr std::string_view kScalar = "SCALAR", kScalarWide = "SCALAR-WIDE", kMixed = "MIXED";
 constexpr std::string_view kIdealized = "SCALAR-RT-IDEALIZED", kRounded = "SCALAR-CONST-ROUNDED";
 constexpr std::string_view kPolicyRun = "policy", kHalfRun = "sigma-half",
                            kDoubleRun = "sigma-double";
-
-std::vector<reports::SensitivityAlternative> alternatives(double sigma) {
-  namespace a = narrative::assumption;
-  const std::string s = reports::format_number(sigma, 4);
-  return {
-      {std::string(a::add), "wide add (the exact sum truncated once)",
-       "the add keeps a guard digit (A-ADD)"},
-      {fmt::format("{}/{}/{}", a::sqrt, a::unit, a::cross),
-       "run-time routines idealized (exact root truncated, V / sqrt(V.V), short cross product)",
-       "SQRT, UNIT and the cross product are the run-time routines as coded (RT-SQRT, RT-UNIT, "
-       "RT-CROSS)"},
-      {std::string(a::constants), "constants rounded", "the constants are truncated (A-CONST)"},
-      {std::string(a::chain_precision), "TNB_CL formed in DOUBLE (the plan MIXED)",
-       "TNB_CL is formed in SCALAR (A-TNBCL-PREC)"},
-      {std::string(a::noise),
-       fmt::format("σ halved ({} arcsec)", reports::format_number(sigma / 2, 4)),
-       fmt::format("σ is {} arcsec, not {} (A-NOISE)", s, reports::format_number(sigma / 2, 4))},
-      {std::string(a::noise),
-       fmt::format("σ doubled ({} arcsec)", reports::format_number(sigma * 2, 4)),
-       fmt::format("σ is {} arcsec, not {} (A-NOISE)", s, reports::format_number(sigma * 2, 4))},
-  };
-}
 
 bool judged(const Config& config, std::string_view id) {
   for (const Plan* p : judged_plans(config))
@@ -205,11 +184,8 @@ reports::SensitivitySection sensitivity_section(const Config& config, const vari
   s.trials = static_cast<std::uint64_t>(config.system.trials);
   const auto runs = sensitivity_monte_carlo(config, reg);
   const double sigma = runs.front().mc.sigma_arcsec;
-  s.alternatives = alternatives(sigma);
-  s.baseline = fmt::format(
-      "guard-digit add, the run-time routines as coded, constants truncated, TNB_CL formed in "
-      "SCALAR (the plan SCALAR), σ = {} arcsec",
-      reports::format_number(sigma, 4));
+  s.alternatives = narrative::sensitivity_alternatives(sigma);
+  s.baseline = narrative::sensitivity_baseline(sigma);
 
   // The Monte Carlo rows by (run, arithmetic label, variant); run "" is the main one.
   std::map<std::tuple<std::string, std::string, std::string>, ChainRow> chain;
