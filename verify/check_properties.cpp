@@ -62,6 +62,9 @@ Step<std::vector<reports::PropertyRun>> check_properties(
   Step<std::vector<reports::PropertyRun>> step;
   const auto& defs = properties::catalogue();
   const auto entries = reg.entries();
+  // The memo's anomaly is the flight software's as built: the production variant of the
+  // small-angle design (a mutant impersonating it does not count).
+  const variants::Entry* as_built = variants::registry().first_of(variants::Design::approx_dp);
   auto selected = [&](const properties::PropertyDef& def) {
     return only == nullptr || only->count(def.id) > 0;
   };
@@ -77,7 +80,10 @@ Step<std::vector<reports::PropertyRun>> check_properties(
   bool all_ran = true;
   std::string not_ran;
   bool anomaly_found = false;
-  std::string anomaly_text = "P-COS-LE-1 did not run for approx_dp";
+  const std::string as_built_name = as_built != nullptr
+                                        ? std::string(as_built->name)
+                                        : "the small-angle design (none registered)";
+  std::string anomaly_text = "P-COS-LE-1 did not run for " + as_built_name;
   for (const auto& def : defs) {
     if (!selected(def)) continue;
     // Each property is judged on the operating domain of the requirement that names it.
@@ -145,7 +151,8 @@ Step<std::vector<reports::PropertyRun>> check_properties(
           c.detail += fmt::format("{}: {} | counterexample {} | replay: {}; ", properties::name(s),
                                   o.counterexample->message, o.counterexample->fields,
                                   o.counterexample->replay);
-          if (def.id == "P-COS-LE-1" && e.name == "approx_dp" && !anomaly_found) {
+          if (def.id == "P-COS-LE-1" && as_built != nullptr && e.name == as_built->name &&
+              !anomaly_found) {
             anomaly_found = true;
             anomaly_text = fmt::format("cosine above 1 found in {}: {}", properties::name(s),
                                        o.counterexample->fields);
@@ -162,7 +169,7 @@ Step<std::vector<reports::PropertyRun>> check_properties(
   out.push_back(CheckResult{"PROPERTIES-RAN", "harness", all_ran, "no property errored or gave up",
                             all_ran ? "all ran" : "some did not complete", "", "", not_ran});
   out.push_back(CheckResult{"ANOMALY-COSINE", "harness", anomaly_found,
-                            "P-COS-LE-1 finds and shrinks a cosine above 1 for approx_dp",
+                            "P-COS-LE-1 finds and shrinks a cosine above 1 for " + as_built_name,
                             anomaly_text, "", "", ""});
   return step;
 }
