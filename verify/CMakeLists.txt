@@ -44,4 +44,6 @@ target_link_libraries(dpcheck_verify PUBLIC dpcheck::mutants)
 target_sources(dpcheck_verify PRIVATE unit_checks.cpp config_diff.cpp)
 # The flight geometry (issue 10).
 target_sources(dpcheck_verify PRIVATE check_system.cpp check_plans.cpp sensitivity.cpp)
-target_link_libraries(dpcheck_verify PUBLIC dpcheck::analysis dpcheck::narrative)
+target_link_libraries(dpcheck_verify PUBLIC dpcheck::analysis)
+# What the reader is told (narrative/CMakeLists.txt).
+target_sources(dpcheck_verify PRIVATE ${DPCHECK_NARRATIVE_SOURCES})
