@@ -53,7 +53,7 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r) {
 
 std::vector<reports::Finding> write_findings(const reports::RunRecord& r, const MemoVariants& n) {
   std::vector<reports::Finding> out;
-  const auto ideal = metric(r, "memo.lambda_ideal_deg_s");
+  const auto ideal = metric(r, reports::metric_key::memo("lambda_ideal_deg_s"));
 
   // Memo conclusion: the approximation makes the LOS rate test less sensitive.
   if (const auto lam = metric(r, reports::metric_key::lambda(n.approx, "double")); lam && ideal) {
@@ -66,7 +66,8 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r, const 
              "{:.3f} % "
              "greater. The memo reports 0.065 deg/s and 59%; the oracle's eq. (5) gives {:.6g} "
              "deg/s.{}",
-             *lam, *ideal, excess * 100, metric(r, "memo.lambda_approx_deg_s").value_or(0),
+             *lam, *ideal, excess * 100,
+             metric(r, reports::metric_key::memo("lambda_approx_deg_s")).value_or(0),
              flight_degradation(r, n), fmt::arg("approx", n.approx)),
          true});
   }
@@ -126,9 +127,9 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r, const 
                      all});
   }
   // Finding F-1: eq. (1) is not the worst case.
-  if (const auto eq1 = metric(r, "memo.eps_direction_max_arcsec"),
-      sphere = metric(r, "memo.eps_direction_sphere_max_arcsec"),
-      sphere_rad = metric(r, "memo.eps_direction_sphere_max_rad");
+  if (const auto eq1 = metric(r, reports::metric_key::memo("eps_direction_max_arcsec")),
+      sphere = metric(r, reports::metric_key::memo("eps_direction_sphere_max_arcsec")),
+      sphere_rad = metric(r, reports::metric_key::memo("eps_direction_sphere_max_rad"));
       eq1 && sphere && sphere_rad) {
     const auto* p = first_failure(r, "P-DIR-EQ1", n.approx);
     out.push_back(
@@ -173,16 +174,16 @@ std::vector<reports::Finding> write_findings(const reports::RunRecord& r, const 
   }
   // Not in the memo: the cross-product test with the small-angle matrix.
   if (const auto ex = metric(r, reports::metric_key::lambda_excess(n.cross, "double")); ex) {
-    out.push_back({"F-3",
-                   "The cross-product test is slightly stricter than ideal, not exactly ideal",
-                   fmt::format("With the small-angle matrix |U x V| is stretched by (1 + delta^2), "
-                               "so the cross-product "
-                               "test accepts up to asin(sin(acos TOL12)/(1 + delta^2)): measured "
-                               "lambda/lambda_ideal - 1 = "
-                               "{:.2e} in double (oracle: {:.6g} deg/s). The memo's 'not degraded' "
-                               "holds on the safe side.",
-                               *ex, metric(r, "memo.lambda_cross_deg_s").value_or(0)),
-                   true});
+    out.push_back(
+        {"F-3", "The cross-product test is slightly stricter than ideal, not exactly ideal",
+         fmt::format("With the small-angle matrix |U x V| is stretched by (1 + delta^2), "
+                     "so the cross-product "
+                     "test accepts up to asin(sin(acos TOL12)/(1 + delta^2)): measured "
+                     "lambda/lambda_ideal - 1 = "
+                     "{:.2e} in double (oracle: {:.6g} deg/s). The memo's 'not degraded' "
+                     "holds on the safe side.",
+                     *ex, metric(r, reports::metric_key::memo("lambda_cross_deg_s")).value_or(0)),
+         true});
   }
   // The memo's "inherently inaccurate" inner product, in the AP-101's short format.
   if (const auto he =

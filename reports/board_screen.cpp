@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "reports/doc_helpers.hpp"
+#include "reports/metric_keys.hpp"
 #include "reports/section_titles.hpp"
 
 namespace dpcheck::reports {
@@ -29,7 +30,7 @@ const PlanVerdict* gating_verdict(const RunRecord& r) {
 }
 
 const Quantity* memo(const RunRecord& r, const std::string& key) {
-  const auto it = r.memo_values.find("memo." + key);
+  const auto it = r.memo_values.find(metric_key::memo(key));
   return it == r.memo_values.end() ? nullptr : &it->second;
 }
 

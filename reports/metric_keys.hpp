@@ -19,6 +19,34 @@ inline std::string joined(std::string_view head, std::string_view a, std::string
 }
 }  // namespace detail
 
+/// The heads of the keys that are proofs and counts rather than measurements (the baseline
+/// compares them exactly, or nearly: verify/baseline.cpp).
+inline constexpr std::string_view kMemo = "memo", kOracle = "oracle", kProperty = "property",
+                                  kMutants = "mutants", kBenign = "benign";
+/// Whether key is one of head's: "head.…".
+inline bool has_head(std::string_view key, std::string_view head) {
+  return key.size() > head.size() && key.substr(0, head.size()) == head && key[head.size()] == '.';
+}
+
+/// A memo quantity at the memo's own point, as the oracle proves it: "memo.Q" (also its key in
+/// record.memo_values and its name in the requirements catalogue's metric checks).
+inline std::string memo(std::string_view quantity) { return detail::joined(kMemo, quantity, ""); }
+/// The oracle's certification: "oracle.min_certified_digits", "oracle.cross_checks_failed".
+inline std::string oracle(std::string_view field) { return detail::joined(kOracle, field, ""); }
+/// Whether a property run failed (1) or not (0): "property.ID.V.S.failed".
+inline std::string property_failed(std::string_view id, std::string_view variant,
+                                   std::string_view scalar) {
+  return detail::joined(kProperty, id, variant, scalar, "failed");
+}
+/// The mutant self-check's counts over every arithmetic, or in one: "mutants[.A].F" for the
+/// mutants, "benign[.A].F" for the benign candidates.
+inline std::string mutants(std::string_view field, std::string_view arithmetic = "") {
+  return detail::joined(kMutants, arithmetic, field);
+}
+inline std::string benign(std::string_view field, std::string_view arithmetic = "") {
+  return detail::joined(kBenign, arithmetic, field);
+}
+
 /// λ measured from a variant's decisions: "lambda.V.S"; in the AP-101's formats with the short
 /// add's reading, "lambda.V.S.P"; with the idealized run-time routines, "lambda.V.S.P.idealized".
 inline std::string lambda(std::string_view variant, std::string_view scalar,

@@ -8,6 +8,7 @@
 #include "reports/board_screen.hpp"
 #include "reports/case_text.hpp"
 #include "reports/doc_helpers.hpp"
+#include "reports/metric_keys.hpp"
 #include "reports/section_titles.hpp"
 #include "reports/sensitivity_text.hpp"
 #include "reports/system_section.hpp"
@@ -199,7 +200,7 @@ void headline_lambda(Section& s, const RunRecord& r, const Caps& c) {
   if (scalars.empty()) return;
   const bool wide = std::any_of(r.flight.lambdas.begin(), r.flight.lambdas.end(),
                                 [](const FlightLambda& l) { return l.add_policy == "wide"; });
-  const auto ideal = r.memo_values.find("memo.lambda_ideal_deg_s");
+  const auto ideal = r.memo_values.find(metric_key::memo("lambda_ideal_deg_s"));
   const double lambda_ideal = ideal == r.memo_values.end() ? 0 : ideal->second.value;
   auto value = [&](double lambda) {
     if (lambda_ideal <= 0) return format_number(lambda, 6);

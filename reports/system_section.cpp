@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "reports/doc_helpers.hpp"
+#include "reports/metric_keys.hpp"
 #include "reports/number_format.hpp"
 #include "reports/section_titles.hpp"
 
@@ -28,7 +29,7 @@ const SystemAcceptance* ideal_of(const SystemAnalysis& s) {
 /// λ_ideal as the oracle certified it for the reference case (memo eq. (4)); 0 when the run
 /// has no memo values. Asked of the record, not of any variant's row.
 double lambda_ideal(const RunRecord& r) {
-  const auto it = r.memo_values.find("memo.lambda_ideal_deg_s");
+  const auto it = r.memo_values.find(metric_key::memo("lambda_ideal_deg_s"));
   return it == r.memo_values.end() ? 0 : it->second.value;
 }
 

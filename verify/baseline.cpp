@@ -8,15 +8,18 @@
 
 #include "oracle/backends.hpp"
 #include "reports/json_writer.hpp"
+#include "reports/metric_keys.hpp"
 #include "verify/config_diff.hpp"
 #include "verify/input_limits.hpp"
 
 namespace dpcheck::verify {
 
 double relative_tolerance_for(const std::string& metric, double configured) {
-  auto starts = [&](const char* p) { return metric.rfind(p, 0) == 0; };
-  if (starts("property.") || starts("mutants.") || starts("oracle.")) return 0.0;
-  if (starts("memo.")) return 1e-12;
+  namespace mk = reports::metric_key;
+  if (mk::has_head(metric, mk::kProperty) || mk::has_head(metric, mk::kMutants) ||
+      mk::has_head(metric, mk::kOracle))
+    return 0.0;
+  if (mk::has_head(metric, mk::kMemo)) return 1e-12;
   return configured;
 }
 

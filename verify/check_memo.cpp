@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include "oracle/backends.hpp"
+#include "reports/metric_keys.hpp"
 #include "verify/evidence.hpp"
 
 namespace dpcheck::verify {
@@ -22,33 +23,34 @@ Step<MemoValues> check_memo(const std::vector<Requirement>& reqs) {
   const TolCaseConfig sts1{"STS-1", kMemoLambdaIdeal, std::nullopt, false, "", "inner_product"};
   const oracle::MemoAnswer a = memo_at(kMemoDelta, sts1, kMemoInterval);
   auto& v = step.section;
-  v["memo.tol12"] = quantity(a.tol12, "1", "eq. (4) TOL12 = cos(0.041 deg/s x 3.2 s), STS-1");
-  v["memo.eps_direction_max_rad"] =
+  v[reports::metric_key::memo("tol12")] =
+      quantity(a.tol12, "1", "eq. (4) TOL12 = cos(0.041 deg/s x 3.2 s), STS-1");
+  v[reports::metric_key::memo("eps_direction_max_rad")] =
       quantity(a.eps_direction_max_rad, "rad", "eq. (1) direction error, V3 = 0");
   // Arcseconds are proven by the oracle as such: scaling a rounded radian decimal would not
   // prove the last digit.
-  v["memo.eps_direction_max_arcsec"] =
+  v[reports::metric_key::memo("eps_direction_max_arcsec")] =
       quantity(a.eps_direction_max_arcsec, "arcsec", "eq. (1) direction error, V3 = 0",
                "\"insignificant\" (Figure 1)");
-  v["memo.eps_direction_sphere_max_rad"] =
+  v[reports::metric_key::memo("eps_direction_sphere_max_rad")] =
       quantity(a.eps_direction_sphere_max_rad, "rad",
                "direction error, true maximum over all vectors (finding F-1)");
-  v["memo.eps_direction_sphere_max_arcsec"] =
+  v[reports::metric_key::memo("eps_direction_sphere_max_arcsec")] =
       quantity(a.eps_direction_sphere_max_arcsec, "arcsec",
                "direction error, true maximum over all vectors (finding F-1)");
-  v["memo.eps_los_max_rad"] =
+  v[reports::metric_key::memo("eps_los_max_rad")] =
       quantity(a.eps_los_max_rad, "rad", "eq. (3) LOS rate test error, maximum");
-  v["memo.eps_los_max_arcsec"] =
+  v[reports::metric_key::memo("eps_los_max_arcsec")] =
       quantity(a.eps_los_max_arcsec, "arcsec", "eq. (3) LOS rate test error, maximum", "Figure 2");
-  v["memo.lambda_ideal_deg_s"] = quantity(
+  v[reports::metric_key::memo("lambda_ideal_deg_s")] = quantity(
       a.lambda_ideal_deg_s, "deg/s", "eq. (4) ideal LOS rate sensitivity, STS-1", "0.041 deg/s");
-  v["memo.lambda_approx_deg_s"] =
+  v[reports::metric_key::memo("lambda_approx_deg_s")] =
       quantity(a.lambda_approx_deg_s, "deg/s", "eq. (5) sensitivity with the small-angle DP matrix",
                "0.065 deg/s");
-  v["memo.lambda_cross_deg_s"] =
+  v[reports::metric_key::memo("lambda_cross_deg_s")] =
       quantity(a.lambda_cross_deg_s, "deg/s",
                "cross-product test sensitivity, small-angle matrix (not in the memo)");
-  v["memo.degradation"] =
+  v[reports::metric_key::memo("degradation")] =
       quantity(a.degradation, "1", "degradation lambda/lambda_ideal - 1", "59% greater");
   for (const auto& [k, q] : v) step.metrics[k] = q.value;
 
@@ -112,7 +114,7 @@ Step<MemoValues> check_memo(const std::vector<Requirement>& reqs) {
   }
   cert.measured = "fewest certified digits: " + std::to_string(min_digits);
   cert.margin = std::to_string(min_digits - 30) + " digits";
-  step.metrics["oracle.min_certified_digits"] = min_digits;
+  step.metrics[reports::metric_key::oracle("min_certified_digits")] = min_digits;
   out.push_back(cert);
 
   CheckResult cross{"ORACLE-CROSS-CHECK",
@@ -134,7 +136,7 @@ Step<MemoValues> check_memo(const std::vector<Requirement>& reqs) {
           x.quantity + " memo form " + x.memo_form.decimal + " vs " + x.stable_form.decimal + "; ";
     }
   }
-  step.metrics["oracle.cross_checks_failed"] = failed;
+  step.metrics[reports::metric_key::oracle("cross_checks_failed")] = failed;
   out.push_back(cross);
   step.checks = std::move(out);
   return step;

@@ -11,6 +11,7 @@
 
 #include "mutants/judge.hpp"
 #include "mutants/registry.hpp"
+#include "reports/metric_keys.hpp"
 #include "verify/evidence.hpp"
 #include "verify/unit_results.hpp"
 
@@ -89,18 +90,18 @@ Step<MutantSection> check_mutants(const properties::RunSettings& settings,
       missed_detail += (missed_detail.empty() ? "" : "; ") + r.arithmetic + ": " + missed[i];
     if (!flagged[i].empty())
       flagged_detail += (flagged_detail.empty() ? "" : "; ") + r.arithmetic + ": " + flagged[i];
-    const std::string key = "." + r.arithmetic + ".";
-    step.metrics["mutants" + key + "judged"] = r.mutants;
-    step.metrics["mutants" + key + "not_caught"] = r.mutants - r.mutants_caught;
-    step.metrics["benign" + key + "judged"] = r.benign;
-    step.metrics["benign" + key + "caught"] = r.benign_caught;
+    namespace mk = reports::metric_key;
+    step.metrics[mk::mutants("judged", r.arithmetic)] = r.mutants;
+    step.metrics[mk::mutants("not_caught", r.arithmetic)] = r.mutants - r.mutants_caught;
+    step.metrics[mk::benign("judged", r.arithmetic)] = r.benign;
+    step.metrics[mk::benign("caught", r.arithmetic)] = r.benign_caught;
   }
   step.section.rates = rates;
   const int n = static_cast<int>(harmful.size()), b = static_cast<int>(benign.size());
-  step.metrics["mutants.total"] = n;
-  step.metrics["mutants.not_caught"] = not_caught;
-  step.metrics["benign.total"] = b;
-  step.metrics["benign.caught"] = false_positives;
+  step.metrics[reports::metric_key::mutants("total")] = n;
+  step.metrics[reports::metric_key::mutants("not_caught")] = not_caught;
+  step.metrics[reports::metric_key::benign("total")] = b;
+  step.metrics[reports::metric_key::benign("caught")] = false_positives;
   step.checks = {
       CheckResult{"MUTANTS-CAUGHT", "harness", not_caught == 0 && n > 0,
                   "every mutant caught by at least one property in every arithmetic it is "

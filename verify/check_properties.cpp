@@ -2,6 +2,7 @@
 
 #include "properties/outcome_codec.hpp"
 #include "properties/property.hpp"
+#include "reports/metric_keys.hpp"
 #include "variants/registry.hpp"
 #include "verify/config.hpp"
 #include "verify/evidence.hpp"
@@ -158,7 +159,7 @@ Step<std::vector<reports::PropertyRun>> check_properties(
                                        o.counterexample->fields);
           }
         }
-        step.metrics[fmt::format("property.{}.{}.{}.failed", def.id, e.name, properties::name(s))] =
+        step.metrics[reports::metric_key::property_failed(def.id, e.name, properties::name(s))] =
             o.status == properties::Outcome::Status::failed ? 1 : 0;
       }
       out.push_back(std::move(c));
