@@ -6,12 +6,18 @@
 
 namespace dpcheck::narrative {
 
+namespace {
+
+/// One cell in words: "lambda +0.123 %", "50 % rate ratio 0.9876 ± 0.0012", "N far accepted /
+/// M far rejected", or the cell's note when it was not measured.
 std::string cell_words(const reports::SensitivityRow& row, const reports::SensitivityCell& c) {
   if (!c.measured) return c.note;
   if (row.quantity == "lambda_excess") return fmt::format("lambda {:+.3g} %", c.value * 100);
   if (row.quantity == "ratio") return fmt::format("50 % rate ratio {:.4f} ± {:.2g}", c.value, c.se);
   return fmt::format("{} far accepted / {} far rejected", c.far_accepted, c.far_rejected);
 }
+
+}  // namespace
 
 Robustness robustness(const reports::SensitivitySection& s, std::string_view quantity,
                       std::string_view arithmetic, const std::vector<std::string>& variants,

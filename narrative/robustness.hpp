@@ -25,8 +25,4 @@ Robustness robustness(const reports::SensitivitySection& s, std::string_view qua
                       std::string_view arithmetic, const std::vector<std::string>& variants,
                       const std::function<bool(const reports::SensitivityCell&)>& claim);
 
-/// One cell in words: "lambda +0.123 %", "50 % rate ratio 0.9876 ± 0.0012", "N far accepted /
-/// M far rejected", or the cell's note when it was not measured.
-std::string cell_words(const reports::SensitivityRow& row, const reports::SensitivityCell& c);
-
 }  // namespace dpcheck::narrative

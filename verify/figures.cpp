@@ -18,12 +18,30 @@ const variants::Entry& entry(variants::Design d) {
   return *e;
 }
 
-/// The oracle at each δ of grid for the reference case.
+/// The oracle at each δ of grid for case tc.
 std::vector<oracle::MemoAnswer> answers_at(const Config& c, const TolCaseConfig& tc,
                                            const std::vector<std::string>& grid) {
   std::vector<oracle::MemoAnswer> out;
   out.reserve(grid.size());
   for (const std::string& d : grid) out.push_back(memo_at(d, tc, c.interval_s));
+  return out;
+}
+
+/// The TOL12 cases of c as Figure 3 measures them, with the oracle at each δ of grid.
+std::vector<analysis::Figure3Case> figure3_cases(const Config& c,
+                                                 const std::vector<std::string>& grid) {
+  std::vector<analysis::Figure3Case> out;
+  for (const TolCaseConfig& tc : c.tol_cases) {
+    analysis::Figure3Case fc;
+    fc.name = tc.name;
+    fc.assumption = tc.assumption;
+    fc.test = tc.test;
+    fc.note = tc.note;
+    fc.lambda_ideal_deg_s = tc.lambda_ideal_deg_s;
+    fc.tol12_decimal = tol12_decimal(tc, c.interval_s);
+    fc.answers = answers_at(c, tc, grid);
+    out.push_back(std::move(fc));
+  }
   return out;
 }
 
@@ -48,23 +66,6 @@ Figure2Result figure2(const Config& c, const AnalysisProgress& progress) {
       static_cast<double>(rho_ref), progress);
   r.figure = narrative::figure2(r, grid, simulation_setup(c));
   return r;
-}
-
-std::vector<analysis::Figure3Case> figure3_cases(const Config& c,
-                                                 const std::vector<std::string>& grid) {
-  std::vector<analysis::Figure3Case> out;
-  for (const TolCaseConfig& tc : c.tol_cases) {
-    analysis::Figure3Case fc;
-    fc.name = tc.name;
-    fc.assumption = tc.assumption;
-    fc.test = tc.test;
-    fc.note = tc.note;
-    fc.lambda_ideal_deg_s = tc.lambda_ideal_deg_s;
-    fc.tol12_decimal = tol12_decimal(tc, c.interval_s);
-    fc.answers = answers_at(c, tc, grid);
-    out.push_back(std::move(fc));
-  }
-  return out;
 }
 
 Figure3Result figure3(const Config& c, const AnalysisProgress& progress) {

@@ -38,10 +38,6 @@ Figure2Result figure2(const Config& c, const AnalysisProgress& progress = {});
 /// sine-test variant (solid, as the memo's bottom curve). Measured in double.
 Figure3Result figure3(const Config& c, const AnalysisProgress& progress = {});
 
-/// The TOL12 cases of c as Figure 3 measures them, with the oracle at each δ of grid.
-std::vector<analysis::Figure3Case> figure3_cases(const Config& c,
-                                                 const std::vector<std::string>& grid);
-
 struct FigureExtras {
   Figure1Result figure1;
   Figure2Result figure2;
