@@ -1,22 +1,11 @@
 #include "verify/figures.hpp"
 
-#include <stdexcept>
-
 #include "narrative/memo_figures.hpp"
 #include "variants/registry.hpp"
 
 namespace dpcheck::verify {
 
 namespace {
-
-/// The production variant of design d (the first registered with its traits).
-const variants::Entry& entry(variants::Design d) {
-  const variants::Entry* e = variants::registry().first_of(d);
-  if (e == nullptr)
-    throw std::runtime_error("no variant of design " + std::string(variants::to_string(d)) +
-                             " registered");
-  return *e;
-}
 
 /// The oracle at each δ of grid for case tc.
 std::vector<oracle::MemoAnswer> answers_at(const Config& c, const TolCaseConfig& tc,
@@ -51,7 +40,7 @@ Figure1Result figure1(const Config& c, const AnalysisProgress& progress) {
   const auto grid = log_delta_grid(c.delta_max_rad, c.delta_points);
   Figure1Result r;
   static_cast<analysis::Figure1Data&>(r) = analysis::measure_figure1(
-      entry(kAsBuiltDesign), grid, answers_at(c, c.tol_cases.front(), grid), progress);
+      as_built(), grid, answers_at(c, c.tol_cases.front(), grid), progress);
   r.figure = narrative::figure1(r, grid, kOracleDigits);
   return r;
 }
@@ -61,9 +50,9 @@ Figure2Result figure2(const Config& c, const AnalysisProgress& progress) {
   Figure2Result r;
   const Mp rho_ref = simulation_rho_ref(c);
   auto simulation = simulate_los_error(c, grid, progress);
-  static_cast<analysis::Figure2Data&>(r) = analysis::measure_figure2(
-      entry(kAsBuiltDesign), grid, answers_at(c, c.tol_cases.front(), grid), std::move(simulation),
-      static_cast<double>(rho_ref), progress);
+  static_cast<analysis::Figure2Data&>(r) =
+      analysis::measure_figure2(as_built(), grid, answers_at(c, c.tol_cases.front(), grid),
+                                std::move(simulation), static_cast<double>(rho_ref), progress);
   r.figure = narrative::figure2(r, grid, simulation_setup(c));
   return r;
 }
@@ -87,7 +76,7 @@ std::vector<reports::Figure> make_figures(const Config& c, FigureExtras* extras,
   x.figure2 = figure2(c, progress);
   x.figure3 = figure3(c, progress);
   x.simulation_at_delta = simulate_los_error(c, {c.delta_rad}).front();
-  x.eq3_at_delta = analysis::measure_eq3_construction(entry(kAsBuiltDesign), c.delta_rad);
+  x.eq3_at_delta = analysis::measure_eq3_construction(as_built(), c.delta_rad);
   return {x.figure1.figure, x.figure2.figure, x.figure3.figure};
 }
 

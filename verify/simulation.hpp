@@ -31,8 +31,11 @@ Mp simulation_rho_ref(const Config& c);
 /// The configuration's simulation_pairs pairs (analysis::simulation_pairs, run seed c.seed).
 std::vector<StarPair> simulation_pairs(const Config& c, const Mp& rho_ref);
 
-/// The variant the simulation runs: the flight software as built.
+/// The variant the simulation and Figures 1-2 run: the flight software as built.
 inline constexpr variants::Design kAsBuiltDesign = variants::Design::approx_dp;
+/// The production variant of that design (the first registered with its traits); throws
+/// std::runtime_error when there is none.
+const variants::Entry& as_built();
 
 /// Runs the pairs through approx_dp in double at each δ (decimal text).
 std::vector<SimulationPoint> simulate_los_error(const Config& c,
