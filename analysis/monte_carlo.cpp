@@ -115,8 +115,23 @@ struct ArithmeticIn final : Arithmetic {
   /// production variants use the small-angle matrix): from the same δ its matrix, and so its
   /// chain, is the same bit for bit, and a trial forms that chain once.
   std::vector<std::size_t> first_with_dp;
+  /// The first variant that sees the same end points: the same chain (first_with_dp), the
+  /// same end-point function and the same two samples. Its end points are the same bit for
+  /// bit (the function is deterministic), so a trial forms them once; approx_dp and
+  /// cross_product share them.
+  std::vector<std::size_t> first_with_endpoints;
   /// A trial's chains, by first_with_dp (an Arithmetic serves one run_trials, on one thread).
   mutable std::vector<variants::Mat3<T>> chains;
+  /// A trial's end points, by first_with_endpoints; `trapped` when forming them took a
+  /// program interrupt.
+  struct Endpoints {
+    variants::Vec3<T> first, last;
+    bool trapped = false;
+  };
+  mutable std::vector<Endpoints> endpoints;
+  /// A trial's samples in T, each converted once, by sample index.
+  mutable std::array<variants::Vec3<T>, kLastSample + 1> samples_in;
+  std::vector<int> used_samples;
 
   ArithmeticIn(const McConfig& c, const flight::Policy& p)
       : config(c), policy(p), delta(make_delta(c, policy)), th(make_th(c, policy)) {
@@ -127,7 +142,23 @@ struct ArithmeticIn final : Arithmetic {
       while (c.variants[first]->ops<C>().dp != e->ops<C>().dp) ++first;
       first_with_dp.push_back(first);
     }
+    for (std::size_t k = 0; k < c.variants.size(); ++k) {
+      const variants::Entry& e = *c.variants[k];
+      std::size_t first = 0;
+      for (;; ++first) {
+        const variants::Entry& f = *c.variants[first];
+        if (first_with_dp[first] == first_with_dp[k] &&
+            f.ops<T>().endpoint == e.ops<T>().endpoint && f.first_sample == e.first_sample &&
+            f.last_sample == e.last_sample)
+          break;
+      }
+      first_with_endpoints.push_back(first);
+      for (int sample : {e.first_sample, e.last_sample})
+        if (std::find(used_samples.begin(), used_samples.end(), sample) == used_samples.end())
+          used_samples.push_back(sample);
+    }
     chains.resize(c.variants.size());
+    endpoints.resize(c.variants.size());
   }
 
   static C make_delta(const McConfig& c, const flight::Policy& p) {
@@ -147,11 +178,27 @@ struct ArithmeticIn final : Arithmetic {
   /// flight/hfp.hpp) leaves the flight code no decision; the pair is not used, which counts
   /// as a rejection, and *interrupted is set. Only a candidate's defect can trap here: the
   /// measurement vectors are unit vectors.
-  static bool accepts_unless_interrupted(const variants::Ops<T>& o, const variants::Mat3<T>& chain,
-                                         const V3& first, const V3& last,
-                                         const variants::Thresholds<T>& th, bool* interrupted) {
+  static void form_endpoints(const variants::Ops<T>& o, const variants::Mat3<T>& chain,
+                             const variants::Vec3<T>& first, const variants::Vec3<T>& last,
+                             Endpoints& out) {
+    out.trapped = false;
     try {
-      return o.accepts(o.endpoint(chain, in_t(first)), o.endpoint(chain, in_t(last)), th);
+      out.first = o.endpoint(chain, first);
+      out.last = o.endpoint(chain, last);
+    } catch (const flight::ExponentOverflow&) {
+      out.trapped = true;
+    } catch (const flight::DivideByZero&) {
+      out.trapped = true;
+    }
+  }
+  static bool accepts_unless_interrupted(const variants::Ops<T>& o, const Endpoints& ends,
+                                         const variants::Thresholds<T>& th, bool* interrupted) {
+    if (ends.trapped) {
+      *interrupted = true;
+      return false;
+    }
+    try {
+      return o.accepts(ends.first, ends.last, th);
     } catch (const flight::ExponentOverflow&) {
       *interrupted = true;
     } catch (const flight::DivideByZero&) {
@@ -165,6 +212,7 @@ struct ArithmeticIn final : Arithmetic {
     const auto r = geometry::resolvers(geometry::gimbals_in<C>(g.gimbals));
     const variants::Mat3<C> inner = geometry::inner_gimbals(r);
     const variants::Mat3<C> outer = geometry::rot_x(r.outer_roll);
+    for (int sample : used_samples) samples_in[sample] = in_t(g.samples[sample]);
     for (std::size_t k = 0; k < config.variants.size(); ++k) {
       const variants::Entry& e = *config.variants[k];
       const auto& o = e.ops<T>();
@@ -173,10 +221,12 @@ struct ArithmeticIn final : Arithmetic {
         const variants::Mat3<C> skewed = dps[k] * outer;
         chains[k] = stored_as<T>(variants::Mat3<C>(inner * skewed));
       }
-      const variants::Mat3<T>& chain = chains[first_with_dp[k]];
+      if (first_with_endpoints[k] == k)
+        form_endpoints(o, chains[first_with_dp[k]], samples_in[e.first_sample],
+                       samples_in[e.last_sample], endpoints[k]);
       bool interrupted = false;
-      const bool accepts = accepts_unless_interrupted(
-          o, chain, g.samples[e.first_sample], g.samples[e.last_sample], th, &interrupted);
+      const bool accepts =
+          accepts_unless_interrupted(o, endpoints[first_with_endpoints[k]], th, &interrupted);
       const std::size_t at = out.at(arith, static_cast<int>(k), g.bin);
       if (interrupted) ++out.interrupted[at];
       if (accepts) ++out.accepted[out.cell_at(arith, static_cast<int>(k), g.cell)];
@@ -553,10 +603,10 @@ McSummary summarise(const McConfig& c, const McCounts& n) {
   for (int a = 0; a < n.arithmetics; ++a)
     for (int v = 0; v < n.variants; ++v) {
       const std::size_t at = n.at(a, v, 0);
-      AcceptanceCurve cv = curve_of(c, n, n.accepted.data() + n.cell_at(a, v, 0),
-                                    {n.excess.data() + at, n.missed.data() + at,
-                                     n.far_excess.data() + at, n.far_missed.data() + at,
-                                     n.interrupted.data() + at});
+      AcceptanceCurve cv =
+          curve_of(c, n, n.accepted.data() + n.cell_at(a, v, 0),
+                   {n.excess.data() + at, n.missed.data() + at, n.far_excess.data() + at,
+                    n.far_missed.data() + at, n.interrupted.data() + at});
       cv.variant = std::string(c.variants[v]->name);
       cv.arithmetic = c.arithmetics[a].label;
       const double r1 = cv.rate50.rate_deg_s, s1 = cv.rate50.se_deg_s;
