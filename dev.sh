@@ -2,7 +2,7 @@
 # One entry point for a fresh Debian 12 machine: installs what is missing, builds, and runs.
 #   ./dev.sh verify [dpcheck verify flags...]   main job on the built-in default configuration
 #   ./dev.sh test                               the whole test suite (what CI runs)
-#   ./dev.sh deps | build [preset] | bench
+#   ./dev.sh deps | build [preset] | bench [benchmark flags] | bench-verify [--runs N] [-- verify flags]
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -48,5 +48,7 @@ case "$cmd" in
   verify) deps "${PACKAGES[@]}"; build ci --target dpcheck >&2; exec ./build/ci/cli/dpcheck verify --out dpcheck-out "$@" ;;
   test) deps "${PACKAGES[@]}" "${TEST_PACKAGES[@]}"; build ci; ctest --preset ci ;;
   bench) deps "${PACKAGES[@]}"; build ci --target dpcheck_bench; exec ./build/ci/bench/dpcheck_bench "$@" ;;
-  *) echo "usage: ./dev.sh verify|test|deps|build [preset]|bench" >&2; exit 2 ;;
+  bench-verify) deps "${PACKAGES[@]}"; build ci --target dpcheck >&2
+    exec bench/verify_jobs.sh --dpcheck ./build/ci/cli/dpcheck "$@" ;;
+  *) echo "usage: ./dev.sh verify|test|deps|build [preset]|bench|bench-verify" >&2; exit 2 ;;
 esac
