@@ -75,9 +75,10 @@ Comparison group(const std::vector<PairD>& pairs, const char* ieee, const char* 
 
 template <class V>
 void add(const std::vector<PairD>& pairs, std::vector<Comparison>& out) {
-  // Issue 7's aim: the short format within 15x of float. No target for long.
-  out.push_back(group<V, float, vs::hfp32>(pairs, "float", "hfp32", {{"hfp32", 15.0}}));
-  out.push_back(group<V, double, vs::hfp64>(pairs, "double", "hfp64", {}));
+  // Issue 23's targets: the short format within 5x of float, the long within 5x of double
+  // (issue 7's aim had been 15x for the short format).
+  out.push_back(group<V, float, vs::hfp32>(pairs, "float", "hfp32", {{"hfp32", 5.0}}));
+  out.push_back(group<V, double, vs::hfp64>(pairs, "double", "hfp64", {{"hfp64", 5.0}}));
 }
 
 }  // namespace

@@ -38,7 +38,9 @@ std::vector<Comparison> register_mc_benchmarks(std::uint64_t seed) {
     b->Unit(benchmark::kMillisecond);
     add_min_statistic(b);
   }
-  return {Comparison{"BM_MonteCarlo", "double", {"double", "hfp32"}, double(kMcBatch), {}}};
+  // Issue 23's target: 10^6 trials a second per core in hfp32, 1000 ns a trial.
+  return {Comparison{
+      "BM_MonteCarlo", "double", {"double", "hfp32"}, double(kMcBatch), {}, {{"hfp32", 1000.0}}}};
 }
 
 }  // namespace dpcheck::bench

@@ -95,10 +95,19 @@ int RatioReporter::print_tables(std::ostream& out,
                "| target |\n"
             << "|---|---|---|---|---|---|\n";
       }
-      out << "| " << c.group << " | " << m << " | "
-          << format("%.4g", *t->best() / c.items_per_iteration) << " | ";
+      const double ns_per_item = *t->best() / c.items_per_iteration;
+      out << "| " << c.group << " | " << m << " | " << format("%.4g", ns_per_item) << " | ";
+      // A throughput target is judged on the member alone, like a ratio on the fastest
+      // repetition.
+      std::string throughput;
+      if (const auto limit = c.max_ns_per_item.find(m); limit != c.max_ns_per_item.end()) {
+        const bool met = ns_per_item <= limit->second;
+        misses += met ? 0 : 1;
+        throughput =
+            "<= " + format("%.4g", limit->second) + " ns/item" + (met ? " met" : " **MISSED**");
+      }
       if (ref == nullptr) {
-        out << "(reference not run) | | |\n";
+        out << "(reference not run) | | " << throughput << " |\n";
         continue;
       }
       const double ratio_best = *t->best() / *ref->best();
@@ -113,6 +122,8 @@ int RatioReporter::print_tables(std::ostream& out,
         misses += met ? 0 : 1;
         out << "<= " << format("%.3g", target->second) << (met ? " met" : " **MISSED**");
       }
+      if (!throughput.empty())
+        out << (m == c.reference || target != c.max_time_ratio.end() ? "; " : "") << throughput;
       out << " |\n";
     }
   }

@@ -21,6 +21,9 @@ struct Comparison {
   double items_per_iteration = 1;  ///< work items one iteration of every member processes
   /// Largest acceptable time ratio member/reference per member; absent means no target.
   std::map<std::string, double> max_time_ratio;
+  /// Largest acceptable CPU nanoseconds per item per member (a throughput target, such as
+  /// 10^6 Monte Carlo trials a second per core = 1000 ns a trial); absent means none.
+  std::map<std::string, double> max_ns_per_item = {};
 };
 
 /// Adds the "min" statistic a ratio table needs when only aggregates are reported

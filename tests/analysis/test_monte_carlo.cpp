@@ -10,6 +10,8 @@
 #include "analysis/monte_carlo.hpp"
 #include "analysis/random_stream.hpp"
 #include "analysis/wilson.hpp"
+#include "flight/hfp.hpp"
+#include "variants/all.hpp"
 #include "variants/registry.hpp"
 
 namespace {
@@ -68,6 +70,97 @@ TEST(MonteCarlo, EachVariantCountsAsItDoesAlone) {
         ASSERT_EQ(all.excess[all.at(a, v, b)], alone.excess[alone.at(a, 0, b)]);
         ASSERT_EQ(all.missed[all.at(a, v, b)], alone.missed[alone.at(a, 0, b)]);
       }
+    }
+  }
+}
+
+namespace trap {
+
+namespace vb = dpcheck::variants::blocks;
+using dpcheck::variants::Mat3;
+using dpcheck::variants::Thresholds;
+using dpcheck::variants::Vec3;
+
+/// Scales by 10^80 in two steps: an exponent overflow (a program interrupt) in hfp32 and
+/// hfp64 on every pair, harmless in double.
+template <class T>
+T huge(const T& x) {
+  const T big(1e40);
+  return x * big * big;
+}
+/// The small-angle design's raw end points (so it shares them with approx_dp and
+/// cross_product), then a test that traps.
+struct TrapsInTest : vb::InnerProductTest {
+  template <class T>
+  static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
+    return huge(u.dot(v)) > huge(th.tol12);
+  }
+};
+/// End points of its own that trap on some trials only: the rotated vector scaled by 10^80
+/// and back when its first component is positive (a stale interrupt would show).
+struct TrapsInEndpoints {
+  template <class T>
+  static Vec3<T> endpoint(const Mat3<T>& dp, const Vec3<T>& v) {
+    Vec3<T> r = dp * v;
+    if (r(0) > T(0))
+      for (int i = 0; i < 3; ++i) r(i) = huge(r(i)) / T(1e40) / T(1e40);
+    return r;
+  }
+};
+struct TrapTest : vb::Assembled<vb::SmallAngleMatrix, vb::RawEndpoints, TrapsInTest> {
+  static constexpr std::string_view name = "test_mc_trap_in_test";
+  using impersonates = dpcheck::variants::ApproxDp;
+  static constexpr std::string_view summary = "approx_dp with a test that overflows in hfp";
+};
+struct TrapEndpoints : vb::Assembled<vb::SmallAngleMatrix, TrapsInEndpoints, vb::InnerProductTest> {
+  static constexpr std::string_view name = "test_mc_trap_in_endpoints";
+  using impersonates = dpcheck::variants::ApproxDp;
+  static constexpr std::string_view summary = "approx_dp with end points that overflow in hfp";
+};
+
+}  // namespace trap
+
+// A trial forms the end points once for every variant with the same chain, end-point
+// function and samples. A variant that traps in its test, sharing approx_dp's end points,
+// and one that traps in end points of its own, must leave every other variant's counts,
+// their `interrupted` among them, as each has them alone, and have their own likewise.
+TEST(MonteCarlo, SharedEndPointsKeepEachVariantsCountsAndInterrupts) {
+  static const dpcheck::variants::Entry in_test = dpcheck::variants::make_entry<trap::TrapTest>();
+  static const dpcheck::variants::Entry in_endpoints =
+      dpcheck::variants::make_entry<trap::TrapEndpoints>();
+  an::McConfig c = config(400);
+  c.variants.insert(c.variants.begin() + 1, &in_endpoints);
+  c.variants.insert(c.variants.begin() + 1, &in_test);
+  using dpcheck::properties::Scalar;
+  c.arithmetics = {Scalar::f64, Scalar::h32};
+  const an::McCounts all = an::run_trials(c, 0, c.trials);
+  for (int v = 0; v < all.variants; ++v) {
+    const auto* e = c.variants[static_cast<std::size_t>(v)];
+    an::McConfig one = c;
+    one.variants = {e};
+    const an::McCounts alone = an::run_trials(one, 0, one.trials);
+    std::int64_t interrupted_h32 = 0;
+    for (int a = 0; a < all.arithmetics; ++a) {
+      for (int j = 0; j < all.cells(); ++j)
+        ASSERT_EQ(all.accepted[all.cell_at(a, v, j)], alone.accepted[alone.cell_at(a, 0, j)])
+            << e->name << " arithmetic " << a;
+      for (int b = 0; b < all.bins; ++b) {
+        ASSERT_EQ(all.excess[all.at(a, v, b)], alone.excess[alone.at(a, 0, b)]) << e->name;
+        ASSERT_EQ(all.missed[all.at(a, v, b)], alone.missed[alone.at(a, 0, b)]) << e->name;
+        ASSERT_EQ(all.interrupted[all.at(a, v, b)], alone.interrupted[alone.at(a, 0, b)])
+            << e->name << " arithmetic " << a;
+        if (a == 1) interrupted_h32 += all.interrupted[all.at(a, v, b)];
+      }
+    }
+    // In hfp32 the test that traps does so on every trial, the end points on some; the
+    // production variants never trap.
+    if (e == &in_test) {
+      EXPECT_EQ(interrupted_h32, c.trials);
+    } else if (e == &in_endpoints) {
+      EXPECT_GT(interrupted_h32, 0);
+      EXPECT_LT(interrupted_h32, c.trials);
+    } else {
+      EXPECT_EQ(interrupted_h32, 0) << e->name;
     }
   }
 }
