@@ -8,10 +8,12 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
 
 #include "bench/common.hpp"
 #include "bench/los_inputs.hpp"
+#include "flight/hfp_lanes.hpp"
 #include "variants/all.hpp"
 #include "variants/thresholds.hpp"
 
@@ -81,6 +83,65 @@ void add(const std::vector<PairD>& pairs, std::vector<Comparison>& out) {
   out.push_back(group<V, double, vs::hfp64>(pairs, "double", "hfp64", {{"hfp64", 5.0}}));
 }
 
+/// The short add and multiply on their own, 4096 independent pairs an iteration: the scalar
+/// operator in a loop against the AVX2 lanes (flight/hfp_lanes.hpp). Operands as the LOS
+/// tests meet them: characteristics 0x3E .. 0x41 (16^-2 .. 16), either sign, no zeros.
+constexpr std::size_t kOpsBatch = 4096;
+
+struct OpsCase {
+  std::vector<vs::hfp32> x, y;
+  mutable std::vector<vs::hfp32> out;
+};
+
+std::shared_ptr<const OpsCase> make_ops_case(std::uint64_t seed) {
+  auto c = std::make_shared<OpsCase>();
+  std::mt19937_64 rng(seed);
+  auto word = [&] {
+    return vs::hfp32::raw(static_cast<std::uint32_t>(
+        (rng() & 0x80000000u) | ((0x3E + rng() % 4) << 24) | (0x100000 + rng() % 0xF00000)));
+  };
+  for (std::size_t i = 0; i < kOpsBatch; ++i) {
+    c->x.push_back(word());
+    c->y.push_back(word());
+  }
+  c->out.resize(kOpsBatch);
+  return c;
+}
+
+template <class F>
+void ops_member(const std::string& name, std::shared_ptr<const OpsCase> c, F f) {
+  auto* b = benchmark::RegisterBenchmark(name.c_str(), [c, f](benchmark::State& s) {
+    for (auto _ : s) {
+      f(*c);
+      benchmark::DoNotOptimize(c->out.data());
+      benchmark::ClobberMemory();
+    }
+    s.SetItemsProcessed(s.iterations() * static_cast<std::int64_t>(kOpsBatch));
+  });
+  add_min_statistic(b);
+}
+
+[[gnu::noinline]] void scalar_add(const OpsCase& c) {
+  for (std::size_t i = 0; i < kOpsBatch; ++i) c.out[i] = c.x[i] + c.y[i];
+}
+[[gnu::noinline]] void scalar_mul(const OpsCase& c) {
+  for (std::size_t i = 0; i < kOpsBatch; ++i) c.out[i] = c.x[i] * c.y[i];
+}
+
+void add_ops(std::uint64_t seed, std::vector<Comparison>& out) {
+  if (!flight::lanes::avx2_available()) return;  // nothing to compare against
+  const auto c = make_ops_case(seed);
+  ops_member("BM_HfpOps/add/scalar", c, &scalar_add);
+  ops_member("BM_HfpOps/add/lanes", c,
+             [](const OpsCase& k) { flight::lanes::add(k.x, k.y, k.out); });
+  ops_member("BM_HfpOps/mul/scalar", c, &scalar_mul);
+  ops_member("BM_HfpOps/mul/lanes", c,
+             [](const OpsCase& k) { flight::lanes::mul(k.x, k.y, k.out); });
+  for (const char* op : {"add", "mul"})
+    out.push_back(Comparison{
+        std::string("BM_HfpOps/") + op, "scalar", {"scalar", "lanes"}, double(kOpsBatch), {}});
+}
+
 }  // namespace
 
 std::vector<Comparison> register_hfp_benchmarks(std::uint64_t seed) {
@@ -91,6 +152,7 @@ std::vector<Comparison> register_hfp_benchmarks(std::uint64_t seed) {
   add<vs::ExactDp>(pairs, out);
   add<vs::UnitizedEndpointsDp>(pairs, out);
   add<vs::CrossProduct>(pairs, out);
+  add_ops(seed, out);
   return out;
 }
 

@@ -8,6 +8,12 @@ dpcheck_add_test(test_hfp_fast SOURCES test_hfp_fast.cpp LIBS dpcheck::flight LA
 dpcheck_add_test(test_hfp_fast_long SOURCES test_hfp_fast.cpp LIBS dpcheck::flight
                  LABELS flight-long)
 target_compile_definitions(test_hfp_fast_long PRIVATE DPCHECK_HFP_FAST_LONG)
+# The short add, subtract and multiply in AVX2 lanes against the scalar operators: 10^6 pairs
+# an operation and policy, and 10^7 in test_hfp_lanes_long (label flight-long).
+dpcheck_add_test(test_hfp_lanes SOURCES test_hfp_lanes.cpp LIBS dpcheck::flight LABELS flight)
+dpcheck_add_test(test_hfp_lanes_long SOURCES test_hfp_lanes.cpp LIBS dpcheck::flight
+                 LABELS flight-long)
+target_compile_definitions(test_hfp_lanes_long PRIVATE DPCHECK_HFP_LANES_LONG)
 # The HAL/S run-time routines, short and long (flight/halsrt.hpp), against a second, independent reading in
 # exact rationals (GMP's C++ interface, libgmpxx: part of Debian's libgmp-dev).
 find_library(GMPXX_LIBRARY NAMES gmpxx REQUIRED)
