@@ -36,6 +36,13 @@
 //   (HAL/S DSQRT): likewise the routine as coded by default (flight/halsrt.hpp: a quadratic
 //   seed in halfword fixed point, a short Newton pass, one long correction, the low word cut
 //   to 10 bits: "31 BITS ACCURACY"), the exact root truncated to 14 digits as the alternative.
+// - Operands need not be normalized: raw() makes any word, and the HAL/S SQRT adds an
+//   unnormalized unit. Add and subtract then follow the same rule for any operands
+//   (alignment by characteristic, a zero fraction with a characteristic included; the sum
+//   takes the sign of the larger aligned fraction: add_general). Multiply, divide and
+//   comparison assume normalized operands or true zeros (from_bits refuses any other word);
+//   the flight routines emulated here give them none (the SQRT and DSQRT seeds are
+//   normalized by their constants).
 // - Comparison: exact on normalized operands (a guard-digit subtraction of two distinct
 //   normalized values never yields zero).
 //
@@ -246,6 +253,7 @@ class Hfp {
     return x.neg ? -mag : mag;
   }
   static Hfp add_wide(detail::Unpacked a, detail::Unpacked b);
+  [[gnu::cold, gnu::noinline]] static Hfp add_general(Word x, Word y);
   [[gnu::always_inline]] static Hfp add_words(Word x, Word y);
   [[gnu::always_inline]] static Hfp mul(const Hfp& a, const Hfp& b);
   static Hfp div(const Hfp& a, const Hfp& b);
@@ -297,12 +305,19 @@ Hfp<D> Hfp<D>::add_wide(detail::Unpacked a, detail::Unpacked b) {
     fb >>= 4 * shift;
   }
   u128 r;
+  bool neg = a.neg;
   if (a.neg == b.neg) {
     r = fa + fb;  // exact value in (r, r + 1) when sticky: truncation is that of r
-  } else {
+  } else if (fa >= fb) {
     // Exact value in (r - 1, r) when sticky: its truncation is that of r - 1 (r - 1 and r
-    // are integers and truncation is monotone), since a > b makes r >= 1.
+    // are integers and truncation is monotone). Sticky means b moved more than D + 2
+    // digits, so fb < 16^D <= fa (a's fraction is not zero): r >= 1.
     r = fa - fb - (sticky ? 1 : 0);
+  } else {
+    // Only an unnormalized a (add_general) has the smaller aligned fraction; b then lost
+    // nothing (not sticky, by the bound above), and the sum takes b's sign.
+    r = fb - fa;
+    neg = b.neg;
   }
   int exp = a.exp;
   const u128 limit = u128(frac_limit) << (4 * extra);
@@ -319,7 +334,65 @@ Hfp<D> Hfp<D>::add_wide(detail::Unpacked a, detail::Unpacked b) {
     r <<= 4;
     --exp;
   }
-  return pack(a.neg, exp, static_cast<std::uint64_t>(r >> (4 * extra)), "add");
+  return pack(neg, exp, static_cast<std::uint64_t>(r >> (4 * extra)), "add");
+}
+
+// An operand neither normalized nor a true zero. Only raw() makes one, and the flight code
+// does: the HAL/S SQRT adds a unit in the last digit with the seed's characteristic
+// (flight/halsrt.cpp). The S/360 rule holds for any operands (A22-6821, "Add Normalized";
+// Hercules' float.c reads it the same way): the fraction with the smaller characteristic is
+// shifted right by the difference and keeps one guard digit, the signed fractions are added
+// (the sum takes the sign of the larger aligned fraction), and the sum is normalized and
+// truncated to D digits. A zero fraction with a characteristic takes part in the
+// alignment: it may shift the other operand's digits out. Policy wide: the exact sum of the
+// two values truncated once, in which a zero fraction is a zero.
+template <int D>
+Hfp<D> Hfp<D>::add_general(Word x, Word y) {
+  const detail::Unpacked a = raw(x).unpack(), b = raw(y).unpack();
+  if (policy().add == AddPolicy::wide) {
+    if (a.frac == 0 || b.frac == 0) {
+      detail::Unpacked u = a.frac == 0 ? b : a;
+      if (u.frac == 0) {
+        ++events().significance;
+        return Hfp();
+      }
+      while (u.frac < frac_min) {  // the value exactly, normalized
+        u.frac <<= 4;
+        --u.exp;
+      }
+      return pack(u.neg, u.exp, u.frac, "add");
+    }
+    return add_wide(a, b);
+  }
+  const int c = std::max(a.exp, b.exp);
+  // Shifted right by the characteristics' difference with one guard digit: D + 1 digits
+  // (4D + 4 <= 60 bits); a shift of more than D digits leaves nothing.
+  const auto aligned = [c](const detail::Unpacked& u) -> std::uint64_t {
+    const int s = c - u.exp;
+    return s > D ? 0 : (u.frac << 4) >> (4 * s);
+  };
+  const std::uint64_t ga = aligned(a), gb = aligned(b);
+  std::uint64_t r;
+  bool neg;
+  if (a.neg == b.neg) {
+    r = ga + gb;
+    neg = a.neg;
+  } else if (ga >= gb) {
+    r = ga - gb;
+    neg = a.neg;
+  } else {
+    r = gb - ga;
+    neg = b.neg;
+  }
+  if (r == 0) {
+    ++events().significance;
+    return Hfp();
+  }
+  // The value is r 16^(c - D - 1), r of n <= D + 2 digits: the fraction is r's leading D
+  // digits (truncated) and the exponent c - D - 1 + n.
+  const int n = (67 - std::countl_zero(r)) / 4;
+  const std::uint64_t f = n >= D ? r >> (4 * (n - D)) : r << (4 * (D - n));
+  return pack(neg, c - D - 1 + n, f, "add");
 }
 
 // Add and subtract (y arrives with its sign already flipped for a subtraction). The S/360
@@ -332,15 +405,25 @@ Hfp<D> Hfp<D>::add_wide(detail::Unpacked a, detail::Unpacked b) {
 template <int D>
 inline Hfp<D> Hfp<D>::add_words(Word x, Word y) {
   constexpr Word frac_mask = Word(frac_limit - 1);
-  // Under either policy a zero operand leaves the other unchanged, and 0 + 0 has a zero
-  // result fraction: a significance exception, counted. The small-angle matrix makes a
-  // third of the products zero.
-  if ((y & frac_mask) == 0) {
-    if ((x & frac_mask) != 0) return raw(x);
-    ++events().significance;
-    return Hfp();
+  // Under either policy a zero operand (a zero fraction with characteristic 0, either
+  // sign: y's sign is flipped for a subtraction) leaves a normalized other unchanged, and
+  // 0 + 0 has a zero result fraction: a significance exception, counted. The small-angle
+  // matrix makes a third of the products zero. Any other operand that is not normalized
+  // (first fraction digit 0) takes the rule as written (add_general). One test on both
+  // leading digits keeps the common case to one branch.
+  constexpr Word lead = Word(0xf) << (fraction_bits - 4);
+  if (((x & lead) == 0) | ((y & lead) == 0)) {
+    if ((y & ~sign_bit) == 0) {
+      if ((x & lead) != 0) return raw(x);
+      if ((x & ~sign_bit) == 0) {
+        ++events().significance;
+        return Hfp();
+      }
+    } else if ((x & ~sign_bit) == 0 && (y & lead) != 0) {
+      return raw(y);
+    }
+    return add_general(x, y);
   }
-  if ((x & frac_mask) == 0) return raw(y);
   if (policy().add == AddPolicy::wide) [[unlikely]]
     return add_wide(raw(x).unpack(), raw(y).unpack());
   // The operand order, the alignment and the normalization depend on the data, so they are

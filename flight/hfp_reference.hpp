@@ -4,7 +4,10 @@
 // product's exact product, written once more on the bit patterns with no shortcuts. It is
 // the reference the fast paths are held to, bit for bit, with the same exceptions and the
 // same event counts (tests/flight/test_hfp_fast.cpp); it is used by tests only. Change it
-// only together with the rules it states (flight/hfp.hpp's header comment).
+// only together with the rules it states (flight/hfp.hpp's header comment). Its operands are
+// normalized or true zeros, as test_hfp_fast draws them: like the emulator before
+// add_general, it misreads an unnormalized operand (a sum can wrap below zero). Operands of
+// any form are held to the exact model instead (test_hfp_model, AnyOperands*).
 #include <algorithm>
 #include <bit>
 #include <cmath>

@@ -129,6 +129,11 @@ void Model::truncate_to_grid(mpz_t n, long k, long grid) {
 
 Result Model::add(std::uint64_t a, std::uint64_t b, bool subtract, bool guard_digit) {
   if (!valid(a) || !valid(b)) return Result{Kind::invalid};
+  return add_any(a, b, subtract, guard_digit);
+}
+
+Result Model::add_any(std::uint64_t a, std::uint64_t b, bool subtract, bool guard_digit) {
+  if (word_bits() == 32 && ((a | b) >> 32) != 0) return Result{Kind::invalid};
   long ka = value_of(a, a_);
   long kb = value_of(b, b_);
   if (subtract) mpz_neg(b_, b_);

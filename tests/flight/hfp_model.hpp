@@ -47,6 +47,10 @@ class Model {
   /// with the smaller characteristic truncated to D + 1 digits at the larger one's scale);
   /// otherwise the exact sum truncated once.
   Result add(std::uint64_t a, std::uint64_t b, bool subtract, bool guard_digit);
+  /// The same rule for any two words of the format, normalized or not: A22-6821 defines
+  /// Add Normalized for unnormalized operands too (a zero fraction with a characteristic
+  /// takes part in the alignment), and the HAL/S SQRT adds one (flight/halsrt.cpp).
+  Result add_any(std::uint64_t a, std::uint64_t b, bool subtract, bool guard_digit);
   Result multiply(std::uint64_t a, std::uint64_t b);
   Result divide(std::uint64_t a, std::uint64_t b);
   Result sqrt(std::uint64_t a);

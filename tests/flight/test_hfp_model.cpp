@@ -8,6 +8,7 @@
 // the seeds are fixed and printed, so a run is reproducible.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -313,6 +314,118 @@ TEST(HfpModel, SubtractGuardDigitLong) {
   compare_add<hfp64>(true, AddPolicy::guard_digit, kSeed + 7);
 }
 TEST(HfpModel, SubtractWideLong) { compare_add<hfp64>(true, AddPolicy::wide, kSeed + 8); }
+
+/// Add and subtract of words of any form, through raw() (from_bits refuses them), against
+/// the model's rule for any operands (Model::add_any). The flight code meets one: the HAL/S
+/// SQRT adds a unit in the last digit with the seed's characteristic (flight/halsrt.cpp).
+/// The words: either sign; the characteristic anywhere (a quarter of them at the ends of
+/// the range), or within 2 of the other's; the fraction normalized, or with 0 .. D leading
+/// zero digits (D: a zero fraction with a characteristic), or the word 0. First directed
+/// pairs, some with the word A22-6821's rule gives written out.
+template <class H>
+void compare_add_any(bool subtract, AddPolicy policy, std::uint64_t seed) {
+  constexpr int D = H::digits;
+  constexpr Word frac_limit = Word(1) << (4 * D), frac_min = frac_limit >> 4;
+  const auto w = [](Word c, bool neg, Word frac) {
+    return (Word(neg) << (4 * D + 7)) | (c << (4 * D)) | frac;
+  };
+  Model model(D);
+  PolicyScope scope({policy, ConstantPolicy::truncate});
+  const bool guard = policy == AddPolicy::guard_digit;
+  Tally t{std::string(subtract ? "subtract " : "add ") + std::string(fl::name(policy)) +
+              (D == 6 ? " short" : " long") + ", operands of any form",
+          D};
+  const auto run = [&](Word a, Word b) {
+    const Result m = model.add_any(a, b, subtract, guard);
+    const Result e = observe([&] {
+      const H x = H::raw(static_cast<typename H::Word>(a));
+      const H y = H::raw(static_cast<typename H::Word>(b));
+      return Word((subtract ? x - y : x + y).bits());
+    });
+    t.check(e, m, [&] { return "a=" + hex(a, D) + " b=" + hex(b, D); });
+    return m;
+  };
+  // Opposite signs, the larger characteristic's fraction unnormalized and smaller than the
+  // other's aligned one: the sum takes the sign of the operand with the smaller
+  // characteristic (short, guard digit: X'40100000' - X'4100FFFF' = X'3C100000'; the
+  // emulator shifted by a negative count here before, and stored the wrong sign).
+  const Word low = frac_min >> 4;  // 16^(D-2): one leading zero digit
+  const Result flipped = run(w(0x40, false, frac_min), w(0x41, !subtract, low - 1));
+  if (guard && D == 6) {
+    EXPECT_EQ(flipped.word, 0x3C100000u);
+  }
+  // A zero fraction with a characteristic D + 2 above the other's shifts all of it out under
+  // the guard digit (a true zero and a significance event); wide, it is a zero.
+  const Result wiped = run(w(0x40 + D + 2, false, 0), w(0x40, subtract, frac_min + 0x23456));
+  EXPECT_EQ(wiped.significance, guard ? 1u : 0u);
+  if (!guard) {
+    EXPECT_EQ(wiped.word, w(0x40, false, frac_min + 0x23456));
+  }
+  // SQRT's case: y1 plus a unit in the last digit with the seed's characteristic, one
+  // above y1's, the same or one below.
+  for (const Word c : {0x3FULL, 0x40ULL, 0x41ULL})
+    run(w(0x40, false, frac_limit - 1), w(c, subtract, 1));
+  // Both words unnormalized, equal magnitudes of opposite sign, and the word 0.
+  run(w(0x41, false, low), w(0x41, !subtract, low));
+  run(w(0x00, true, 0), w(0x41, false, low));
+  run(0, w(0x7F, subtract, 1));
+
+  std::mt19937_64 rng(seed);
+  const auto fraction = [&] {
+    const int lead = static_cast<int>(rng() % (D + 2));
+    if (lead == D + 1) return frac_min + rng() % (frac_limit - frac_min);
+    return (rng() % frac_limit) >> (4 * lead);
+  };
+  long unnormalized = 0, smaller_wins = 0;
+  for (long i = 0; i < kPairs; ++i) {
+    // A quarter at the ends of the range, where overflow and underflow are.
+    const Word ca = rng() % 4 == 0 ? (rng() % 2 ? 0x7F - rng() % 2 : rng() % 2) : rng() % 128;
+    const long near = static_cast<long>(ca) + static_cast<long>(rng() % 5) - 2;
+    const Word cb = rng() % 2 ? Word(std::clamp(near, 0L, 127L)) : rng() % 128;
+    const Word a = rng() % 16 == 0 ? 0 : w(ca, rng() % 2, fraction());
+    const Word b = rng() % 16 == 0 ? 0 : w(cb, rng() % 2, fraction());
+    const Result m = run(a, b);
+    const auto odd = [&](Word x) { return x != 0 && (x & (frac_limit - 1)) < frac_min; };
+    if (odd(a) || odd(b)) ++unnormalized;
+    // The operand with the larger characteristic lost to the other's aligned fraction.
+    const bool neg_a = (a >> (4 * D + 7)) != 0, neg_b = ((b >> (4 * D + 7)) != 0) != subtract;
+    const bool neg_r = (m.word >> (4 * D + 7)) != 0;
+    if (m.kind == Kind::value && m.word != 0 && neg_a != neg_b && ca > cb && neg_r != neg_a)
+      ++smaller_wins;
+  }
+  EXPECT_EQ(t.mismatches, 0);
+  // Coverage the draw must keep.
+  EXPECT_GT(unnormalized, kPairs / 2);
+  EXPECT_GT(smaller_wins, 1000);
+  EXPECT_GT(t.significance, 1000);
+  EXPECT_GT(t.underflow, 100);
+  EXPECT_GT(t.overflow, 20);  // a carry at characteristic X'7F': 75 .. 370 a run
+}
+
+TEST(HfpModel, AnyOperandsAddGuardDigitShort) {
+  compare_add_any<hfp32>(false, AddPolicy::guard_digit, kSeed + 61);
+}
+TEST(HfpModel, AnyOperandsSubtractGuardDigitShort) {
+  compare_add_any<hfp32>(true, AddPolicy::guard_digit, kSeed + 62);
+}
+TEST(HfpModel, AnyOperandsAddWideShort) {
+  compare_add_any<hfp32>(false, AddPolicy::wide, kSeed + 63);
+}
+TEST(HfpModel, AnyOperandsSubtractWideShort) {
+  compare_add_any<hfp32>(true, AddPolicy::wide, kSeed + 64);
+}
+TEST(HfpModel, AnyOperandsAddGuardDigitLong) {
+  compare_add_any<hfp64>(false, AddPolicy::guard_digit, kSeed + 65);
+}
+TEST(HfpModel, AnyOperandsSubtractGuardDigitLong) {
+  compare_add_any<hfp64>(true, AddPolicy::guard_digit, kSeed + 66);
+}
+TEST(HfpModel, AnyOperandsAddWideLong) {
+  compare_add_any<hfp64>(false, AddPolicy::wide, kSeed + 67);
+}
+TEST(HfpModel, AnyOperandsSubtractWideLong) {
+  compare_add_any<hfp64>(true, AddPolicy::wide, kSeed + 68);
+}
 
 /// Multiply and divide do not depend on the add policy: 10^6 pairs under the default, and a
 /// tenth of that under `wide` to show that the policy leaves them alone.
