@@ -34,6 +34,16 @@ void scalar(Op op, const hfp32* x, const hfp32* y, hfp32* out, std::size_t begin
   }
 }
 
+/// The scalar stages on [begin, end): the references, and every block the lanes leave.
+void scalar_matvec(const Mat3s& m, const Vec3s* in, Vec3s* out, std::size_t begin,
+                   std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) out[i] = m * in[i];
+}
+void scalar_dot(const Vec3s* u, const Vec3s* v, hfp32 t, std::uint8_t* out, std::size_t begin,
+                std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) out[i] = u[i].dot(v[i]) > t ? 1 : 0;
+}
+
 #ifdef DPCHECK_HFP_LANES_AVX2
 
 // Eight short words a register. Each function computes what hfp32's add_words or mul
@@ -166,6 +176,204 @@ template <Op op>
   return i;
 }
 
+// Eight 3-vectors (24 words, three registers) to and from one register a component.
+// Word j of the block is component j % 3 of vector j / 3, in register j / 8 at position j % 8.
+static_assert(sizeof(Vec3s) == 3 * sizeof(hfp32), "Vec3s holds its three words contiguously");
+
+/// The positions of register r that hold component k of the lanes (loading) ...
+constexpr int load_mask(int k, int r) {
+  int m = 0;
+  for (int i = 0; i < 8; ++i)
+    if ((3 * i + k) / 8 == r) m |= 1 << i;
+  return m;
+}
+/// ... and the positions of stored register r that take component k.
+constexpr int store_mask(int k, int r) {
+  int m = 0;
+  for (int p = 0; p < 8; ++p)
+    if ((8 * r + p) % 3 == k) m |= 1 << p;
+  return m;
+}
+
+template <int k>
+[[gnu::target("avx2")]] inline V component(V a, V b, V c) {
+  const V idx = _mm256_setr_epi32(k % 8, (3 + k) % 8, (6 + k) % 8, (9 + k) % 8, (12 + k) % 8,
+                                  (15 + k) % 8, (18 + k) % 8, (21 + k) % 8);
+  const V from_ab = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(a, idx),
+                                       _mm256_permutevar8x32_epi32(b, idx), load_mask(k, 1));
+  return _mm256_blend_epi32(from_ab, _mm256_permutevar8x32_epi32(c, idx), load_mask(k, 2));
+}
+
+[[gnu::target("avx2")]] inline void load3(const Vec3s* p, V& x, V& y, V& z) {
+  const V* w = reinterpret_cast<const V*>(p);
+  const V a = _mm256_loadu_si256(w), b = _mm256_loadu_si256(w + 1), c = _mm256_loadu_si256(w + 2);
+  x = component<0>(a, b, c);
+  y = component<1>(a, b, c);
+  z = component<2>(a, b, c);
+}
+
+template <int r>
+[[gnu::target("avx2")]] inline V interleaved(V x, V y, V z) {
+  const V idx =
+      _mm256_setr_epi32(8 * r / 3, (8 * r + 1) / 3, (8 * r + 2) / 3, (8 * r + 3) / 3,
+                        (8 * r + 4) / 3, (8 * r + 5) / 3, (8 * r + 6) / 3, (8 * r + 7) / 3);
+  const V xy = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(x, idx),
+                                  _mm256_permutevar8x32_epi32(y, idx), store_mask(1, r));
+  return _mm256_blend_epi32(xy, _mm256_permutevar8x32_epi32(z, idx), store_mask(2, r));
+}
+
+[[gnu::target("avx2")]] inline void store3(Vec3s* p, V x, V y, V z) {
+  V* w = reinterpret_cast<V*>(p);
+  _mm256_storeu_si256(w, interleaved<0>(x, y, z));
+  _mm256_storeu_si256(w + 1, interleaved<1>(x, y, z));
+  _mm256_storeu_si256(w + 2, interleaved<2>(x, y, z));
+}
+
+[[gnu::target("avx2")]] inline unsigned lanes_set(V mask) {
+  return static_cast<unsigned>(
+      std::popcount(static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(mask)))));
+}
+
+/// The matrix's nine words, m[3 i + j] = m(i, j).
+struct Words9 {
+  std::uint32_t m[9];
+};
+
+/// Eight matrix-vector products in the scalar product's order: the rows advance together,
+/// row i = (m_i0 x + m_i1 y) + m_i2 z, each product the short multiply, each sum the
+/// guard-digit add. Stored with its zero sums added to *significance, or (a special lane)
+/// nothing done and false.
+[[gnu::target("avx2")]] bool matvec_block(const Words9& words, const Vec3s* in, Vec3s* out,
+                                          std::uint64_t* significance) {
+  struct {
+    V m[9];
+  } s;
+  for (int k = 0; k < 9; ++k) s.m[k] = splat(words.m[k]);
+  V x, y, z;
+  load3(in, x, y, z);
+  V special = _mm256_or_si256(invalid(x), _mm256_or_si256(invalid(y), invalid(z)));
+  V zero;
+  unsigned zeros = 0;
+  V r0 = mul8(s.m[0], x, special), r1 = mul8(s.m[3], x, special), r2 = mul8(s.m[6], x, special);
+  r0 = add8(r0, mul8(s.m[1], y, special), special, zero);
+  zeros += lanes_set(zero);
+  r1 = add8(r1, mul8(s.m[4], y, special), special, zero);
+  zeros += lanes_set(zero);
+  r2 = add8(r2, mul8(s.m[7], y, special), special, zero);
+  zeros += lanes_set(zero);
+  r0 = add8(r0, mul8(s.m[2], z, special), special, zero);
+  zeros += lanes_set(zero);
+  r1 = add8(r1, mul8(s.m[5], z, special), special, zero);
+  zeros += lanes_set(zero);
+  r2 = add8(r2, mul8(s.m[8], z, special), special, zero);
+  zeros += lanes_set(zero);
+  if (!_mm256_testz_si256(special, special)) return false;
+  store3(out, r0, r1, r2);
+  *significance += zeros;
+  return true;
+}
+
+/// Lanes whose word is neither a true zero nor normalized with a characteristic in
+/// X'30'..X'50' (dot_exceeds's range, flight/hfp_lanes.hpp).
+[[gnu::target("avx2")]] inline V outside_dot_range(V w) {
+  const V c = _mm256_and_si256(_mm256_srli_epi32(w, 24), splat(0x7F));
+  const V in_range = _mm256_and_si256(
+      _mm256_cmpgt_epi32(_mm256_and_si256(w, splat(0xFFFFFF)), splat(0xFFFFF)),
+      _mm256_and_si256(_mm256_cmpgt_epi32(c, splat(0x2F)), _mm256_cmpgt_epi32(splat(0x51), c)));
+  const V ok = _mm256_or_si256(in_range, _mm256_cmpeq_epi32(w, _mm256_setzero_si256()));
+  return _mm256_xor_si256(ok, splat(0xFFFFFFFFu));
+}
+
+using D = __m256d;
+
+/// Four short words (a true zero, or normalized in dot_exceeds's range) as binary64, exactly:
+/// fraction f (24 bits) times 2^(4c - 280), c the characteristic, with the sign.
+[[gnu::target("avx2")]] inline D to_binary64(__m128i w) {
+  const D f = _mm256_cvtepi32_pd(_mm_and_si128(w, _mm_set1_epi32(0xFFFFFF)));
+  const __m128i c = _mm_and_si128(_mm_srli_epi32(w, 24), _mm_set1_epi32(0x7F));
+  const __m128i biased = _mm_add_epi32(_mm_slli_epi32(c, 2), _mm_set1_epi32(1023 - 280));
+  const V scale = _mm256_slli_epi64(_mm256_cvtepu32_epi64(biased), 52);
+  const V sign = _mm256_slli_epi64(
+      _mm256_cvtepu32_epi64(_mm_and_si128(w, _mm_set1_epi32(static_cast<int>(0x80000000u)))), 32);
+  return _mm256_or_pd(_mm256_mul_pd(f, _mm256_castsi256_pd(scale)), _mm256_castsi256_pd(sign));
+}
+
+[[gnu::target("avx2")]] inline D magnitude(D x) {
+  return _mm256_andnot_pd(_mm256_set1_pd(-0.0), x);
+}
+
+template <int half>
+[[gnu::target("avx2")]] inline __m128i part(V x) {
+  return half == 0 ? _mm256_castsi256_si128(x) : _mm256_extracti128_si256(x, 1);
+}
+
+/// Four dot products against t+ (flight/hfp_lanes.hpp, dot_exceeds): the decided lanes'
+/// answers in *accept, the undecided in *undecided, the zero first sums in *zero_first.
+template <int half>
+[[gnu::target("avx2")]] inline void dot4(const V (&w)[6], D t_plus, int* accept, int* undecided,
+                                         int* zero_first) {
+  const D p0 = _mm256_mul_pd(to_binary64(part<half>(w[0])), to_binary64(part<half>(w[3])));
+  const D p1 = _mm256_mul_pd(to_binary64(part<half>(w[1])), to_binary64(part<half>(w[4])));
+  const D p2 = _mm256_mul_pd(to_binary64(part<half>(w[2])), to_binary64(part<half>(w[5])));
+  const D s1 = _mm256_add_pd(p0, p1);
+  const D sum = _mm256_add_pd(s1, p2);
+  const D largest = _mm256_max_pd(magnitude(p0), _mm256_max_pd(magnitude(p1), magnitude(p2)));
+  const D b = _mm256_mul_pd(largest, _mm256_set1_pd(0x1p-44));
+  const D yes = _mm256_cmp_pd(_mm256_sub_pd(sum, b), t_plus, _CMP_GE_OQ);
+  const D no = _mm256_cmp_pd(_mm256_add_pd(sum, b), t_plus, _CMP_LT_OQ);
+  const D near_zero = _mm256_cmp_pd(magnitude(sum), b, _CMP_LE_OQ);
+  *accept = _mm256_movemask_pd(yes);
+  *undecided = _mm256_movemask_pd(_mm256_or_pd(
+      _mm256_xor_pd(_mm256_or_pd(yes, no), _mm256_castsi256_pd(splat(~0u))), near_zero));
+  *zero_first = _mm256_movemask_pd(_mm256_cmp_pd(s1, _mm256_setzero_pd(), _CMP_EQ_OQ));
+}
+
+/// Eight decisions: stored with the zero first sums added to *significance, or (a lane
+/// outside the range, or undecided) nothing done and false.
+[[gnu::target("avx2")]] bool dot_block(const Vec3s* u, const Vec3s* v, double t_next,
+                                       std::uint8_t* out, std::uint64_t* significance) {
+  const D t_plus = _mm256_set1_pd(t_next);
+  V w[6];
+  load3(u, w[0], w[1], w[2]);
+  load3(v, w[3], w[4], w[5]);
+  V special = _mm256_setzero_si256();
+  for (const V& x : w) special = _mm256_or_si256(special, outside_dot_range(x));
+  if (!_mm256_testz_si256(special, special)) return false;
+  int accept[2], undecided[2], zero_first[2];
+  dot4<0>(w, t_plus, &accept[0], &undecided[0], &zero_first[0]);
+  dot4<1>(w, t_plus, &accept[1], &undecided[1], &zero_first[1]);
+  if ((undecided[0] | undecided[1]) != 0) return false;
+  const unsigned bits = static_cast<unsigned>(accept[0] | (accept[1] << 4));
+  for (int i = 0; i < 8; ++i) out[i] = static_cast<std::uint8_t>((bits >> i) & 1u);
+  *significance += static_cast<unsigned>(
+      std::popcount(static_cast<unsigned>(zero_first[0] | (zero_first[1] << 4))));
+  return true;
+}
+
+/// The whole blocks of [0, n): each done by `lanes(i, &significance)` or, when it declines,
+/// by `scalar(i, i + 8)` after the events so far are added to the thread's (the scalar
+/// stage may take the interrupt). Returns where the tail begins.
+template <class Lanes, class Scalar>
+std::size_t stage_blocks(std::size_t n, Lanes lanes, Scalar scalar) {
+  std::uint64_t significance = 0, lane_blocks = 0;
+  Counts& c = counts();
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    if (lanes(i, &significance)) {
+      ++lane_blocks;
+      continue;
+    }
+    events().significance += significance;
+    c.lane_blocks += lane_blocks;
+    significance = lane_blocks = 0;
+    ++c.scalar_blocks;
+    scalar(i, i + 8);
+  }
+  events().significance += significance;
+  c.lane_blocks += lane_blocks;
+  return i;
+}
+
 #endif  // DPCHECK_HFP_LANES_AVX2
 
 void run(Op op, std::span<const hfp32> x, std::span<const hfp32> y, std::span<hfp32> out,
@@ -220,6 +428,65 @@ void sub(std::span<const hfp32> x, std::span<const hfp32> y, std::span<hfp32> ou
 }
 void mul(std::span<const hfp32> x, std::span<const hfp32> y, std::span<hfp32> out, Path path) {
   lanes_detail::run(lanes_detail::Op::mul, x, y, out, path);
+}
+
+void matvec(const Mat3s& m, std::span<const Vec3s> in, std::span<Vec3s> out, Path path) {
+  const std::size_t n = out.size();
+  if (in.size() < n)
+    throw std::invalid_argument(
+        "flight::lanes::matvec: the input array is shorter than the result");
+  std::size_t i = 0;
+#ifdef DPCHECK_HFP_LANES_AVX2
+  bool lanes =
+      path == Path::automatic && avx2_available() && policy().add == AddPolicy::guard_digit;
+  for (int k = 0; k < 9 && lanes; ++k) {
+    const hfp32 e = m(k / 3, k % 3);
+    lanes = e.is_zero() || (e.bits() & 0x00F00000u) != 0;
+  }
+  if (lanes) {
+    lanes_detail::Words9 s;
+    for (int k = 0; k < 9; ++k) s.m[k] = m(k / 3, k % 3).bits();
+    i = lanes_detail::stage_blocks(
+        n,
+        [&](std::size_t at, std::uint64_t* significance) {
+          return lanes_detail::matvec_block(s, in.data() + at, out.data() + at, significance);
+        },
+        [&](std::size_t begin, std::size_t end) {
+          lanes_detail::scalar_matvec(m, in.data(), out.data(), begin, end);
+        });
+  }
+#else
+  (void)path;
+#endif
+  lanes_detail::scalar_matvec(m, in.data(), out.data(), i, n);
+}
+
+void dot_exceeds(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 t,
+                 std::span<std::uint8_t> out, Path path) {
+  const std::size_t n = out.size();
+  if (u.size() < n || v.size() < n)
+    throw std::invalid_argument(
+        "flight::lanes::dot_exceeds: an operand array is shorter than the result");
+  std::size_t i = 0;
+#ifdef DPCHECK_HFP_LANES_AVX2
+  const int c = t.characteristic();
+  if (path == Path::automatic && avx2_available() && !t.negative() && !t.is_zero() && c >= 0x30 &&
+      c <= 0x50) {
+    const double t_plus = static_cast<double>(t.next_up());
+    i = lanes_detail::stage_blocks(
+        n,
+        [&](std::size_t at, std::uint64_t* significance) {
+          return lanes_detail::dot_block(u.data() + at, v.data() + at, t_plus, out.data() + at,
+                                         significance);
+        },
+        [&](std::size_t begin, std::size_t end) {
+          lanes_detail::scalar_dot(u.data(), v.data(), t, out.data(), begin, end);
+        });
+  }
+#else
+  (void)path;
+#endif
+  lanes_detail::scalar_dot(u.data(), v.data(), t, out.data(), i, n);
 }
 
 }  // namespace dpcheck::flight::lanes

@@ -1,7 +1,9 @@
 #pragma once
 // Short add, subtract and multiply over arrays, eight of them an instruction where the
-// machine has AVX2: the first piece of a batched emulation (issue 23). Not yet used by the
-// variants, whose tests take one pair at a time (README, "Performance").
+// machine has AVX2, and two stages of the LOS test over arrays of 3-vectors built on them:
+// the matrix-vector product (MV6S3) and the VV6S3 dot product compared with a limit. The
+// variants' batched decision (Ops::decide, variants/building_blocks.hpp) composes the
+// stages; the arithmetic operators alone serve tests and benchmarks.
 //
 // The contract is the scalar loop's: add(x, y, out) leaves out[i] == x[i] + y[i] for every i,
 // bit for bit as hfp32's own operator gives it, counts the same underflow and significance
@@ -15,9 +17,11 @@
 //
 // Held to the scalar operators over 10^6 (10^7, label flight-long) operand pairs an
 // operation and every directed case, on both paths (tests/flight/test_hfp_lanes.cpp).
+#include <cstdint>
 #include <span>
 
 #include "flight/hfp.hpp"
+#include "flight/hfp_eigen.hpp"
 
 namespace dpcheck::flight::lanes {
 
@@ -44,5 +48,38 @@ void sub(std::span<const hfp32> x, std::span<const hfp32> y, std::span<hfp32> ou
 /// out[i] = x[i] * y[i].
 void mul(std::span<const hfp32> x, std::span<const hfp32> y, std::span<hfp32> out,
          Path path = Path::automatic);
+
+/// Short 3-vectors and 3x3 matrices, as the variants hold them.
+using Vec3s = Eigen::Matrix<hfp32, 3, 1>;
+using Mat3s = Eigen::Matrix<hfp32, 3, 3>;
+
+/// out[i] = m * in[i] for i < out.size(), bit for bit as the scalar product gives it
+/// (flight/hfp_eigen.hpp: MV6S3, row i = (m_i0 v0 + m_i1 v1) + m_i2 v2, short multiplies and
+/// guard-digit adds), with the same events and the same interrupt at the same element. Lanes:
+/// eight vectors a block under AddPolicy::guard_digit; a block with a special lane (a matrix
+/// entry or component neither normalized nor a true zero, an exponent out of range) is done
+/// again by the scalar product. out may be in.
+void matvec(const Mat3s& m, std::span<const Vec3s> in, std::span<Vec3s> out,
+            Path path = Path::automatic);
+
+/// out[i] = 1 if u[i].dot(v[i]) > t else 0, as hfp32's dot product (VV6S3: exact products,
+/// long adds under the thread's AddPolicy, stored short) and comparison decide it, with the
+/// same events (a long sum of zero: significance) and the same interrupt at the same element.
+///
+/// Lanes, without forming the long sums: the products are exact in binary64, and for t > 0
+/// the stored-short sum exceeds t exactly when the long sum L reaches t+ = t.next_up() (the
+/// truncation is monotone and t+ has six digits). L differs from the exact sum S by less
+/// than 2^-46.9 P, P the largest product magnitude, 16^(e-1) <= P < 16^e: two long adds,
+/// each of operands below 16^(e+1) and a result below 16^(e+1), lose under one unit of the
+/// guard digit in the alignment (16^(e-15), then 16^(e-14)) and under one unit of the 14th
+/// digit in the truncation (16^(e-13) each; policy wide loses only this), in all under
+/// 2.07 * 16^(e-13) <= 2.07 * 16^-12 P. Binary64's two roundings of S add under 2^-50.6 P,
+/// and the comparisons' own rounding under 2^-51.4 P. A lane is decided when S, less or more
+/// than B = 2^-44 P (six times the sum of these), lies on one side of t+; it is left to the
+/// scalar path when it lies within B of t+ or of zero (where a long sum may vanish). Components
+/// need characteristics X'30'..X'50' (magnitudes 16^-17 .. 16^16) or a true zero, so no product or
+/// sum leaves the exponent range; t needs the same, and t > 0.
+void dot_exceeds(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 t,
+                 std::span<std::uint8_t> out, Path path = Path::automatic);
 
 }  // namespace dpcheck::flight::lanes

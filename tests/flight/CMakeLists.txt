@@ -14,6 +14,13 @@ dpcheck_add_test(test_hfp_lanes SOURCES test_hfp_lanes.cpp LIBS dpcheck::flight 
 dpcheck_add_test(test_hfp_lanes_long SOURCES test_hfp_lanes.cpp LIBS dpcheck::flight
                  LABELS flight-long)
 target_compile_definitions(test_hfp_lanes_long PRIVATE DPCHECK_HFP_LANES_LONG)
+# The LOS test's stages in lanes (matrix-vector product, dot product against a limit)
+# against the scalar loops: 10^6 vectors a stage and policy, 10^7 in the _long test.
+dpcheck_add_test(test_hfp_lanes_los SOURCES test_hfp_lanes_los.cpp LIBS dpcheck::flight
+                 LABELS flight)
+dpcheck_add_test(test_hfp_lanes_los_long SOURCES test_hfp_lanes_los.cpp LIBS dpcheck::flight
+                 LABELS flight-long)
+target_compile_definitions(test_hfp_lanes_los_long PRIVATE DPCHECK_HFP_LANES_LONG)
 # The HAL/S run-time routines, short and long (flight/halsrt.hpp), against a second, independent reading in
 # exact rationals (GMP's C++ interface, libgmpxx: part of Debian's libgmp-dev).
 find_library(GMPXX_LIBRARY NAMES gmpxx REQUIRED)

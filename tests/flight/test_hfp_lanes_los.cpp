@@ -1,0 +1,420 @@
+// The LOS test's two stages in AVX2 lanes (flight/hfp_lanes.hpp: matvec, dot_exceeds) held
+// to the scalar loops they replace (Path::scalar: the emulator's own product, dot product
+// and comparison): every stored word or decision, the exponent overflow and the element it
+// is taken at (with what was written before it), and the underflow and significance counts.
+//
+// Draws, 10^6 vectors (pairs) a stage and add policy (10^7 in test_hfp_lanes_los_long,
+// label flight-long), in arrays of 64 (eight blocks), each draw family required to reach
+// what it is for:
+// - the variants' own operands: unit vectors, the small-angle and exact DP matrices for
+//   delta in 10^-7 .. 10^-1, end points as the raw test sees them, limits near their cosine;
+// - limits set on the decision's edge: t the stored-short dot product of a pair, or the value
+//   below it, so that the answer turns on the last digit;
+// - words from the whole characteristic range (test_hfp_fast's draw), true zeros among
+//   them, which overflow, underflow, cancel to zero and fall outside the lanes' range;
+// - directed sums that the binary64 decision cannot settle (exact sums on the limit, a long
+//   sum truncated below the limit whose exact value lies above it), which the lanes must
+//   leave to the scalar path: a lane margin B of zero gets these wrong.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "flight/hfp.hpp"
+#include "flight/hfp_lanes.hpp"
+#include "tests/flight/hfp_pairs.hpp"
+
+namespace {
+
+namespace fl = dpcheck::flight;
+namespace lanes = dpcheck::flight::lanes;
+using dpcheck::flight::testing::Draw;
+using dpcheck::flight::testing::hex;
+using dpcheck::flight::testing::Word;
+using fl::hfp32;
+using lanes::Mat3s;
+using lanes::Vec3s;
+
+constexpr std::uint64_t kSeed = 0x4C414E45534C4F53ull;  // "LANESLOS"
+#ifdef DPCHECK_HFP_LANES_LONG
+constexpr long kItems = 10'000'000;
+#else
+constexpr long kItems = 1'000'000;
+#endif
+constexpr std::size_t kArray = 64;
+
+/// What one call did: the stored words (or decisions; untouched elements keep a marker),
+/// whether it took an exponent overflow, and the events.
+struct Outcome {
+  std::vector<std::uint32_t> words;
+  bool overflow = false;
+  std::uint64_t underflow = 0, significance = 0;
+  bool operator==(const Outcome&) const = default;
+};
+
+template <class F>
+Outcome observe(F&& f) {
+  fl::events() = {};
+  Outcome o;
+  try {
+    f(o.words);
+  } catch (const fl::ExponentOverflow&) {
+    o.overflow = true;
+  }
+  o.underflow = fl::events().underflow;
+  o.significance = fl::events().significance;
+  return o;
+}
+
+constexpr std::uint32_t kMarker = 0x7EADBEEFu;  // never a result here
+
+Outcome run_matvec(const Mat3s& m, const std::vector<Vec3s>& in, lanes::Path path) {
+  return observe([&](std::vector<std::uint32_t>& words) {
+    std::vector<Vec3s> out(in.size(), Vec3s::Constant(hfp32::raw(kMarker)));
+    struct Dump {  // the words stored, whether the call returns or throws
+      std::vector<Vec3s>& out;
+      std::vector<std::uint32_t>& words;
+      ~Dump() {
+        for (const Vec3s& v : out)
+          for (int k = 0; k < 3; ++k) words.push_back(v(k).bits());
+      }
+    } dump{out, words};
+    lanes::matvec(m, in, out, path);
+  });
+}
+
+Outcome run_dot(const std::vector<Vec3s>& u, const std::vector<Vec3s>& v, hfp32 t,
+                lanes::Path path) {
+  return observe([&](std::vector<std::uint32_t>& words) {
+    std::vector<std::uint8_t> out(u.size(), 0xA5);
+    struct Dump {
+      std::vector<std::uint8_t>& out;
+      std::vector<std::uint32_t>& words;
+      ~Dump() {
+        for (std::uint8_t b : out) words.push_back(b);
+      }
+    } dump{out, words};
+    lanes::dot_exceeds(u, v, t, out, path);
+  });
+}
+
+struct Totals {
+  std::string name;
+  long arrays = 0, mismatches = 0, overflowed = 0, lane_blocks = 0, scalar_blocks = 0;
+  bool decisions = false;  ///< the calls store decisions (0 or 1), not words
+  long accepted = 0, decided = 0;
+  std::uint64_t underflow = 0, significance = 0;
+
+  template <class F>
+  void compare(F&& call, const std::string& what) {
+    const lanes::Counts before = lanes::counts();
+    const Outcome got = call(lanes::Path::automatic);
+    const lanes::Counts after = lanes::counts();
+    lane_blocks += static_cast<long>(after.lane_blocks - before.lane_blocks);
+    scalar_blocks += static_cast<long>(after.scalar_blocks - before.scalar_blocks);
+    const Outcome want = call(lanes::Path::scalar);
+    ++arrays;
+    overflowed += want.overflow;
+    underflow += want.underflow;
+    significance += want.significance;
+    for (std::uint32_t w : want.words)
+      if (decisions && (w == 1 || w == 0)) {
+        ++decided;
+        accepted += w;
+      }
+    if (got == want) return;
+    if (++mismatches > 5) return;
+    std::printf("MISMATCH %s (%s): overflow %d/%d underflow %llu/%llu significance %llu/%llu\n",
+                name.c_str(), what.c_str(), got.overflow, want.overflow,
+                static_cast<unsigned long long>(got.underflow),
+                static_cast<unsigned long long>(want.underflow),
+                static_cast<unsigned long long>(got.significance),
+                static_cast<unsigned long long>(want.significance));
+    for (std::size_t i = 0; i < got.words.size() && i < want.words.size(); ++i)
+      if (got.words[i] != want.words[i]) {
+        std::printf("  word %zu: lanes %s, scalar %s\n", i, hex(got.words[i], 6).c_str(),
+                    hex(want.words[i], 6).c_str());
+        break;
+      }
+  }
+  void report() const {
+    std::printf(
+        "%s: %ld arrays, %ld mismatches (overflowed %ld, underflow %llu, significance %llu, "
+        "decisions %ld of which accepted %ld; blocks in lanes %ld, redone scalar %ld)\n",
+        name.c_str(), arrays, mismatches, overflowed, static_cast<unsigned long long>(underflow),
+        static_cast<unsigned long long>(significance), decided, accepted, lane_blocks,
+        scalar_blocks);
+    std::fflush(stdout);
+  }
+};
+
+std::string words_of(const Vec3s& v) {
+  return hex(v(0).bits(), 6) + " " + hex(v(1).bits(), 6) + " " + hex(v(2).bits(), 6);
+}
+
+/// A unit vector, uniform on the sphere, in hfp32.
+Vec3s unit_vector(std::mt19937_64& rng) {
+  std::normal_distribution<double> n;
+  double a[3];
+  double r2 = 0;
+  do {
+    r2 = 0;
+    for (double& x : a) {
+      x = n(rng);
+      r2 += x * x;
+    }
+  } while (r2 < 1e-6);
+  const double r = std::sqrt(r2);
+  return Vec3s(hfp32(a[0] / r), hfp32(a[1] / r), hfp32(a[2] / r));
+}
+
+/// A unit vector within `angle` radians of u.
+Vec3s near(const Vec3s& u, double angle, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  const double a[3] = {static_cast<double>(u(0)) + angle * uni(rng),
+                       static_cast<double>(u(1)) + angle * uni(rng),
+                       static_cast<double>(u(2)) + angle * uni(rng)};
+  const double r = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  return Vec3s(hfp32(a[0] / r), hfp32(a[1] / r), hfp32(a[2] / r));
+}
+
+Mat3s dp_matrix(std::mt19937_64& rng, bool exact) {
+  const double delta = std::pow(10.0, std::uniform_real_distribution<double>(-7, -1)(rng));
+  const hfp32 d(delta);
+  Mat3s m;
+  if (exact) {
+    const hfp32 c(std::cos(delta)), s(std::sin(delta));
+    m << c, -s, hfp32(0), s, c, hfp32(0), hfp32(0), hfp32(0), hfp32(1);
+  } else {
+    m << hfp32(1), -d, hfp32(0), d, hfp32(1), hfp32(0), hfp32(0), hfp32(0), hfp32(1);
+  }
+  return m;
+}
+
+class HfpLanesLos : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!lanes::avx2_available()) GTEST_SKIP() << "this processor has no AVX2: no lanes to test";
+  }
+};
+
+const fl::AddPolicy kPolicies[] = {fl::AddPolicy::guard_digit, fl::AddPolicy::wide};
+
+// The variants' operands: the DP matrices on unit vectors.
+TEST_F(HfpLanesLos, MatvecOnTheVariantsOperands) {
+  for (fl::AddPolicy policy : kPolicies) {
+    const fl::PolicyScope scope({.add = policy});
+    Totals run{"matvec, DP matrices, " + std::string(fl::name(policy))};
+    std::mt19937_64 rng(kSeed + 1);
+    std::vector<Vec3s> in(kArray);
+    for (long done = 0; done < kItems; done += static_cast<long>(kArray)) {
+      const Mat3s m = dp_matrix(rng, (done / static_cast<long>(kArray)) % 2 == 1);
+      for (Vec3s& x : in) x = unit_vector(rng);
+      run.compare([&](lanes::Path p) { return run_matvec(m, in, p); }, "a DP matrix");
+    }
+    run.report();
+    EXPECT_EQ(run.mismatches, 0) << run.name;
+    // The small-angle matrix's third row sums two zero products: a significance event.
+    EXPECT_GT(run.significance, 0u) << run.name;
+    if (policy == fl::AddPolicy::guard_digit) {
+      EXPECT_EQ(run.lane_blocks, run.arrays * 8) << run.name << ": every block in lanes";
+    } else {
+      EXPECT_EQ(run.lane_blocks, 0) << run.name << ": the wide add has no lanes";
+    }
+  }
+}
+
+// Words of the whole range in the matrix and the vectors: overflow, underflow, zero sums,
+// and words that are neither normalized nor a true zero.
+TEST_F(HfpLanesLos, MatvecOnWordsOfTheWholeRange) {
+  for (fl::AddPolicy policy : kPolicies) {
+    const fl::PolicyScope scope({.add = policy});
+    Totals run{"matvec, any words, " + std::string(fl::name(policy))};
+    Draw draw(6, kSeed + 2);
+    std::mt19937_64 rng(kSeed + 3);
+    std::vector<Vec3s> in(kArray);
+    auto word = [&](bool narrow) {
+      Word w = draw.pair().first;
+      // Narrow: characteristics 0x30 .. 0x4F, where products and sums stay in range.
+      if (narrow && w != 0) w = (w & 0x80FFFFFFu) | (Word(0x30 + ((w >> 24) & 0x1F)) << 24);
+      return hfp32::raw(static_cast<std::uint32_t>(w));
+    };
+    for (long done = 0; done < kItems; done += static_cast<long>(kArray)) {
+      const long k = done / static_cast<long>(kArray);
+      const bool narrow = k % 4 != 0;
+      Mat3s m;
+      for (int i = 0; i < 9; ++i) m(i / 3, i % 3) = word(narrow);
+      if (k % 16 == 5) m(1, 1) = hfp32::raw(0x40000001u);  // an unnormalized entry
+      for (Vec3s& x : in) x = Vec3s(word(narrow), word(narrow), word(narrow));
+      if (k % 8 == 3) in[rng() % kArray](rng() % 3) = hfp32::raw(0x00000001u);  // unnormalized
+      run.compare([&](lanes::Path p) { return run_matvec(m, in, p); }, "words");
+    }
+    run.report();
+    EXPECT_EQ(run.mismatches, 0) << run.name;
+    EXPECT_GT(run.overflowed, 0) << run.name;
+    EXPECT_GT(run.underflow, 0u) << run.name;
+    EXPECT_GT(run.significance, 0u) << run.name;
+    if (policy == fl::AddPolicy::guard_digit) {
+      EXPECT_GT(run.lane_blocks, run.arrays) << run.name;
+      EXPECT_GT(run.scalar_blocks, 0) << run.name;
+    }
+  }
+}
+
+// The raw test's dot products: end points of the DP matrices, a limit near their cosine,
+// half the arrays with the limit on the edge of a pair's decision.
+TEST_F(HfpLanesLos, DotOnTheVariantsOperands) {
+  for (fl::AddPolicy policy : kPolicies) {
+    const fl::PolicyScope scope({.add = policy});
+    Totals run{"dot_exceeds, end points, " + std::string(fl::name(policy))};
+    run.decisions = true;
+    std::mt19937_64 rng(kSeed + 4);
+    std::vector<Vec3s> u(kArray), v(kArray);
+    for (long done = 0; done < kItems; done += static_cast<long>(kArray)) {
+      const long k = done / static_cast<long>(kArray);
+      const Mat3s m = dp_matrix(rng, k % 2 == 1);
+      const double angle = std::pow(10.0, std::uniform_real_distribution<double>(-6, -1.5)(rng));
+      for (std::size_t i = 0; i < kArray; ++i) {
+        const Vec3s a = unit_vector(rng);
+        u[i] = m * a;
+        v[i] = m * near(a, angle, rng);
+      }
+      hfp32 t(std::cos(angle));
+      if (k % 2 == 0) {
+        // The limit on the edge: the stored dot product of one pair, or the value below it.
+        const std::size_t j = rng() % kArray;
+        const hfp32 dot = u[j].dot(v[j]);
+        t = k % 4 == 0 ? dot : dot.next_down();
+      }
+      run.compare([&](lanes::Path p) { return run_dot(u, v, t, p); }, "t " + hex(t.bits(), 6));
+    }
+    run.report();
+    EXPECT_EQ(run.mismatches, 0) << run.name;
+    EXPECT_GT(run.accepted, run.decided / 10) << run.name;
+    EXPECT_LT(run.accepted, run.decided - run.decided / 10) << run.name;
+    // Nearly every block in lanes: undecided lanes lie within 2^-44 of the limit.
+    EXPECT_GT(run.lane_blocks, run.arrays * 8 * 99 / 100) << run.name;
+  }
+}
+
+// Words of the whole range: zero products and sums, overflowed products (left to the scalar
+// path, which takes the interrupt), components outside the lanes' range.
+TEST_F(HfpLanesLos, DotOnWordsOfTheWholeRange) {
+  for (fl::AddPolicy policy : kPolicies) {
+    const fl::PolicyScope scope({.add = policy});
+    Totals run{"dot_exceeds, any words, " + std::string(fl::name(policy))};
+    run.decisions = true;
+    Draw draw(6, kSeed + 5);
+    std::mt19937_64 rng(kSeed + 6);
+    std::vector<Vec3s> u(kArray), v(kArray);
+    auto word = [&](int mode) {
+      Word w = draw.pair().first;
+      // Mode 1: characteristics 0x38 .. 0x47 (the lanes' range); mode 2: 0x40 .. 0x41.
+      if (mode == 1 && w != 0) w = (w & 0x80FFFFFFu) | (Word(0x38 + ((w >> 24) & 0xF)) << 24);
+      if (mode == 2 && w != 0) w = (w & 0x80FFFFFFu) | (Word(0x40 + ((w >> 24) & 0x1)) << 24);
+      return hfp32::raw(static_cast<std::uint32_t>(w));
+    };
+    for (long done = 0; done < kItems; done += static_cast<long>(kArray)) {
+      const long k = done / static_cast<long>(kArray);
+      const int mode = static_cast<int>(k % 3);
+      for (std::size_t i = 0; i < kArray; ++i) {
+        u[i] = Vec3s(word(mode), word(mode), word(mode));
+        v[i] = Vec3s(word(mode), word(mode), word(mode));
+        if (k % 5 == 1 && i % 9 == 0) v[i] = -u[i];       // a zero first sum, or a zero dot product
+        if (k % 5 == 2 && i % 7 == 0) v[i](0) = hfp32();  // a zero product
+      }
+      hfp32 t = word(2);
+      if (t.negative() || t.is_zero()) t = hfp32::raw(0x40800000u);
+      if (k % 4 == 3) {
+        try {
+          const std::size_t j = rng() % kArray;
+          const hfp32 dot = u[j].dot(v[j]);
+          if (!dot.negative() && !dot.is_zero()) t = rng() % 2 ? dot : dot.next_down();
+        } catch (const fl::ExponentOverflow&) {
+        }
+      }
+      run.compare([&](lanes::Path p) { return run_dot(u, v, t, p); }, "t " + hex(t.bits(), 6));
+    }
+    run.report();
+    EXPECT_EQ(run.mismatches, 0) << run.name;
+    EXPECT_GT(run.overflowed, 0) << run.name;
+    EXPECT_GT(run.underflow, 0u) << run.name;
+    EXPECT_GT(run.significance, 0u) << run.name;
+    EXPECT_GT(run.lane_blocks, run.arrays) << run.name;
+    EXPECT_GT(run.scalar_blocks, run.arrays / 10) << run.name;
+  }
+}
+
+// Sums the binary64 decision cannot settle, in every position of two blocks and a tail;
+// v = (1, 1, 1), so the products are u's components.
+TEST_F(HfpLanesLos, DotDirectedOnTheLimit) {
+  const hfp32 t = hfp32::raw(0x40FFFFD4u);  // TOL12 in the short format
+  const hfp32 tp = t.next_up();
+  const hfp32 one(1);
+  struct Case {
+    const char* what;
+    Vec3s u;
+    bool accepted;  // the scalar path's answer, stated for the reader; checked too
+    bool in_lanes;  // decided by the lanes (S at least B from t+ and from zero)
+  };
+  const Case cases[] = {
+      // The long sum is t+ exactly: accepted (to_short gives t+ > t).
+      {"exactly t+", Vec3s(tp, hfp32(), hfp32()), true, false},
+      {"t+ from two parts", Vec3s(tp - hfp32::raw(0x3B100000u), hfp32::raw(0x3B100000u), hfp32()),
+       true, false},
+      // t+ - 16^-15 is truncated to t+ - 16^-14 by the first long add; adding 1.5 16^-15
+      // keeps only its guard digit: L = t+ - 15 16^-15 < t+, rejected, while the exact sum
+      // t+ + 0.5 16^-15 lies above t+.
+      {"truncated below t+", Vec3s(tp, hfp32::raw(0xB2100000u), hfp32::raw(0x32180000u)), false,
+       false},
+      // The same with the guard digit's part lost entirely: L = t+, accepted.
+      {"a part below the guard digit", Vec3s(tp, hfp32::raw(0x31100000u), hfp32()), true, false},
+      // Cancellation to zero: two significance events in the scalar path (the first sum and
+      // the second), rejected; left to it, as S is within B of zero.
+      {"cancelling to zero", Vec3s(one, -one, hfp32()), false, false},
+      // A zero first sum (its event counted by the lanes) and a sum far from zero and t+.
+      {"cancelling to a small sum", Vec3s(one, -one, hfp32::raw(0x3A100000u)), false, true},
+  };
+  for (fl::AddPolicy policy : kPolicies) {
+    const fl::PolicyScope scope({.add = policy});
+    Totals run{"dot_exceeds, directed, " + std::string(fl::name(policy))};
+    run.decisions = true;
+    long left_to_scalar = 0;
+    for (const Case& c : cases) {
+      left_to_scalar += c.in_lanes ? 0 : 3;  // three of the four positions are in blocks
+      std::vector<std::uint8_t> one_out(1);
+      const std::vector<Vec3s> u1{c.u}, v1{Vec3s(one, one, one)};
+      lanes::dot_exceeds(u1, v1, t, one_out, lanes::Path::scalar);
+      EXPECT_EQ(one_out[0] != 0, c.accepted) << c.what << " " << words_of(c.u);
+      for (std::size_t at : {std::size_t{0}, std::size_t{5}, std::size_t{11}, std::size_t{17}}) {
+        std::mt19937_64 rng(at);
+        std::vector<Vec3s> u(19), v(19);
+        for (std::size_t i = 0; i < u.size(); ++i) {
+          u[i] = unit_vector(rng);
+          v[i] = near(u[i], 0.005, rng);
+        }
+        u[at] = c.u;
+        v[at] = Vec3s(one, one, one);
+        run.compare([&](lanes::Path p) { return run_dot(u, v, t, p); }, c.what);
+      }
+    }
+    run.report();
+    EXPECT_EQ(run.mismatches, 0) << run.name;
+    // Each undecidable case's block left the lanes, and no other block did.
+    EXPECT_EQ(run.scalar_blocks, left_to_scalar) << run.name;
+    EXPECT_GT(run.significance, 0u) << run.name;
+  }
+}
+
+TEST(HfpLanesLosContract, ShortArraysAreRefused) {
+  std::vector<Vec3s> a(4), b(3), out(4);
+  std::vector<std::uint8_t> decided(4);
+  EXPECT_THROW(lanes::matvec(Mat3s::Identity(), b, out), std::invalid_argument);
+  EXPECT_THROW(lanes::dot_exceeds(a, b, hfp32(1), decided), std::invalid_argument);
+}
+
+}  // namespace
