@@ -31,6 +31,7 @@ struct Case {
   std::vector<vs::Vec3<T>> u, v;
   vs::Mat3<T> m;
   vs::Thresholds<T> th;
+  mutable std::vector<std::uint8_t> decisions;
 };
 
 template <class V, class T>
@@ -42,15 +43,18 @@ std::shared_ptr<const Case<T>> make_case(const std::vector<PairD>& pairs) {
   }
   c->m = V::template dp<T>(vs::from_decimal<T>(kDelta));
   c->th = vs::make_thresholds<T>(kTol12);
+  c->decisions.resize(c->u.size());
   return c;
 }
 
+/// The batch's decisions as the variant's Ops::decide forms them (in hfp32, the pieces'
+/// lanes where they have them; in every other scalar, the loop over pairs, inlined), then
+/// counted: the same call in every scalar.
 template <class V, class T>
 [[gnu::noinline]] std::size_t count(const Case<T>& c) {
+  vs::decide_of<V, T>()(c.m, c.u, c.v, c.th, c.decisions);
   std::size_t n = 0;
-  for (std::size_t i = 0; i < c.u.size(); ++i)
-    n += V::template accepts<T>(V::template endpoint<T>(c.m, c.u[i]),
-                                V::template endpoint<T>(c.m, c.v[i]), c.th);
+  for (std::uint8_t d : c.decisions) n += d;
   return n;
 }
 

@@ -234,39 +234,74 @@ template <int r>
       std::popcount(static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(mask)))));
 }
 
-/// The matrix's nine words, m[3 i + j] = m(i, j).
-struct Words9 {
+/// The matrix's nine words, m[3 i + j] = m(i, j), and what each is to the product: a true
+/// zero, the unit X'41100000', or any other value.
+enum class Entry : std::uint8_t { zero, one, general };
+struct Matrix9 {
   std::uint32_t m[9];
+  Entry kind[9];
 };
+
+/// m_ij v_j for matrix entry k; *known_zero set when it is a true zero in every lane, known
+/// from the matrix alone. The format's identities, which hold for every operand the lanes
+/// take (a normalized value or a true zero): 0 * v is a true zero and 1 * v is v, with no
+/// event (the multiply's characteristic is v's; its fraction, v's times 16^-1, shifted back
+/// one digit).
+[[gnu::target("avx2")]] inline V term(const Matrix9& a, int k, V v, V& special, bool* known_zero) {
+  *known_zero = a.kind[k] == Entry::zero;
+  if (a.kind[k] == Entry::zero) return _mm256_setzero_si256();
+  if (a.kind[k] == Entry::one) return v;
+  return mul8(splat(a.m[k]), v, special);
+}
+
+/// acc += t, the guard-digit add, counting its zero sums in *zeros. With a term known to be
+/// zero the add is the identity x + 0 = x for a normalized x, and 0 + 0 a true zero with a
+/// significance event (flight/hfp.hpp, add_words): the other term's zero lanes are counted.
+/// (Values and flags kept apart: a struct of both, copied through memory, stalls the
+/// store forwarding and costs more than the arithmetic saved.)
+[[gnu::target("avx2")]] inline void accumulate(V& acc, bool& acc_zero, V t, bool t_zero, V& special,
+                                               unsigned& zeros) {
+  if (acc_zero && t_zero) {
+    zeros += 8;
+  } else if (t_zero) {
+    zeros += lanes_set(_mm256_cmpeq_epi32(acc, _mm256_setzero_si256()));
+  } else if (acc_zero) {
+    zeros += lanes_set(_mm256_cmpeq_epi32(t, _mm256_setzero_si256()));
+    acc = t;
+    acc_zero = false;
+  } else {
+    V zero;
+    acc = add8(acc, t, special, zero);
+    zeros += lanes_set(zero);
+  }
+}
 
 /// Eight matrix-vector products in the scalar product's order: the rows advance together,
 /// row i = (m_i0 x + m_i1 y) + m_i2 z, each product the short multiply, each sum the
-/// guard-digit add. Stored with its zero sums added to *significance, or (a special lane)
-/// nothing done and false.
-[[gnu::target("avx2")]] bool matvec_block(const Words9& words, const Vec3s* in, Vec3s* out,
+/// guard-digit add (zero and unit entries by the identities above). Stored with its zero
+/// sums added to *significance, or (a special lane) nothing done and false.
+[[gnu::target("avx2")]] bool matvec_block(const Matrix9& a, const Vec3s* in, Vec3s* out,
                                           std::uint64_t* significance) {
-  struct {
-    V m[9];
-  } s;
-  for (int k = 0; k < 9; ++k) s.m[k] = splat(words.m[k]);
   V x, y, z;
   load3(in, x, y, z);
   V special = _mm256_or_si256(invalid(x), _mm256_or_si256(invalid(y), invalid(z)));
-  V zero;
   unsigned zeros = 0;
-  V r0 = mul8(s.m[0], x, special), r1 = mul8(s.m[3], x, special), r2 = mul8(s.m[6], x, special);
-  r0 = add8(r0, mul8(s.m[1], y, special), special, zero);
-  zeros += lanes_set(zero);
-  r1 = add8(r1, mul8(s.m[4], y, special), special, zero);
-  zeros += lanes_set(zero);
-  r2 = add8(r2, mul8(s.m[7], y, special), special, zero);
-  zeros += lanes_set(zero);
-  r0 = add8(r0, mul8(s.m[2], z, special), special, zero);
-  zeros += lanes_set(zero);
-  r1 = add8(r1, mul8(s.m[5], z, special), special, zero);
-  zeros += lanes_set(zero);
-  r2 = add8(r2, mul8(s.m[8], z, special), special, zero);
-  zeros += lanes_set(zero);
+  bool z0, z1, z2, tz;
+  V r0 = term(a, 0, x, special, &z0);
+  V r1 = term(a, 3, x, special, &z1);
+  V r2 = term(a, 6, x, special, &z2);
+  V t = term(a, 1, y, special, &tz);
+  accumulate(r0, z0, t, tz, special, zeros);
+  t = term(a, 4, y, special, &tz);
+  accumulate(r1, z1, t, tz, special, zeros);
+  t = term(a, 7, y, special, &tz);
+  accumulate(r2, z2, t, tz, special, zeros);
+  t = term(a, 2, z, special, &tz);
+  accumulate(r0, z0, t, tz, special, zeros);
+  t = term(a, 5, z, special, &tz);
+  accumulate(r1, z1, t, tz, special, zeros);
+  t = term(a, 8, z, special, &tz);
+  accumulate(r2, z2, t, tz, special, zeros);
   if (!_mm256_testz_si256(special, special)) return false;
   store3(out, r0, r1, r2);
   *significance += zeros;
@@ -444,8 +479,13 @@ void matvec(const Mat3s& m, std::span<const Vec3s> in, std::span<Vec3s> out, Pat
     lanes = e.is_zero() || (e.bits() & 0x00F00000u) != 0;
   }
   if (lanes) {
-    lanes_detail::Words9 s;
-    for (int k = 0; k < 9; ++k) s.m[k] = m(k / 3, k % 3).bits();
+    lanes_detail::Matrix9 s;
+    for (int k = 0; k < 9; ++k) {
+      s.m[k] = m(k / 3, k % 3).bits();
+      s.kind[k] = s.m[k] == 0             ? lanes_detail::Entry::zero
+                  : s.m[k] == 0x41100000u ? lanes_detail::Entry::one
+                                          : lanes_detail::Entry::general;
+    }
     i = lanes_detail::stage_blocks(
         n,
         [&](std::size_t at, std::uint64_t* significance) {

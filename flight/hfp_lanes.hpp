@@ -58,7 +58,11 @@ using Mat3s = Eigen::Matrix<hfp32, 3, 3>;
 /// guard-digit adds), with the same events and the same interrupt at the same element. Lanes:
 /// eight vectors a block under AddPolicy::guard_digit; a block with a special lane (a matrix
 /// entry or component neither normalized nor a true zero, an exponent out of range) is done
-/// again by the scalar product. out may be in.
+/// again by the scalar product. out may be in. A matrix entry that is a true zero or the unit
+/// X'41100000' (six of the nine in either DP matrix) takes its product by the format's
+/// identities, 0 v = 0 and 1 v = v, and a sum with a zero product by x + 0 = x, the zero
+/// sums among them counted as significance events as the full sum counts them: the same
+/// words and events for fewer operations.
 void matvec(const Mat3s& m, std::span<const Vec3s> in, std::span<Vec3s> out,
             Path path = Path::automatic);
 

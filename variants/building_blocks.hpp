@@ -2,9 +2,15 @@
 // The pieces the memo's variants are assembled from. A variant is a struct naming one
 // matrix form, one end-point treatment and one LOS test, so a new variant (or a test-only
 // mutant) reuses the exact arithmetic of the others except where it differs on purpose.
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <span>
+#include <type_traits>
 
 #include "flight/halsrt.hpp"
+#include "flight/hfp_lanes.hpp"
 #include "variants/types.hpp"
 #include "variants/variant.hpp"
 
@@ -65,6 +71,17 @@ struct RawEndpoints {
   static Vec3<T> endpoint(const Mat3<T>& dp, const Vec3<T>& v) {
     return dp * v;
   }
+  /// The batched form of endpoint (Assembled::decide): in hfp32, eight products at a time in
+  /// lanes (flight/hfp_lanes.hpp, held to this very product).
+  using batched_form = RawEndpoints;
+  template <class T>
+  static void endpoints(const Mat3<T>& dp, std::span<const Vec3<T>> in, std::span<Vec3<T>> out) {
+    if constexpr (std::is_same_v<T, hfp32>) {
+      flight::lanes::matvec(dp, in, out);
+    } else {
+      for (std::size_t i = 0; i < out.size(); ++i) out[i] = dp * in[i];
+    }
+  }
 };
 
 /// End points unitized after rotation, before the LOS test (memo fix 2), as HAL/S UNIT.
@@ -97,6 +114,18 @@ struct InnerProductTest {
   static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
     return u.dot(v) > th.tol12;
   }
+  /// The batched form of accepts (Assembled::decide): in hfp32, the VV6S3 dot products
+  /// against TOL12 in lanes (flight/hfp_lanes.hpp, held to this very comparison).
+  using batched_form = InnerProductTest;
+  template <class T>
+  static void decide(std::span<const Vec3<T>> u, std::span<const Vec3<T>> v,
+                     const Thresholds<T>& th, std::span<std::uint8_t> out) {
+    if constexpr (std::is_same_v<T, hfp32>) {
+      flight::lanes::dot_exceeds(u, v, th.tol12, out);
+    } else {
+      for (std::size_t i = 0; i < out.size(); ++i) out[i] = accepts(u[i], v[i], th) ? 1 : 0;
+    }
+  }
 };
 
 /// sin ρ = |U×V| (memo fix 3), accepted when below sin(acos TOL12); U·V > 0 rejects the
@@ -112,6 +141,25 @@ struct CrossProductTest {
     return los_value(u, v) < th.sin_tol && u.dot(v) > T(0);
   }
 };
+
+/// Whether an end-point piece's batched form computes its endpoint: it declares one
+/// (batched_form) and its endpoint is that form's own, not one a derived piece (a mutant)
+/// put in its place.
+template <class Endpoints, class T>
+constexpr bool endpoints_batched() {
+  if constexpr (requires { typename Endpoints::batched_form; })
+    return &Endpoints::template endpoint<T> == &Endpoints::batched_form::template endpoint<T>;
+  else
+    return false;
+}
+/// The same for a test piece's accepts.
+template <class Test, class T>
+constexpr bool test_batched() {
+  if constexpr (requires { typename Test::batched_form; })
+    return &Test::template accepts<T> == &Test::batched_form::template accepts<T>;
+  else
+    return false;
+}
 
 template <class Matrix>
 constexpr MatrixForm form_of() {
@@ -142,6 +190,54 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
   using Test::los_value;
   static constexpr int first_sample = 0;
   static constexpr int last_sample = 20;
+
+  /// Ops::decide for variant Self (this assembly, or a struct derived from it). Where the
+  /// flight arithmetic has lanes for a piece (hfp32: RawEndpoints, InnerProductTest) and
+  /// Self's end point and test are the pieces' own, the pairs go in chunks of 64 through the
+  /// pieces' batched forms (end points of U, of V, then the test); a chunk that takes a
+  /// program interrupt is done again by the loop over pairs from the chunk's events, so the
+  /// interrupt comes at the same pair with the same decisions and events before it.
+  /// Otherwise: the loop over pairs (decide_pairs), which is what the chunks are held to.
+  template <class Self, class T>
+  static void decide(const Mat3<T>& dp, std::span<const Vec3<T>> u, std::span<const Vec3<T>> v,
+                     const Thresholds<T>& th, std::span<std::uint8_t> out) {
+    constexpr bool own = &Self::template endpoint<T> == &Endpoints::template endpoint<T> &&
+                         &Self::template accepts<T> == &Test::template accepts<T>;
+    if constexpr (own && std::is_same_v<T, hfp32> &&
+                  (endpoints_batched<Endpoints, T>() || test_batched<Test, T>())) {
+      if (u.size() < out.size() || v.size() < out.size())
+        throw std::invalid_argument("decide: fewer pairs than decisions asked for");
+      constexpr std::size_t kChunk = 64;
+      std::array<Vec3<T>, kChunk> eu, ev;
+      for (std::size_t at = 0; at < out.size(); at += kChunk) {
+        const std::size_t n = std::min(kChunk, out.size() - at);
+        const std::span<Vec3<T>> su(eu.data(), n), sv(ev.data(), n);
+        const flight::Events before = flight::events();
+        try {
+          if constexpr (endpoints_batched<Endpoints, T>()) {
+            Endpoints::template endpoints<T>(dp, u.subspan(at, n), su);
+            Endpoints::template endpoints<T>(dp, v.subspan(at, n), sv);
+          } else {
+            for (std::size_t i = 0; i < n; ++i) {
+              su[i] = Endpoints::template endpoint<T>(dp, u[at + i]);
+              sv[i] = Endpoints::template endpoint<T>(dp, v[at + i]);
+            }
+          }
+          if constexpr (test_batched<Test, T>()) {
+            Test::template decide<T>(su, sv, th, out.subspan(at, n));
+          } else {
+            for (std::size_t i = 0; i < n; ++i)
+              out[at + i] = Test::template accepts<T>(su[i], sv[i], th) ? 1 : 0;
+          }
+        } catch (...) {
+          flight::events() = before;
+          decide_pairs<Self, T>(dp, u.subspan(at, n), v.subspan(at, n), th, out.subspan(at, n));
+        }
+      }
+    } else {
+      decide_pairs<Self, T>(dp, u, v, th, out);
+    }
+  }
 };
 
 }  // namespace dpcheck::variants::blocks

@@ -4,6 +4,9 @@
 // naming variants. make_entry<V>() instantiates a variant struct for every scalar.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <span>
+#include <stdexcept>
 #include <string_view>
 #include <tuple>
 
@@ -69,7 +72,26 @@ struct Ops {
   bool (*accepts)(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th);
   /// The unitized alignment vector (aberration correction), memo section 2.1.
   Vec3<T> (*alignment)(const Mat3<T>& dp, const Vec3<T>& v);
+  /// The accept decisions for measured pairs at once: out[i] = accepts(endpoint(dp, u[i]),
+  /// endpoint(dp, v[i]), th) for i < out.size(), with that loop's events and its program
+  /// interrupt at the same pair (decisions before it stored). A variant assembled from
+  /// pieces with batched forms gets them (variants/building_blocks.hpp); any other, the loop.
+  void (*decide)(const Mat3<T>& dp, std::span<const Vec3<T>> u, std::span<const Vec3<T>> v,
+                 const Thresholds<T>& th, std::span<std::uint8_t> out);
 };
+
+/// Ops::decide as the loop over pairs: the definition every batched form is held to.
+template <class V, class T>
+void decide_pairs(const Mat3<T>& dp, std::span<const Vec3<T>> u, std::span<const Vec3<T>> v,
+                  const Thresholds<T>& th, std::span<std::uint8_t> out) {
+  if (u.size() < out.size() || v.size() < out.size())
+    throw std::invalid_argument("decide: fewer pairs than decisions asked for");
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = V::template accepts<T>(V::template endpoint<T>(dp, u[i]),
+                                    V::template endpoint<T>(dp, v[i]), th)
+                 ? 1
+                 : 0;
+}
 
 template <class L>
 struct OpsTupleOf;
@@ -108,10 +130,20 @@ struct Entry {
   }
 };
 
+/// A variant's Ops::decide: its own (V::decide<V, T>, which an assembled variant has), else
+/// the loop over pairs.
+template <class V, class T>
+constexpr auto decide_of() {
+  if constexpr (requires { &V::template decide<V, T>; })
+    return &V::template decide<V, T>;
+  else
+    return &decide_pairs<V, T>;
+}
+
 template <class V, class T>
 Ops<T> make_ops() {
-  return Ops<T>{&V::template dp<T>, &V::template endpoint<T>, &V::template los_value<T>,
-                &V::template accepts<T>, &V::template alignment<T>};
+  return Ops<T>{&V::template dp<T>,      &V::template endpoint<T>,  &V::template los_value<T>,
+                &V::template accepts<T>, &V::template alignment<T>, decide_of<V, T>()};
 }
 
 template <class V, class... T>

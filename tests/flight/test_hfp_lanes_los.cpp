@@ -218,8 +218,9 @@ TEST_F(HfpLanesLos, MatvecOnTheVariantsOperands) {
     }
     run.report();
     EXPECT_EQ(run.mismatches, 0) << run.name;
-    // The small-angle matrix's third row sums two zero products: a significance event.
-    EXPECT_GT(run.significance, 0u) << run.name;
+    // Either matrix's third row, (0 x + 0 y) + 1 z, sums two zero products first: one
+    // significance event a product (z is never zero here).
+    EXPECT_EQ(run.significance, static_cast<std::uint64_t>(kItems)) << run.name;
     if (policy == fl::AddPolicy::guard_digit) {
       EXPECT_EQ(run.lane_blocks, run.arrays * 8) << run.name << ": every block in lanes";
     } else {
@@ -246,8 +247,13 @@ TEST_F(HfpLanesLos, MatvecOnWordsOfTheWholeRange) {
     for (long done = 0; done < kItems; done += static_cast<long>(kArray)) {
       const long k = done / static_cast<long>(kArray);
       const bool narrow = k % 4 != 0;
+      // A quarter of the entries zero and a quarter the unit, as in the DP matrices (the
+      // lanes take their products by the identities 0 v = 0 and 1 v = v).
       Mat3s m;
-      for (int i = 0; i < 9; ++i) m(i / 3, i % 3) = word(narrow);
+      for (int i = 0; i < 9; ++i) {
+        const unsigned r = rng() % 4;
+        m(i / 3, i % 3) = r == 0 ? hfp32() : r == 1 ? hfp32(1) : word(narrow);
+      }
       if (k % 16 == 5) m(1, 1) = hfp32::raw(0x40000001u);  // an unnormalized entry
       for (Vec3s& x : in) x = Vec3s(word(narrow), word(narrow), word(narrow));
       if (k % 8 == 3) in[rng() % kArray](rng() % 3) = hfp32::raw(0x00000001u);  // unnormalized
