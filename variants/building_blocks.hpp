@@ -193,7 +193,7 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
 
   /// Ops::decide for variant Self (this assembly, or a struct derived from it). Where the
   /// flight arithmetic has lanes for a piece (hfp32: RawEndpoints, InnerProductTest) and
-  /// Self's end point and test are the pieces' own, the pairs go in chunks of 64 through the
+  /// Self's end point and test are the pieces' own, the pairs go in chunks of 256 through the
   /// pieces' batched forms (end points of U, of V, then the test); a chunk that takes a
   /// program interrupt is done again by the loop over pairs from the chunk's events, so the
   /// interrupt comes at the same pair with the same decisions and events before it.
@@ -207,7 +207,7 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
                   (endpoints_batched<Endpoints, T>() || test_batched<Test, T>())) {
       if (u.size() < out.size() || v.size() < out.size())
         throw std::invalid_argument("decide: fewer pairs than decisions asked for");
-      constexpr std::size_t kChunk = 64;
+      constexpr std::size_t kChunk = 256;
       std::array<Vec3<T>, kChunk> eu, ev;
       for (std::size_t at = 0; at < out.size(); at += kChunk) {
         const std::size_t n = std::min(kChunk, out.size() - at);
