@@ -20,13 +20,11 @@ std::string_view name(FixedDivide d) {
 
 namespace {
 
-// SQRT's constants (ADATA), each pair indexed by Q: the second word of a pair is reached by
-// LA R1,2(R1) (two halfwords on. the AP-101 addresses halfwords).
-constexpr std::uint32_t kA[2] = {0x21AE7D00u, 0x206B9F40u};  // A, A/4 at bit 7, + X'20'
-constexpr std::uint32_t kB[2] = {0xFF5B02F1u, 0xFFD6C0BDu};  // -B/2, -B/8 at bit 7
-constexpr std::uint32_t kC[2] = {0x35CFC610u, 0x75CFC610u};  // C/2, C/2 + X'40'
-constexpr std::uint32_t kFhalf = 0x40800000u;                // E'0.5'
-constexpr std::uint32_t kRound = 0x00000001u;                // ROUND
+using sqrt_data::kA;  // SQRT's constants (flight/halsrt.hpp)
+using sqrt_data::kB;
+using sqrt_data::kC;
+using sqrt_data::kFhalf;
+using sqrt_data::kRound;
 
 constexpr std::int32_t as_signed(std::uint32_t w) { return static_cast<std::int32_t>(w); }
 

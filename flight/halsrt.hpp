@@ -51,6 +51,17 @@ enum class FixedDivide {
 };
 std::string_view name(FixedDivide d);  ///< "toward-zero", "floor", "nearest"
 
+/// SQRT's constants (ADATA), each pair indexed by Q (the characteristic's last bit): the
+/// second word of a pair is reached by LA R1,2(R1) (two halfwords on: the AP-101 addresses
+/// halfwords). Shared by the scalar routine and its lanes (flight/hfp_lanes.cpp).
+namespace sqrt_data {
+inline constexpr std::uint32_t kA[2] = {0x21AE7D00u, 0x206B9F40u};  // A, A/4 at bit 7, + X'20'
+inline constexpr std::uint32_t kB[2] = {0xFF5B02F1u, 0xFFD6C0BDu};  // -B/2, -B/8 at bit 7
+inline constexpr std::uint32_t kC[2] = {0x35CFC610u, 0x75CFC610u};  // C/2, C/2 + X'40'
+inline constexpr std::uint32_t kFhalf = 0x40800000u;                // E'0.5'
+inline constexpr std::uint32_t kRound = 0x00000001u;                // ROUND
+}  // namespace sqrt_data
+
 /// SQRT's intermediate words, for tests and traces.
 struct SqrtSteps {
   std::uint32_t seed = 0;    ///< y0, the word LFLR F1,R6 loads

@@ -1,5 +1,7 @@
 #include "flight/hfp_lanes.hpp"
 
+#include "flight/halsrt.hpp"
+
 #include <bit>
 #include <cstdint>
 #include <stdexcept>
@@ -42,6 +44,17 @@ void scalar_matvec(const Mat3s& m, const Vec3s* in, Vec3s* out, std::size_t begi
 void scalar_dot(const Vec3s* u, const Vec3s* v, hfp32 t, std::uint8_t* out, std::size_t begin,
                 std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) out[i] = u[i].dot(v[i]) > t ? 1 : 0;
+}
+
+void scalar_sqrt(const hfp32* x, hfp32* out, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) out[i] = flight::sqrt(x[i]);
+}
+void scalar_abval(const Vec3s* v, hfp32* out, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) out[i] = hal_abval(v[i]);
+}
+void scalar_cross(const Vec3s* u, const Vec3s* v, Vec3s* out, std::size_t begin,
+                  std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) out[i] = hal_cross(u[i], v[i]);
 }
 
 #ifdef DPCHECK_HFP_LANES_AVX2
@@ -385,6 +398,242 @@ template <int half>
   return true;
 }
 
+// ---- Divide, SQRT, ABVAL (VV9S3) and the cross product (VX6S3) --------------------------
+
+/// floor(num / fb) in four lanes, num = fa 2^24, or fa 2^20 where fa >= fb: the quotient's
+/// six digits (flight/hfp.hpp, div). num < 2^48 and fb < 2^24 are exact in binary64, whose
+/// correctly rounded quotient, truncated, is the floor or one above it (rounding cannot
+/// carry it below an integer the quotient reaches); the exact product q fb < 2^48 settles it.
+[[gnu::target("avx2")]] inline __m128i quotient4(__m128i fa, __m128i fb, __m128i ge) {
+  const D a = _mm256_cvtepi32_pd(fa), b = _mm256_cvtepi32_pd(fb);
+  const D wide = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(ge));
+  const D num = _mm256_mul_pd(a, _mm256_blendv_pd(_mm256_set1_pd(0x1p24), _mm256_set1_pd(0x1p20), wide));
+  D q = _mm256_round_pd(_mm256_div_pd(num, b), _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+  const D over = _mm256_cmp_pd(_mm256_mul_pd(q, b), num, _CMP_GT_OQ);
+  q = _mm256_sub_pd(q, _mm256_and_pd(over, _mm256_set1_pd(1.0)));
+  return _mm256_cvttpd_epi32(q);
+}
+
+[[gnu::target("avx2")]] inline __m128i low(V a) { return _mm256_castsi256_si128(a); }
+[[gnu::target("avx2")]] inline __m128i high(V a) { return _mm256_extracti128_si256(a, 1); }
+
+/// The short divide x / y (operands normalized or true zeros): the exact quotient truncated to
+/// six digits. A zero divisor (DivideByZero) or an exponent out of range is special.
+[[gnu::target("avx2")]] inline V div8(V x, V y, V& special) {
+  const V fm = splat(0xFFFFFF), m7f = splat(0x7F);
+  const V fx = _mm256_and_si256(x, fm), fy = _mm256_and_si256(y, fm);
+  const V ge = _mm256_xor_si256(_mm256_cmpgt_epi32(fy, fx), splat(~0u));  // fx >= fy
+  const V q = _mm256_set_m128i(quotient4(high(fx), high(fy), high(ge)),
+                               quotient4(low(fx), low(fy), low(ge)));
+  const V cx = _mm256_and_si256(_mm256_srli_epi32(x, 24), m7f);
+  const V cy = _mm256_and_si256(_mm256_srli_epi32(y, 24), m7f);
+  const V c = _mm256_sub_epi32(_mm256_add_epi32(_mm256_sub_epi32(cx, cy), splat(64)), ge);
+  const V xzero = _mm256_cmpeq_epi32(x, _mm256_setzero_si256());
+  const V out_of_range =
+      _mm256_or_si256(_mm256_cmpgt_epi32(c, m7f), _mm256_cmpgt_epi32(_mm256_setzero_si256(), c));
+  special = _mm256_or_si256(special, _mm256_cmpeq_epi32(y, _mm256_setzero_si256()));
+  special = _mm256_or_si256(special, _mm256_andnot_si256(xzero, out_of_range));
+  const V w = _mm256_or_si256(_mm256_and_si256(_mm256_xor_si256(x, y), splat(0x80000000u)),
+                              _mm256_or_si256(_mm256_slli_epi32(c, 24), q));
+  return _mm256_andnot_si256(xzero, w);
+}
+
+/// SQRT's DR R6,R7 in four lanes, toward zero, as magnitudes: floor(|B| 2^31 / r7), |B| the
+/// Q-th constant (24 significant bits: |B| 2^31 is exact in binary64) and 0 < r7 < 2^31. The
+/// quotient is below 2^25, so the truncated binary64 quotient is the floor or one above it,
+/// settled by the exact 64-bit product.
+[[gnu::target("avx2")]] inline __m128i fixed_quotient4(__m128i r7, __m128i q1) {
+  constexpr std::uint64_t b0 = std::uint64_t(0u - sqrt_data::kB[0]) << 31;
+  constexpr std::uint64_t b1 = std::uint64_t(0u - sqrt_data::kB[1]) << 31;
+  const V odd = _mm256_cvtepi32_epi64(q1);
+  const D num = _mm256_blendv_pd(_mm256_set1_pd(static_cast<double>(b0)),
+                                 _mm256_set1_pd(static_cast<double>(b1)), _mm256_castsi256_pd(odd));
+  const D q = _mm256_round_pd(_mm256_div_pd(num, _mm256_cvtepi32_pd(r7)),
+                              _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+  const V q64 = _mm256_cvtepu32_epi64(_mm256_cvttpd_epi32(q));
+  const V prod = _mm256_mul_epu32(q64, _mm256_cvtepu32_epi64(r7));
+  const V n64 = _mm256_blendv_epi8(_mm256_set1_epi64x(static_cast<std::int64_t>(b0)),
+                                   _mm256_set1_epi64x(static_cast<std::int64_t>(b1)), odd);
+  const V fixed = _mm256_add_epi64(q64, _mm256_cmpgt_epi64(prod, n64));  // one less if over
+  return _mm256_castsi256_si128(
+      _mm256_permutevar8x32_epi32(fixed, _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
+}
+
+/// HAL/S SQRT as coded (flight/halsrt.cpp, sqrt_steps, with DR toward zero) in eight lanes,
+/// instruction by instruction: the seed in the general registers, y1 = (x / y0 + y0) 0.5,
+/// q = x / y1, the unit of y0's characteristic added to y1 by the rule for any operands
+/// (flight/hfp.hpp, add_general: one unit when y1 has y0's characteristic, sixteen when y1's
+/// is one lower, nothing when it is one higher; any other difference is special), and
+/// y2 = q + ((y1 + unit) - q) 0.5. A true zero gives 0 with no event (the routine's exit);
+/// a negative argument is special (AERROR 5 is the scalar routine's). Zero sums (the
+/// significance events) are counted in *zeros.
+[[gnu::target("avx2")]] inline V sqrt8(V x, V& special, unsigned& zeros) {
+  using namespace sqrt_data;
+  const V fm = splat(0xFFFFFF), m7f = splat(0x7F), half = splat(kFhalf);
+  const V xzero = _mm256_cmpeq_epi32(x, _mm256_setzero_si256());
+  V bad = _mm256_srai_epi32(x, 31);  // negative
+  // LFXR R7,F0; XR R6,R6; SLDL R6,7; SLL R6,24; (Q = 1) AHI R6,X'0100'; LR R5,R6.
+  const V shifted = _mm256_slli_epi32(x, 7);
+  const V q1 = _mm256_srai_epi32(shifted, 31);  // all ones where Q = 1
+  const V r5 = _mm256_add_epi32(_mm256_slli_epi32(_mm256_srli_epi32(x, 25), 24),
+                                _mm256_and_si256(q1, splat(0x01000000u)));
+  // SRA R7,1; A R7,C.
+  const V r7 = _mm256_add_epi32(_mm256_srai_epi32(shifted, 1),
+                                _mm256_blendv_epi8(splat(kC[0]), splat(kC[1]), q1));
+  // L R6,B; DR R6,R7 (B < 0 < R7: the quotient toward zero is minus the magnitudes' floor);
+  // A R6,A; AR R6,R5; LFLR F1,R6.
+  const V quot = _mm256_set_m128i(fixed_quotient4(high(r7), high(q1)),
+                                  fixed_quotient4(low(r7), low(q1)));
+  const V seed = _mm256_add_epi32(
+      _mm256_add_epi32(_mm256_sub_epi32(_mm256_setzero_si256(), quot),
+                       _mm256_blendv_epi8(splat(kA[0]), splat(kA[1]), q1)),
+      r5);
+  // DER F0,F1; AER F0,F1; MER F0,F3.
+  V zero;
+  unsigned z = 0;
+  V y1 = add8(div8(x, seed, bad), seed, bad, zero);
+  z += lanes_set(_mm256_andnot_si256(xzero, zero));
+  y1 = mul8(y1, half, bad);
+  // DER F2,F0.
+  const V q = div8(x, y1, bad);
+  // NHI R6,X'FF00'; A R6,ROUND; LFLR F1,R6; AER F0,F1.
+  const V d = _mm256_sub_epi32(_mm256_and_si256(_mm256_srli_epi32(seed, 24), m7f),
+                               _mm256_and_si256(_mm256_srli_epi32(y1, 24), m7f));
+  bad = _mm256_or_si256(bad, _mm256_or_si256(_mm256_cmpgt_epi32(d, splat(1)),
+                                             _mm256_cmpgt_epi32(splat(~0u), d)));
+  const V inc = _mm256_or_si256(_mm256_and_si256(_mm256_cmpeq_epi32(d, _mm256_setzero_si256()), splat(1)),
+                                _mm256_and_si256(_mm256_cmpeq_epi32(d, splat(1)), splat(16)));
+  V frac = _mm256_add_epi32(_mm256_and_si256(y1, fm), inc);
+  const V carry = _mm256_cmpgt_epi32(frac, fm);
+  frac = _mm256_blendv_epi8(frac, _mm256_srli_epi32(frac, 4), carry);
+  const V c1 = _mm256_sub_epi32(_mm256_and_si256(_mm256_srli_epi32(y1, 24), m7f), carry);
+  const V f1 = _mm256_or_si256(_mm256_slli_epi32(c1, 24), frac);
+  // SER F0,F2; MER F0,F3; AER F0,F2.
+  V f0 = add8(f1, _mm256_xor_si256(q, splat(0x80000000u)), bad, zero);
+  z += lanes_set(_mm256_andnot_si256(xzero, zero));
+  f0 = mul8(f0, half, bad);
+  f0 = add8(f0, q, bad, zero);
+  z += lanes_set(_mm256_andnot_si256(xzero, zero));
+  special = _mm256_or_si256(special, _mm256_andnot_si256(xzero, bad));
+  zeros += z;
+  return _mm256_andnot_si256(xzero, f0);
+}
+
+[[gnu::target("avx2")]] bool sqrt_block(const hfp32* x, hfp32* out, std::uint64_t* significance) {
+  const V w = _mm256_loadu_si256(reinterpret_cast<const V*>(x));
+  V special = invalid(w);
+  unsigned zeros = 0;
+  const V r = sqrt8(w, special, zeros);
+  if (!_mm256_testz_si256(special, special)) return false;
+  _mm256_storeu_si256(reinterpret_cast<V*>(out), r);
+  *significance += zeros;
+  return true;
+}
+
+/// VV9S3: the squares by MER, summed short by AER in the order x, y, z, and SQRT.
+[[gnu::target("avx2")]] bool abval_block(const Vec3s* v, hfp32* out, std::uint64_t* significance) {
+  V x, y, z;
+  load3(v, x, y, z);
+  V special = _mm256_or_si256(invalid(x), _mm256_or_si256(invalid(y), invalid(z)));
+  V zero;
+  unsigned zeros = 0;
+  V s = add8(mul8(x, x, special), mul8(y, y, special), special, zero);
+  zeros += lanes_set(zero);
+  s = add8(s, mul8(z, z, special), special, zero);
+  zeros += lanes_set(zero);
+  const V r = sqrt8(s, special, zeros);
+  if (!_mm256_testz_si256(special, special)) return false;
+  _mm256_storeu_si256(reinterpret_cast<V*>(out), r);
+  *significance += zeros;
+  return true;
+}
+
+/// Four positive binary64 values (normal, their short characteristic in range) as short
+/// words, truncated: the leading 21 + k bits of the significand, k = the binary exponent
+/// modulo 4 (the leading hexadecimal digit holds k + 1 of them).
+[[gnu::target("avx2")]] inline __m128i short_word4(D y) {
+  const V bits = _mm256_castpd_si256(y);
+  const V e1 = _mm256_add_epi64(_mm256_srli_epi64(bits, 52), _mm256_set1_epi64x(1));  // biased + 1
+  const V k = _mm256_and_si256(e1, _mm256_set1_epi64x(3));
+  // value = 0.f 16^h with h = floor((biased - 1023) / 4) + 1: characteristic (biased+1)/4 - 191.
+  const V c = _mm256_sub_epi64(_mm256_srli_epi64(e1, 2), _mm256_set1_epi64x(191));
+  const V mant = _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi64x((std::int64_t(1) << 52) - 1)),
+                                 _mm256_set1_epi64x(std::int64_t(1) << 52));
+  const V frac = _mm256_srlv_epi64(mant, _mm256_sub_epi64(_mm256_set1_epi64x(32), k));
+  const V w = _mm256_or_si256(_mm256_slli_epi64(c, 24), frac);
+  return _mm256_castsi256_si128(
+      _mm256_permutevar8x32_epi32(w, _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
+}
+
+/// Four 64-bit lane masks as four 32-bit ones.
+[[gnu::target("avx2")]] inline __m128i narrow(D m) {
+  return _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
+      _mm256_castpd_si256(m), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
+}
+
+/// One component of VX6S3 in four lanes: to_short(a b - c d), the exact ME products' long
+/// difference (SEDR) stored short. The long difference L errs from the exact one by less than
+/// 1.01 * 16^-12 P (flight/hfp_lanes.hpp's derivation for one add), P the larger product, and
+/// binary64's rounded difference d by 2^-52 P more; with B = 2^-45 P (over seven times their
+/// sum) the stored word is d's truncation when |d| - B, |d| and |d| + B truncate alike. A lane
+/// where they do not, or |d| <= B, is undecided. L is zero exactly when the products are
+/// equal: a true zero and a significance event (*zero_lanes).
+[[gnu::target("avx2")]] inline __m128i difference4(__m128i a, __m128i b, __m128i c, __m128i d,
+                                                   __m128i* undecided, __m128i* zero_lanes) {
+  const D p = _mm256_mul_pd(to_binary64(a), to_binary64(b));
+  const D q = _mm256_mul_pd(to_binary64(c), to_binary64(d));
+  const D diff = _mm256_sub_pd(p, q);
+  const D mag = magnitude(diff);
+  const D bound = _mm256_mul_pd(_mm256_max_pd(magnitude(p), magnitude(q)), _mm256_set1_pd(0x1p-45));
+  const D equal = _mm256_cmp_pd(p, q, _CMP_EQ_OQ);
+  const D near_zero = _mm256_andnot_pd(equal, _mm256_cmp_pd(mag, bound, _CMP_LE_OQ));
+  // Truncated words of |d| and of |d| -+ B (where |d| <= B the values are replaced by 1,
+  // whose word is harmless: the lane is undecided or zero).
+  const D safe = _mm256_blendv_pd(mag, _mm256_set1_pd(1.0), _mm256_or_pd(near_zero, equal));
+  const __m128i w = short_word4(safe);
+  const __m128i lo = short_word4(_mm256_blendv_pd(_mm256_sub_pd(mag, bound), _mm256_set1_pd(1.0),
+                                                  _mm256_or_pd(near_zero, equal)));
+  const __m128i hi = short_word4(_mm256_blendv_pd(_mm256_add_pd(mag, bound), _mm256_set1_pd(1.0),
+                                                  _mm256_or_pd(near_zero, equal)));
+  const __m128i differ = _mm_or_si128(_mm_xor_si128(_mm_cmpeq_epi32(w, lo), _mm_set1_epi32(-1)),
+                                      _mm_xor_si128(_mm_cmpeq_epi32(w, hi), _mm_set1_epi32(-1)));
+  *undecided = _mm_or_si128(differ, narrow(near_zero));
+  *zero_lanes = narrow(equal);
+  const __m128i sign = _mm_and_si128(narrow(_mm256_cmp_pd(diff, _mm256_setzero_pd(), _CMP_LT_OQ)),
+                                     _mm_set1_epi32(static_cast<int>(0x80000000u)));
+  return _mm_andnot_si128(*zero_lanes, _mm_or_si128(w, sign));
+}
+
+/// VX6S3 for eight pairs: each component to_short(ME - ME) (difference4).
+[[gnu::target("avx2")]] bool cross_block(const Vec3s* u, const Vec3s* v, Vec3s* out,
+                                         std::uint64_t* significance) {
+  V a[3], b[3];
+  load3(u, a[0], a[1], a[2]);
+  load3(v, b[0], b[1], b[2]);
+  V special = _mm256_setzero_si256();
+  for (int k = 0; k < 3; ++k)
+    special = _mm256_or_si256(special,
+                              _mm256_or_si256(outside_dot_range(a[k]), outside_dot_range(b[k])));
+  if (!_mm256_testz_si256(special, special)) return false;
+  // c0 = u1 v2 - u2 v1, c1 = u2 v0 - u0 v2, c2 = u0 v1 - u1 v0.
+  constexpr int first[3] = {1, 2, 0}, second[3] = {2, 0, 1};
+  V c[3];
+  unsigned zeros = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int i = first[k], j = second[k];
+    __m128i und[2], zer[2], r[2];
+    r[0] = difference4(low(a[i]), low(b[j]), low(a[j]), low(b[i]), &und[0], &zer[0]);
+    r[1] = difference4(high(a[i]), high(b[j]), high(a[j]), high(b[i]), &und[1], &zer[1]);
+    const V undecided = _mm256_set_m128i(und[1], und[0]);
+    if (!_mm256_testz_si256(undecided, undecided)) return false;
+    zeros += lanes_set(_mm256_set_m128i(zer[1], zer[0]));
+    c[k] = _mm256_set_m128i(r[1], r[0]);
+  }
+  store3(out, c[0], c[1], c[2]);
+  *significance += zeros;
+  return true;
+}
+
 /// The whole blocks of [0, n): each done by `lanes(i, &significance)` or, when it declines,
 /// by `scalar(i, i + 8)` after the events so far are added to the thread's (the scalar
 /// stage may take the interrupt). Returns where the tail begins.
@@ -501,6 +750,71 @@ void matvec(const Mat3s& m, std::span<const Vec3s> in, std::span<Vec3s> out, Pat
   lanes_detail::scalar_matvec(m, in.data(), out.data(), i, n);
 }
 
+void sqrt(std::span<const hfp32> x, std::span<hfp32> out, Path path) {
+  const std::size_t n = out.size();
+  if (x.size() < n)
+    throw std::invalid_argument("flight::lanes::sqrt: the argument array is shorter than the result");
+  std::size_t i = 0;
+#ifdef DPCHECK_HFP_LANES_AVX2
+  if (path == Path::automatic && avx2_available() && policy().sqrt == SqrtModel::as_coded)
+    i = lanes_detail::stage_blocks(
+        n,
+        [&](std::size_t at, std::uint64_t* significance) {
+          return lanes_detail::sqrt_block(x.data() + at, out.data() + at, significance);
+        },
+        [&](std::size_t begin, std::size_t end) {
+          lanes_detail::scalar_sqrt(x.data(), out.data(), begin, end);
+        });
+#else
+  (void)path;
+#endif
+  lanes_detail::scalar_sqrt(x.data(), out.data(), i, n);
+}
+
+void abval(std::span<const Vec3s> v, std::span<hfp32> out, Path path) {
+  const std::size_t n = out.size();
+  if (v.size() < n)
+    throw std::invalid_argument("flight::lanes::abval: the vector array is shorter than the result");
+  std::size_t i = 0;
+#ifdef DPCHECK_HFP_LANES_AVX2
+  if (path == Path::automatic && avx2_available() && policy().sqrt == SqrtModel::as_coded &&
+      policy().add == AddPolicy::guard_digit)
+    i = lanes_detail::stage_blocks(
+        n,
+        [&](std::size_t at, std::uint64_t* significance) {
+          return lanes_detail::abval_block(v.data() + at, out.data() + at, significance);
+        },
+        [&](std::size_t begin, std::size_t end) {
+          lanes_detail::scalar_abval(v.data(), out.data(), begin, end);
+        });
+#else
+  (void)path;
+#endif
+  lanes_detail::scalar_abval(v.data(), out.data(), i, n);
+}
+
+void cross(std::span<const Vec3s> u, std::span<const Vec3s> v, std::span<Vec3s> out, Path path) {
+  const std::size_t n = out.size();
+  if (u.size() < n || v.size() < n)
+    throw std::invalid_argument("flight::lanes::cross: an operand array is shorter than the result");
+  std::size_t i = 0;
+#ifdef DPCHECK_HFP_LANES_AVX2
+  if (path == Path::automatic && avx2_available() && policy().cross == CrossModel::as_coded)
+    i = lanes_detail::stage_blocks(
+        n,
+        [&](std::size_t at, std::uint64_t* significance) {
+          return lanes_detail::cross_block(u.data() + at, v.data() + at, out.data() + at,
+                                           significance);
+        },
+        [&](std::size_t begin, std::size_t end) {
+          lanes_detail::scalar_cross(u.data(), v.data(), out.data(), begin, end);
+        });
+#else
+  (void)path;
+#endif
+  lanes_detail::scalar_cross(u.data(), v.data(), out.data(), i, n);
+}
+
 void dot_exceeds(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 t,
                  std::span<std::uint8_t> out, Path path) {
   const std::size_t n = out.size();
@@ -510,8 +824,8 @@ void dot_exceeds(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 t,
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
   const int c = t.characteristic();
-  if (path == Path::automatic && avx2_available() && !t.negative() && !t.is_zero() && c >= 0x30 &&
-      c <= 0x50) {
+  if (path == Path::automatic && avx2_available() && !t.negative() &&
+      (t.is_zero() || (c >= 0x30 && c <= 0x50))) {
     const double t_plus = static_cast<double>(t.next_up());
     i = lanes_detail::stage_blocks(
         n,

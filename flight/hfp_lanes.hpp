@@ -82,8 +82,34 @@ void matvec(const Mat3s& m, std::span<const Vec3s> in, std::span<Vec3s> out,
 /// than B = 2^-44 P (six times the sum of these), lies on one side of t+; it is left to the
 /// scalar path when it lies within B of t+ or of zero (where a long sum may vanish). Components
 /// need characteristics X'30'..X'50' (magnitudes 16^-17 .. 16^16) or a true zero, so no product or
-/// sum leaves the exponent range; t needs the same, and t > 0.
+/// sum leaves the exponent range; t needs the same and t > 0, or t = 0 (t+ is then the least
+/// positive value, 16^-65, and the decision whether L > 0).
 void dot_exceeds(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 t,
                  std::span<std::uint8_t> out, Path path = Path::automatic);
+
+/// out[i] = sqrt(x[i]) under the thread's SqrtModel: HAL/S SQRT as coded (flight/halsrt.hpp)
+/// in lanes, instruction by instruction (its fixed-point seed with DR toward zero, the two
+/// short divides through binary64 settled exactly, the unit added by the rule for any
+/// operands), bit for bit with the same events and interrupt; SqrtModel::exact_truncated
+/// and blocks with a special lane (a negative argument, one neither normalized nor a true
+/// zero) by the scalar routine.
+void sqrt(std::span<const hfp32> x, std::span<hfp32> out, Path path = Path::automatic);
+
+/// out[i] = hal_abval(v[i]) (VV9S3: squares by MER, short sums in the order x, y, z, SQRT):
+/// lanes under SqrtModel::as_coded and AddPolicy::guard_digit, the scalar routine otherwise.
+void abval(std::span<const Vec3s> v, std::span<hfp32> out, Path path = Path::automatic);
+
+/// out[i] = hal_cross(u[i], v[i]) (VX6S3 under CrossModel::as_coded: each component the long
+/// difference of two exact ME products, stored short). Lanes: the products are exact in
+/// binary64 and the stored word is the truncation of their rounded difference d when d - B,
+/// d and d + B truncate alike, B = 2^-45 P for the larger product P (one long add errs by
+/// under 1.01 * 16^-12 P, binary64 by 2^-52 P); a block with a lane where they do not, with
+/// |d| <= B, or with a component outside X'30'..X'50' (and not a true zero) is done by the
+/// scalar routine. Equal products give a true zero and a significance event, as the long
+/// subtract does. CrossModel::short_ops: the scalar routine. (B is the derivation's safety
+/// margin: no pair is known whose word would differ without it, since one long add and
+/// binary64 resolve the same boundary; the tests mutate the truncation instead.)
+void cross(std::span<const Vec3s> u, std::span<const Vec3s> v, std::span<Vec3s> out,
+           Path path = Path::automatic);
 
 }  // namespace dpcheck::flight::lanes

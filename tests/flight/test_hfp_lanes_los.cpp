@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "flight/halsrt.hpp"
 #include "flight/hfp.hpp"
 #include "flight/hfp_lanes.hpp"
 #include "tests/flight/hfp_pairs.hpp"
@@ -413,6 +414,178 @@ TEST_F(HfpLanesLos, DotDirectedOnTheLimit) {
     // Each undecidable case's block left the lanes, and no other block did.
     EXPECT_EQ(run.scalar_blocks, left_to_scalar) << run.name;
     EXPECT_GT(run.significance, 0u) << run.name;
+  }
+}
+
+Outcome run_sqrt(const std::vector<hfp32>& x, lanes::Path path) {
+  return observe([&](std::vector<std::uint32_t>& words) {
+    std::vector<hfp32> out(x.size(), hfp32::raw(kMarker));
+    struct Dump {
+      std::vector<hfp32>& out;
+      std::vector<std::uint32_t>& words;
+      ~Dump() {
+        for (const hfp32& h : out) words.push_back(h.bits());
+      }
+    } dump{out, words};
+    try {
+      lanes::sqrt(x, out, path);
+    } catch (const fl::InvalidOperand&) {
+      words.push_back(0xBADu);  // recorded in the outcome: the argument was negative
+    }
+  });
+}
+
+// SQRT as coded over every argument that matters: all 15 * 2^20 normalized fractions with
+// the characteristics X'40' and X'41' (the routine is homogeneous in powers of 16 apart
+// from the characteristic's parity, tests/flight/test_halsrt.cpp), then every
+// characteristic with drawn fractions (the exponent's extremes, where a divide could leave
+// the range), true zeros, and negative and unnormalized arguments, which the lanes leave
+// to the scalar routine.
+TEST_F(HfpLanesLos, SqrtOverEveryFraction) {
+  Totals run{"sqrt, every fraction"};
+  std::vector<hfp32> x(4096);
+  std::size_t k = 0;
+  for (std::uint32_t c : {0x40u, 0x41u})
+    for (std::uint32_t f = 0x100000u; f <= 0xFFFFFFu; ++f) {
+      x[k++] = hfp32::raw((c << 24) | f);
+      if (k == x.size() || (c == 0x41u && f == 0xFFFFFFu)) {
+        x.resize(k);
+        run.compare([&](lanes::Path p) { return run_sqrt(x, p); }, "fractions");
+        x.resize(4096);
+        k = 0;
+      }
+    }
+  run.report();
+  EXPECT_EQ(run.mismatches, 0);
+  EXPECT_EQ(run.lane_blocks, 2L * 15 * (1L << 20) / 8) << "every block in lanes";
+  // 158624 arguments raise a significance event ((y1 + unit) - q = 0), counted alike.
+  EXPECT_GT(run.significance, 100000u);
+
+  Totals edge{"sqrt, every characteristic, zeros, negatives, unnormalized"};
+  std::mt19937_64 rng(kSeed + 7);
+  std::vector<hfp32> y(64);
+  for (std::uint32_t c = 0; c < 0x80; ++c)
+    for (int rep = 0; rep < 64; ++rep) {
+      for (std::size_t i = 0; i < y.size(); ++i)
+        y[i] = hfp32::raw((c << 24) | static_cast<std::uint32_t>(0x100000u + rng() % 0xF00000u));
+      if (rep % 4 == 1) y[rng() % y.size()] = hfp32();
+      if (rep % 8 == 2) y[rng() % y.size()] = hfp32::raw(0xC1200000u);  // negative: AERROR 5
+      if (rep % 8 == 3) y[rng() % y.size()] = hfp32::raw((c << 24) | 0x000ABCu);  // unnormalized
+      edge.compare([&](lanes::Path p) { return run_sqrt(y, p); }, "characteristic " + hex(c, 6));
+    }
+  edge.report();
+  EXPECT_EQ(edge.mismatches, 0);
+  EXPECT_GT(edge.lane_blocks, edge.arrays * 5);
+  EXPECT_GT(edge.scalar_blocks, 0);
+}
+
+Outcome run_abval(const std::vector<Vec3s>& v, lanes::Path path) {
+  return observe([&](std::vector<std::uint32_t>& words) {
+    std::vector<hfp32> out(v.size(), hfp32::raw(kMarker));
+    struct Dump {
+      std::vector<hfp32>& out;
+      std::vector<std::uint32_t>& words;
+      ~Dump() {
+        for (const hfp32& h : out) words.push_back(h.bits());
+      }
+    } dump{out, words};
+    lanes::abval(v, out, path);
+  });
+}
+
+Outcome run_cross(const std::vector<Vec3s>& u, const std::vector<Vec3s>& v, lanes::Path path) {
+  return observe([&](std::vector<std::uint32_t>& words) {
+    std::vector<Vec3s> out(u.size(), Vec3s::Constant(hfp32::raw(kMarker)));
+    struct Dump {
+      std::vector<Vec3s>& out;
+      std::vector<std::uint32_t>& words;
+      ~Dump() {
+        for (const Vec3s& w : out)
+          for (int k = 0; k < 3; ++k) words.push_back(w(k).bits());
+      }
+    } dump{out, words};
+    lanes::cross(u, v, out, path);
+  });
+}
+
+// ABVAL of the cross products the test forms (small vectors, |U x V| near sin rho), of unit
+// vectors, and of words of the whole range (overflowing squares, zero components).
+TEST_F(HfpLanesLos, AbvalOnTheTestsOperandsAndAnyWords) {
+  for (fl::AddPolicy policy : kPolicies) {
+    const fl::PolicyScope scope({.add = policy});
+    Totals run{"abval, " + std::string(fl::name(policy))};
+    Draw draw(6, kSeed + 8);
+    std::mt19937_64 rng(kSeed + 9);
+    std::vector<Vec3s> v(kArray);
+    for (long done = 0; done < kItems; done += static_cast<long>(kArray)) {
+      const long k = done / static_cast<long>(kArray);
+      for (Vec3s& x : v) {
+        if (k % 3 == 0) {
+          const Vec3s a = unit_vector(rng);
+          x = fl::hal_cross(a, near(a, 0.004, rng));
+        } else if (k % 3 == 1) {
+          x = unit_vector(rng);
+        } else {
+          x = Vec3s(hfp32::raw(static_cast<std::uint32_t>(draw.pair().first)),
+                    hfp32::raw(static_cast<std::uint32_t>(draw.pair().first)),
+                    hfp32::raw(static_cast<std::uint32_t>(draw.pair().first)));
+        }
+      }
+      run.compare([&](lanes::Path p) { return run_abval(v, p); }, "vectors");
+    }
+    run.report();
+    EXPECT_EQ(run.mismatches, 0) << run.name;
+    EXPECT_GT(run.overflowed, 0) << run.name;
+    EXPECT_GT(run.significance, 0u) << run.name;
+    if (policy == fl::AddPolicy::guard_digit) {
+      EXPECT_GT(run.lane_blocks, run.arrays * 8 * 6 / 10) << run.name;
+      EXPECT_GT(run.scalar_blocks, 0) << run.name;
+    } else {
+      EXPECT_EQ(run.lane_blocks, 0) << run.name << ": the wide add has no lanes";
+    }
+  }
+}
+
+// VX6S3 on near-parallel unit vectors (the test's, where the components cancel to sin rho),
+// on independent ones, on words of the lanes' range with zeros and equal products, and on
+// directed pairs whose products are equal or differ in the last place of the long format.
+TEST_F(HfpLanesLos, CrossOnTheTestsOperandsAndAnyWords) {
+  for (fl::AddPolicy policy : kPolicies) {
+    const fl::PolicyScope scope({.add = policy});
+    Totals run{"cross, " + std::string(fl::name(policy))};
+    Draw draw(6, kSeed + 10);
+    std::mt19937_64 rng(kSeed + 11);
+    std::vector<Vec3s> u(kArray), v(kArray);
+    auto word = [&] {
+      Word w = draw.pair().first;
+      if (w != 0 && rng() % 2) w = (w & 0x80FFFFFFu) | (Word(0x3C + ((w >> 24) & 0x7)) << 24);
+      return hfp32::raw(static_cast<std::uint32_t>(w));
+    };
+    for (long done = 0; done < kItems; done += static_cast<long>(kArray)) {
+      const long k = done / static_cast<long>(kArray);
+      for (std::size_t i = 0; i < kArray; ++i) {
+        if (k % 3 == 0) {
+          u[i] = unit_vector(rng);
+          v[i] = near(u[i], std::pow(10.0, std::uniform_real_distribution<double>(-6, -1)(rng)),
+                      rng);
+        } else if (k % 3 == 1) {
+          u[i] = unit_vector(rng);
+          v[i] = unit_vector(rng);
+        } else {
+          u[i] = Vec3s(word(), word(), word());
+          v[i] = Vec3s(word(), word(), word());
+          if (i % 5 == 0) v[i] = u[i];                     // every product pair equal
+          if (i % 7 == 0) v[i] = -u[i];                    // antiparallel: equal products
+          if (i % 11 == 0) v[i](1) = hfp32();              // zero products
+        }
+      }
+      run.compare([&](lanes::Path p) { return run_cross(u, v, p); }, "pairs");
+    }
+    run.report();
+    EXPECT_EQ(run.mismatches, 0) << run.name;
+    EXPECT_GT(run.significance, 0u) << run.name;
+    EXPECT_GT(run.lane_blocks, run.arrays * 8 / 2) << run.name;
+    EXPECT_GT(run.scalar_blocks, 0) << run.name;
   }
 }
 
