@@ -1,11 +1,11 @@
 #include "flight/hfp_lanes.hpp"
 
-#include "flight/halsrt.hpp"
-
 #include <bit>
 #include <cstdint>
 #include <stdexcept>
 #include <type_traits>
+
+#include "flight/halsrt.hpp"
 
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -52,8 +52,10 @@ void scalar_sqrt(const hfp32* x, hfp32* out, std::size_t begin, std::size_t end)
 void scalar_abval(const Vec3s* v, hfp32* out, std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) out[i] = hal_abval(v[i]);
 }
-void scalar_cross(const Vec3s* u, const Vec3s* v, Vec3s* out, std::size_t begin,
-                  std::size_t end) {
+void scalar_unit(const Vec3s* v, Vec3s* out, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) out[i] = hal_unit(v[i]);
+}
+void scalar_cross(const Vec3s* u, const Vec3s* v, Vec3s* out, std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) out[i] = hal_cross(u[i], v[i]);
 }
 
@@ -65,12 +67,12 @@ void scalar_cross(const Vec3s* u, const Vec3s* v, Vec3s* out, std::size_t begin,
 
 using V = __m256i;
 
-[[gnu::target("avx2")]] inline V splat(std::uint32_t w) {
+[[gnu::target("avx2"), gnu::always_inline]] inline V splat(std::uint32_t w) {
   return _mm256_set1_epi32(static_cast<int>(w));
 }
 
 /// Lanes whose word is neither a true zero nor normalized (first fraction digit 0).
-[[gnu::target("avx2")]] inline V invalid(V w) {
+[[gnu::target("avx2"), gnu::always_inline]] inline V invalid(V w) {
   const V frac = _mm256_and_si256(w, splat(0xFFFFFF));
   const V unnormalized = _mm256_cmpgt_epi32(splat(0x100000), frac);
   return _mm256_andnot_si256(_mm256_cmpeq_epi32(w, _mm256_setzero_si256()), unnormalized);
@@ -83,7 +85,7 @@ using V = __m256i;
 /// normalized with the guard digit taking part and truncated to 6 digits. A zero operand
 /// needs no case of its own: the sum is then the other operand. `zero` marks a zero sum (a
 /// significance event).
-[[gnu::target("avx2")]] inline V add8(V x, V y, V& special, V& zero) {
+[[gnu::target("avx2"), gnu::always_inline]] inline V add8(V x, V y, V& special, V& zero) {
   const V magnitude = splat(0x7FFFFFFF), fm = splat(0xFFFFFF), m7f = splat(0x7F);
   const V swap = _mm256_cmpgt_epi32(_mm256_and_si256(y, magnitude), _mm256_and_si256(x, magnitude));
   const V big = _mm256_blendv_epi8(x, y, swap), small = _mm256_blendv_epi8(y, x, swap);
@@ -117,7 +119,7 @@ using V = __m256i;
 
 /// The multiply: the exact 12-digit product of the fractions (48 bits, formed four lanes at
 /// a time in 64 bits), one leading zero digit shifted out, truncated to 6 digits.
-[[gnu::target("avx2")]] inline V mul8(V x, V y, V& special) {
+[[gnu::target("avx2"), gnu::always_inline]] inline V mul8(V x, V y, V& special) {
   const V fm = splat(0xFFFFFF), m7f = splat(0x7F);
   const V fx = _mm256_and_si256(x, fm), fy = _mm256_and_si256(y, fm);
   const V zero = _mm256_or_si256(_mm256_cmpeq_epi32(x, _mm256_setzero_si256()),
@@ -144,8 +146,9 @@ using V = __m256i;
 
 /// One block of eight: stored, its zero sums added to *significance, and true; or, when a
 /// lane is special, nothing stored or counted, and false.
-[[gnu::target("avx2")]] inline bool block(Op op, const hfp32* x, const hfp32* y, hfp32* out,
-                                          std::uint64_t* significance) {
+[[gnu::target("avx2"), gnu::always_inline]] inline bool block(Op op, const hfp32* x, const hfp32* y,
+                                                              hfp32* out,
+                                                              std::uint64_t* significance) {
   static_assert(sizeof(hfp32) == 4 && std::is_trivially_copyable_v<hfp32>);
   const V a = _mm256_loadu_si256(reinterpret_cast<const V*>(x));
   V b = _mm256_loadu_si256(reinterpret_cast<const V*>(y));
@@ -209,7 +212,7 @@ constexpr int store_mask(int k, int r) {
 }
 
 template <int k>
-[[gnu::target("avx2")]] inline V component(V a, V b, V c) {
+[[gnu::target("avx2"), gnu::always_inline]] inline V component(V a, V b, V c) {
   const V idx = _mm256_setr_epi32(k % 8, (3 + k) % 8, (6 + k) % 8, (9 + k) % 8, (12 + k) % 8,
                                   (15 + k) % 8, (18 + k) % 8, (21 + k) % 8);
   const V from_ab = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(a, idx),
@@ -217,7 +220,7 @@ template <int k>
   return _mm256_blend_epi32(from_ab, _mm256_permutevar8x32_epi32(c, idx), load_mask(k, 2));
 }
 
-[[gnu::target("avx2")]] inline void load3(const Vec3s* p, V& x, V& y, V& z) {
+[[gnu::target("avx2"), gnu::always_inline]] inline void load3(const Vec3s* p, V& x, V& y, V& z) {
   const V* w = reinterpret_cast<const V*>(p);
   const V a = _mm256_loadu_si256(w), b = _mm256_loadu_si256(w + 1), c = _mm256_loadu_si256(w + 2);
   x = component<0>(a, b, c);
@@ -226,7 +229,7 @@ template <int k>
 }
 
 template <int r>
-[[gnu::target("avx2")]] inline V interleaved(V x, V y, V z) {
+[[gnu::target("avx2"), gnu::always_inline]] inline V interleaved(V x, V y, V z) {
   const V idx =
       _mm256_setr_epi32(8 * r / 3, (8 * r + 1) / 3, (8 * r + 2) / 3, (8 * r + 3) / 3,
                         (8 * r + 4) / 3, (8 * r + 5) / 3, (8 * r + 6) / 3, (8 * r + 7) / 3);
@@ -235,14 +238,14 @@ template <int r>
   return _mm256_blend_epi32(xy, _mm256_permutevar8x32_epi32(z, idx), store_mask(2, r));
 }
 
-[[gnu::target("avx2")]] inline void store3(Vec3s* p, V x, V y, V z) {
+[[gnu::target("avx2"), gnu::always_inline]] inline void store3(Vec3s* p, V x, V y, V z) {
   V* w = reinterpret_cast<V*>(p);
   _mm256_storeu_si256(w, interleaved<0>(x, y, z));
   _mm256_storeu_si256(w + 1, interleaved<1>(x, y, z));
   _mm256_storeu_si256(w + 2, interleaved<2>(x, y, z));
 }
 
-[[gnu::target("avx2")]] inline unsigned lanes_set(V mask) {
+[[gnu::target("avx2"), gnu::always_inline]] inline unsigned lanes_set(V mask) {
   return static_cast<unsigned>(
       std::popcount(static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(mask)))));
 }
@@ -260,7 +263,8 @@ struct Matrix9 {
 /// take (a normalized value or a true zero): 0 * v is a true zero and 1 * v is v, with no
 /// event (the multiply's characteristic is v's; its fraction, v's times 16^-1, shifted back
 /// one digit).
-[[gnu::target("avx2")]] inline V term(const Matrix9& a, int k, V v, V& special, bool* known_zero) {
+[[gnu::target("avx2"), gnu::always_inline]] inline V term(const Matrix9& a, int k, V v, V& special,
+                                                          bool* known_zero) {
   *known_zero = a.kind[k] == Entry::zero;
   if (a.kind[k] == Entry::zero) return _mm256_setzero_si256();
   if (a.kind[k] == Entry::one) return v;
@@ -272,8 +276,9 @@ struct Matrix9 {
 /// significance event (flight/hfp.hpp, add_words): the other term's zero lanes are counted.
 /// (Values and flags kept apart: a struct of both, copied through memory, stalls the
 /// store forwarding and costs more than the arithmetic saved.)
-[[gnu::target("avx2")]] inline void accumulate(V& acc, bool& acc_zero, V t, bool t_zero, V& special,
-                                               unsigned& zeros) {
+[[gnu::target("avx2"), gnu::always_inline]] inline void accumulate(V& acc, bool& acc_zero, V t,
+                                                                   bool t_zero, V& special,
+                                                                   unsigned& zeros) {
   if (acc_zero && t_zero) {
     zeros += 8;
   } else if (t_zero) {
@@ -323,7 +328,7 @@ struct Matrix9 {
 
 /// Lanes whose word is neither a true zero nor normalized with a characteristic in
 /// X'30'..X'50' (dot_exceeds's range, flight/hfp_lanes.hpp).
-[[gnu::target("avx2")]] inline V outside_dot_range(V w) {
+[[gnu::target("avx2"), gnu::always_inline]] inline V outside_dot_range(V w) {
   const V c = _mm256_and_si256(_mm256_srli_epi32(w, 24), splat(0x7F));
   const V in_range = _mm256_and_si256(
       _mm256_cmpgt_epi32(_mm256_and_si256(w, splat(0xFFFFFF)), splat(0xFFFFF)),
@@ -336,7 +341,7 @@ using D = __m256d;
 
 /// Four short words (a true zero, or normalized in dot_exceeds's range) as binary64, exactly:
 /// fraction f (24 bits) times 2^(4c - 280), c the characteristic, with the sign.
-[[gnu::target("avx2")]] inline D to_binary64(__m128i w) {
+[[gnu::target("avx2"), gnu::always_inline]] inline D to_binary64(__m128i w) {
   const D f = _mm256_cvtepi32_pd(_mm_and_si128(w, _mm_set1_epi32(0xFFFFFF)));
   const __m128i c = _mm_and_si128(_mm_srli_epi32(w, 24), _mm_set1_epi32(0x7F));
   const __m128i biased = _mm_add_epi32(_mm_slli_epi32(c, 2), _mm_set1_epi32(1023 - 280));
@@ -346,20 +351,20 @@ using D = __m256d;
   return _mm256_or_pd(_mm256_mul_pd(f, _mm256_castsi256_pd(scale)), _mm256_castsi256_pd(sign));
 }
 
-[[gnu::target("avx2")]] inline D magnitude(D x) {
+[[gnu::target("avx2"), gnu::always_inline]] inline D magnitude(D x) {
   return _mm256_andnot_pd(_mm256_set1_pd(-0.0), x);
 }
 
 template <int half>
-[[gnu::target("avx2")]] inline __m128i part(V x) {
+[[gnu::target("avx2"), gnu::always_inline]] inline __m128i part(V x) {
   return half == 0 ? _mm256_castsi256_si128(x) : _mm256_extracti128_si256(x, 1);
 }
 
 /// Four dot products against t+ (flight/hfp_lanes.hpp, dot_exceeds): the decided lanes'
 /// answers in *accept, the undecided in *undecided, the zero first sums in *zero_first.
 template <int half>
-[[gnu::target("avx2")]] inline void dot4(const V (&w)[6], D t_plus, int* accept, int* undecided,
-                                         int* zero_first) {
+[[gnu::target("avx2"), gnu::always_inline]] inline void dot4(const V (&w)[6], D t_plus, int* accept,
+                                                             int* undecided, int* zero_first) {
   const D p0 = _mm256_mul_pd(to_binary64(part<half>(w[0])), to_binary64(part<half>(w[3])));
   const D p1 = _mm256_mul_pd(to_binary64(part<half>(w[1])), to_binary64(part<half>(w[4])));
   const D p2 = _mm256_mul_pd(to_binary64(part<half>(w[2])), to_binary64(part<half>(w[5])));
@@ -404,22 +409,28 @@ template <int half>
 /// six digits (flight/hfp.hpp, div). num < 2^48 and fb < 2^24 are exact in binary64, whose
 /// correctly rounded quotient, truncated, is the floor or one above it (rounding cannot
 /// carry it below an integer the quotient reaches); the exact product q fb < 2^48 settles it.
-[[gnu::target("avx2")]] inline __m128i quotient4(__m128i fa, __m128i fb, __m128i ge) {
+[[gnu::target("avx2"), gnu::always_inline]] inline __m128i quotient4(__m128i fa, __m128i fb,
+                                                                     __m128i ge) {
   const D a = _mm256_cvtepi32_pd(fa), b = _mm256_cvtepi32_pd(fb);
   const D wide = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(ge));
-  const D num = _mm256_mul_pd(a, _mm256_blendv_pd(_mm256_set1_pd(0x1p24), _mm256_set1_pd(0x1p20), wide));
+  const D num =
+      _mm256_mul_pd(a, _mm256_blendv_pd(_mm256_set1_pd(0x1p24), _mm256_set1_pd(0x1p20), wide));
   D q = _mm256_round_pd(_mm256_div_pd(num, b), _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
   const D over = _mm256_cmp_pd(_mm256_mul_pd(q, b), num, _CMP_GT_OQ);
   q = _mm256_sub_pd(q, _mm256_and_pd(over, _mm256_set1_pd(1.0)));
   return _mm256_cvttpd_epi32(q);
 }
 
-[[gnu::target("avx2")]] inline __m128i low(V a) { return _mm256_castsi256_si128(a); }
-[[gnu::target("avx2")]] inline __m128i high(V a) { return _mm256_extracti128_si256(a, 1); }
+[[gnu::target("avx2"), gnu::always_inline]] inline __m128i low(V a) {
+  return _mm256_castsi256_si128(a);
+}
+[[gnu::target("avx2"), gnu::always_inline]] inline __m128i high(V a) {
+  return _mm256_extracti128_si256(a, 1);
+}
 
 /// The short divide x / y (operands normalized or true zeros): the exact quotient truncated to
 /// six digits. A zero divisor (DivideByZero) or an exponent out of range is special.
-[[gnu::target("avx2")]] inline V div8(V x, V y, V& special) {
+[[gnu::target("avx2"), gnu::always_inline]] inline V div8(V x, V y, V& special) {
   const V fm = splat(0xFFFFFF), m7f = splat(0x7F);
   const V fx = _mm256_and_si256(x, fm), fy = _mm256_and_si256(y, fm);
   const V ge = _mm256_xor_si256(_mm256_cmpgt_epi32(fy, fx), splat(~0u));  // fx >= fy
@@ -442,7 +453,7 @@ template <int half>
 /// Q-th constant (24 significant bits: |B| 2^31 is exact in binary64) and 0 < r7 < 2^31. The
 /// quotient is below 2^25, so the truncated binary64 quotient is the floor or one above it,
 /// settled by the exact 64-bit product.
-[[gnu::target("avx2")]] inline __m128i fixed_quotient4(__m128i r7, __m128i q1) {
+[[gnu::target("avx2"), gnu::always_inline]] inline __m128i fixed_quotient4(__m128i r7, __m128i q1) {
   constexpr std::uint64_t b0 = std::uint64_t(0u - sqrt_data::kB[0]) << 31;
   constexpr std::uint64_t b1 = std::uint64_t(0u - sqrt_data::kB[1]) << 31;
   const V odd = _mm256_cvtepi32_epi64(q1);
@@ -459,91 +470,120 @@ template <int half>
       _mm256_permutevar8x32_epi32(fixed, _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
 }
 
-/// HAL/S SQRT as coded (flight/halsrt.cpp, sqrt_steps, with DR toward zero) in eight lanes,
-/// instruction by instruction: the seed in the general registers, y1 = (x / y0 + y0) 0.5,
-/// q = x / y1, the unit of y0's characteristic added to y1 by the rule for any operands
-/// (flight/hfp.hpp, add_general: one unit when y1 has y0's characteristic, sixteen when y1's
-/// is one lower, nothing when it is one higher; any other difference is special), and
-/// y2 = q + ((y1 + unit) - q) 0.5. A true zero gives 0 with no event (the routine's exit);
-/// a negative argument is special (AERROR 5 is the scalar routine's). Zero sums (the
-/// significance events) are counted in *zeros.
-[[gnu::target("avx2")]] inline V sqrt8(V x, V& special, unsigned& zeros) {
+/// HAL/S SQRT as coded (flight/halsrt.cpp, sqrt_steps, with DR toward zero) in N registers
+/// of eight lanes, instruction by instruction: the seed in the general registers,
+/// y1 = (x / y0 + y0) 0.5, q = x / y1, the unit of y0's characteristic added to y1 by the rule
+/// for any operands (flight/hfp.hpp, add_general: one unit when y1 has y0's characteristic,
+/// sixteen when y1's is one lower, nothing when it is one higher; any other difference is
+/// special), and y2 = q + ((y1 + unit) - q) 0.5. A true zero gives 0 with no event (the
+/// routine's exit); a negative argument is special (AERROR 5 is the scalar routine's). Zero
+/// sums (significance events) are counted in *zeros. Each step runs over the N registers
+/// before the next: the routine is one chain of dependent steps, and N chains side by side
+/// keep the pipeline full where one would wait on each step's latency.
+template <int N>
+[[gnu::target("avx2"), gnu::always_inline]] inline void sqrt_n(const V (&x)[N], V (&out)[N],
+                                                               V& special, unsigned& zeros) {
   using namespace sqrt_data;
   const V fm = splat(0xFFFFFF), m7f = splat(0x7F), half = splat(kFhalf);
-  const V xzero = _mm256_cmpeq_epi32(x, _mm256_setzero_si256());
-  V bad = _mm256_srai_epi32(x, 31);  // negative
-  // LFXR R7,F0; XR R6,R6; SLDL R6,7; SLL R6,24; (Q = 1) AHI R6,X'0100'; LR R5,R6.
-  const V shifted = _mm256_slli_epi32(x, 7);
-  const V q1 = _mm256_srai_epi32(shifted, 31);  // all ones where Q = 1
-  const V r5 = _mm256_add_epi32(_mm256_slli_epi32(_mm256_srli_epi32(x, 25), 24),
-                                _mm256_and_si256(q1, splat(0x01000000u)));
-  // SRA R7,1; A R7,C.
-  const V r7 = _mm256_add_epi32(_mm256_srai_epi32(shifted, 1),
-                                _mm256_blendv_epi8(splat(kC[0]), splat(kC[1]), q1));
-  // L R6,B; DR R6,R7 (B < 0 < R7: the quotient toward zero is minus the magnitudes' floor);
-  // A R6,A; AR R6,R5; LFLR F1,R6.
-  const V quot = _mm256_set_m128i(fixed_quotient4(high(r7), high(q1)),
-                                  fixed_quotient4(low(r7), low(q1)));
-  const V seed = _mm256_add_epi32(
-      _mm256_add_epi32(_mm256_sub_epi32(_mm256_setzero_si256(), quot),
-                       _mm256_blendv_epi8(splat(kA[0]), splat(kA[1]), q1)),
-      r5);
-  // DER F0,F1; AER F0,F1; MER F0,F3.
-  V zero;
+  V xzero[N], bad[N], q1[N], seed[N], y1[N], q[N], f0[N], zero;
   unsigned z = 0;
-  V y1 = add8(div8(x, seed, bad), seed, bad, zero);
-  z += lanes_set(_mm256_andnot_si256(xzero, zero));
-  y1 = mul8(y1, half, bad);
+  for (int b = 0; b < N; ++b) {
+    xzero[b] = _mm256_cmpeq_epi32(x[b], _mm256_setzero_si256());
+    bad[b] = _mm256_srai_epi32(x[b], 31);  // negative
+    // LFXR R7,F0; XR R6,R6; SLDL R6,7; SLL R6,24; (Q = 1) AHI R6,X'0100'; LR R5,R6.
+    const V shifted = _mm256_slli_epi32(x[b], 7);
+    q1[b] = _mm256_srai_epi32(shifted, 31);  // all ones where Q = 1
+    const V r5 = _mm256_add_epi32(_mm256_slli_epi32(_mm256_srli_epi32(x[b], 25), 24),
+                                  _mm256_and_si256(q1[b], splat(0x01000000u)));
+    // SRA R7,1; A R7,C.
+    const V r7 = _mm256_add_epi32(_mm256_srai_epi32(shifted, 1),
+                                  _mm256_blendv_epi8(splat(kC[0]), splat(kC[1]), q1[b]));
+    // L R6,B; DR R6,R7 (B < 0 < R7: the quotient toward zero is minus the magnitudes' floor);
+    // A R6,A; AR R6,R5; LFLR F1,R6.
+    const V quot = _mm256_set_m128i(fixed_quotient4(high(r7), high(q1[b])),
+                                    fixed_quotient4(low(r7), low(q1[b])));
+    seed[b] =
+        _mm256_add_epi32(_mm256_add_epi32(_mm256_sub_epi32(_mm256_setzero_si256(), quot),
+                                          _mm256_blendv_epi8(splat(kA[0]), splat(kA[1]), q1[b])),
+                         r5);
+  }
+  // DER F0,F1; AER F0,F1; MER F0,F3.
+  for (int b = 0; b < N; ++b) y1[b] = div8(x[b], seed[b], bad[b]);
+  for (int b = 0; b < N; ++b) {
+    y1[b] = add8(y1[b], seed[b], bad[b], zero);
+    z += lanes_set(_mm256_andnot_si256(xzero[b], zero));
+  }
+  for (int b = 0; b < N; ++b) y1[b] = mul8(y1[b], half, bad[b]);
   // DER F2,F0.
-  const V q = div8(x, y1, bad);
+  for (int b = 0; b < N; ++b) q[b] = div8(x[b], y1[b], bad[b]);
   // NHI R6,X'FF00'; A R6,ROUND; LFLR F1,R6; AER F0,F1.
-  const V d = _mm256_sub_epi32(_mm256_and_si256(_mm256_srli_epi32(seed, 24), m7f),
-                               _mm256_and_si256(_mm256_srli_epi32(y1, 24), m7f));
-  bad = _mm256_or_si256(bad, _mm256_or_si256(_mm256_cmpgt_epi32(d, splat(1)),
-                                             _mm256_cmpgt_epi32(splat(~0u), d)));
-  const V inc = _mm256_or_si256(_mm256_and_si256(_mm256_cmpeq_epi32(d, _mm256_setzero_si256()), splat(1)),
-                                _mm256_and_si256(_mm256_cmpeq_epi32(d, splat(1)), splat(16)));
-  V frac = _mm256_add_epi32(_mm256_and_si256(y1, fm), inc);
-  const V carry = _mm256_cmpgt_epi32(frac, fm);
-  frac = _mm256_blendv_epi8(frac, _mm256_srli_epi32(frac, 4), carry);
-  const V c1 = _mm256_sub_epi32(_mm256_and_si256(_mm256_srli_epi32(y1, 24), m7f), carry);
-  const V f1 = _mm256_or_si256(_mm256_slli_epi32(c1, 24), frac);
+  for (int b = 0; b < N; ++b) {
+    const V cy = _mm256_and_si256(_mm256_srli_epi32(y1[b], 24), m7f);
+    const V d = _mm256_sub_epi32(_mm256_and_si256(_mm256_srli_epi32(seed[b], 24), m7f), cy);
+    bad[b] = _mm256_or_si256(bad[b], _mm256_or_si256(_mm256_cmpgt_epi32(d, splat(1)),
+                                                     _mm256_cmpgt_epi32(splat(~0u), d)));
+    const V inc =
+        _mm256_or_si256(_mm256_and_si256(_mm256_cmpeq_epi32(d, _mm256_setzero_si256()), splat(1)),
+                        _mm256_and_si256(_mm256_cmpeq_epi32(d, splat(1)), splat(16)));
+    V frac = _mm256_add_epi32(_mm256_and_si256(y1[b], fm), inc);
+    const V carry = _mm256_cmpgt_epi32(frac, fm);
+    frac = _mm256_blendv_epi8(frac, _mm256_srli_epi32(frac, 4), carry);
+    f0[b] = _mm256_or_si256(_mm256_slli_epi32(_mm256_sub_epi32(cy, carry), 24), frac);
+  }
   // SER F0,F2; MER F0,F3; AER F0,F2.
-  V f0 = add8(f1, _mm256_xor_si256(q, splat(0x80000000u)), bad, zero);
-  z += lanes_set(_mm256_andnot_si256(xzero, zero));
-  f0 = mul8(f0, half, bad);
-  f0 = add8(f0, q, bad, zero);
-  z += lanes_set(_mm256_andnot_si256(xzero, zero));
-  special = _mm256_or_si256(special, _mm256_andnot_si256(xzero, bad));
+  for (int b = 0; b < N; ++b) {
+    f0[b] = add8(f0[b], _mm256_xor_si256(q[b], splat(0x80000000u)), bad[b], zero);
+    z += lanes_set(_mm256_andnot_si256(xzero[b], zero));
+  }
+  for (int b = 0; b < N; ++b) f0[b] = mul8(f0[b], half, bad[b]);
+  for (int b = 0; b < N; ++b) {
+    f0[b] = add8(f0[b], q[b], bad[b], zero);
+    z += lanes_set(_mm256_andnot_si256(xzero[b], zero));
+    special = _mm256_or_si256(special, _mm256_andnot_si256(xzero[b], bad[b]));
+    out[b] = _mm256_andnot_si256(xzero[b], f0[b]);
+  }
   zeros += z;
-  return _mm256_andnot_si256(xzero, f0);
 }
 
+/// Registers a SQRT and ABVAL block keeps side by side: 32 arguments.
+constexpr int kRootChains = 4;
+constexpr std::size_t kRootBlock = 8 * kRootChains;
+
 [[gnu::target("avx2")]] bool sqrt_block(const hfp32* x, hfp32* out, std::uint64_t* significance) {
-  const V w = _mm256_loadu_si256(reinterpret_cast<const V*>(x));
-  V special = invalid(w);
+  V w[kRootChains], r[kRootChains];
+  V special = _mm256_setzero_si256();
+  for (int b = 0; b < kRootChains; ++b) {
+    w[b] = _mm256_loadu_si256(reinterpret_cast<const V*>(x + 8 * b));
+    special = _mm256_or_si256(special, invalid(w[b]));
+  }
   unsigned zeros = 0;
-  const V r = sqrt8(w, special, zeros);
+  sqrt_n<kRootChains>(w, r, special, zeros);
   if (!_mm256_testz_si256(special, special)) return false;
-  _mm256_storeu_si256(reinterpret_cast<V*>(out), r);
+  for (int b = 0; b < kRootChains; ++b)
+    _mm256_storeu_si256(reinterpret_cast<V*>(out + 8 * b), r[b]);
   *significance += zeros;
   return true;
 }
 
 /// VV9S3: the squares by MER, summed short by AER in the order x, y, z, and SQRT.
 [[gnu::target("avx2")]] bool abval_block(const Vec3s* v, hfp32* out, std::uint64_t* significance) {
-  V x, y, z;
-  load3(v, x, y, z);
-  V special = _mm256_or_si256(invalid(x), _mm256_or_si256(invalid(y), invalid(z)));
-  V zero;
+  V s[kRootChains], r[kRootChains];
+  V special = _mm256_setzero_si256(), zero;
   unsigned zeros = 0;
-  V s = add8(mul8(x, x, special), mul8(y, y, special), special, zero);
-  zeros += lanes_set(zero);
-  s = add8(s, mul8(z, z, special), special, zero);
-  zeros += lanes_set(zero);
-  const V r = sqrt8(s, special, zeros);
+  for (int b = 0; b < kRootChains; ++b) {
+    V x, y, z;
+    load3(v + 8 * b, x, y, z);
+    special = _mm256_or_si256(special,
+                              _mm256_or_si256(invalid(x), _mm256_or_si256(invalid(y), invalid(z))));
+    s[b] = add8(mul8(x, x, special), mul8(y, y, special), special, zero);
+    zeros += lanes_set(zero);
+    s[b] = add8(s[b], mul8(z, z, special), special, zero);
+    zeros += lanes_set(zero);
+  }
+  sqrt_n<kRootChains>(s, r, special, zeros);
   if (!_mm256_testz_si256(special, special)) return false;
-  _mm256_storeu_si256(reinterpret_cast<V*>(out), r);
+  for (int b = 0; b < kRootChains; ++b)
+    _mm256_storeu_si256(reinterpret_cast<V*>(out + 8 * b), r[b]);
   *significance += zeros;
   return true;
 }
@@ -551,14 +591,15 @@ template <int half>
 /// Four positive binary64 values (normal, their short characteristic in range) as short
 /// words, truncated: the leading 21 + k bits of the significand, k = the binary exponent
 /// modulo 4 (the leading hexadecimal digit holds k + 1 of them).
-[[gnu::target("avx2")]] inline __m128i short_word4(D y) {
+[[gnu::target("avx2"), gnu::always_inline]] inline __m128i short_word4(D y) {
   const V bits = _mm256_castpd_si256(y);
   const V e1 = _mm256_add_epi64(_mm256_srli_epi64(bits, 52), _mm256_set1_epi64x(1));  // biased + 1
   const V k = _mm256_and_si256(e1, _mm256_set1_epi64x(3));
   // value = 0.f 16^h with h = floor((biased - 1023) / 4) + 1: characteristic (biased+1)/4 - 191.
   const V c = _mm256_sub_epi64(_mm256_srli_epi64(e1, 2), _mm256_set1_epi64x(191));
-  const V mant = _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi64x((std::int64_t(1) << 52) - 1)),
-                                 _mm256_set1_epi64x(std::int64_t(1) << 52));
+  const V mant =
+      _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi64x((std::int64_t(1) << 52) - 1)),
+                      _mm256_set1_epi64x(std::int64_t(1) << 52));
   const V frac = _mm256_srlv_epi64(mant, _mm256_sub_epi64(_mm256_set1_epi64x(32), k));
   const V w = _mm256_or_si256(_mm256_slli_epi64(c, 24), frac);
   return _mm256_castsi256_si128(
@@ -566,42 +607,42 @@ template <int half>
 }
 
 /// Four 64-bit lane masks as four 32-bit ones.
-[[gnu::target("avx2")]] inline __m128i narrow(D m) {
+[[gnu::target("avx2"), gnu::always_inline]] inline __m128i narrow(D m) {
   return _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
       _mm256_castpd_si256(m), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
 }
 
 /// One component of VX6S3 in four lanes: to_short(a b - c d), the exact ME products' long
-/// difference (SEDR) stored short. The long difference L errs from the exact one by less than
-/// 1.01 * 16^-12 P (flight/hfp_lanes.hpp's derivation for one add), P the larger product, and
-/// binary64's rounded difference d by 2^-52 P more; with B = 2^-45 P (over seven times their
-/// sum) the stored word is d's truncation when |d| - B, |d| and |d| + B truncate alike. A lane
-/// where they do not, or |d| <= B, is undecided. L is zero exactly when the products are
-/// equal: a true zero and a significance event (*zero_lanes).
-[[gnu::target("avx2")]] inline __m128i difference4(__m128i a, __m128i b, __m128i c, __m128i d,
-                                                   __m128i* undecided, __m128i* zero_lanes) {
-  const D p = _mm256_mul_pd(to_binary64(a), to_binary64(b));
-  const D q = _mm256_mul_pd(to_binary64(c), to_binary64(d));
+/// difference (SEDR) stored short, from the operands as binary64. The long difference L errs
+/// from the exact one by less than 1.01 * 16^-12 P (flight/hfp_lanes.hpp's derivation for one
+/// add), P the larger product, and binary64's rounded difference d by 2^-52 P more; with
+/// B = 2^-45 P (over seven times their sum) the stored word is the truncation of |d| - B and
+/// of |d| + B when the two are the same word (the truncation is monotone, so it is |d|'s and
+/// L's). A lane where they differ, or |d| <= B, is undecided. L is zero exactly when the
+/// products are equal: a true zero and a significance event (*zero_lanes).
+[[gnu::target("avx2"), gnu::always_inline]] inline __m128i difference4(D a, D b, D c, D d,
+                                                                       __m128i* undecided,
+                                                                       __m128i* zero_lanes) {
+  const D p = _mm256_mul_pd(a, b);
+  const D q = _mm256_mul_pd(c, d);
   const D diff = _mm256_sub_pd(p, q);
   const D mag = magnitude(diff);
   const D bound = _mm256_mul_pd(_mm256_max_pd(magnitude(p), magnitude(q)), _mm256_set1_pd(0x1p-45));
   const D equal = _mm256_cmp_pd(p, q, _CMP_EQ_OQ);
   const D near_zero = _mm256_andnot_pd(equal, _mm256_cmp_pd(mag, bound, _CMP_LE_OQ));
-  // Truncated words of |d| and of |d| -+ B (where |d| <= B the values are replaced by 1,
-  // whose word is harmless: the lane is undecided or zero).
-  const D safe = _mm256_blendv_pd(mag, _mm256_set1_pd(1.0), _mm256_or_pd(near_zero, equal));
-  const __m128i w = short_word4(safe);
-  const __m128i lo = short_word4(_mm256_blendv_pd(_mm256_sub_pd(mag, bound), _mm256_set1_pd(1.0),
-                                                  _mm256_or_pd(near_zero, equal)));
-  const __m128i hi = short_word4(_mm256_blendv_pd(_mm256_add_pd(mag, bound), _mm256_set1_pd(1.0),
-                                                  _mm256_or_pd(near_zero, equal)));
-  const __m128i differ = _mm_or_si128(_mm_xor_si128(_mm_cmpeq_epi32(w, lo), _mm_set1_epi32(-1)),
-                                      _mm_xor_si128(_mm_cmpeq_epi32(w, hi), _mm_set1_epi32(-1)));
-  *undecided = _mm_or_si128(differ, narrow(near_zero));
+  // Where |d| <= B the values are replaced by 1, whose word is harmless: the lane is
+  // undecided or zero.
+  const D out = _mm256_or_pd(near_zero, equal);
+  const __m128i lo =
+      short_word4(_mm256_blendv_pd(_mm256_sub_pd(mag, bound), _mm256_set1_pd(1.0), out));
+  const __m128i hi =
+      short_word4(_mm256_blendv_pd(_mm256_add_pd(mag, bound), _mm256_set1_pd(1.0), out));
+  *undecided =
+      _mm_or_si128(_mm_xor_si128(_mm_cmpeq_epi32(lo, hi), _mm_set1_epi32(-1)), narrow(near_zero));
   *zero_lanes = narrow(equal);
   const __m128i sign = _mm_and_si128(narrow(_mm256_cmp_pd(diff, _mm256_setzero_pd(), _CMP_LT_OQ)),
                                      _mm_set1_epi32(static_cast<int>(0x80000000u)));
-  return _mm_andnot_si128(*zero_lanes, _mm_or_si128(w, sign));
+  return _mm_andnot_si128(*zero_lanes, _mm_or_si128(lo, sign));
 }
 
 /// VX6S3 for eight pairs: each component to_short(ME - ME) (difference4).
@@ -612,18 +653,25 @@ template <int half>
   load3(v, b[0], b[1], b[2]);
   V special = _mm256_setzero_si256();
   for (int k = 0; k < 3; ++k)
-    special = _mm256_or_si256(special,
-                              _mm256_or_si256(outside_dot_range(a[k]), outside_dot_range(b[k])));
+    special =
+        _mm256_or_si256(special, _mm256_or_si256(outside_dot_range(a[k]), outside_dot_range(b[k])));
   if (!_mm256_testz_si256(special, special)) return false;
   // c0 = u1 v2 - u2 v1, c1 = u2 v0 - u0 v2, c2 = u0 v1 - u1 v0.
   constexpr int first[3] = {1, 2, 0}, second[3] = {2, 0, 1};
+  D ua[2][3], va[2][3];  // by half, then component
+  for (int k = 0; k < 3; ++k) {
+    ua[0][k] = to_binary64(low(a[k]));
+    ua[1][k] = to_binary64(high(a[k]));
+    va[0][k] = to_binary64(low(b[k]));
+    va[1][k] = to_binary64(high(b[k]));
+  }
   V c[3];
   unsigned zeros = 0;
   for (int k = 0; k < 3; ++k) {
     const int i = first[k], j = second[k];
     __m128i und[2], zer[2], r[2];
-    r[0] = difference4(low(a[i]), low(b[j]), low(a[j]), low(b[i]), &und[0], &zer[0]);
-    r[1] = difference4(high(a[i]), high(b[j]), high(a[j]), high(b[i]), &und[1], &zer[1]);
+    for (int h = 0; h < 2; ++h)
+      r[h] = difference4(ua[h][i], va[h][j], ua[h][j], va[h][i], &und[h], &zer[h]);
     const V undecided = _mm256_set_m128i(und[1], und[0]);
     if (!_mm256_testz_si256(undecided, undecided)) return false;
     zeros += lanes_set(_mm256_set_m128i(zer[1], zer[0]));
@@ -634,24 +682,79 @@ template <int half>
   return true;
 }
 
-/// The whole blocks of [0, n): each done by `lanes(i, &significance)` or, when it declines,
-/// by `scalar(i, i + 8)` after the events so far are added to the thread's (the scalar
-/// stage may take the interrupt). Returns where the tail begins.
-template <class Lanes, class Scalar>
+/// VV10S3, UNIT(V), for 32 vectors (four registers a component, for SQRT's chains): the
+/// exact ME squares summed long from a cleared F0 in the order z, y, x and stored short, SQRT,
+/// each component divided by the magnitude (DER). The long sum is decided as dot_exceeds's
+/// is (flight/hfp_lanes.hpp): the squares are exact in binary64, the long sum L errs from the
+/// exact one S by under 2^-46.9 P and binary64's two roundings by 2^-50.6 P (P the largest
+/// square), and L's stored word is that of S - B and of S + B, B = 2^-44 P, when they are the
+/// same word; otherwise the block is the scalar routine's. Events as the routine's: the long
+/// adds 0 + z^2 and (0 + 0) + y^2 are zero sums when z, then y, are zero; a zero vector
+/// (AERROR 28) and components outside X'30'..X'50' (not true zeros) are special.
+[[gnu::target("avx2")]] bool unit_block(const Vec3s* v, Vec3s* out, std::uint64_t* significance) {
+  V c[kRootChains][3], mag[kRootChains], t[kRootChains];
+  V special = _mm256_setzero_si256();
+  unsigned zeros = 0;
+  for (int b = 0; b < kRootChains; ++b) {
+    load3(v + 8 * b, c[b][0], c[b][1], c[b][2]);
+    for (int k = 0; k < 3; ++k) special = _mm256_or_si256(special, outside_dot_range(c[b][k]));
+  }
+  if (!_mm256_testz_si256(special, special)) return false;
+  for (int b = 0; b < kRootChains; ++b) {
+    const V zero = _mm256_setzero_si256();
+    const V z0 = _mm256_cmpeq_epi32(c[b][2], zero), y0 = _mm256_cmpeq_epi32(c[b][1], zero),
+            x0 = _mm256_cmpeq_epi32(c[b][0], zero);
+    zeros += lanes_set(z0) + lanes_set(_mm256_and_si256(z0, y0));
+    special = _mm256_or_si256(special, _mm256_and_si256(_mm256_and_si256(z0, y0), x0));
+    __m128i words[2];
+    for (int h = 0; h < 2; ++h) {
+      D sq[3];
+      for (int k = 0; k < 3; ++k) {
+        const D x = to_binary64(h == 0 ? low(c[b][k]) : high(c[b][k]));
+        sq[k] = _mm256_mul_pd(x, x);
+      }
+      const D sum = _mm256_add_pd(_mm256_add_pd(sq[2], sq[1]), sq[0]);
+      const D bound =
+          _mm256_mul_pd(_mm256_max_pd(sq[0], _mm256_max_pd(sq[1], sq[2])), _mm256_set1_pd(0x1p-44));
+      // A zero vector's lanes take 1 (harmless: they are special).
+      const D nothing = _mm256_cmp_pd(sum, _mm256_setzero_pd(), _CMP_EQ_OQ);
+      const __m128i lo =
+          short_word4(_mm256_blendv_pd(_mm256_sub_pd(sum, bound), _mm256_set1_pd(1.0), nothing));
+      const __m128i hi =
+          short_word4(_mm256_blendv_pd(_mm256_add_pd(sum, bound), _mm256_set1_pd(1.0), nothing));
+      if (_mm_movemask_epi8(_mm_cmpeq_epi32(lo, hi)) != 0xFFFF) return false;
+      words[h] = lo;
+    }
+    t[b] = _mm256_set_m128i(words[1], words[0]);
+  }
+  sqrt_n<kRootChains>(t, mag, special, zeros);
+  for (int b = 0; b < kRootChains; ++b)
+    for (int k = 0; k < 3; ++k) c[b][k] = div8(c[b][k], mag[b], special);
+  if (!_mm256_testz_si256(special, special)) return false;
+  for (int b = 0; b < kRootChains; ++b) store3(out + 8 * b, c[b][0], c[b][1], c[b][2]);
+  *significance += zeros;
+  return true;
+}
+
+/// The whole blocks of `width` elements of [0, n): each done by `lanes(i, &significance)` or,
+/// when it declines, by `scalar(i, i + width)` after the events so far are added to the thread's
+/// (the scalar stage may take the interrupt). Returns where the tail begins.
+template <std::size_t width = 8, class Lanes, class Scalar>
 std::size_t stage_blocks(std::size_t n, Lanes lanes, Scalar scalar) {
+  constexpr std::uint64_t eights = width / 8;  // Counts are in blocks of eight
   std::uint64_t significance = 0, lane_blocks = 0;
   Counts& c = counts();
   std::size_t i = 0;
-  for (; i + 8 <= n; i += 8) {
+  for (; i + width <= n; i += width) {
     if (lanes(i, &significance)) {
-      ++lane_blocks;
+      lane_blocks += eights;
       continue;
     }
     events().significance += significance;
     c.lane_blocks += lane_blocks;
     significance = lane_blocks = 0;
-    ++c.scalar_blocks;
-    scalar(i, i + 8);
+    c.scalar_blocks += eights;
+    scalar(i, i + width);
   }
   events().significance += significance;
   c.lane_blocks += lane_blocks;
@@ -753,11 +856,12 @@ void matvec(const Mat3s& m, std::span<const Vec3s> in, std::span<Vec3s> out, Pat
 void sqrt(std::span<const hfp32> x, std::span<hfp32> out, Path path) {
   const std::size_t n = out.size();
   if (x.size() < n)
-    throw std::invalid_argument("flight::lanes::sqrt: the argument array is shorter than the result");
+    throw std::invalid_argument(
+        "flight::lanes::sqrt: the argument array is shorter than the result");
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
   if (path == Path::automatic && avx2_available() && policy().sqrt == SqrtModel::as_coded)
-    i = lanes_detail::stage_blocks(
+    i = lanes_detail::stage_blocks<lanes_detail::kRootBlock>(
         n,
         [&](std::size_t at, std::uint64_t* significance) {
           return lanes_detail::sqrt_block(x.data() + at, out.data() + at, significance);
@@ -774,12 +878,13 @@ void sqrt(std::span<const hfp32> x, std::span<hfp32> out, Path path) {
 void abval(std::span<const Vec3s> v, std::span<hfp32> out, Path path) {
   const std::size_t n = out.size();
   if (v.size() < n)
-    throw std::invalid_argument("flight::lanes::abval: the vector array is shorter than the result");
+    throw std::invalid_argument(
+        "flight::lanes::abval: the vector array is shorter than the result");
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
   if (path == Path::automatic && avx2_available() && policy().sqrt == SqrtModel::as_coded &&
       policy().add == AddPolicy::guard_digit)
-    i = lanes_detail::stage_blocks(
+    i = lanes_detail::stage_blocks<lanes_detail::kRootBlock>(
         n,
         [&](std::size_t at, std::uint64_t* significance) {
           return lanes_detail::abval_block(v.data() + at, out.data() + at, significance);
@@ -793,10 +898,33 @@ void abval(std::span<const Vec3s> v, std::span<hfp32> out, Path path) {
   lanes_detail::scalar_abval(v.data(), out.data(), i, n);
 }
 
+void unit(std::span<const Vec3s> v, std::span<Vec3s> out, Path path) {
+  const std::size_t n = out.size();
+  if (v.size() < n)
+    throw std::invalid_argument("flight::lanes::unit: the vector array is shorter than the result");
+  std::size_t i = 0;
+#ifdef DPCHECK_HFP_LANES_AVX2
+  if (path == Path::automatic && avx2_available() && policy().unit == UnitModel::as_coded &&
+      policy().sqrt == SqrtModel::as_coded && policy().add == AddPolicy::guard_digit)
+    i = lanes_detail::stage_blocks<lanes_detail::kRootBlock>(
+        n,
+        [&](std::size_t at, std::uint64_t* significance) {
+          return lanes_detail::unit_block(v.data() + at, out.data() + at, significance);
+        },
+        [&](std::size_t begin, std::size_t end) {
+          lanes_detail::scalar_unit(v.data(), out.data(), begin, end);
+        });
+#else
+  (void)path;
+#endif
+  lanes_detail::scalar_unit(v.data(), out.data(), i, n);
+}
+
 void cross(std::span<const Vec3s> u, std::span<const Vec3s> v, std::span<Vec3s> out, Path path) {
   const std::size_t n = out.size();
   if (u.size() < n || v.size() < n)
-    throw std::invalid_argument("flight::lanes::cross: an operand array is shorter than the result");
+    throw std::invalid_argument(
+        "flight::lanes::cross: an operand array is shorter than the result");
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
   if (path == Path::automatic && avx2_available() && policy().cross == CrossModel::as_coded)

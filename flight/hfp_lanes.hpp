@@ -91,13 +91,20 @@ void dot_exceeds(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 t,
 /// in lanes, instruction by instruction (its fixed-point seed with DR toward zero, the two
 /// short divides through binary64 settled exactly, the unit added by the rule for any
 /// operands), bit for bit with the same events and interrupt; SqrtModel::exact_truncated
-/// and blocks with a special lane (a negative argument, one neither normalized nor a true
-/// zero) by the scalar routine.
+/// and blocks (32 arguments) with a special lane (a negative argument, one neither
+/// normalized nor a true zero) by the scalar routine.
 void sqrt(std::span<const hfp32> x, std::span<hfp32> out, Path path = Path::automatic);
 
 /// out[i] = hal_abval(v[i]) (VV9S3: squares by MER, short sums in the order x, y, z, SQRT):
 /// lanes under SqrtModel::as_coded and AddPolicy::guard_digit, the scalar routine otherwise.
 void abval(std::span<const Vec3s> v, std::span<hfp32> out, Path path = Path::automatic);
+
+/// out[i] = hal_unit(v[i]) (VV10S3 under UnitModel::as_coded: exact squares summed long in
+/// the order z, y, x, SQRT of the short part, each component divided by it): lanes, 32
+/// vectors a block, under UnitModel::as_coded, SqrtModel::as_coded and AddPolicy::guard_digit
+/// (flight/hfp_lanes.cpp, unit_block: the long sum decided in binary64 as dot_exceeds's is);
+/// the scalar routine otherwise and for a block it cannot settle. out may be v.
+void unit(std::span<const Vec3s> v, std::span<Vec3s> out, Path path = Path::automatic);
 
 /// out[i] = hal_cross(u[i], v[i]) (VX6S3 under CrossModel::as_coded: each component the long
 /// difference of two exact ME products, stored short). Lanes: the products are exact in

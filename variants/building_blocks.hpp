@@ -92,6 +92,18 @@ struct UnitizedEndpoints {
     const Vec3<T> r = dp * v;
     return hal_unit(r);
   }
+  /// The batched form of endpoint (Assembled::decide): in hfp32 the products and UNIT in
+  /// lanes (flight/hfp_lanes.hpp: matvec, unit, each held to the scalar routine).
+  using batched_form = UnitizedEndpoints;
+  template <class T>
+  static void endpoints(const Mat3<T>& dp, std::span<const Vec3<T>> in, std::span<Vec3<T>> out) {
+    if constexpr (std::is_same_v<T, hfp32>) {
+      flight::lanes::matvec(dp, in, out);
+      flight::lanes::unit(out, out);
+    } else {
+      for (std::size_t i = 0; i < out.size(); ++i) out[i] = endpoint(dp, in[i]);
+    }
+  }
 };
 
 /// Alignment vector: every variant unitizes it in the aberration correction (memo 2.1).

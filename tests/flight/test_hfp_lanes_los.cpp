@@ -566,17 +566,17 @@ TEST_F(HfpLanesLos, CrossOnTheTestsOperandsAndAnyWords) {
       for (std::size_t i = 0; i < kArray; ++i) {
         if (k % 3 == 0) {
           u[i] = unit_vector(rng);
-          v[i] = near(u[i], std::pow(10.0, std::uniform_real_distribution<double>(-6, -1)(rng)),
-                      rng);
+          v[i] =
+              near(u[i], std::pow(10.0, std::uniform_real_distribution<double>(-6, -1)(rng)), rng);
         } else if (k % 3 == 1) {
           u[i] = unit_vector(rng);
           v[i] = unit_vector(rng);
         } else {
           u[i] = Vec3s(word(), word(), word());
           v[i] = Vec3s(word(), word(), word());
-          if (i % 5 == 0) v[i] = u[i];                     // every product pair equal
-          if (i % 7 == 0) v[i] = -u[i];                    // antiparallel: equal products
-          if (i % 11 == 0) v[i](1) = hfp32();              // zero products
+          if (i % 5 == 0) v[i] = u[i];         // every product pair equal
+          if (i % 7 == 0) v[i] = -u[i];        // antiparallel: equal products
+          if (i % 11 == 0) v[i](1) = hfp32();  // zero products
         }
       }
       run.compare([&](lanes::Path p) { return run_cross(u, v, p); }, "pairs");
@@ -586,6 +586,80 @@ TEST_F(HfpLanesLos, CrossOnTheTestsOperandsAndAnyWords) {
     EXPECT_GT(run.significance, 0u) << run.name;
     EXPECT_GT(run.lane_blocks, run.arrays * 8 / 2) << run.name;
     EXPECT_GT(run.scalar_blocks, 0) << run.name;
+  }
+}
+
+Outcome run_unit(const std::vector<Vec3s>& v, lanes::Path path) {
+  return observe([&](std::vector<std::uint32_t>& words) {
+    std::vector<Vec3s> out(v.size(), Vec3s::Constant(hfp32::raw(kMarker)));
+    struct Dump {
+      std::vector<Vec3s>& out;
+      std::vector<std::uint32_t>& words;
+      ~Dump() {
+        for (const Vec3s& w : out)
+          for (int k = 0; k < 3; ++k) words.push_back(w(k).bits());
+      }
+    } dump{out, words};
+    try {
+      lanes::unit(v, out, path);
+    } catch (const fl::DivideByZero&) {
+      words.push_back(0xD1Bu);  // recorded in the outcome: UNIT of a zero vector
+    }
+  });
+}
+
+// UNIT (VV10S3) of the unitized design's operands (DP-rotated unit vectors), of vectors of
+// any length in the lanes' range with zero components (the long sum's zero events), of
+// words of the whole range, and of a zero vector (AERROR 28, the scalar routine's).
+TEST_F(HfpLanesLos, UnitOnTheVariantsOperandsAndAnyWords) {
+  for (fl::AddPolicy policy : kPolicies) {
+    const fl::PolicyScope scope({.add = policy});
+    Totals run{"unit, " + std::string(fl::name(policy))};
+    Draw draw(6, kSeed + 12);
+    std::mt19937_64 rng(kSeed + 13);
+    std::vector<Vec3s> v(kArray);
+    auto word = [&](bool narrow) {
+      Word w = draw.pair().first;
+      if (narrow && w != 0) w = (w & 0x80FFFFFFu) | (Word(0x3C + ((w >> 24) & 0x7)) << 24);
+      return hfp32::raw(static_cast<std::uint32_t>(w));
+    };
+    for (long done = 0; done < kItems; done += static_cast<long>(kArray)) {
+      const long k = done / static_cast<long>(kArray);
+      const Mat3s m = dp_matrix(rng, k % 2 == 1);
+      for (std::size_t i = 0; i < kArray; ++i) {
+        if (k % 4 < 2) {
+          v[i] = m * unit_vector(rng);
+        } else {
+          v[i] = Vec3s(word(k % 4 == 2), word(k % 4 == 2), word(k % 4 == 2));
+          if (i % 9 == 0) v[i](2) = hfp32();
+          if (i % 27 == 0) v[i](1) = hfp32();
+        }
+      }
+      if (k % 64 == 3) v[rng() % kArray] = Vec3s::Zero();
+      run.compare([&](lanes::Path p) { return run_unit(v, p); }, "vectors");
+    }
+    run.report();
+    EXPECT_EQ(run.mismatches, 0) << run.name;
+    EXPECT_GT(run.significance, 0u) << run.name;
+    if (policy == fl::AddPolicy::guard_digit) {
+      EXPECT_GT(run.lane_blocks, run.arrays * 8 * 4 / 10) << run.name;
+      EXPECT_GT(run.scalar_blocks, 0) << run.name;
+    } else {
+      EXPECT_EQ(run.lane_blocks, 0) << run.name << ": the wide add has no lanes";
+    }
+  }
+  // The idealized alternatives take the scalar routine, with the same results.
+  for (fl::UnitModel model : {fl::UnitModel::vv6_dot}) {
+    const fl::PolicyScope scope({.unit = model});
+    Totals run{"unit, vv6-dot"};
+    std::mt19937_64 rng(kSeed + 14);
+    std::vector<Vec3s> v(kArray);
+    for (int rep = 0; rep < 100; ++rep) {
+      for (Vec3s& x : v) x = unit_vector(rng);
+      run.compare([&](lanes::Path p) { return run_unit(v, p); }, "vv6-dot");
+    }
+    EXPECT_EQ(run.mismatches, 0);
+    EXPECT_EQ(run.lane_blocks, 0);
   }
 }
 

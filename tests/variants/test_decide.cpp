@@ -185,8 +185,8 @@ TEST(Decide, IsTheLoopOverPairsForEveryEntryAndScalar) {
   }
 }
 
-// In hfp32 the memo's raw-end-point designs go through both lanes stages; the cross
-// product's test and the unitized design's test do too. Measured by the lanes' own
+// In hfp32 each of the memo's designs goes through the lanes for its end points and its
+// test. Measured by the lanes' own
 // block counts, so a decide that quietly fell back to the loop fails here.
 TEST(Decide, TheFlightArithmeticUsesTheLanes) {
   if (!fl::lanes::avx2_available()) GTEST_SKIP() << "this processor has no AVX2";
@@ -202,12 +202,13 @@ TEST(Decide, TheFlightArithmeticUsesTheLanes) {
     std::vector<std::uint8_t> out(u.size());
     e->ops<vs::hfp32>().decide(dp, u, v, th, out);
     const fl::lanes::Counts after = fl::lanes::counts();
-    // Blocks of eight: two end-point stages of 512 blocks each for raw end points, one
-    // test stage of 512 for the inner-product test; for the cross-product test, VX6S3 and
-    // VV9S3 (512 each) and U.V > 0 on the pairs whose sine passed (up to 512 more).
+    // Blocks of eight: the end points' products, 512 blocks for U and as many for V, and
+    // for unitized end points UNIT as well (as many again); one test stage of 512 for the
+    // inner-product test; for the cross-product test, VX6S3 and VV9S3 (512 each) and U.V > 0
+    // on the pairs whose sine passed (up to 512 more).
     const bool raw = e->traits.endpoints == vs::EndpointForm::raw;
     const bool inner = e->traits.test == vs::LosKind::cosine;
-    const std::uint64_t want = (raw ? 1024 : 0) + (inner ? 512 : 1024);
+    const std::uint64_t want = (raw ? 1024 : 2048) + (inner ? 512 : 1024);
     const std::uint64_t blocks =
         after.lane_blocks - before.lane_blocks + after.scalar_blocks - before.scalar_blocks;
     std::printf("%s: %llu blocks in lanes, %llu redone scalar\n", std::string(e->name).c_str(),
