@@ -52,6 +52,11 @@ void scalar_sqrt(const hfp32* x, hfp32* out, std::size_t begin, std::size_t end)
 void scalar_abval(const Vec3s* v, hfp32* out, std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) out[i] = hal_abval(v[i]);
 }
+void scalar_cross_test(const Vec3s* u, const Vec3s* v, hfp32 tol, std::uint8_t* out,
+                       std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i)
+    out[i] = hal_abval(hal_cross(u[i], v[i])) < tol && u[i].dot(v[i]) > hfp32() ? 1 : 0;
+}
 void scalar_unit(const Vec3s* v, Vec3s* out, std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) out[i] = hal_unit(v[i]);
 }
@@ -360,14 +365,15 @@ template <int half>
   return half == 0 ? _mm256_castsi256_si128(x) : _mm256_extracti128_si256(x, 1);
 }
 
-/// Four dot products against t+ (flight/hfp_lanes.hpp, dot_exceeds): the decided lanes'
-/// answers in *accept, the undecided in *undecided, the zero first sums in *zero_first.
-template <int half>
-[[gnu::target("avx2"), gnu::always_inline]] inline void dot4(const V (&w)[6], D t_plus, int* accept,
-                                                             int* undecided, int* zero_first) {
-  const D p0 = _mm256_mul_pd(to_binary64(part<half>(w[0])), to_binary64(part<half>(w[3])));
-  const D p1 = _mm256_mul_pd(to_binary64(part<half>(w[1])), to_binary64(part<half>(w[4])));
-  const D p2 = _mm256_mul_pd(to_binary64(part<half>(w[2])), to_binary64(part<half>(w[5])));
+/// Four dot products of components as binary64 against t+ (flight/hfp_lanes.hpp,
+/// dot_exceeds): the decided lanes' answers in *accept, the undecided in *undecided, the zero
+/// first sums in *zero_first (bit masks).
+[[gnu::target("avx2"), gnu::always_inline]] inline void dot4(const D (&u)[3], const D (&v)[3],
+                                                             D t_plus, int* accept, int* undecided,
+                                                             int* zero_first) {
+  const D p0 = _mm256_mul_pd(u[0], v[0]);
+  const D p1 = _mm256_mul_pd(u[1], v[1]);
+  const D p2 = _mm256_mul_pd(u[2], v[2]);
   const D s1 = _mm256_add_pd(p0, p1);
   const D sum = _mm256_add_pd(s1, p2);
   const D largest = _mm256_max_pd(magnitude(p0), _mm256_max_pd(magnitude(p1), magnitude(p2)));
@@ -379,6 +385,18 @@ template <int half>
   *undecided = _mm256_movemask_pd(_mm256_or_pd(
       _mm256_xor_pd(_mm256_or_pd(yes, no), _mm256_castsi256_pd(splat(~0u))), near_zero));
   *zero_first = _mm256_movemask_pd(_mm256_cmp_pd(s1, _mm256_setzero_pd(), _CMP_EQ_OQ));
+}
+
+/// The same from the words of eight pairs (u's components in w[0..2], v's in w[3..5]), one
+/// half of them.
+template <int half>
+[[gnu::target("avx2"), gnu::always_inline]] inline void dot4(const V (&w)[6], D t_plus, int* accept,
+                                                             int* undecided, int* zero_first) {
+  const D u[3] = {to_binary64(part<half>(w[0])), to_binary64(part<half>(w[1])),
+                  to_binary64(part<half>(w[2]))};
+  const D v[3] = {to_binary64(part<half>(w[3])), to_binary64(part<half>(w[4])),
+                  to_binary64(part<half>(w[5]))};
+  dot4(u, v, t_plus, accept, undecided, zero_first);
 }
 
 /// Eight decisions: stored with the zero first sums added to *significance, or (a lane
@@ -470,6 +488,29 @@ template <int half>
       _mm256_permutevar8x32_epi32(fixed, _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
 }
 
+/// Eight bits as eight lane masks.
+[[gnu::target("avx2"), gnu::always_inline]] inline V lane_mask(int bits) {
+  const V bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+  return _mm256_cmpeq_epi32(_mm256_and_si256(splat(static_cast<std::uint32_t>(bits)), bit), bit);
+}
+/// Per-lane event counters: one more in every lane of `mask` (all ones there).
+[[gnu::target("avx2"), gnu::always_inline]] inline V counted(V counter, V mask) {
+  return _mm256_sub_epi32(counter, mask);
+}
+/// The sum of eight counters.
+[[gnu::target("avx2"), gnu::always_inline]] inline unsigned lane_sum(V v) {
+  __m128i s = _mm_add_epi32(low(v), high(v));
+  s = _mm_add_epi32(s, _mm_shuffle_epi32(s, 0x4E));
+  s = _mm_add_epi32(s, _mm_shuffle_epi32(s, 0xB1));
+  return static_cast<unsigned>(_mm_cvtsi128_si32(s));
+}
+template <int N>
+[[gnu::target("avx2"), gnu::always_inline]] inline unsigned lane_sum(const V (&v)[N]) {
+  unsigned total = 0;
+  for (int b = 0; b < N; ++b) total += lane_sum(v[b]);
+  return total;
+}
+
 /// HAL/S SQRT as coded (flight/halsrt.cpp, sqrt_steps, with DR toward zero) in N registers
 /// of eight lanes, instruction by instruction: the seed in the general registers,
 /// y1 = (x / y0 + y0) 0.5, q = x / y1, the unit of y0's characteristic added to y1 by the rule
@@ -477,16 +518,15 @@ template <int half>
 /// sixteen when y1's is one lower, nothing when it is one higher; any other difference is
 /// special), and y2 = q + ((y1 + unit) - q) 0.5. A true zero gives 0 with no event (the
 /// routine's exit); a negative argument is special (AERROR 5 is the scalar routine's). Zero
-/// sums (significance events) are counted in *zeros. Each step runs over the N registers
-/// before the next: the routine is one chain of dependent steps, and N chains side by side
-/// keep the pipeline full where one would wait on each step's latency.
+/// sums (significance events) are counted lane by lane in events[]. Each step runs over the N
+/// registers before the next: the routine is one chain of dependent steps, and N chains side by
+/// side keep the pipeline full where one would wait on each step's latency.
 template <int N>
 [[gnu::target("avx2"), gnu::always_inline]] inline void sqrt_n(const V (&x)[N], V (&out)[N],
-                                                               V& special, unsigned& zeros) {
+                                                               V& special, V (&events)[N]) {
   using namespace sqrt_data;
   const V fm = splat(0xFFFFFF), m7f = splat(0x7F), half = splat(kFhalf);
   V xzero[N], bad[N], q1[N], seed[N], y1[N], q[N], f0[N], zero;
-  unsigned z = 0;
   for (int b = 0; b < N; ++b) {
     xzero[b] = _mm256_cmpeq_epi32(x[b], _mm256_setzero_si256());
     bad[b] = _mm256_srai_epi32(x[b], 31);  // negative
@@ -511,7 +551,7 @@ template <int N>
   for (int b = 0; b < N; ++b) y1[b] = div8(x[b], seed[b], bad[b]);
   for (int b = 0; b < N; ++b) {
     y1[b] = add8(y1[b], seed[b], bad[b], zero);
-    z += lanes_set(_mm256_andnot_si256(xzero[b], zero));
+    events[b] = counted(events[b], _mm256_andnot_si256(xzero[b], zero));
   }
   for (int b = 0; b < N; ++b) y1[b] = mul8(y1[b], half, bad[b]);
   // DER F2,F0.
@@ -533,16 +573,15 @@ template <int N>
   // SER F0,F2; MER F0,F3; AER F0,F2.
   for (int b = 0; b < N; ++b) {
     f0[b] = add8(f0[b], _mm256_xor_si256(q[b], splat(0x80000000u)), bad[b], zero);
-    z += lanes_set(_mm256_andnot_si256(xzero[b], zero));
+    events[b] = counted(events[b], _mm256_andnot_si256(xzero[b], zero));
   }
   for (int b = 0; b < N; ++b) f0[b] = mul8(f0[b], half, bad[b]);
   for (int b = 0; b < N; ++b) {
     f0[b] = add8(f0[b], q[b], bad[b], zero);
-    z += lanes_set(_mm256_andnot_si256(xzero[b], zero));
+    events[b] = counted(events[b], _mm256_andnot_si256(xzero[b], zero));
     special = _mm256_or_si256(special, _mm256_andnot_si256(xzero[b], bad[b]));
     out[b] = _mm256_andnot_si256(xzero[b], f0[b]);
   }
-  zeros += z;
 }
 
 /// Registers a SQRT and ABVAL block keeps side by side: 32 arguments.
@@ -556,9 +595,10 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
     w[b] = _mm256_loadu_si256(reinterpret_cast<const V*>(x + 8 * b));
     special = _mm256_or_si256(special, invalid(w[b]));
   }
-  unsigned zeros = 0;
-  sqrt_n<kRootChains>(w, r, special, zeros);
+  V ev[kRootChains] = {};
+  sqrt_n<kRootChains>(w, r, special, ev);
   if (!_mm256_testz_si256(special, special)) return false;
+  const unsigned zeros = lane_sum(ev);
   for (int b = 0; b < kRootChains; ++b)
     _mm256_storeu_si256(reinterpret_cast<V*>(out + 8 * b), r[b]);
   *significance += zeros;
@@ -580,8 +620,10 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
     s[b] = add8(s[b], mul8(z, z, special), special, zero);
     zeros += lanes_set(zero);
   }
-  sqrt_n<kRootChains>(s, r, special, zeros);
+  V ev[kRootChains] = {};
+  sqrt_n<kRootChains>(s, r, special, ev);
   if (!_mm256_testz_si256(special, special)) return false;
+  zeros += lane_sum(ev);
   for (int b = 0; b < kRootChains; ++b)
     _mm256_storeu_si256(reinterpret_cast<V*>(out + 8 * b), r[b]);
   *significance += zeros;
@@ -727,13 +769,125 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
     }
     t[b] = _mm256_set_m128i(words[1], words[0]);
   }
-  sqrt_n<kRootChains>(t, mag, special, zeros);
+  V ev[kRootChains] = {};
+  sqrt_n<kRootChains>(t, mag, special, ev);
+  zeros += lane_sum(ev);
   for (int b = 0; b < kRootChains; ++b)
     for (int k = 0; k < 3; ++k) c[b][k] = div8(c[b][k], mag[b], special);
   if (!_mm256_testz_si256(special, special)) return false;
   for (int b = 0; b < kRootChains; ++b) store3(out + 8 * b, c[b][0], c[b][1], c[b][2]);
   *significance += zeros;
   return true;
+}
+
+/// The cross-product test for 32 pairs, its routines side by side: VX6S3 (difference4), VV9S3
+/// (the squares and short sums, then SQRT's four chains), the sine against sin_tol (words of
+/// non-negative values order as the values), and U.V > 0 from the same binary64 components
+/// (dot4 against the least positive value) for the pairs whose sine passed, as && takes it:
+/// their zero first sums alone are events. Events are kept lane by lane, so that a pair the
+/// lanes cannot settle (an undecided cross-product component, or an undecided U.V where the
+/// sine passed) is left out of the block's decisions and events and marked in *patch for the
+/// scalar test alone. No lane in range can take an interrupt (magnitudes up to 16^16 keep
+/// every product, square, root and quotient in range, and SQRT divides by positive values),
+/// so the pairs after a patched one may be stored first. A block with a special lane is the
+/// scalar test's, whole.
+[[gnu::target("avx2")]] bool cross_test_block(const Vec3s* u, const Vec3s* v, std::uint32_t tol,
+                                              std::uint8_t* out, std::uint64_t* significance,
+                                              std::uint32_t* patch) {
+  V s[kRootChains], sine[kRootChains], ev[kRootChains] = {}, cross_undecided[kRootChains];
+  V positive[kRootChains], dot_undecided[kRootChains], dot_zero_first[kRootChains];
+  V special = _mm256_setzero_si256();
+  const D least = _mm256_set1_pd(0x1p-260);  // 16^-65, X'00100000'
+  constexpr int first[3] = {1, 2, 0}, second[3] = {2, 0, 1};
+  for (int b = 0; b < kRootChains; ++b) {
+    V a[3], w[3];
+    load3(u + 8 * b, a[0], a[1], a[2]);
+    load3(v + 8 * b, w[0], w[1], w[2]);
+    for (int k = 0; k < 3; ++k)
+      special = _mm256_or_si256(special,
+                                _mm256_or_si256(outside_dot_range(a[k]), outside_dot_range(w[k])));
+    if (!_mm256_testz_si256(special, special)) return false;
+    D ua[2][3], va[2][3];
+    for (int k = 0; k < 3; ++k) {
+      ua[0][k] = to_binary64(low(a[k]));
+      ua[1][k] = to_binary64(high(a[k]));
+      va[0][k] = to_binary64(low(w[k]));
+      va[1][k] = to_binary64(high(w[k]));
+    }
+    V c[3];
+    cross_undecided[b] = _mm256_setzero_si256();
+    for (int k = 0; k < 3; ++k) {
+      const int i = first[k], j = second[k];
+      __m128i und[2], zer[2], r[2];
+      for (int h = 0; h < 2; ++h)
+        r[h] = difference4(ua[h][i], va[h][j], ua[h][j], va[h][i], &und[h], &zer[h]);
+      cross_undecided[b] = _mm256_or_si256(cross_undecided[b], _mm256_set_m128i(und[1], und[0]));
+      ev[b] = counted(ev[b], _mm256_set_m128i(zer[1], zer[0]));
+      c[k] = _mm256_set_m128i(r[1], r[0]);
+    }
+    int acc[2], und[2], zf[2];
+    for (int h = 0; h < 2; ++h) dot4(ua[h], va[h], least, &acc[h], &und[h], &zf[h]);
+    positive[b] = lane_mask(acc[0] | (acc[1] << 4));
+    dot_undecided[b] = lane_mask(und[0] | (und[1] << 4));
+    dot_zero_first[b] = lane_mask(zf[0] | (zf[1] << 4));
+    V zero;
+    s[b] = add8(mul8(c[0], c[0], special), mul8(c[1], c[1], special), special, zero);
+    ev[b] = counted(ev[b], zero);
+    s[b] = add8(s[b], mul8(c[2], c[2], special), special, zero);
+    ev[b] = counted(ev[b], zero);
+  }
+  sqrt_n<kRootChains>(s, sine, special, ev);
+  if (!_mm256_testz_si256(special, special)) return false;
+  unsigned zeros = 0;
+  std::uint32_t left = 0;
+  for (int b = 0; b < kRootChains; ++b) {
+    const V pass = _mm256_cmpgt_epi32(splat(tol), sine[b]);
+    ev[b] = counted(ev[b], _mm256_and_si256(pass, dot_zero_first[b]));
+    const V undecided =
+        _mm256_or_si256(cross_undecided[b], _mm256_and_si256(pass, dot_undecided[b]));
+    zeros += lane_sum(_mm256_andnot_si256(undecided, ev[b]));
+    left |= static_cast<std::uint32_t>(_mm256_movemask_ps(_mm256_castsi256_ps(undecided)))
+            << (8 * b);
+    const auto yes = static_cast<unsigned>(
+        _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_and_si256(pass, positive[b]))));
+    for (int i = 0; i < 8; ++i) out[8 * b + i] = static_cast<std::uint8_t>((yes >> i) & 1u);
+  }
+  *significance += zeros;
+  *patch = left;
+  return true;
+}
+
+/// The whole blocks of `width` elements of [0, n) as stage_blocks does them, with a lanes
+/// function that may leave single elements to the scalar one: `lanes(i, &significance,
+/// &patch)` returns false to leave the whole block, or true with the bit of each element it
+/// left in patch (which the scalar stage then does alone, and which takes no interrupt).
+template <std::size_t width, class Lanes, class Scalar>
+std::size_t stage_blocks_patched(std::size_t n, Lanes lanes, Scalar scalar) {
+  static_assert(width <= 32, "one patch bit an element");
+  constexpr std::uint64_t eights = width / 8;
+  std::uint64_t significance = 0, lane_blocks = 0;
+  Counts& c = counts();
+  std::size_t i = 0;
+  for (; i + width <= n; i += width) {
+    std::uint32_t patch = 0;
+    if (lanes(i, &significance, &patch)) {
+      lane_blocks += eights;
+      for (; patch != 0; patch &= patch - 1) {
+        const std::size_t at = i + static_cast<std::size_t>(std::countr_zero(patch));
+        ++c.patched;
+        scalar(at, at + 1);
+      }
+      continue;
+    }
+    events().significance += significance;
+    c.lane_blocks += lane_blocks;
+    significance = lane_blocks = 0;
+    c.scalar_blocks += eights;
+    scalar(i, i + width);
+  }
+  events().significance += significance;
+  c.lane_blocks += lane_blocks;
+  return i;
 }
 
 /// The whole blocks of `width` elements of [0, n): each done by `lanes(i, &significance)` or,
@@ -896,6 +1050,33 @@ void abval(std::span<const Vec3s> v, std::span<hfp32> out, Path path) {
   (void)path;
 #endif
   lanes_detail::scalar_abval(v.data(), out.data(), i, n);
+}
+
+void cross_test(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 sin_tol,
+                std::span<std::uint8_t> out, Path path) {
+  const std::size_t n = out.size();
+  if (u.size() < n || v.size() < n)
+    throw std::invalid_argument(
+        "flight::lanes::cross_test: an operand array is shorter than the result");
+  std::size_t i = 0;
+#ifdef DPCHECK_HFP_LANES_AVX2
+  const int c = sin_tol.characteristic();
+  if (path == Path::automatic && avx2_available() && policy().cross == CrossModel::as_coded &&
+      policy().sqrt == SqrtModel::as_coded && policy().add == AddPolicy::guard_digit &&
+      !sin_tol.negative() && !sin_tol.is_zero() && c >= 0x30 && c <= 0x50)
+    i = lanes_detail::stage_blocks_patched<lanes_detail::kRootBlock>(
+        n,
+        [&](std::size_t at, std::uint64_t* significance, std::uint32_t* patch) {
+          return lanes_detail::cross_test_block(u.data() + at, v.data() + at, sin_tol.bits(),
+                                                out.data() + at, significance, patch);
+        },
+        [&](std::size_t begin, std::size_t end) {
+          lanes_detail::scalar_cross_test(u.data(), v.data(), sin_tol, out.data(), begin, end);
+        });
+#else
+  (void)path;
+#endif
+  lanes_detail::scalar_cross_test(u.data(), v.data(), sin_tol, out.data(), i, n);
 }
 
 void unit(std::span<const Vec3s> v, std::span<Vec3s> out, Path path) {

@@ -36,6 +36,9 @@ bool avx2_available();
 /// a lane was special. (The tail and Path::scalar are not blocks.)
 struct Counts {
   std::uint64_t lane_blocks = 0, scalar_blocks = 0;
+  /// Single elements of a lanes block left to the scalar path (cross_test: a pair whose
+  /// decision the lanes could not settle).
+  std::uint64_t patched = 0;
 };
 Counts& counts();
 
@@ -113,10 +116,22 @@ void unit(std::span<const Vec3s> v, std::span<Vec3s> out, Path path = Path::auto
 /// under 1.01 * 16^-12 P, binary64 by 2^-52 P); a block with a lane where they do not, with
 /// |d| <= B, or with a component outside X'30'..X'50' (and not a true zero) is done by the
 /// scalar routine. Equal products give a true zero and a significance event, as the long
-/// subtract does. CrossModel::short_ops: the scalar routine. (B is the derivation's safety
-/// margin: no pair is known whose word would differ without it, since one long add and
-/// binary64 resolve the same boundary; the tests mutate the truncation instead.)
+/// subtract does. CrossModel::short_ops: the scalar routine. (B is needed: for 1 - X'3B281000'
+/// X'40663D81' = 1 - (16^8 + 1) 16^-14 the long difference is X'40FFFFFE...' and binary64's rounded
+/// one 1 - 2^-24, whose word is X'40FFFFFF'; tests/flight/test_hfp_lanes_los.cpp holds that pair,
+/// and a zero margin fails it.)
 void cross(std::span<const Vec3s> u, std::span<const Vec3s> v, std::span<Vec3s> out,
            Path path = Path::automatic);
+
+/// out[i] = 1 if hal_abval(hal_cross(u[i], v[i])) < sin_tol && u[i].dot(v[i]) > 0, else 0:
+/// the cross-product LOS test's routines (VX6S3, VV9S3, VV6S3), with the dot product's
+/// events only where the sine passed, as && evaluates it. Lanes, 32 pairs a block, fused
+/// (the components converted once for the cross and the dot products), under
+/// CrossModel::as_coded, SqrtModel::as_coded, AddPolicy::guard_digit and a sin_tol with a
+/// characteristic in X'30'..X'50'; each routine decided as cross, abval and dot_exceeds
+/// decide it. A pair the lanes cannot settle is the scalar test's alone (Counts::patched),
+/// a block with a special lane the scalar test's whole.
+void cross_test(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 sin_tol,
+                std::span<std::uint8_t> out, Path path = Path::automatic);
 
 }  // namespace dpcheck::flight::lanes

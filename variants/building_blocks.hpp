@@ -152,36 +152,15 @@ struct CrossProductTest {
   static bool accepts(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th) {
     return los_value(u, v) < th.sin_tol && u.dot(v) > T(0);
   }
-  /// The batched form of accepts (Assembled::decide): in hfp32, VX6S3 and VV9S3 in lanes,
-  /// then U.V > 0 in lanes for the pairs whose sine passed, and only for them, as && takes
-  /// it (the dot product's events are those pairs' alone).
+  /// The batched form of accepts (Assembled::decide): in hfp32 the test's routines in lanes
+  /// (flight/hfp_lanes.hpp, cross_test: VX6S3, VV9S3, then U.V > 0 only where the sine
+  /// passed, as && takes it; held to this very expression).
   using batched_form = CrossProductTest;
   template <class T>
   static void decide(std::span<const Vec3<T>> u, std::span<const Vec3<T>> v,
                      const Thresholds<T>& th, std::span<std::uint8_t> out) {
     if constexpr (std::is_same_v<T, hfp32>) {
-      constexpr std::size_t kChunk = 256;
-      std::array<Vec3<T>, kChunk> c, pu, pv;
-      std::array<T, kChunk> sine;
-      std::array<std::uint8_t, kChunk> positive;
-      std::array<std::size_t, kChunk> at_pair;
-      for (std::size_t at = 0; at < out.size(); at += kChunk) {
-        const std::size_t n = std::min(kChunk, out.size() - at);
-        flight::lanes::cross(u.subspan(at, n), v.subspan(at, n), std::span(c).first(n));
-        flight::lanes::abval(std::span(c).first(n), std::span(sine).first(n));
-        std::size_t m = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-          out[at + i] = 0;
-          if (sine[i] < th.sin_tol) {
-            pu[m] = u[at + i];
-            pv[m] = v[at + i];
-            at_pair[m++] = at + i;
-          }
-        }
-        flight::lanes::dot_exceeds(std::span(pu).first(m), std::span(pv).first(m), T(0),
-                                   std::span(positive).first(m));
-        for (std::size_t j = 0; j < m; ++j) out[at_pair[j]] = positive[j];
-      }
+      flight::lanes::cross_test(u, v, th.sin_tol, out);
     } else {
       for (std::size_t i = 0; i < out.size(); ++i) out[i] = accepts(u[i], v[i], th) ? 1 : 0;
     }

@@ -547,8 +547,10 @@ TEST_F(HfpLanesLos, AbvalOnTheTestsOperandsAndAnyWords) {
 }
 
 // VX6S3 on near-parallel unit vectors (the test's, where the components cancel to sin rho),
-// on independent ones, on words of the lanes' range with zeros and equal products, and on
-// directed pairs whose products are equal or differ in the last place of the long format.
+// on independent ones, on words of the lanes' range with zeros and equal products, and on a
+// directed pair whose long difference binary64 rounds across the sixth digit (see
+// CrossTestOnTheTestsOperandsAndAnyWords): with a margin of zero the lanes store X'40FFFFFF'
+// for the routine's X'40FFFFFE'.
 TEST_F(HfpLanesLos, CrossOnTheTestsOperandsAndAnyWords) {
   for (fl::AddPolicy policy : kPolicies) {
     const fl::PolicyScope scope({.add = policy});
@@ -579,12 +581,18 @@ TEST_F(HfpLanesLos, CrossOnTheTestsOperandsAndAnyWords) {
           if (i % 11 == 0) v[i](1) = hfp32();  // zero products
         }
       }
+      if (k % 5 == 0) {  // the directed pair of CrossTestOnTheTestsOperandsAndAnyWords
+        const std::size_t j = rng() % kArray;
+        u[j] = Vec3s(hfp32(), hfp32(1), hfp32::raw(0x3B281000u));
+        v[j] = Vec3s(hfp32(1), hfp32::raw(0x40663D81u), hfp32(1));
+      }
       run.compare([&](lanes::Path p) { return run_cross(u, v, p); }, "pairs");
     }
     run.report();
     EXPECT_EQ(run.mismatches, 0) << run.name;
     EXPECT_GT(run.significance, 0u) << run.name;
-    EXPECT_GT(run.lane_blocks, run.arrays * 8 / 2) << run.name;
+    // The whole-range third of the arrays and the directed pair's blocks go scalar.
+    EXPECT_GT(run.lane_blocks, run.arrays * 8 * 3 / 10) << run.name;
     EXPECT_GT(run.scalar_blocks, 0) << run.name;
   }
 }
@@ -660,6 +668,102 @@ TEST_F(HfpLanesLos, UnitOnTheVariantsOperandsAndAnyWords) {
     }
     EXPECT_EQ(run.mismatches, 0);
     EXPECT_EQ(run.lane_blocks, 0);
+  }
+}
+
+Outcome run_cross_test(const std::vector<Vec3s>& u, const std::vector<Vec3s>& v, hfp32 t,
+                       lanes::Path path) {
+  return observe([&](std::vector<std::uint32_t>& words) {
+    std::vector<std::uint8_t> out(u.size(), 0xA5);
+    struct Dump {
+      std::vector<std::uint8_t>& out;
+      std::vector<std::uint32_t>& words;
+      ~Dump() {
+        for (std::uint8_t b : out) words.push_back(b);
+      }
+    } dump{out, words};
+    lanes::cross_test(u, v, t, out, path);
+  });
+}
+
+// The cross-product test fused in lanes: the test's own pairs (end points at angles around
+// the limit, a limit near their sine, half the arrays with the limit on a pair's edge), words
+// of the whole range (antiparallel pairs, zero components, overflow), and directed pairs:
+// VX6S3's long difference truncated where binary64 rounds across the digit (p = 1,
+// q = 16^-6 + 16^-14: the long result X'40FFFFFE...', binary64's 1 - 2^-24), whose pair the
+// lanes must leave to the scalar test (a margin of zero gets it wrong), and pairs whose
+// U.V is zero or cancels.
+TEST_F(HfpLanesLos, CrossTestOnTheTestsOperandsAndAnyWords) {
+  const hfp32 one(1);
+  // u x v's first component is u1 v2 - u2 v1 = 1 * 1 - X'3B281000' * X'40663D81'
+  // = 1 - (641 * 6700417) 16^-14 = 1 - (16^8 + 1) 16^-14; the other two are zero, so the
+  // sine is the root of that component's square, and a wrong last digit moves it.
+  const Vec3s edge_u(hfp32(), one, hfp32::raw(0x3B281000u));
+  const Vec3s edge_v(hfp32(), hfp32::raw(0x40663D81u), one);
+  for (fl::AddPolicy policy : kPolicies) {
+    const fl::PolicyScope scope({.add = policy});
+    Totals run{"cross_test, " + std::string(fl::name(policy))};
+    run.decisions = true;
+    Draw draw(6, kSeed + 15);
+    std::mt19937_64 rng(kSeed + 16);
+    std::vector<Vec3s> u(kArray), v(kArray);
+    auto word = [&] {
+      Word w = draw.pair().first;
+      if (w != 0 && rng() % 2) w = (w & 0x80FFFFFFu) | (Word(0x3C + ((w >> 24) & 0x7)) << 24);
+      return hfp32::raw(static_cast<std::uint32_t>(w));
+    };
+    const lanes::Counts before = lanes::counts();
+    for (long done = 0; done < kItems; done += static_cast<long>(kArray)) {
+      const long k = done / static_cast<long>(kArray);
+      const double angle = std::pow(10.0, std::uniform_real_distribution<double>(-5, -1.5)(rng));
+      for (std::size_t i = 0; i < kArray; ++i) {
+        if (k % 3 != 2) {
+          u[i] = unit_vector(rng);
+          v[i] = near(u[i], angle, rng);
+          if (i % 13 == 0) v[i] = -v[i];  // the antiparallel half-space
+        } else {
+          u[i] = Vec3s(word(), word(), word());
+          v[i] = Vec3s(word(), word(), word());
+          if (i % 7 == 0) v[i] = -u[i];
+          if (i % 11 == 0) v[i](1) = hfp32();
+        }
+      }
+      if (k % 5 == 0) {
+        u[rng() % kArray] = edge_u;
+        const std::size_t j = rng() % kArray;
+        u[j] = edge_u;
+        v[j] = edge_v;
+      }
+      hfp32 t(std::sin(angle));
+      if (k % 5 == 0 && k % 2 == 1) {
+        // The limit on the directed pair's edge: its sine as the routines give it, or the
+        // value above.
+        const hfp32 sine = fl::hal_abval(fl::hal_cross(edge_u, edge_v));
+        t = k % 4 == 1 ? sine : sine.next_up();
+      } else if (k % 2 == 0 && k % 3 != 2) {
+        const std::size_t j = rng() % kArray;
+        const hfp32 sine = fl::hal_abval(fl::hal_cross(u[j], v[j]));
+        if (!sine.is_zero()) t = k % 4 == 0 ? sine : sine.next_up();
+      }
+      run.compare([&](lanes::Path p) { return run_cross_test(u, v, t, p); },
+                  "t " + hex(t.bits(), 6));
+    }
+    const lanes::Counts after = lanes::counts();
+    run.report();
+    std::printf("  pairs patched by the scalar test: %llu\n",
+                static_cast<unsigned long long>(after.patched - before.patched));
+    EXPECT_EQ(run.mismatches, 0) << run.name;
+    EXPECT_GT(run.accepted, run.decided / 20) << run.name;
+    EXPECT_GT(run.significance, 0u) << run.name;
+    EXPECT_GT(run.overflowed, 0) << run.name;
+    if (policy == fl::AddPolicy::guard_digit) {
+      EXPECT_GT(run.lane_blocks, run.arrays * 8 / 2) << run.name;
+      EXPECT_GT(run.scalar_blocks, 0) << run.name;
+      EXPECT_GE(after.patched - before.patched, static_cast<std::uint64_t>(kItems / 64 / 5))
+          << run.name << ": every directed pair is patched";
+    } else {
+      EXPECT_EQ(run.lane_blocks, 0) << run.name << ": the wide add has no lanes";
+    }
   }
 }
 

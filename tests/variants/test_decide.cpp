@@ -203,19 +203,18 @@ TEST(Decide, TheFlightArithmeticUsesTheLanes) {
     e->ops<vs::hfp32>().decide(dp, u, v, th, out);
     const fl::lanes::Counts after = fl::lanes::counts();
     // Blocks of eight: the end points' products, 512 blocks for U and as many for V, and
-    // for unitized end points UNIT as well (as many again); one test stage of 512 for the
-    // inner-product test; for the cross-product test, VX6S3 and VV9S3 (512 each) and U.V > 0
-    // on the pairs whose sine passed (up to 512 more).
+    // for unitized end points UNIT as well (as many again); the test, 512 (the cross-product
+    // test's routines fused in one stage).
     const bool raw = e->traits.endpoints == vs::EndpointForm::raw;
-    const bool inner = e->traits.test == vs::LosKind::cosine;
-    const std::uint64_t want = (raw ? 1024 : 2048) + (inner ? 512 : 1024);
+    const std::uint64_t want = (raw ? 1024 : 2048) + 512;
     const std::uint64_t blocks =
         after.lane_blocks - before.lane_blocks + after.scalar_blocks - before.scalar_blocks;
-    std::printf("%s: %llu blocks in lanes, %llu redone scalar\n", std::string(e->name).c_str(),
+    std::printf("%s: %llu blocks in lanes, %llu redone scalar, %llu pairs patched\n",
+                std::string(e->name).c_str(),
                 static_cast<unsigned long long>(after.lane_blocks - before.lane_blocks),
-                static_cast<unsigned long long>(after.scalar_blocks - before.scalar_blocks));
-    EXPECT_GE(blocks, want) << e->name;
-    EXPECT_LE(blocks, want + (inner ? 0 : 512)) << e->name;
+                static_cast<unsigned long long>(after.scalar_blocks - before.scalar_blocks),
+                static_cast<unsigned long long>(after.patched - before.patched));
+    EXPECT_EQ(blocks, want) << e->name;
     EXPECT_GE(after.lane_blocks - before.lane_blocks, blocks * 99 / 100) << e->name;
   }
 }
