@@ -167,21 +167,15 @@ struct CrossProductTest {
   }
 };
 
-/// Whether an end-point piece's batched form computes its endpoint: it declares one
-/// (batched_form) and its endpoint is that form's own, not one a derived piece (a mutant)
-/// put in its place.
-template <class Endpoints, class T>
-constexpr bool endpoints_batched() {
-  if constexpr (requires { typename Endpoints::batched_form; })
-    return &Endpoints::template endpoint<T> == &Endpoints::batched_form::template endpoint<T>;
-  else
-    return false;
-}
-/// The same for a test piece's accepts.
-template <class Test, class T>
-constexpr bool test_batched() {
-  if constexpr (requires { typename Test::batched_form; })
-    return &Test::template accepts<T> == &Test::batched_form::template accepts<T>;
+/// Whether a piece's batched form is its own: it declares one (batched_form) and is that
+/// piece itself. A piece derived from it (a mutant's test that changes accepts, say)
+/// inherits the declaration but not the form: it runs the loop. (A type check, not a
+/// comparison of function addresses, which is no constant expression where functions may be
+/// interposed, as under the sanitizers' code generation.)
+template <class Piece>
+constexpr bool batched() {
+  if constexpr (requires { typename Piece::batched_form; })
+    return std::is_same_v<Piece, typename Piece::batched_form>;
   else
     return false;
 }
@@ -217,7 +211,7 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
   static constexpr int last_sample = 20;
 
   /// Ops::decide for variant Self (this assembly, or a struct derived from it). Where the
-  /// flight arithmetic has lanes for a piece (hfp32: RawEndpoints, InnerProductTest) and
+  /// flight arithmetic has lanes for a piece (hfp32: the four production pieces) and
   /// Self's end point and test are the pieces' own, the pairs go in chunks of 256 through the
   /// pieces' batched forms (end points of U, of V, then the test); a chunk that takes a
   /// program interrupt is done again by the loop over pairs from the chunk's events, so the
@@ -226,10 +220,12 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
   template <class Self, class T>
   static void decide(const Mat3<T>& dp, std::span<const Vec3<T>> u, std::span<const Vec3<T>> v,
                      const Thresholds<T>& th, std::span<std::uint8_t> out) {
-    constexpr bool own = &Self::template endpoint<T> == &Endpoints::template endpoint<T> &&
-                         &Self::template accepts<T> == &Test::template accepts<T>;
-    if constexpr (own && std::is_same_v<T, hfp32> &&
-                  (endpoints_batched<Endpoints, T>() || test_batched<Test, T>())) {
+    // Self's end point and test are the pieces' own unless Self declares others: compared
+    // at run time (function addresses are no constant expression everywhere).
+    const bool own = &Self::template endpoint<T> == &Endpoints::template endpoint<T> &&
+                     &Self::template accepts<T> == &Test::template accepts<T>;
+    if constexpr (std::is_same_v<T, hfp32> && (batched<Endpoints>() || batched<Test>())) {
+      if (!own) return decide_pairs<Self, T>(dp, u, v, th, out);
       if (u.size() < out.size() || v.size() < out.size())
         throw std::invalid_argument("decide: fewer pairs than decisions asked for");
       constexpr std::size_t kChunk = 256;
@@ -239,7 +235,7 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
         const std::span<Vec3<T>> su(eu.data(), n), sv(ev.data(), n);
         const flight::Events before = flight::events();
         try {
-          if constexpr (endpoints_batched<Endpoints, T>()) {
+          if constexpr (batched<Endpoints>()) {
             Endpoints::template endpoints<T>(dp, u.subspan(at, n), su);
             Endpoints::template endpoints<T>(dp, v.subspan(at, n), sv);
           } else {
@@ -248,7 +244,7 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
               sv[i] = Endpoints::template endpoint<T>(dp, v[at + i]);
             }
           }
-          if constexpr (test_batched<Test, T>()) {
+          if constexpr (batched<Test>()) {
             Test::template decide<T>(su, sv, th, out.subspan(at, n));
           } else {
             for (std::size_t i = 0; i < n; ++i)
@@ -260,6 +256,7 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
         }
       }
     } else {
+      (void)own;
       decide_pairs<Self, T>(dp, u, v, th, out);
     }
   }
