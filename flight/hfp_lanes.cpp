@@ -344,25 +344,26 @@ struct Matrix9 {
 
 using D = __m256d;
 
-/// Four short words (a true zero, or normalized in dot_exceeds's range) as binary64, exactly:
-/// fraction f (24 bits) times 2^(4c - 280), c the characteristic, with the sign.
-[[gnu::target("avx2"), gnu::always_inline]] inline D to_binary64(__m128i w) {
-  const D f = _mm256_cvtepi32_pd(_mm_and_si128(w, _mm_set1_epi32(0xFFFFFF)));
-  const __m128i c = _mm_and_si128(_mm_srli_epi32(w, 24), _mm_set1_epi32(0x7F));
-  const __m128i biased = _mm_add_epi32(_mm_slli_epi32(c, 2), _mm_set1_epi32(1023 - 280));
-  const V scale = _mm256_slli_epi64(_mm256_cvtepu32_epi64(biased), 52);
-  const V sign = _mm256_slli_epi64(
-      _mm256_cvtepu32_epi64(_mm_and_si128(w, _mm_set1_epi32(static_cast<int>(0x80000000u)))), 32);
-  return _mm256_or_pd(_mm256_mul_pd(f, _mm256_castsi256_pd(scale)), _mm256_castsi256_pd(sign));
+/// Eight short words (true zeros, or normalized in dot_exceeds's range) as binary64, exactly,
+/// four a register (lo: lanes 0-3, hi: 4-7): the fraction f (24 bits) times the signed power
+/// 2^(4c - 280), c the characteristic, that power formed once for all eight as the upper 32
+/// bits of a double (the sign, then the biased exponent 4c + 743 at bit 20) and widened.
+[[gnu::target("avx2"), gnu::always_inline]] inline void to_binary64(V w, D& lo, D& hi) {
+  const V frac = _mm256_and_si256(w, splat(0xFFFFFF));
+  const V c4 = _mm256_srli_epi32(_mm256_and_si256(w, splat(0x7F000000u)), 22);
+  const V upper = _mm256_or_si256(_mm256_and_si256(w, splat(0x80000000u)),
+                                  _mm256_slli_epi32(_mm256_add_epi32(c4, splat(743)), 20));
+  const V scale_lo = _mm256_slli_epi64(_mm256_cvtepu32_epi64(_mm256_castsi256_si128(upper)), 32);
+  const V scale_hi =
+      _mm256_slli_epi64(_mm256_cvtepu32_epi64(_mm256_extracti128_si256(upper, 1)), 32);
+  lo = _mm256_mul_pd(_mm256_cvtepi32_pd(_mm256_castsi256_si128(frac)),
+                     _mm256_castsi256_pd(scale_lo));
+  hi = _mm256_mul_pd(_mm256_cvtepi32_pd(_mm256_extracti128_si256(frac, 1)),
+                     _mm256_castsi256_pd(scale_hi));
 }
 
 [[gnu::target("avx2"), gnu::always_inline]] inline D magnitude(D x) {
   return _mm256_andnot_pd(_mm256_set1_pd(-0.0), x);
-}
-
-template <int half>
-[[gnu::target("avx2"), gnu::always_inline]] inline __m128i part(V x) {
-  return half == 0 ? _mm256_castsi256_si128(x) : _mm256_extracti128_si256(x, 1);
 }
 
 /// Four dot products of components as binary64 against t+ (flight/hfp_lanes.hpp,
@@ -387,18 +388,6 @@ template <int half>
   *zero_first = _mm256_movemask_pd(_mm256_cmp_pd(s1, _mm256_setzero_pd(), _CMP_EQ_OQ));
 }
 
-/// The same from the words of eight pairs (u's components in w[0..2], v's in w[3..5]), one
-/// half of them.
-template <int half>
-[[gnu::target("avx2"), gnu::always_inline]] inline void dot4(const V (&w)[6], D t_plus, int* accept,
-                                                             int* undecided, int* zero_first) {
-  const D u[3] = {to_binary64(part<half>(w[0])), to_binary64(part<half>(w[1])),
-                  to_binary64(part<half>(w[2]))};
-  const D v[3] = {to_binary64(part<half>(w[3])), to_binary64(part<half>(w[4])),
-                  to_binary64(part<half>(w[5]))};
-  dot4(u, v, t_plus, accept, undecided, zero_first);
-}
-
 /// Eight decisions: stored with the zero first sums added to *significance, or (a lane
 /// outside the range, or undecided) nothing done and false.
 [[gnu::target("avx2")]] bool dot_block(const Vec3s* u, const Vec3s* v, double t_next,
@@ -411,8 +400,12 @@ template <int half>
   for (const V& x : w) special = _mm256_or_si256(special, outside_dot_range(x));
   if (!_mm256_testz_si256(special, special)) return false;
   int accept[2], undecided[2], zero_first[2];
-  dot4<0>(w, t_plus, &accept[0], &undecided[0], &zero_first[0]);
-  dot4<1>(w, t_plus, &accept[1], &undecided[1], &zero_first[1]);
+  D u2[2][3], v2[2][3];
+  for (int k = 0; k < 3; ++k) {
+    to_binary64(w[k], u2[0][k], u2[1][k]);
+    to_binary64(w[3 + k], v2[0][k], v2[1][k]);
+  }
+  for (int h = 0; h < 2; ++h) dot4(u2[h], v2[h], t_plus, &accept[h], &undecided[h], &zero_first[h]);
   if ((undecided[0] | undecided[1]) != 0) return false;
   const unsigned bits = static_cast<unsigned>(accept[0] | (accept[1] << 4));
   for (int i = 0; i < 8; ++i) out[i] = static_cast<std::uint8_t>((bits >> i) & 1u);
@@ -702,10 +695,8 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
   constexpr int first[3] = {1, 2, 0}, second[3] = {2, 0, 1};
   D ua[2][3], va[2][3];  // by half, then component
   for (int k = 0; k < 3; ++k) {
-    ua[0][k] = to_binary64(low(a[k]));
-    ua[1][k] = to_binary64(high(a[k]));
-    va[0][k] = to_binary64(low(b[k]));
-    va[1][k] = to_binary64(high(b[k]));
+    to_binary64(a[k], ua[0][k], ua[1][k]);
+    to_binary64(b[k], va[0][k], va[1][k]);
   }
   V c[3];
   unsigned zeros = 0;
@@ -749,12 +740,11 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
     zeros += lanes_set(z0) + lanes_set(_mm256_and_si256(z0, y0));
     special = _mm256_or_si256(special, _mm256_and_si256(_mm256_and_si256(z0, y0), x0));
     __m128i words[2];
+    D comp[2][3];
+    for (int k = 0; k < 3; ++k) to_binary64(c[b][k], comp[0][k], comp[1][k]);
     for (int h = 0; h < 2; ++h) {
       D sq[3];
-      for (int k = 0; k < 3; ++k) {
-        const D x = to_binary64(h == 0 ? low(c[b][k]) : high(c[b][k]));
-        sq[k] = _mm256_mul_pd(x, x);
-      }
+      for (int k = 0; k < 3; ++k) sq[k] = _mm256_mul_pd(comp[h][k], comp[h][k]);
       const D sum = _mm256_add_pd(_mm256_add_pd(sq[2], sq[1]), sq[0]);
       const D bound =
           _mm256_mul_pd(_mm256_max_pd(sq[0], _mm256_max_pd(sq[1], sq[2])), _mm256_set1_pd(0x1p-44));
@@ -809,10 +799,8 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
     if (!_mm256_testz_si256(special, special)) return false;
     D ua[2][3], va[2][3];
     for (int k = 0; k < 3; ++k) {
-      ua[0][k] = to_binary64(low(a[k]));
-      ua[1][k] = to_binary64(high(a[k]));
-      va[0][k] = to_binary64(low(w[k]));
-      va[1][k] = to_binary64(high(w[k]));
+      to_binary64(a[k], ua[0][k], ua[1][k]);
+      to_binary64(w[k], va[0][k], va[1][k]);
     }
     V c[3];
     cross_undecided[b] = _mm256_setzero_si256();
