@@ -401,10 +401,12 @@ using D = __m256d;
   if (!_mm256_testz_si256(special, special)) return false;
   int accept[2], undecided[2], zero_first[2];
   D u2[2][3], v2[2][3];
+#pragma GCC unroll 9
   for (int k = 0; k < 3; ++k) {
     to_binary64(w[k], u2[0][k], u2[1][k]);
     to_binary64(w[3 + k], v2[0][k], v2[1][k]);
   }
+#pragma GCC unroll 9
   for (int h = 0; h < 2; ++h) dot4(u2[h], v2[h], t_plus, &accept[h], &undecided[h], &zero_first[h]);
   if ((undecided[0] | undecided[1]) != 0) return false;
   const unsigned bits = static_cast<unsigned>(accept[0] | (accept[1] << 4));
@@ -500,6 +502,7 @@ using D = __m256d;
 template <int N>
 [[gnu::target("avx2"), gnu::always_inline]] inline unsigned lane_sum(const V (&v)[N]) {
   unsigned total = 0;
+#pragma GCC unroll 9
   for (int b = 0; b < N; ++b) total += lane_sum(v[b]);
   return total;
 }
@@ -520,6 +523,7 @@ template <int N>
   using namespace sqrt_data;
   const V fm = splat(0xFFFFFF), m7f = splat(0x7F), half = splat(kFhalf);
   V xzero[N], bad[N], q1[N], seed[N], y1[N], q[N], f0[N], zero;
+#pragma GCC unroll 9
   for (int b = 0; b < N; ++b) {
     xzero[b] = _mm256_cmpeq_epi32(x[b], _mm256_setzero_si256());
     bad[b] = _mm256_srai_epi32(x[b], 31);  // negative
@@ -540,16 +544,21 @@ template <int N>
                                           _mm256_blendv_epi8(splat(kA[0]), splat(kA[1]), q1[b])),
                          r5);
   }
-  // DER F0,F1; AER F0,F1; MER F0,F3.
+// DER F0,F1; AER F0,F1; MER F0,F3.
+#pragma GCC unroll 9
   for (int b = 0; b < N; ++b) y1[b] = div8(x[b], seed[b], bad[b]);
+#pragma GCC unroll 9
   for (int b = 0; b < N; ++b) {
     y1[b] = add8(y1[b], seed[b], bad[b], zero);
     events[b] = counted(events[b], _mm256_andnot_si256(xzero[b], zero));
   }
+#pragma GCC unroll 9
   for (int b = 0; b < N; ++b) y1[b] = mul8(y1[b], half, bad[b]);
-  // DER F2,F0.
+// DER F2,F0.
+#pragma GCC unroll 9
   for (int b = 0; b < N; ++b) q[b] = div8(x[b], y1[b], bad[b]);
-  // NHI R6,X'FF00'; A R6,ROUND; LFLR F1,R6; AER F0,F1.
+// NHI R6,X'FF00'; A R6,ROUND; LFLR F1,R6; AER F0,F1.
+#pragma GCC unroll 9
   for (int b = 0; b < N; ++b) {
     const V cy = _mm256_and_si256(_mm256_srli_epi32(y1[b], 24), m7f);
     const V d = _mm256_sub_epi32(_mm256_and_si256(_mm256_srli_epi32(seed[b], 24), m7f), cy);
@@ -563,12 +572,15 @@ template <int N>
     frac = _mm256_blendv_epi8(frac, _mm256_srli_epi32(frac, 4), carry);
     f0[b] = _mm256_or_si256(_mm256_slli_epi32(_mm256_sub_epi32(cy, carry), 24), frac);
   }
-  // SER F0,F2; MER F0,F3; AER F0,F2.
+// SER F0,F2; MER F0,F3; AER F0,F2.
+#pragma GCC unroll 9
   for (int b = 0; b < N; ++b) {
     f0[b] = add8(f0[b], _mm256_xor_si256(q[b], splat(0x80000000u)), bad[b], zero);
     events[b] = counted(events[b], _mm256_andnot_si256(xzero[b], zero));
   }
+#pragma GCC unroll 9
   for (int b = 0; b < N; ++b) f0[b] = mul8(f0[b], half, bad[b]);
+#pragma GCC unroll 9
   for (int b = 0; b < N; ++b) {
     f0[b] = add8(f0[b], q[b], bad[b], zero);
     events[b] = counted(events[b], _mm256_andnot_si256(xzero[b], zero));
@@ -584,6 +596,7 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
 [[gnu::target("avx2")]] bool sqrt_block(const hfp32* x, hfp32* out, std::uint64_t* significance) {
   V w[kRootChains], r[kRootChains];
   V special = _mm256_setzero_si256();
+#pragma GCC unroll 9
   for (int b = 0; b < kRootChains; ++b) {
     w[b] = _mm256_loadu_si256(reinterpret_cast<const V*>(x + 8 * b));
     special = _mm256_or_si256(special, invalid(w[b]));
@@ -592,6 +605,7 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
   sqrt_n<kRootChains>(w, r, special, ev);
   if (!_mm256_testz_si256(special, special)) return false;
   const unsigned zeros = lane_sum(ev);
+#pragma GCC unroll 9
   for (int b = 0; b < kRootChains; ++b)
     _mm256_storeu_si256(reinterpret_cast<V*>(out + 8 * b), r[b]);
   *significance += zeros;
@@ -603,6 +617,7 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
   V s[kRootChains], r[kRootChains];
   V special = _mm256_setzero_si256(), zero;
   unsigned zeros = 0;
+#pragma GCC unroll 9
   for (int b = 0; b < kRootChains; ++b) {
     V x, y, z;
     load3(v + 8 * b, x, y, z);
@@ -617,6 +632,7 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
   sqrt_n<kRootChains>(s, r, special, ev);
   if (!_mm256_testz_si256(special, special)) return false;
   zeros += lane_sum(ev);
+#pragma GCC unroll 9
   for (int b = 0; b < kRootChains; ++b)
     _mm256_storeu_si256(reinterpret_cast<V*>(out + 8 * b), r[b]);
   *significance += zeros;
@@ -687,6 +703,7 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
   load3(u, a[0], a[1], a[2]);
   load3(v, b[0], b[1], b[2]);
   V special = _mm256_setzero_si256();
+#pragma GCC unroll 9
   for (int k = 0; k < 3; ++k)
     special =
         _mm256_or_si256(special, _mm256_or_si256(outside_dot_range(a[k]), outside_dot_range(b[k])));
@@ -694,15 +711,18 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
   // c0 = u1 v2 - u2 v1, c1 = u2 v0 - u0 v2, c2 = u0 v1 - u1 v0.
   constexpr int first[3] = {1, 2, 0}, second[3] = {2, 0, 1};
   D ua[2][3], va[2][3];  // by half, then component
+#pragma GCC unroll 9
   for (int k = 0; k < 3; ++k) {
     to_binary64(a[k], ua[0][k], ua[1][k]);
     to_binary64(b[k], va[0][k], va[1][k]);
   }
   V c[3];
   unsigned zeros = 0;
+#pragma GCC unroll 9
   for (int k = 0; k < 3; ++k) {
     const int i = first[k], j = second[k];
     __m128i und[2], zer[2], r[2];
+#pragma GCC unroll 9
     for (int h = 0; h < 2; ++h)
       r[h] = difference4(ua[h][i], va[h][j], ua[h][j], va[h][i], &und[h], &zer[h]);
     const V undecided = _mm256_set_m128i(und[1], und[0]);
@@ -728,11 +748,14 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
   V c[kRootChains][3], mag[kRootChains], t[kRootChains];
   V special = _mm256_setzero_si256();
   unsigned zeros = 0;
+#pragma GCC unroll 9
   for (int b = 0; b < kRootChains; ++b) {
     load3(v + 8 * b, c[b][0], c[b][1], c[b][2]);
+#pragma GCC unroll 9
     for (int k = 0; k < 3; ++k) special = _mm256_or_si256(special, outside_dot_range(c[b][k]));
   }
   if (!_mm256_testz_si256(special, special)) return false;
+#pragma GCC unroll 9
   for (int b = 0; b < kRootChains; ++b) {
     const V zero = _mm256_setzero_si256();
     const V z0 = _mm256_cmpeq_epi32(c[b][2], zero), y0 = _mm256_cmpeq_epi32(c[b][1], zero),
@@ -741,9 +764,12 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
     special = _mm256_or_si256(special, _mm256_and_si256(_mm256_and_si256(z0, y0), x0));
     __m128i words[2];
     D comp[2][3];
+#pragma GCC unroll 9
     for (int k = 0; k < 3; ++k) to_binary64(c[b][k], comp[0][k], comp[1][k]);
+#pragma GCC unroll 9
     for (int h = 0; h < 2; ++h) {
       D sq[3];
+#pragma GCC unroll 9
       for (int k = 0; k < 3; ++k) sq[k] = _mm256_mul_pd(comp[h][k], comp[h][k]);
       const D sum = _mm256_add_pd(_mm256_add_pd(sq[2], sq[1]), sq[0]);
       const D bound =
@@ -762,9 +788,12 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
   V ev[kRootChains] = {};
   sqrt_n<kRootChains>(t, mag, special, ev);
   zeros += lane_sum(ev);
+#pragma GCC unroll 9
   for (int b = 0; b < kRootChains; ++b)
+#pragma GCC unroll 9
     for (int k = 0; k < 3; ++k) c[b][k] = div8(c[b][k], mag[b], special);
   if (!_mm256_testz_si256(special, special)) return false;
+#pragma GCC unroll 9
   for (int b = 0; b < kRootChains; ++b) store3(out + 8 * b, c[b][0], c[b][1], c[b][2]);
   *significance += zeros;
   return true;
@@ -793,20 +822,24 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
     V a[3], w[3];
     load3(u + 8 * b, a[0], a[1], a[2]);
     load3(v + 8 * b, w[0], w[1], w[2]);
+#pragma GCC unroll 9
     for (int k = 0; k < 3; ++k)
       special = _mm256_or_si256(special,
                                 _mm256_or_si256(outside_dot_range(a[k]), outside_dot_range(w[k])));
     if (!_mm256_testz_si256(special, special)) return false;
     D ua[2][3], va[2][3];
+#pragma GCC unroll 9
     for (int k = 0; k < 3; ++k) {
       to_binary64(a[k], ua[0][k], ua[1][k]);
       to_binary64(w[k], va[0][k], va[1][k]);
     }
     V c[3];
     cross_undecided[b] = _mm256_setzero_si256();
+#pragma GCC unroll 9
     for (int k = 0; k < 3; ++k) {
       const int i = first[k], j = second[k];
       __m128i und[2], zer[2], r[2];
+#pragma GCC unroll 9
       for (int h = 0; h < 2; ++h)
         r[h] = difference4(ua[h][i], va[h][j], ua[h][j], va[h][i], &und[h], &zer[h]);
       cross_undecided[b] = _mm256_or_si256(cross_undecided[b], _mm256_set_m128i(und[1], und[0]));
@@ -814,6 +847,7 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
       c[k] = _mm256_set_m128i(r[1], r[0]);
     }
     int acc[2], und[2], zf[2];
+#pragma GCC unroll 9
     for (int h = 0; h < 2; ++h) dot4(ua[h], va[h], least, &acc[h], &und[h], &zf[h]);
     positive[b] = lane_mask(acc[0] | (acc[1] << 4));
     dot_undecided[b] = lane_mask(und[0] | (und[1] << 4));
@@ -974,6 +1008,7 @@ void matvec(const Mat3s& m, std::span<const Vec3s> in, std::span<Vec3s> out, Pat
   }
   if (lanes) {
     lanes_detail::Matrix9 s;
+#pragma GCC unroll 9
     for (int k = 0; k < 9; ++k) {
       s.m[k] = m(k / 3, k % 3).bits();
       s.kind[k] = s.m[k] == 0             ? lanes_detail::Entry::zero
