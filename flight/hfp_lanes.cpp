@@ -36,14 +36,37 @@ void scalar(Op op, const hfp32* x, const hfp32* y, hfp32* out, std::size_t begin
   }
 }
 
+/// Three columns of words seen as 3-vectors: element i read as a vector, written through a
+/// proxy, offset like a pointer (the stages take Vec3s arrays or columns alike).
+struct ColumnRef {
+  Columns c;
+  std::size_t i;
+  ColumnRef& operator=(const Vec3s& v) {
+    c.x[i] = v(0);
+    c.y[i] = v(1);
+    c.z[i] = v(2);
+    return *this;
+  }
+};
+struct ColumnsIn {
+  const hfp32 *x, *y, *z;
+  Vec3s operator[](std::size_t i) const { return Vec3s(x[i], y[i], z[i]); }
+  ColumnsIn operator+(std::size_t k) const { return {x + k, y + k, z + k}; }
+};
+struct ColumnsOut {
+  Columns c;
+  ColumnRef operator[](std::size_t i) const { return {c, i}; }
+  ColumnsOut operator+(std::size_t k) const { return {{c.x + k, c.y + k, c.z + k}}; }
+};
+
 /// The scalar stages on [begin, end): the references, and every block the lanes leave.
-void scalar_matvec(const Mat3s& m, const Vec3s* in, Vec3s* out, std::size_t begin,
-                   std::size_t end) {
-  for (std::size_t i = begin; i < end; ++i) out[i] = m * in[i];
+template <class In, class Out>
+void scalar_matvec(const Mat3s& m, In in, Out out, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) out[i] = Vec3s(m * Vec3s(in[i]));
 }
-void scalar_dot(const Vec3s* u, const Vec3s* v, hfp32 t, std::uint8_t* out, std::size_t begin,
-                std::size_t end) {
-  for (std::size_t i = begin; i < end; ++i) out[i] = u[i].dot(v[i]) > t ? 1 : 0;
+template <class In>
+void scalar_dot(In u, In v, hfp32 t, std::uint8_t* out, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) out[i] = Vec3s(u[i]).dot(Vec3s(v[i])) > t ? 1 : 0;
 }
 
 void scalar_sqrt(const hfp32* x, hfp32* out, std::size_t begin, std::size_t end) {
@@ -52,13 +75,17 @@ void scalar_sqrt(const hfp32* x, hfp32* out, std::size_t begin, std::size_t end)
 void scalar_abval(const Vec3s* v, hfp32* out, std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) out[i] = hal_abval(v[i]);
 }
-void scalar_cross_test(const Vec3s* u, const Vec3s* v, hfp32 tol, std::uint8_t* out,
-                       std::size_t begin, std::size_t end) {
-  for (std::size_t i = begin; i < end; ++i)
-    out[i] = hal_abval(hal_cross(u[i], v[i])) < tol && u[i].dot(v[i]) > hfp32() ? 1 : 0;
+template <class In>
+void scalar_cross_test(In u, In v, hfp32 tol, std::uint8_t* out, std::size_t begin,
+                       std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
+    const Vec3s a = u[i], b = v[i];
+    out[i] = hal_abval(hal_cross(a, b)) < tol && a.dot(b) > hfp32() ? 1 : 0;
+  }
 }
-void scalar_unit(const Vec3s* v, Vec3s* out, std::size_t begin, std::size_t end) {
-  for (std::size_t i = begin; i < end; ++i) out[i] = hal_unit(v[i]);
+template <class In, class Out>
+void scalar_unit(In v, Out out, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) out[i] = hal_unit(Vec3s(v[i]));
 }
 void scalar_cross(const Vec3s* u, const Vec3s* v, Vec3s* out, std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) out[i] = hal_cross(u[i], v[i]);
@@ -250,6 +277,17 @@ template <int r>
   _mm256_storeu_si256(w + 2, interleaved<2>(x, y, z));
 }
 
+[[gnu::target("avx2"), gnu::always_inline]] inline void load3(ColumnsIn p, V& x, V& y, V& z) {
+  x = _mm256_loadu_si256(reinterpret_cast<const V*>(p.x));
+  y = _mm256_loadu_si256(reinterpret_cast<const V*>(p.y));
+  z = _mm256_loadu_si256(reinterpret_cast<const V*>(p.z));
+}
+[[gnu::target("avx2"), gnu::always_inline]] inline void store3(ColumnsOut p, V x, V y, V z) {
+  _mm256_storeu_si256(reinterpret_cast<V*>(p.c.x), x);
+  _mm256_storeu_si256(reinterpret_cast<V*>(p.c.y), y);
+  _mm256_storeu_si256(reinterpret_cast<V*>(p.c.z), z);
+}
+
 [[gnu::target("avx2"), gnu::always_inline]] inline unsigned lanes_set(V mask) {
   return static_cast<unsigned>(
       std::popcount(static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(mask)))));
@@ -303,7 +341,8 @@ struct Matrix9 {
 /// row i = (m_i0 x + m_i1 y) + m_i2 z, each product the short multiply, each sum the
 /// guard-digit add (zero and unit entries by the identities above). Stored with its zero
 /// sums added to *significance, or (a special lane) nothing done and false.
-[[gnu::target("avx2")]] bool matvec_block(const Matrix9& a, const Vec3s* in, Vec3s* out,
+template <class In, class Out>
+[[gnu::target("avx2")]] bool matvec_block(const Matrix9& a, In in, Out out,
                                           std::uint64_t* significance) {
   V x, y, z;
   load3(in, x, y, z);
@@ -390,8 +429,9 @@ using D = __m256d;
 
 /// Eight decisions: stored with the zero first sums added to *significance, or (a lane
 /// outside the range, or undecided) nothing done and false.
-[[gnu::target("avx2")]] bool dot_block(const Vec3s* u, const Vec3s* v, double t_next,
-                                       std::uint8_t* out, std::uint64_t* significance) {
+template <class In>
+[[gnu::target("avx2")]] bool dot_block(In u, In v, double t_next, std::uint8_t* out,
+                                       std::uint64_t* significance) {
   const D t_plus = _mm256_set1_pd(t_next);
   V w[6];
   load3(u, w[0], w[1], w[2]);
@@ -744,7 +784,8 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
 /// same word; otherwise the block is the scalar routine's. Events as the routine's: the long
 /// adds 0 + z^2 and (0 + 0) + y^2 are zero sums when z, then y, are zero; a zero vector
 /// (AERROR 28) and components outside X'30'..X'50' (not true zeros) are special.
-[[gnu::target("avx2")]] bool unit_block(const Vec3s* v, Vec3s* out, std::uint64_t* significance) {
+template <class In, class Out>
+[[gnu::target("avx2")]] bool unit_block(In v, Out out, std::uint64_t* significance) {
   V c[kRootChains][3], mag[kRootChains], t[kRootChains];
   V special = _mm256_setzero_si256();
   unsigned zeros = 0;
@@ -810,9 +851,9 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
 /// every product, square, root and quotient in range, and SQRT divides by positive values),
 /// so the pairs after a patched one may be stored first. A block with a special lane is the
 /// scalar test's, whole.
-[[gnu::target("avx2")]] bool cross_test_block(const Vec3s* u, const Vec3s* v, std::uint32_t tol,
-                                              std::uint8_t* out, std::uint64_t* significance,
-                                              std::uint32_t* patch) {
+template <class In>
+[[gnu::target("avx2")]] bool cross_test_block(In u, In v, std::uint32_t tol, std::uint8_t* out,
+                                              std::uint64_t* significance, std::uint32_t* patch) {
   V s[kRootChains], sine[kRootChains], ev[kRootChains] = {}, cross_undecided[kRootChains];
   V positive[kRootChains], dot_undecided[kRootChains], dot_zero_first[kRootChains];
   V special = _mm256_setzero_si256();
@@ -993,11 +1034,8 @@ void mul(std::span<const hfp32> x, std::span<const hfp32> y, std::span<hfp32> ou
   lanes_detail::run(lanes_detail::Op::mul, x, y, out, path);
 }
 
-void matvec(const Mat3s& m, std::span<const Vec3s> in, std::span<Vec3s> out, Path path) {
-  const std::size_t n = out.size();
-  if (in.size() < n)
-    throw std::invalid_argument(
-        "flight::lanes::matvec: the input array is shorter than the result");
+template <class In, class Out>
+void matvec_impl(const Mat3s& m, In in, Out out, std::size_t n, Path path) {
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
   bool lanes =
@@ -1018,16 +1056,16 @@ void matvec(const Mat3s& m, std::span<const Vec3s> in, std::span<Vec3s> out, Pat
     i = lanes_detail::stage_blocks(
         n,
         [&](std::size_t at, std::uint64_t* significance) {
-          return lanes_detail::matvec_block(s, in.data() + at, out.data() + at, significance);
+          return lanes_detail::matvec_block(s, in + at, out + at, significance);
         },
         [&](std::size_t begin, std::size_t end) {
-          lanes_detail::scalar_matvec(m, in.data(), out.data(), begin, end);
+          lanes_detail::scalar_matvec(m, in, out, begin, end);
         });
   }
 #else
   (void)path;
 #endif
-  lanes_detail::scalar_matvec(m, in.data(), out.data(), i, n);
+  lanes_detail::scalar_matvec(m, in, out, i, n);
 }
 
 void sqrt(std::span<const hfp32> x, std::span<hfp32> out, Path path) {
@@ -1075,12 +1113,9 @@ void abval(std::span<const Vec3s> v, std::span<hfp32> out, Path path) {
   lanes_detail::scalar_abval(v.data(), out.data(), i, n);
 }
 
-void cross_test(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 sin_tol,
-                std::span<std::uint8_t> out, Path path) {
+template <class In>
+void cross_test_impl(In u, In v, hfp32 sin_tol, std::span<std::uint8_t> out, Path path) {
   const std::size_t n = out.size();
-  if (u.size() < n || v.size() < n)
-    throw std::invalid_argument(
-        "flight::lanes::cross_test: an operand array is shorter than the result");
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
   const int c = sin_tol.characteristic();
@@ -1090,22 +1125,20 @@ void cross_test(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 sin_to
     i = lanes_detail::stage_blocks_patched<lanes_detail::kRootBlock>(
         n,
         [&](std::size_t at, std::uint64_t* significance, std::uint32_t* patch) {
-          return lanes_detail::cross_test_block(u.data() + at, v.data() + at, sin_tol.bits(),
-                                                out.data() + at, significance, patch);
+          return lanes_detail::cross_test_block(u + at, v + at, sin_tol.bits(), out.data() + at,
+                                                significance, patch);
         },
         [&](std::size_t begin, std::size_t end) {
-          lanes_detail::scalar_cross_test(u.data(), v.data(), sin_tol, out.data(), begin, end);
+          lanes_detail::scalar_cross_test(u, v, sin_tol, out.data(), begin, end);
         });
 #else
   (void)path;
 #endif
-  lanes_detail::scalar_cross_test(u.data(), v.data(), sin_tol, out.data(), i, n);
+  lanes_detail::scalar_cross_test(u, v, sin_tol, out.data(), i, n);
 }
 
-void unit(std::span<const Vec3s> v, std::span<Vec3s> out, Path path) {
-  const std::size_t n = out.size();
-  if (v.size() < n)
-    throw std::invalid_argument("flight::lanes::unit: the vector array is shorter than the result");
+template <class In, class Out>
+void unit_impl(In v, Out out, std::size_t n, Path path) {
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
   if (path == Path::automatic && avx2_available() && policy().unit == UnitModel::as_coded &&
@@ -1113,15 +1146,13 @@ void unit(std::span<const Vec3s> v, std::span<Vec3s> out, Path path) {
     i = lanes_detail::stage_blocks<lanes_detail::kRootBlock>(
         n,
         [&](std::size_t at, std::uint64_t* significance) {
-          return lanes_detail::unit_block(v.data() + at, out.data() + at, significance);
+          return lanes_detail::unit_block(v + at, out + at, significance);
         },
-        [&](std::size_t begin, std::size_t end) {
-          lanes_detail::scalar_unit(v.data(), out.data(), begin, end);
-        });
+        [&](std::size_t begin, std::size_t end) { lanes_detail::scalar_unit(v, out, begin, end); });
 #else
   (void)path;
 #endif
-  lanes_detail::scalar_unit(v.data(), out.data(), i, n);
+  lanes_detail::scalar_unit(v, out, i, n);
 }
 
 void cross(std::span<const Vec3s> u, std::span<const Vec3s> v, std::span<Vec3s> out, Path path) {
@@ -1147,12 +1178,9 @@ void cross(std::span<const Vec3s> u, std::span<const Vec3s> v, std::span<Vec3s> 
   lanes_detail::scalar_cross(u.data(), v.data(), out.data(), i, n);
 }
 
-void dot_exceeds(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 t,
-                 std::span<std::uint8_t> out, Path path) {
+template <class In>
+void dot_impl(In u, In v, hfp32 t, std::span<std::uint8_t> out, Path path) {
   const std::size_t n = out.size();
-  if (u.size() < n || v.size() < n)
-    throw std::invalid_argument(
-        "flight::lanes::dot_exceeds: an operand array is shorter than the result");
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
   const int c = t.characteristic();
@@ -1162,17 +1190,59 @@ void dot_exceeds(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 t,
     i = lanes_detail::stage_blocks(
         n,
         [&](std::size_t at, std::uint64_t* significance) {
-          return lanes_detail::dot_block(u.data() + at, v.data() + at, t_plus, out.data() + at,
-                                         significance);
+          return lanes_detail::dot_block(u + at, v + at, t_plus, out.data() + at, significance);
         },
         [&](std::size_t begin, std::size_t end) {
-          lanes_detail::scalar_dot(u.data(), v.data(), t, out.data(), begin, end);
+          lanes_detail::scalar_dot(u, v, t, out.data(), begin, end);
         });
   }
 #else
   (void)path;
 #endif
-  lanes_detail::scalar_dot(u.data(), v.data(), t, out.data(), i, n);
+  lanes_detail::scalar_dot(u, v, t, out.data(), i, n);
+}
+
+void matvec(const Mat3s& m, std::span<const Vec3s> in, std::span<Vec3s> out, Path path) {
+  if (in.size() < out.size())
+    throw std::invalid_argument(
+        "flight::lanes::matvec: the input array is shorter than the result");
+  matvec_impl(m, in.data(), out.data(), out.size(), path);
+}
+void matvec(const Mat3s& m, std::span<const Vec3s> in, Columns out, Path path) {
+  matvec_impl(m, in.data(), lanes_detail::ColumnsOut{out}, in.size(), path);
+}
+
+void unit(std::span<const Vec3s> v, std::span<Vec3s> out, Path path) {
+  if (v.size() < out.size())
+    throw std::invalid_argument("flight::lanes::unit: the vector array is shorter than the result");
+  unit_impl(v.data(), out.data(), out.size(), path);
+}
+void unit(Columns v, std::size_t n, Path path) {
+  unit_impl(lanes_detail::ColumnsIn{v.x, v.y, v.z}, lanes_detail::ColumnsOut{v}, n, path);
+}
+
+void dot_exceeds(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 t,
+                 std::span<std::uint8_t> out, Path path) {
+  if (u.size() < out.size() || v.size() < out.size())
+    throw std::invalid_argument(
+        "flight::lanes::dot_exceeds: an operand array is shorter than the result");
+  dot_impl(u.data(), v.data(), t, out, path);
+}
+void dot_exceeds(Columns u, Columns v, hfp32 t, std::span<std::uint8_t> out, Path path) {
+  dot_impl(lanes_detail::ColumnsIn{u.x, u.y, u.z}, lanes_detail::ColumnsIn{v.x, v.y, v.z}, t, out,
+           path);
+}
+
+void cross_test(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 sin_tol,
+                std::span<std::uint8_t> out, Path path) {
+  if (u.size() < out.size() || v.size() < out.size())
+    throw std::invalid_argument(
+        "flight::lanes::cross_test: an operand array is shorter than the result");
+  cross_test_impl(u.data(), v.data(), sin_tol, out, path);
+}
+void cross_test(Columns u, Columns v, hfp32 sin_tol, std::span<std::uint8_t> out, Path path) {
+  cross_test_impl(lanes_detail::ColumnsIn{u.x, u.y, u.z}, lanes_detail::ColumnsIn{v.x, v.y, v.z},
+                  sin_tol, out, path);
 }
 
 }  // namespace dpcheck::flight::lanes

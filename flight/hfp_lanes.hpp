@@ -56,6 +56,16 @@ void mul(std::span<const hfp32> x, std::span<const hfp32> y, std::span<hfp32> ou
 using Vec3s = Eigen::Matrix<hfp32, 3, 1>;
 using Mat3s = Eigen::Matrix<hfp32, 3, 3>;
 
+/// 3-vectors held as three columns of words, element i being (x[i], y[i], z[i]): how the
+/// variants' batched stages pass end points on (variants/building_blocks.hpp), so that no
+/// stage re-interleaves them. Each stage below that takes Columns computes exactly what its
+/// Vec3s form computes (the same blocks, loaded and stored by column).
+struct Columns {
+  hfp32* x;
+  hfp32* y;
+  hfp32* z;
+};
+
 /// out[i] = m * in[i] for i < out.size(), bit for bit as the scalar product gives it
 /// (flight/hfp_eigen.hpp: MV6S3, row i = (m_i0 v0 + m_i1 v1) + m_i2 v2, short multiplies and
 /// guard-digit adds), with the same events and the same interrupt at the same element. Lanes:
@@ -68,6 +78,8 @@ using Mat3s = Eigen::Matrix<hfp32, 3, 3>;
 /// words and events for fewer operations.
 void matvec(const Mat3s& m, std::span<const Vec3s> in, std::span<Vec3s> out,
             Path path = Path::automatic);
+/// The same into columns, for in.size() vectors.
+void matvec(const Mat3s& m, std::span<const Vec3s> in, Columns out, Path path = Path::automatic);
 
 /// out[i] = 1 if u[i].dot(v[i]) > t else 0, as hfp32's dot product (VV6S3: exact products,
 /// long adds under the thread's AddPolicy, stored short) and comparison decide it, with the
@@ -89,6 +101,9 @@ void matvec(const Mat3s& m, std::span<const Vec3s> in, std::span<Vec3s> out,
 /// positive value, 16^-65, and the decision whether L > 0).
 void dot_exceeds(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 t,
                  std::span<std::uint8_t> out, Path path = Path::automatic);
+/// The same on vectors held in columns (out.size() of them).
+void dot_exceeds(Columns u, Columns v, hfp32 t, std::span<std::uint8_t> out,
+                 Path path = Path::automatic);
 
 /// out[i] = sqrt(x[i]) under the thread's SqrtModel: HAL/S SQRT as coded (flight/halsrt.hpp)
 /// in lanes, instruction by instruction (its fixed-point seed with DR toward zero, the two
@@ -108,6 +123,8 @@ void abval(std::span<const Vec3s> v, std::span<hfp32> out, Path path = Path::aut
 /// (flight/hfp_lanes.cpp, unit_block: the long sum decided in binary64 as dot_exceeds's is);
 /// the scalar routine otherwise and for a block it cannot settle. out may be v.
 void unit(std::span<const Vec3s> v, std::span<Vec3s> out, Path path = Path::automatic);
+/// The same in place on n vectors held in columns.
+void unit(Columns v, std::size_t n, Path path = Path::automatic);
 
 /// out[i] = hal_cross(u[i], v[i]) (VX6S3 under CrossModel::as_coded: each component the long
 /// difference of two exact ME products, stored short). Lanes: the products are exact in
@@ -133,5 +150,8 @@ void cross(std::span<const Vec3s> u, std::span<const Vec3s> v, std::span<Vec3s> 
 /// a block with a special lane the scalar test's whole.
 void cross_test(std::span<const Vec3s> u, std::span<const Vec3s> v, hfp32 sin_tol,
                 std::span<std::uint8_t> out, Path path = Path::automatic);
+/// The same on vectors held in columns (out.size() of them).
+void cross_test(Columns u, Columns v, hfp32 sin_tol, std::span<std::uint8_t> out,
+                Path path = Path::automatic);
 
 }  // namespace dpcheck::flight::lanes

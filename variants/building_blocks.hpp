@@ -74,13 +74,9 @@ struct RawEndpoints {
   /// The batched form of endpoint (Assembled::decide): in hfp32, eight products at a time in
   /// lanes (flight/hfp_lanes.hpp, held to this very product).
   using batched_form = RawEndpoints;
-  template <class T>
-  static void endpoints(const Mat3<T>& dp, std::span<const Vec3<T>> in, std::span<Vec3<T>> out) {
-    if constexpr (std::is_same_v<T, hfp32>) {
-      flight::lanes::matvec(dp, in, out);
-    } else {
-      for (std::size_t i = 0; i < out.size(); ++i) out[i] = dp * in[i];
-    }
+  static void endpoints(const Mat3<hfp32>& dp, std::span<const Vec3<hfp32>> in,
+                        flight::lanes::Columns out) {
+    flight::lanes::matvec(dp, in, out);
   }
 };
 
@@ -95,14 +91,10 @@ struct UnitizedEndpoints {
   /// The batched form of endpoint (Assembled::decide): in hfp32 the products and UNIT in
   /// lanes (flight/hfp_lanes.hpp: matvec, unit, each held to the scalar routine).
   using batched_form = UnitizedEndpoints;
-  template <class T>
-  static void endpoints(const Mat3<T>& dp, std::span<const Vec3<T>> in, std::span<Vec3<T>> out) {
-    if constexpr (std::is_same_v<T, hfp32>) {
-      flight::lanes::matvec(dp, in, out);
-      flight::lanes::unit(out, out);
-    } else {
-      for (std::size_t i = 0; i < out.size(); ++i) out[i] = endpoint(dp, in[i]);
-    }
+  static void endpoints(const Mat3<hfp32>& dp, std::span<const Vec3<hfp32>> in,
+                        flight::lanes::Columns out) {
+    flight::lanes::matvec(dp, in, out);
+    flight::lanes::unit(out, in.size());
   }
 };
 
@@ -129,14 +121,9 @@ struct InnerProductTest {
   /// The batched form of accepts (Assembled::decide): in hfp32, the VV6S3 dot products
   /// against TOL12 in lanes (flight/hfp_lanes.hpp, held to this very comparison).
   using batched_form = InnerProductTest;
-  template <class T>
-  static void decide(std::span<const Vec3<T>> u, std::span<const Vec3<T>> v,
-                     const Thresholds<T>& th, std::span<std::uint8_t> out) {
-    if constexpr (std::is_same_v<T, hfp32>) {
-      flight::lanes::dot_exceeds(u, v, th.tol12, out);
-    } else {
-      for (std::size_t i = 0; i < out.size(); ++i) out[i] = accepts(u[i], v[i], th) ? 1 : 0;
-    }
+  static void decide(flight::lanes::Columns u, flight::lanes::Columns v,
+                     const Thresholds<hfp32>& th, std::span<std::uint8_t> out) {
+    flight::lanes::dot_exceeds(u, v, th.tol12, out);
   }
 };
 
@@ -156,14 +143,9 @@ struct CrossProductTest {
   /// (flight/hfp_lanes.hpp, cross_test: VX6S3, VV9S3, then U.V > 0 only where the sine
   /// passed, as && takes it; held to this very expression).
   using batched_form = CrossProductTest;
-  template <class T>
-  static void decide(std::span<const Vec3<T>> u, std::span<const Vec3<T>> v,
-                     const Thresholds<T>& th, std::span<std::uint8_t> out) {
-    if constexpr (std::is_same_v<T, hfp32>) {
-      flight::lanes::cross_test(u, v, th.sin_tol, out);
-    } else {
-      for (std::size_t i = 0; i < out.size(); ++i) out[i] = accepts(u[i], v[i], th) ? 1 : 0;
-    }
+  static void decide(flight::lanes::Columns u, flight::lanes::Columns v,
+                     const Thresholds<hfp32>& th, std::span<std::uint8_t> out) {
+    flight::lanes::cross_test(u, v, th.sin_tol, out);
   }
 };
 
@@ -213,8 +195,8 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
   /// Ops::decide for variant Self (this assembly, or a struct derived from it). Where the
   /// flight arithmetic has lanes for a piece (hfp32: the four production pieces) and
   /// Self's end point and test are the pieces' own, the pairs go in chunks of 256 through the
-  /// pieces' batched forms (end points of U, of V, then the test); a chunk that takes a
-  /// program interrupt is done again by the loop over pairs from the chunk's events, so the
+  /// pieces' batched forms (end points of U, of V, into columns, then the test); a chunk that takes
+  /// a program interrupt is done again by the loop over pairs from the chunk's events, so the
   /// interrupt comes at the same pair with the same decisions and events before it.
   /// Otherwise: the loop over pairs (decide_pairs), which is what the chunks are held to.
   template <class Self, class T>
@@ -229,26 +211,33 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
       if (u.size() < out.size() || v.size() < out.size())
         throw std::invalid_argument("decide: fewer pairs than decisions asked for");
       constexpr std::size_t kChunk = 256;
-      std::array<Vec3<T>, kChunk> eu, ev;
+      // The end points in columns: the stages pass them on without interleaving them again.
+      std::array<T, kChunk> ux, uy, uz, vx, vy, vz;
+      const flight::lanes::Columns cu{ux.data(), uy.data(), uz.data()};
+      const flight::lanes::Columns cv{vx.data(), vy.data(), vz.data()};
       for (std::size_t at = 0; at < out.size(); at += kChunk) {
         const std::size_t n = std::min(kChunk, out.size() - at);
-        const std::span<Vec3<T>> su(eu.data(), n), sv(ev.data(), n);
         const flight::Events before = flight::events();
         try {
           if constexpr (batched<Endpoints>()) {
-            Endpoints::template endpoints<T>(dp, u.subspan(at, n), su);
-            Endpoints::template endpoints<T>(dp, v.subspan(at, n), sv);
+            Endpoints::endpoints(dp, u.subspan(at, n), cu);
+            Endpoints::endpoints(dp, v.subspan(at, n), cv);
           } else {
             for (std::size_t i = 0; i < n; ++i) {
-              su[i] = Endpoints::template endpoint<T>(dp, u[at + i]);
-              sv[i] = Endpoints::template endpoint<T>(dp, v[at + i]);
+              const Vec3<T> a = Endpoints::template endpoint<T>(dp, u[at + i]);
+              const Vec3<T> b = Endpoints::template endpoint<T>(dp, v[at + i]);
+              ux[i] = a(0), uy[i] = a(1), uz[i] = a(2);
+              vx[i] = b(0), vy[i] = b(1), vz[i] = b(2);
             }
           }
           if constexpr (batched<Test>()) {
-            Test::template decide<T>(su, sv, th, out.subspan(at, n));
+            Test::decide(cu, cv, th, out.subspan(at, n));
           } else {
             for (std::size_t i = 0; i < n; ++i)
-              out[at + i] = Test::template accepts<T>(su[i], sv[i], th) ? 1 : 0;
+              out[at + i] = Test::template accepts<T>(Vec3<T>(ux[i], uy[i], uz[i]),
+                                                      Vec3<T>(vx[i], vy[i], vz[i]), th)
+                                ? 1
+                                : 0;
           }
         } catch (...) {
           flight::events() = before;

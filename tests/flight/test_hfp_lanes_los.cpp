@@ -767,6 +767,133 @@ TEST_F(HfpLanesLos, CrossTestOnTheTestsOperandsAndAnyWords) {
   }
 }
 
+/// Vectors as three columns of words (flight/hfp_lanes.hpp, Columns), and back.
+struct ColumnStore {
+  std::vector<hfp32> x, y, z;
+  explicit ColumnStore(const std::vector<Vec3s>& v) {
+    for (const Vec3s& w : v) {
+      x.push_back(w(0));
+      y.push_back(w(1));
+      z.push_back(w(2));
+    }
+  }
+  explicit ColumnStore(std::size_t n) : x(n, hfp32::raw(kMarker)), y(x), z(x) {}
+  lanes::Columns columns() { return {x.data(), y.data(), z.data()}; }
+  std::vector<std::uint32_t> words() const {
+    std::vector<std::uint32_t> w;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      for (const hfp32& h : {x[i], y[i], z[i]}) w.push_back(h.bits());
+    return w;
+  }
+};
+
+// The stages' column forms (what decide passes between them) against their Vec3s forms,
+// which the tests above hold to the scalar routines: the same words or decisions, events and
+// interrupt, on the variants' operands, words of the whole range, zeros and the directed pairs.
+TEST_F(HfpLanesLos, ColumnFormsAreTheVectorForms) {
+  Draw draw(6, kSeed + 17);
+  std::mt19937_64 rng(kSeed + 18);
+  auto word = [&](bool narrow) {
+    Word w = draw.pair().first;
+    if (narrow && w != 0) w = (w & 0x80FFFFFFu) | (Word(0x3C + ((w >> 24) & 0x7)) << 24);
+    return hfp32::raw(static_cast<std::uint32_t>(w));
+  };
+  long compared = 0, mismatches = 0;
+  const lanes::Counts before = lanes::counts();
+  for (int rep = 0; rep < 2000; ++rep) {
+    const std::size_t n = 40 + rng() % 60;  // whole blocks and a tail
+    std::vector<Vec3s> u(n), v(n);
+    const Mat3s m = dp_matrix(rng, rep % 2 == 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (rep % 3 == 0) {
+        u[i] = Vec3s(word(rep % 2 == 0), word(rep % 2 == 0), word(rep % 2 == 0));
+        v[i] = i % 7 == 0 ? Vec3s(-u[i]) : Vec3s(word(true), word(true), word(true));
+      } else {
+        u[i] = unit_vector(rng);
+        v[i] = near(u[i], 0.003, rng);
+      }
+    }
+    const hfp32 t(rep % 2 ? 0.999997378244306 : 0.0022899);
+    auto check = [&](const Outcome& a, const Outcome& b, const char* what) {
+      ++compared;
+      if (a == b) return;
+      if (++mismatches <= 5) std::printf("MISMATCH %s (rep %d)\n", what, rep);
+    };
+    // matvec into columns.
+    check(run_matvec(m, u, lanes::Path::automatic), observe([&](std::vector<std::uint32_t>& w) {
+            ColumnStore out(n);
+            struct Dump {
+              ColumnStore& out;
+              std::vector<std::uint32_t>& w;
+              ~Dump() { w = out.words(); }
+            } dump{out, w};
+            lanes::matvec(m, u, out.columns());
+          }),
+          "matvec");
+    // unit in place on columns, against the Vec3s form in place (an interrupt leaves the
+    // elements after it as they were).
+    const Outcome unit_in_place = observe([&](std::vector<std::uint32_t>& w) {
+      std::vector<Vec3s> io = u;
+      struct Dump {
+        std::vector<Vec3s>& io;
+        std::vector<std::uint32_t>& w;
+        ~Dump() {  // before anything the call recorded (its DivideByZero)
+          const auto words = ColumnStore(io).words();
+          w.insert(w.begin(), words.begin(), words.end());
+        }
+      } dump{io, w};
+      try {
+        lanes::unit(io, io);
+      } catch (const fl::DivideByZero&) {
+        w.push_back(0xD1Bu);
+      }
+    });
+    check(unit_in_place, observe([&](std::vector<std::uint32_t>& w) {
+            ColumnStore io(u);
+            struct Dump {
+              ColumnStore& io;
+              std::vector<std::uint32_t>& w;
+              ~Dump() {
+                const auto words = io.words();
+                w.insert(w.begin(), words.begin(), words.end());
+              }
+            } dump{io, w};
+            try {
+              lanes::unit(io.columns(), n);
+            } catch (const fl::DivideByZero&) {
+              w.push_back(0xD1Bu);
+            }
+          }),
+          "unit");
+    // dot_exceeds and cross_test on columns.
+    ColumnStore cu(u), cv(v);
+    for (int stage = 0; stage < 2; ++stage) {
+      const Outcome want = stage == 0 ? run_dot(u, v, t, lanes::Path::automatic)
+                                      : run_cross_test(u, v, t, lanes::Path::automatic);
+      const Outcome got = observe([&](std::vector<std::uint32_t>& w) {
+        std::vector<std::uint8_t> out(n, 0xA5);
+        struct Dump {
+          std::vector<std::uint8_t>& out;
+          std::vector<std::uint32_t>& w;
+          ~Dump() {
+            for (std::uint8_t b : out) w.push_back(b);
+          }
+        } dump{out, w};
+        if (stage == 0)
+          lanes::dot_exceeds(cu.columns(), cv.columns(), t, out);
+        else
+          lanes::cross_test(cu.columns(), cv.columns(), t, out);
+      });
+      check(want, got, stage == 0 ? "dot_exceeds" : "cross_test");
+    }
+  }
+  const lanes::Counts after = lanes::counts();
+  std::printf("column forms: %ld comparisons, %ld mismatches (blocks in lanes %llu)\n", compared,
+              mismatches, static_cast<unsigned long long>(after.lane_blocks - before.lane_blocks));
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(after.lane_blocks - before.lane_blocks, 10000u);
+}
+
 TEST(HfpLanesLosContract, ShortArraysAreRefused) {
   std::vector<Vec3s> a(4), b(3), out(4);
   std::vector<std::uint8_t> decided(4);
