@@ -1,22 +1,28 @@
 #pragma once
-// Short add, subtract and multiply over arrays, eight of them an instruction where the
-// machine has AVX2, and two stages of the LOS test over arrays of 3-vectors built on them:
-// the matrix-vector product (MV6S3) and the VV6S3 dot product compared with a limit. The
-// variants' batched decision (Ops::decide, variants/building_blocks.hpp) composes the
-// stages; the arithmetic operators alone serve tests and benchmarks.
+// The AP-101's short arithmetic over arrays in AVX2 lanes, chosen at run time, each function
+// held to the scalar emulator it replaces: the add, subtract and multiply, eight words an
+// instruction; and the LOS test's stages over arrays of 3-vectors, which the variants'
+// batched decision (Ops::decide, variants/building_blocks.hpp) composes: MV6S3 (matvec),
+// VV6S3 against a limit (dot_exceeds), SQRT as coded, VV9S3 (abval), VV10S3 (unit), VX6S3
+// (cross) and the cross-product test fused (cross_test). The add, subtract and multiply
+// alone serve tests and benchmarks.
 //
 // The contract is the scalar loop's: add(x, y, out) leaves out[i] == x[i] + y[i] for every i,
 // bit for bit as hfp32's own operator gives it, counts the same underflow and significance
 // events, and takes the same program interrupt (ExponentOverflow) at the same element, with
-// the elements before it written and their events counted. How: blocks of eight in lanes;
-// a block in which any lane underflows, overflows or has an operand that is neither
-// normalized nor a true zero is done again by the scalar operator, from its start, before
-// anything of it is stored or counted; so is the tail after the last whole block, and every
-// element under AddPolicy::wide. out may be x or y (each block is read before it is
-// written), not a partial overlap of them.
+// the elements before it written and their events counted; so for every stage. How: blocks
+// of eight in lanes (32 for SQRT, ABVAL, UNIT and the fused test, whose four chains run side
+// by side); a block in which any lane underflows, overflows, has an operand that is neither
+// normalized nor a true zero, or (the stages decided in binary64) cannot be settled within
+// its margin is done again by the scalar routine, from its start, before anything of it is
+// stored or counted; so is the tail after the last whole block, and every element under a
+// policy the lanes do not model (AddPolicy::wide for the short adds; the idealized SQRT,
+// UNIT and cross product). out may be x or y (each block is read before it is written), not
+// a partial overlap of them.
 //
-// Held to the scalar operators over 10^6 (10^7, label flight-long) operand pairs an
-// operation and every directed case, on both paths (tests/flight/test_hfp_lanes.cpp).
+// Held to the scalar routines over 10^6 (10^7, label flight-long) operands an operation or
+// stage and every directed case, on both paths (tests/flight/test_hfp_lanes.cpp,
+// test_hfp_lanes_los.cpp).
 #include <cstdint>
 #include <span>
 
@@ -32,8 +38,9 @@ enum class Path { automatic, scalar };
 /// Whether this processor runs the lanes (AVX2).
 bool avx2_available();
 
-/// This thread's blocks of eight: done in lanes, and redone by the scalar operator because
-/// a lane was special. (The tail and Path::scalar are not blocks.)
+/// This thread's blocks, counted in eights (a block of 32 is four): done in lanes, and redone
+/// by the scalar routine because a lane was special. (The tail and Path::scalar are not
+/// blocks.)
 struct Counts {
   std::uint64_t lane_blocks = 0, scalar_blocks = 0;
   /// Single elements of a lanes block left to the scalar path (cross_test: a pair whose
