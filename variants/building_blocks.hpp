@@ -202,11 +202,11 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
   template <class Self, class T>
   static void decide(const Mat3<T>& dp, std::span<const Vec3<T>> u, std::span<const Vec3<T>> v,
                      const Thresholds<T>& th, std::span<std::uint8_t> out) {
-    // Self's end point and test are the pieces' own unless Self declares others: compared
-    // at run time (function addresses are no constant expression everywhere).
-    const bool own = &Self::template endpoint<T> == &Endpoints::template endpoint<T> &&
-                     &Self::template accepts<T> == &Test::template accepts<T>;
     if constexpr (std::is_same_v<T, hfp32> && (batched<Endpoints>() || batched<Test>())) {
+      // Self's end point and test are the pieces' own unless Self declares others: compared
+      // at run time (function addresses are no constant expression everywhere).
+      const bool own = &Self::template endpoint<T> == &Endpoints::template endpoint<T> &&
+                       &Self::template accepts<T> == &Test::template accepts<T>;
       if (!own) return decide_pairs<Self, T>(dp, u, v, th, out);
       if (u.size() < out.size() || v.size() < out.size())
         throw std::invalid_argument("decide: fewer pairs than decisions asked for");
@@ -245,7 +245,6 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
         }
       }
     } else {
-      (void)own;
       decide_pairs<Self, T>(dp, u, v, th, out);
     }
   }
