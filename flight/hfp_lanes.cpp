@@ -64,6 +64,14 @@ template <class In, class Out>
 void scalar_matvec(const Mat3s& m, In in, Out out, std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) out[i] = Vec3s(m * Vec3s(in[i]));
 }
+template <class In, class Out>
+void scalar_matvec_each(const Mat3s* m, In in, Out out, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) out[i] = Vec3s(m[i] * Vec3s(in[i]));
+}
+void scalar_matmul_each(const Mat3s* a, const Mat3s* b, Mat3s* out, std::size_t begin,
+                        std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) out[i] = a[i] * b[i];
+}
 template <class In>
 void scalar_dot(In u, In v, hfp32 t, std::uint8_t* out, std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) out[i] = Vec3s(u[i]).dot(Vec3s(v[i])) > t ? 1 : 0;
@@ -366,6 +374,82 @@ template <class In, class Out>
   accumulate(r2, z2, t, tz, special, zeros);
   if (!_mm256_testz_si256(special, special)) return false;
   store3(out, r0, r1, r2);
+  *significance += zeros;
+  return true;
+}
+
+// A matrix an element (matvec_each, matmul_each): entry k (column-major, k = 3 c + r, as
+// Eigen holds a Mat3s) of eight consecutive matrices, gathered nine words apart.
+static_assert(sizeof(Mat3s) == 9 * sizeof(hfp32), "Mat3s holds its nine words contiguously");
+
+[[gnu::target("avx2"), gnu::always_inline]] inline V entry8(const Mat3s* p, int k) {
+  const V idx = _mm256_setr_epi32(0, 9, 18, 27, 36, 45, 54, 63);
+  return _mm256_i32gather_epi32(reinterpret_cast<const int*>(p) + k, idx, 4);
+}
+
+/// The nine entries of eight matrices, each lane's special words marked in *special.
+[[gnu::target("avx2"), gnu::always_inline]] inline void load9(const Mat3s* p, V (&m)[9],
+                                                              V& special) {
+#pragma GCC unroll 9
+  for (int k = 0; k < 9; ++k) {
+    m[k] = entry8(p, k);
+    special = _mm256_or_si256(special, invalid(m[k]));
+  }
+}
+
+/// (a0 b0 + a1 b1) + a2 b2 in every lane: the scalar product's sum for one coefficient (short
+/// multiplies, guard-digit adds, left to right), its zero sums counted in *zeros. With no
+/// identities: the entries differ from lane to lane.
+[[gnu::target("avx2"), gnu::always_inline]] inline V sum3(V a0, V b0, V a1, V b1, V a2, V b2,
+                                                          V& special, unsigned& zeros) {
+  V zero;
+  V acc = add8(mul8(a0, b0, special), mul8(a1, b1, special), special, zero);
+  zeros += lanes_set(zero);
+  acc = add8(acc, mul8(a2, b2, special), special, zero);
+  zeros += lanes_set(zero);
+  return acc;
+}
+
+/// Eight products m[l] * in[l], each with its own matrix: row i = (m_i0 x + m_i1 y) + m_i2 z.
+/// Stored with its zero sums added to *significance, or (a special lane) nothing done and false.
+template <class In, class Out>
+[[gnu::target("avx2")]] bool matvec_each_block(const Mat3s* m, In in, Out out,
+                                               std::uint64_t* significance) {
+  V x, y, z;
+  load3(in, x, y, z);
+  V special = _mm256_or_si256(invalid(x), _mm256_or_si256(invalid(y), invalid(z)));
+  V e[9];
+  load9(m, e, special);
+  unsigned zeros = 0;
+  const V r0 = sum3(e[0], x, e[3], y, e[6], z, special, zeros);
+  const V r1 = sum3(e[1], x, e[4], y, e[7], z, special, zeros);
+  const V r2 = sum3(e[2], x, e[5], y, e[8], z, special, zeros);
+  if (!_mm256_testz_si256(special, special)) return false;
+  store3(out, r0, r1, r2);
+  *significance += zeros;
+  return true;
+}
+
+/// Eight matrix products a[l] * b[l]: coefficient (i, j) = (a_i0 b_0j + a_i1 b_1j) + a_i2 b_2j.
+/// Every operand is read before anything is stored, so out may be a or b.
+[[gnu::target("avx2")]] bool matmul_each_block(const Mat3s* a, const Mat3s* b, Mat3s* out,
+                                               std::uint64_t* significance) {
+  V special = _mm256_setzero_si256();
+  V ea[9], eb[9];
+  load9(a, ea, special);
+  load9(b, eb, special);
+  unsigned zeros = 0;
+  alignas(32) std::uint32_t r[9][8];  // r[3 j + i][l]: coefficient (i, j) of product l
+#pragma GCC unroll 3
+  for (int j = 0; j < 3; ++j)
+#pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i)
+      _mm256_store_si256(reinterpret_cast<V*>(r[3 * j + i]),
+                         sum3(ea[i], eb[3 * j], ea[3 + i], eb[3 * j + 1], ea[6 + i], eb[3 * j + 2],
+                              special, zeros));
+  if (!_mm256_testz_si256(special, special)) return false;
+  for (int l = 0; l < 8; ++l)
+    for (int k = 0; k < 9; ++k) out[l](k % 3, k / 3) = hfp32::raw(r[k][l]);
   *significance += zeros;
   return true;
 }
@@ -1068,6 +1152,25 @@ void matvec_impl(const Mat3s& m, In in, Out out, std::size_t n, Path path) {
   lanes_detail::scalar_matvec(m, in, out, i, n);
 }
 
+template <class In, class Out>
+void matvec_each_impl(const Mat3s* m, In in, Out out, std::size_t n, Path path) {
+  std::size_t i = 0;
+#ifdef DPCHECK_HFP_LANES_AVX2
+  if (path == Path::automatic && avx2_available() && policy().add == AddPolicy::guard_digit)
+    i = lanes_detail::stage_blocks(
+        n,
+        [&](std::size_t at, std::uint64_t* significance) {
+          return lanes_detail::matvec_each_block(m + at, in + at, out + at, significance);
+        },
+        [&](std::size_t begin, std::size_t end) {
+          lanes_detail::scalar_matvec_each(m, in, out, begin, end);
+        });
+#else
+  (void)path;
+#endif
+  lanes_detail::scalar_matvec_each(m, in, out, i, n);
+}
+
 void sqrt(std::span<const hfp32> x, std::span<hfp32> out, Path path) {
   const std::size_t n = out.size();
   if (x.size() < n)
@@ -1210,6 +1313,36 @@ void matvec(const Mat3s& m, std::span<const Vec3s> in, std::span<Vec3s> out, Pat
 }
 void matvec(const Mat3s& m, std::span<const Vec3s> in, Columns out, Path path) {
   matvec_impl(m, in.data(), lanes_detail::ColumnsOut{out}, in.size(), path);
+}
+
+void matvec_each(std::span<const Mat3s> m, std::span<const Vec3s> in, Columns out, Path path) {
+  if (m.size() < in.size())
+    throw std::invalid_argument("flight::lanes::matvec_each: fewer matrices than vectors");
+  matvec_each_impl(m.data(), in.data(), lanes_detail::ColumnsOut{out}, in.size(), path);
+}
+
+void matmul_each(std::span<const Mat3s> a, std::span<const Mat3s> b, std::span<Mat3s> out,
+                 Path path) {
+  const std::size_t n = out.size();
+  if (a.size() < n || b.size() < n)
+    throw std::invalid_argument(
+        "flight::lanes::matmul_each: an operand array is shorter than the result");
+  std::size_t i = 0;
+#ifdef DPCHECK_HFP_LANES_AVX2
+  if (path == Path::automatic && avx2_available() && policy().add == AddPolicy::guard_digit)
+    i = lanes_detail::stage_blocks(
+        n,
+        [&](std::size_t at, std::uint64_t* significance) {
+          return lanes_detail::matmul_each_block(a.data() + at, b.data() + at, out.data() + at,
+                                                 significance);
+        },
+        [&](std::size_t begin, std::size_t end) {
+          lanes_detail::scalar_matmul_each(a.data(), b.data(), out.data(), begin, end);
+        });
+#else
+  (void)path;
+#endif
+  lanes_detail::scalar_matmul_each(a.data(), b.data(), out.data(), i, n);
 }
 
 void unit(std::span<const Vec3s> v, std::span<Vec3s> out, Path path) {

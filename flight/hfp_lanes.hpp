@@ -88,6 +88,23 @@ void matvec(const Mat3s& m, std::span<const Vec3s> in, std::span<Vec3s> out,
 /// The same into columns, for in.size() vectors.
 void matvec(const Mat3s& m, std::span<const Vec3s> in, Columns out, Path path = Path::automatic);
 
+/// The same with a matrix a vector: out[i] = m[i] * in[i] for in.size() vectors (m at least
+/// as long), each the scalar product with its events, the interrupt at the same element. Lanes:
+/// eight vectors a block, each lane's matrix entries gathered, every product and sum formed (no
+/// identities: the entries differ from lane to lane), under AddPolicy::guard_digit; a block
+/// with a special lane is done again by the scalar product. For the Monte Carlo's end points,
+/// each trial with its own TNB_CL chain (analysis/monte_carlo.cpp).
+void matvec_each(std::span<const Mat3s> m, std::span<const Vec3s> in, Columns out,
+                 Path path = Path::automatic);
+
+/// out[i] = a[i] * b[i] for i < out.size(): the scalar 3x3 product (flight/hfp_eigen.hpp,
+/// coefficient (r, c) = (a_r0 b_0c + a_r1 b_1c) + a_r2 b_2c), bit for bit, with its events
+/// and the interrupt at the same element. Lanes: eight products a block under
+/// AddPolicy::guard_digit, a block with a special lane redone by the scalar product. out may
+/// be a or b. For the Monte Carlo's gimbal chains, one a trial.
+void matmul_each(std::span<const Mat3s> a, std::span<const Mat3s> b, std::span<Mat3s> out,
+                 Path path = Path::automatic);
+
 /// out[i] = 1 if u[i].dot(v[i]) > t else 0, as hfp32's dot product (VV6S3: exact products,
 /// long adds under the thread's AddPolicy, stored short) and comparison decide it, with the
 /// same events (a long sum of zero: significance) and the same interrupt at the same element.

@@ -894,11 +894,169 @@ TEST_F(HfpLanesLos, ColumnFormsAreTheVectorForms) {
   EXPECT_GT(after.lane_blocks - before.lane_blocks, 10000u);
 }
 
+/// A chain as the Monte Carlo forms it: a DP matrix between rotations about random axes, in
+/// hfp32 (its entries are any words in [-1, 1], with zeros only by chance).
+Mat3s chain_matrix(std::mt19937_64& rng) {
+  auto rotation = [&] {
+    const Vec3s a = unit_vector(rng);
+    const double t = std::uniform_real_distribution<double>(-3.2, 3.2)(rng);
+    const double c = std::cos(t), s = std::sin(t), x = double(a(0)), y = double(a(1)),
+                 z = double(a(2));
+    Mat3s r;
+    r << hfp32(c + x * x * (1 - c)), hfp32(x * y * (1 - c) - z * s), hfp32(x * z * (1 - c) + y * s),
+        hfp32(y * x * (1 - c) + z * s), hfp32(c + y * y * (1 - c)), hfp32(y * z * (1 - c) - x * s),
+        hfp32(z * x * (1 - c) - y * s), hfp32(z * y * (1 - c) + x * s), hfp32(c + z * z * (1 - c));
+    return r;
+  };
+  return Mat3s(rotation() * Mat3s(dp_matrix(rng, rng() % 2 == 1) * rotation()));
+}
+
+/// A matrix an element for the per-element stages: chains (the Monte Carlo's operands), or
+/// words of the whole range with zeros and units among them and, now and then, a word that is
+/// neither normalized nor a true zero (so that a block is redone by the scalar product).
+struct EachDraw {
+  Draw draw;
+  std::mt19937_64 rng;
+  EachDraw(std::uint64_t seed) : draw(6, seed), rng(seed + 1) {}
+  hfp32 word(bool narrow) {
+    Word w = draw.pair().first;
+    if (narrow && w != 0) w = (w & 0x80FFFFFFu) | (Word(0x30 + ((w >> 24) & 0x1F)) << 24);
+    const unsigned r = rng() % 8;
+    return r == 0 ? hfp32() : r == 1 ? hfp32(1) : hfp32::raw(static_cast<std::uint32_t>(w));
+  }
+  Mat3s matrix(long k) {
+    if (k % 2 == 0) return chain_matrix(rng);
+    Mat3s m;
+    for (int i = 0; i < 9; ++i) m(i / 3, i % 3) = word(k % 8 != 1);
+    if (k % 32 == 3) m(rng() % 3, rng() % 3) = hfp32::raw(0x40000001u);  // unnormalized
+    return m;
+  }
+  Vec3s vector(long k) {
+    if (k % 2 == 0) return unit_vector(rng);
+    return Vec3s(word(k % 8 != 1), word(k % 8 != 1), word(k % 8 != 1));
+  }
+};
+
+Outcome run_matvec_each(const std::vector<Mat3s>& m, const std::vector<Vec3s>& in,
+                        lanes::Path path) {
+  return observe([&](std::vector<std::uint32_t>& words) {
+    ColumnStore out(in.size());
+    struct Dump {
+      ColumnStore& out;
+      std::vector<std::uint32_t>& words;
+      ~Dump() { words = out.words(); }
+    } dump{out, words};
+    lanes::matvec_each(m, in, out.columns(), path);
+  });
+}
+
+Outcome run_matmul_each(const std::vector<Mat3s>& a, const std::vector<Mat3s>& b,
+                        lanes::Path path) {
+  return observe([&](std::vector<std::uint32_t>& words) {
+    std::vector<Mat3s> out(a.size(), Mat3s::Constant(hfp32::raw(kMarker)));
+    struct Dump {
+      std::vector<Mat3s>& out;
+      std::vector<std::uint32_t>& words;
+      ~Dump() {
+        for (const Mat3s& m : out)
+          for (int k = 0; k < 9; ++k) words.push_back(m(k % 3, k / 3).bits());
+      }
+    } dump{out, words};
+    lanes::matmul_each(a, b, out, path);
+  });
+}
+
+// A matrix an element: the Monte Carlo's chains on unit vectors, and words of the whole
+// range (overflow, underflow, zero sums, special words) in both.
+TEST_F(HfpLanesLos, MatvecEachOnChainsAndAnyWords) {
+  for (fl::AddPolicy policy : kPolicies) {
+    const fl::PolicyScope scope({.add = policy});
+    Totals run{"matvec_each, " + std::string(fl::name(policy))};
+    EachDraw d(kSeed + 21);
+    const std::size_t n = kArray + 5;  // eight blocks and a tail
+    std::vector<Mat3s> m(n);
+    std::vector<Vec3s> in(n);
+    for (long done = 0; done < kItems; done += static_cast<long>(n)) {
+      const long k = done / static_cast<long>(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        m[i] = d.matrix(k);
+        in[i] = d.vector(k);
+      }
+      run.compare([&](lanes::Path p) { return run_matvec_each(m, in, p); }, "matrices");
+    }
+    run.report();
+    EXPECT_EQ(run.mismatches, 0) << run.name;
+    EXPECT_GT(run.overflowed, 0) << run.name;
+    EXPECT_GT(run.underflow, 0u) << run.name;
+    EXPECT_GT(run.significance, 0u) << run.name;
+    if (policy == fl::AddPolicy::guard_digit) {
+      EXPECT_GT(run.lane_blocks, run.arrays * 8 / 2) << run.name;
+      EXPECT_GT(run.scalar_blocks, 0) << run.name;
+    } else {
+      EXPECT_EQ(run.lane_blocks, 0) << run.name << ": the wide add has no lanes";
+    }
+  }
+}
+
+TEST_F(HfpLanesLos, MatmulEachOnChainsAndAnyWords) {
+  for (fl::AddPolicy policy : kPolicies) {
+    const fl::PolicyScope scope({.add = policy});
+    Totals run{"matmul_each, " + std::string(fl::name(policy))};
+    EachDraw d(kSeed + 23);
+    const std::size_t n = kArray + 5;
+    std::vector<Mat3s> a(n), b(n);
+    for (long done = 0; done < kItems; done += static_cast<long>(3 * n)) {  // 3 vectors each
+      const long k = done / static_cast<long>(3 * n);
+      for (std::size_t i = 0; i < n; ++i) {
+        a[i] = d.matrix(k);
+        b[i] = d.matrix(k);
+      }
+      run.compare([&](lanes::Path p) { return run_matmul_each(a, b, p); }, "matrices");
+    }
+    run.report();
+    EXPECT_EQ(run.mismatches, 0) << run.name;
+    EXPECT_GT(run.overflowed, 0) << run.name;
+    EXPECT_GT(run.underflow, 0u) << run.name;
+    EXPECT_GT(run.significance, 0u) << run.name;
+    if (policy == fl::AddPolicy::guard_digit) {
+      EXPECT_GT(run.lane_blocks, run.arrays * 8 / 2) << run.name;
+      EXPECT_GT(run.scalar_blocks, 0) << run.name;
+    } else {
+      EXPECT_EQ(run.lane_blocks, 0) << run.name << ": the wide add has no lanes";
+    }
+  }
+}
+
+// In place: out the same array as a, then as b (every block reads its operands first).
+TEST_F(HfpLanesLos, MatmulEachInPlace) {
+  EachDraw d(kSeed + 25);
+  std::vector<Mat3s> a(45), b(45);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    a[i] = d.matrix(0);
+    b[i] = d.matrix(0);
+  }
+  std::vector<Mat3s> want(a.size());
+  lanes::matmul_each(a, b, want, lanes::Path::scalar);
+  std::vector<Mat3s> x = a, y = b;
+  lanes::matmul_each(x, b, x);
+  lanes::matmul_each(a, y, y);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(words_of(x[i].col(0)) + words_of(x[i].col(1)) + words_of(x[i].col(2)),
+              words_of(want[i].col(0)) + words_of(want[i].col(1)) + words_of(want[i].col(2)));
+    EXPECT_EQ(words_of(y[i].col(0)) + words_of(y[i].col(1)) + words_of(y[i].col(2)),
+              words_of(want[i].col(0)) + words_of(want[i].col(1)) + words_of(want[i].col(2)));
+  }
+}
+
 TEST(HfpLanesLosContract, ShortArraysAreRefused) {
   std::vector<Vec3s> a(4), b(3), out(4);
   std::vector<std::uint8_t> decided(4);
   EXPECT_THROW(lanes::matvec(Mat3s::Identity(), b, out), std::invalid_argument);
   EXPECT_THROW(lanes::dot_exceeds(a, b, hfp32(1), decided), std::invalid_argument);
+  std::vector<Mat3s> m3(3), m4(4);
+  ColumnStore cols(4);
+  EXPECT_THROW(lanes::matvec_each(m3, a, cols.columns()), std::invalid_argument);
+  EXPECT_THROW(lanes::matmul_each(m3, m4, m4), std::invalid_argument);
 }
 
 }  // namespace
