@@ -52,7 +52,7 @@ std::shared_ptr<const Case<T>> make_case(const std::vector<PairD>& pairs) {
 /// counted: the same call in every scalar.
 template <class V, class T>
 [[gnu::noinline]] std::size_t count(const Case<T>& c) {
-  vs::decide_of<V, T>()(c.m, c.u, c.v, c.th, c.decisions);
+  vs::decide_of<V, T>()(std::span(&c.m, 1), c.u, c.v, c.th, c.decisions);
   std::size_t n = 0;
   for (std::uint8_t d : c.decisions) n += d;
   return n;

@@ -72,11 +72,14 @@ struct RawEndpoints {
     return dp * v;
   }
   /// The batched form of endpoint (Assembled::decide): in hfp32, eight products at a time in
-  /// lanes (flight/hfp_lanes.hpp, held to this very product).
+  /// lanes (flight/hfp_lanes.hpp, held to this very product), with one matrix or one a vector.
   using batched_form = RawEndpoints;
-  static void endpoints(const Mat3<hfp32>& dp, std::span<const Vec3<hfp32>> in,
+  static void endpoints(std::span<const Mat3<hfp32>> dp, std::span<const Vec3<hfp32>> in,
                         flight::lanes::Columns out) {
-    flight::lanes::matvec(dp, in, out);
+    if (dp.size() == 1)
+      flight::lanes::matvec(dp[0], in, out);
+    else
+      flight::lanes::matvec_each(dp, in, out);
   }
 };
 
@@ -91,9 +94,9 @@ struct UnitizedEndpoints {
   /// The batched form of endpoint (Assembled::decide): in hfp32 the products and UNIT in
   /// lanes (flight/hfp_lanes.hpp: matvec, unit, each held to the scalar routine).
   using batched_form = UnitizedEndpoints;
-  static void endpoints(const Mat3<hfp32>& dp, std::span<const Vec3<hfp32>> in,
+  static void endpoints(std::span<const Mat3<hfp32>> dp, std::span<const Vec3<hfp32>> in,
                         flight::lanes::Columns out) {
-    flight::lanes::matvec(dp, in, out);
+    RawEndpoints::endpoints(dp, in, out);
     flight::lanes::unit(out, in.size());
   }
 };
@@ -200,16 +203,16 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
   /// interrupt comes at the same pair with the same decisions and events before it.
   /// Otherwise: the loop over pairs (decide_pairs), which is what the chunks are held to.
   template <class Self, class T>
-  static void decide(const Mat3<T>& dp, std::span<const Vec3<T>> u, std::span<const Vec3<T>> v,
-                     const Thresholds<T>& th, std::span<std::uint8_t> out) {
+  static void decide(std::span<const Mat3<T>> dp, std::span<const Vec3<T>> u,
+                     std::span<const Vec3<T>> v, const Thresholds<T>& th,
+                     std::span<std::uint8_t> out) {
     if constexpr (std::is_same_v<T, hfp32> && (batched<Endpoints>() || batched<Test>())) {
       // Self's end point and test are the pieces' own unless Self declares others: compared
       // at run time (function addresses are no constant expression everywhere).
       const bool own = &Self::template endpoint<T> == &Endpoints::template endpoint<T> &&
                        &Self::template accepts<T> == &Test::template accepts<T>;
       if (!own) return decide_pairs<Self, T>(dp, u, v, th, out);
-      if (u.size() < out.size() || v.size() < out.size())
-        throw std::invalid_argument("decide: fewer pairs than decisions asked for");
+      check_decide(dp, u.size(), v.size(), out.size());
       constexpr std::size_t kChunk = 256;
       // The end points in columns: the stages pass them on without interleaving them again.
       std::array<T, kChunk> ux, uy, uz, vx, vy, vz;
@@ -217,15 +220,16 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
       const flight::lanes::Columns cv{vx.data(), vy.data(), vz.data()};
       for (std::size_t at = 0; at < out.size(); at += kChunk) {
         const std::size_t n = std::min(kChunk, out.size() - at);
+        const auto m = dp.size() == 1 ? dp : dp.subspan(at, n);  // the chunk's matrices
         const flight::Events before = flight::events();
         try {
           if constexpr (batched<Endpoints>()) {
-            Endpoints::endpoints(dp, u.subspan(at, n), cu);
-            Endpoints::endpoints(dp, v.subspan(at, n), cv);
+            Endpoints::endpoints(m, u.subspan(at, n), cu);
+            Endpoints::endpoints(m, v.subspan(at, n), cv);
           } else {
             for (std::size_t i = 0; i < n; ++i) {
-              const Vec3<T> a = Endpoints::template endpoint<T>(dp, u[at + i]);
-              const Vec3<T> b = Endpoints::template endpoint<T>(dp, v[at + i]);
+              const Vec3<T> a = Endpoints::template endpoint<T>(matrix_of(m, i), u[at + i]);
+              const Vec3<T> b = Endpoints::template endpoint<T>(matrix_of(m, i), v[at + i]);
               ux[i] = a(0), uy[i] = a(1), uz[i] = a(2);
               vx[i] = b(0), vy[i] = b(1), vz[i] = b(2);
             }
@@ -241,7 +245,7 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
           }
         } catch (...) {
           flight::events() = before;
-          decide_pairs<Self, T>(dp, u.subspan(at, n), v.subspan(at, n), th, out.subspan(at, n));
+          decide_pairs<Self, T>(m, u.subspan(at, n), v.subspan(at, n), th, out.subspan(at, n));
         }
       }
     } else {

@@ -72,25 +72,43 @@ struct Ops {
   bool (*accepts)(const Vec3<T>& u, const Vec3<T>& v, const Thresholds<T>& th);
   /// The unitized alignment vector (aberration correction), memo section 2.1.
   Vec3<T> (*alignment)(const Mat3<T>& dp, const Vec3<T>& v);
-  /// The accept decisions for measured pairs at once: out[i] = accepts(endpoint(dp, u[i]),
-  /// endpoint(dp, v[i]), th) for i < out.size(), with that loop's events and its program
-  /// interrupt at the same pair (decisions before it stored). A variant assembled from
-  /// pieces with batched forms gets them (variants/building_blocks.hpp); any other, the loop.
-  void (*decide)(const Mat3<T>& dp, std::span<const Vec3<T>> u, std::span<const Vec3<T>> v,
-                 const Thresholds<T>& th, std::span<std::uint8_t> out);
+  /// The accept decisions for measured pairs at once: out[i] = accepts(endpoint(m, u[i]),
+  /// endpoint(m, v[i]), th) for i < out.size(), m the one matrix of dp for every pair, or
+  /// dp[i] when dp holds one a pair (the Monte Carlo's chains, one a trial); with that loop's
+  /// events and its program interrupt at the same pair (decisions before it stored). A
+  /// variant assembled from pieces with batched forms gets them
+  /// (variants/building_blocks.hpp); any other, the loop.
+  void (*decide)(std::span<const Mat3<T>> dp, std::span<const Vec3<T>> u,
+                 std::span<const Vec3<T>> v, const Thresholds<T>& th, std::span<std::uint8_t> out);
 };
+
+/// Ops::decide's arguments checked: pairs for every decision, and one matrix or one a pair.
+template <class T>
+void check_decide(std::span<const Mat3<T>> dp, std::size_t u, std::size_t v, std::size_t n) {
+  if (u < n || v < n) throw std::invalid_argument("decide: fewer pairs than decisions asked for");
+  if (dp.size() != 1 && dp.size() < n)
+    throw std::invalid_argument("decide: give one matrix, or one for each pair");
+}
+
+/// Pair i's matrix in Ops::decide: the one matrix, or its own.
+template <class T>
+const Mat3<T>& matrix_of(std::span<const Mat3<T>> dp, std::size_t i) {
+  return dp.size() == 1 ? dp[0] : dp[i];
+}
 
 /// Ops::decide as the loop over pairs: the definition every batched form is held to.
 template <class V, class T>
-void decide_pairs(const Mat3<T>& dp, std::span<const Vec3<T>> u, std::span<const Vec3<T>> v,
-                  const Thresholds<T>& th, std::span<std::uint8_t> out) {
-  if (u.size() < out.size() || v.size() < out.size())
-    throw std::invalid_argument("decide: fewer pairs than decisions asked for");
-  for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = V::template accepts<T>(V::template endpoint<T>(dp, u[i]),
-                                    V::template endpoint<T>(dp, v[i]), th)
+void decide_pairs(std::span<const Mat3<T>> dp, std::span<const Vec3<T>> u,
+                  std::span<const Vec3<T>> v, const Thresholds<T>& th,
+                  std::span<std::uint8_t> out) {
+  check_decide(dp, u.size(), v.size(), out.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const Mat3<T>& m = matrix_of(dp, i);
+    out[i] = V::template accepts<T>(V::template endpoint<T>(m, u[i]),
+                                    V::template endpoint<T>(m, v[i]), th)
                  ? 1
                  : 0;
+  }
 }
 
 template <class L>

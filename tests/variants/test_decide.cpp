@@ -1,10 +1,11 @@
 // Ops::decide, the batched accept decision, held to the loop over pairs through the same
 // entry's endpoint and accepts, for every production variant, mutant and benign candidate in
-// every scalar type: every decision, the event counts, and, in the flight arithmetic, the
-// program interrupt at the same pair with the decisions before it (a DP matrix with an entry
-// of 16^62 and one pair whose end point overflows), under both add policies. And the lanes
-// do the work where the pieces have them: in hfp32 the raw end points and the inner-product
-// test (flight/hfp_lanes.hpp, whose own tests hold them bit for bit to the scalar stages).
+// every scalar type, with one matrix for every pair and with one a pair: every decision, the event
+// counts, and, in the flight arithmetic, the program interrupt at the same pair with the decisions
+// before it (a DP matrix with an entry of 16^62 and one pair whose end point overflows), under both
+// add policies. And the lanes do the work where the pieces have them: in hfp32 the raw end points
+// and the inner-product test (flight/hfp_lanes.hpp, whose own tests hold them bit for bit to the
+// scalar stages).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -93,18 +94,21 @@ Outcome observe(std::size_t n, F&& f) {
 }
 
 /// The loop over pairs through the entry's own endpoint and accepts.
+/// dp: one matrix for every pair, or one a pair.
 template <class T>
-Outcome by_pairs(const Entry& e, const vs::Mat3<T>& dp, const std::vector<Vec3<T>>& u,
+Outcome by_pairs(const Entry& e, const std::vector<vs::Mat3<T>>& dp, const std::vector<Vec3<T>>& u,
                  const std::vector<Vec3<T>>& v, const vs::Thresholds<T>& th) {
   const vs::Ops<T>& o = e.ops<T>();
   return observe<T>(u.size(), [&](std::span<std::uint8_t> out) {
-    for (std::size_t i = 0; i < u.size(); ++i)
-      out[i] = o.accepts(o.endpoint(dp, u[i]), o.endpoint(dp, v[i]), th) ? 1 : 0;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      const vs::Mat3<T>& m = dp.size() == 1 ? dp[0] : dp[i];
+      out[i] = o.accepts(o.endpoint(m, u[i]), o.endpoint(m, v[i]), th) ? 1 : 0;
+    }
   });
 }
 
 template <class T>
-Outcome batched(const Entry& e, const vs::Mat3<T>& dp, const std::vector<Vec3<T>>& u,
+Outcome batched(const Entry& e, const std::vector<vs::Mat3<T>>& dp, const std::vector<Vec3<T>>& u,
                 const std::vector<Vec3<T>>& v, const vs::Thresholds<T>& th) {
   return observe<T>(u.size(),
                     [&](std::span<std::uint8_t> out) { e.ops<T>().decide(dp, u, v, th, out); });
@@ -127,8 +131,23 @@ void check_entry(const Entry& e, long& compared) {
   const Pairs p = make_pairs(pairs_for<T>(), 0x44454349444531ull);  // "DECIDE1"
   const std::vector<Vec3<T>> u = in_t<T>(p.u), v = in_t<T>(p.v);
   const vs::Thresholds<T> th = vs::make_thresholds<T>(kTol12);
-  for (const char* delta : {"0.002", "0.00001", "0.05"}) {
-    const vs::Mat3<T> dp = e.ops<T>().dp(vs::from_decimal<T>(delta));
+  // One matrix for every pair, then one a pair: the variant's DP matrix at one of the three
+  // angles by turns, times a rotation about z of i / 1000 rad (a chain, as the Monte Carlo
+  // gives each trial its own).
+  std::vector<vs::Mat3<T>> each;
+  const char* const deltas[] = {"0.002", "0.00001", "0.05"};
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    const double a = static_cast<double>(i) / 1000;
+    vs::Mat3<T> rz;
+    rz << T(std::cos(a)), T(-std::sin(a)), T(0), T(std::sin(a)), T(std::cos(a)), T(0), T(0), T(0),
+        T(1);
+    each.push_back(vs::Mat3<T>(e.ops<T>().dp(vs::from_decimal<T>(deltas[i % 3])) * rz));
+  }
+  for (const char* delta : {"0.002", "0.00001", "0.05", "each"}) {
+    const std::vector<vs::Mat3<T>> dp =
+        std::string(delta) == "each"
+            ? each
+            : std::vector<vs::Mat3<T>>{e.ops<T>().dp(vs::from_decimal<T>(delta))};
     const Outcome want = by_pairs<T>(e, dp, u, v, th);
     const Outcome got = batched<T>(e, dp, u, v, th);
     ++compared;
@@ -147,17 +166,23 @@ void check_entry(const Entry& e, long& compared) {
     // An entry of 16^30 in the matrix (end points near 16^30, their squares and products near
     // 16^60, in range), and pair 1000's U with a component of 16^40: its end point
     // overflows (16^70).
+    // Both with one matrix and with one a pair.
     vs::Mat3<T> dp = e.ops<T>().dp(vs::from_decimal<T>("0.002"));
-    dp(0, 0) = T::raw(typename T::Word(0x5F1) << (T::word_bits - 12));
+    const T big = T::raw(typename T::Word(0x5F1) << (T::word_bits - 12));
+    dp(0, 0) = big;
+    for (vs::Mat3<T>& m : each) m(0, 0) = big;
     std::vector<Vec3<T>> ux = u;
     ux[1000](0) = T::raw(typename T::Word(0x691) << (T::word_bits - 12));
-    const Outcome want = by_pairs<T>(e, dp, ux, v, th);
-    const Outcome got = batched<T>(e, dp, ux, v, th);
-    ++compared;
-    EXPECT_TRUE(want.interrupted) << e.name << ": the overflowing pair takes the interrupt";
-    EXPECT_NE(want.decisions[999], kMarker) << e.name << ": the pairs before it are decided";
-    EXPECT_EQ(want.decisions[1000], kMarker) << e.name;
-    EXPECT_TRUE(got == want) << e.name << " in " << typeid(T).name() << " with an overflow";
+    for (const auto& m : {std::vector<vs::Mat3<T>>{dp}, each}) {
+      const Outcome want = by_pairs<T>(e, m, ux, v, th);
+      const Outcome got = batched<T>(e, m, ux, v, th);
+      ++compared;
+      EXPECT_TRUE(want.interrupted) << e.name << ": the overflowing pair takes the interrupt";
+      EXPECT_NE(want.decisions[999], kMarker) << e.name << ": the pairs before it are decided";
+      EXPECT_EQ(want.decisions[1000], kMarker) << e.name;
+      EXPECT_TRUE(got == want) << e.name << " in " << typeid(T).name() << " with an overflow"
+                               << (m.size() > 1 ? ", a matrix a pair" : "");
+    }
   }
 }
 
@@ -198,39 +223,47 @@ TEST(Decide, TheFlightArithmeticUsesTheLanes) {
     const Entry* e = vs::registry().first_of(d);
     ASSERT_NE(e, nullptr);
     const auto dp = e->ops<vs::hfp32>().dp(vs::from_decimal<vs::hfp32>("0.002"));
-    const fl::lanes::Counts before = fl::lanes::counts();
-    std::vector<std::uint8_t> out(u.size());
-    e->ops<vs::hfp32>().decide(dp, u, v, th, out);
-    const fl::lanes::Counts after = fl::lanes::counts();
-    // Blocks of eight: the end points' products, 512 blocks for U and as many for V, and
-    // for unitized end points UNIT as well (as many again); the test, 512 (the cross-product
-    // test's routines fused in one stage).
-    const bool raw = e->traits.endpoints == vs::EndpointForm::raw;
-    const std::uint64_t want = (raw ? 1024 : 2048) + 512;
-    const std::uint64_t blocks =
-        after.lane_blocks - before.lane_blocks + after.scalar_blocks - before.scalar_blocks;
-    std::printf("%s: %llu blocks in lanes, %llu redone scalar, %llu pairs patched\n",
-                std::string(e->name).c_str(),
-                static_cast<unsigned long long>(after.lane_blocks - before.lane_blocks),
-                static_cast<unsigned long long>(after.scalar_blocks - before.scalar_blocks),
-                static_cast<unsigned long long>(after.patched - before.patched));
-    EXPECT_EQ(blocks, want) << e->name;
-    EXPECT_GE(after.lane_blocks - before.lane_blocks, blocks * 99 / 100) << e->name;
+    for (std::size_t matrices : {std::size_t{1}, u.size()}) {  // one, or one a pair
+      const std::vector<vs::Mat3<vs::hfp32>> m(matrices, dp);
+      const fl::lanes::Counts before = fl::lanes::counts();
+      std::vector<std::uint8_t> out(u.size());
+      e->ops<vs::hfp32>().decide(m, u, v, th, out);
+      const fl::lanes::Counts after = fl::lanes::counts();
+      // Blocks of eight: the end points' products, 512 blocks for U and as many for V, and
+      // for unitized end points UNIT as well (as many again); the test, 512 (the cross-product
+      // test's routines fused in one stage).
+      const bool raw = e->traits.endpoints == vs::EndpointForm::raw;
+      const std::uint64_t want = (raw ? 1024 : 2048) + 512;
+      const std::uint64_t blocks =
+          after.lane_blocks - before.lane_blocks + after.scalar_blocks - before.scalar_blocks;
+      std::printf("%s: %llu blocks in lanes, %llu redone scalar, %llu pairs patched\n",
+                  std::string(e->name).c_str(),
+                  static_cast<unsigned long long>(after.lane_blocks - before.lane_blocks),
+                  static_cast<unsigned long long>(after.scalar_blocks - before.scalar_blocks),
+                  static_cast<unsigned long long>(after.patched - before.patched));
+      EXPECT_EQ(blocks, want) << e->name << ", matrices " << matrices;
+      EXPECT_GE(after.lane_blocks - before.lane_blocks, blocks * 99 / 100)
+          << e->name << ", matrices " << matrices;
+    }
   }
 }
 
 TEST(Decide, RefusesFewerPairsThanDecisions) {
   const Entry* e = vs::registry().first_of(vs::Design::approx_dp);
   ASSERT_NE(e, nullptr);
-  std::vector<Vec3<vs::hfp32>> u(3), v(2);
+  std::vector<Vec3<vs::hfp32>> u(3), v(2), w(3);
   std::vector<std::uint8_t> out(3);
   const auto th = vs::make_thresholds<vs::hfp32>(kTol12);
-  EXPECT_THROW(e->ops<vs::hfp32>().decide(vs::Mat3<vs::hfp32>::Identity(), u, v, th, out),
-               std::invalid_argument);
+  const std::vector<vs::Mat3<vs::hfp32>> one{vs::Mat3<vs::hfp32>::Identity()};
+  const std::vector<vs::Mat3<vs::hfp32>> two(2, vs::Mat3<vs::hfp32>::Identity()), none;
+  EXPECT_THROW(e->ops<vs::hfp32>().decide(one, u, v, th, out), std::invalid_argument);
+  // Matrices: one, or one a pair; two for three pairs (or none) is refused.
+  EXPECT_THROW(e->ops<vs::hfp32>().decide(two, u, w, th, out), std::invalid_argument);
+  EXPECT_THROW(e->ops<vs::hfp32>().decide(none, u, w, th, out), std::invalid_argument);
   std::vector<Vec3<double>> ud(3), vd(2);
   const auto thd = vs::make_thresholds<double>(kTol12);
-  EXPECT_THROW(e->ops<double>().decide(vs::Mat3<double>::Identity(), ud, vd, thd, out),
-               std::invalid_argument);
+  const std::vector<vs::Mat3<double>> oned{vs::Mat3<double>::Identity()};
+  EXPECT_THROW(e->ops<double>().decide(oned, ud, vd, thd, out), std::invalid_argument);
 }
 
 }  // namespace
