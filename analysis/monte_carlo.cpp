@@ -7,10 +7,12 @@
 #include <numbers>
 #include <optional>
 #include <set>
+#include <span>
 #include <stdexcept>
 
 #include "analysis/random_stream.hpp"
 #include "analysis/wilson.hpp"
+#include "flight/hfp_lanes.hpp"
 #include "geometry/chain.hpp"
 #include "geometry/trackers.hpp"
 #include "oracle/backends.hpp"
@@ -75,12 +77,14 @@ TrialGeometry draw(const McConfig& c, const std::vector<int>& used, std::int64_t
   return g;
 }
 
-/// One arithmetic: the variants' DP matrices and thresholds rounded once, then per trial
-/// the chain and every variant's decision.
+/// One arithmetic: the variants' DP matrices and thresholds rounded once, then per batch of
+/// trials the chains and every variant's decisions.
 struct Arithmetic {
   virtual ~Arithmetic() = default;
-  virtual void run(const TrialGeometry& g, int arith, McCounts& out, bool ideal,
-                   bool far) const = 0;
+  /// The trials g of one batch, with the ideal test's decision on each and whether its true
+  /// angle lies outside the band.
+  virtual void run(std::span<const TrialGeometry> g, std::span<const std::uint8_t> ideal,
+                   std::span<const std::uint8_t> far, int arith, McCounts& out) const = 0;
 };
 
 /// x stored in T: the same type unchanged; a long hex value in the short format truncated
@@ -104,34 +108,33 @@ variants::Mat3<T> stored_as(const variants::Mat3<C>& m) {
 }
 
 /// The chain (and each variant's DP matrix) formed in C, the LOS test in T.
+///
+/// A batch goes through each step together: the chains of all its trials (in hfp32 the 3x3
+/// products in lanes across trials, flight::lanes::matmul_each), then each variant's
+/// decisions on all of them (Ops::decide with one chain a trial: in hfp32 the pieces'
+/// lanes). Each step is the scalar routine's, bit for bit; a batch of one trial runs the
+/// scalar routines throughout (McConfig::batch), which is what a batch is held to.
 template <class T, class C = T>
 struct ArithmeticIn final : Arithmetic {
+  using M = variants::Mat3<C>;
   const McConfig& config;
   flight::Policy policy;
   C delta;
   variants::Thresholds<T> th;
-  std::vector<variants::Mat3<C>> dps;
+  std::vector<M> dps;
   /// The first variant whose DP matrix comes from the same function (three of the four
   /// production variants use the small-angle matrix): from the same δ its matrix, and so its
-  /// chain, is the same bit for bit, and a trial forms that chain once.
+  /// chain, is the same bit for bit, and a batch forms those chains once.
   std::vector<std::size_t> first_with_dp;
-  /// The first variant that sees the same end points: the same chain (first_with_dp), the
-  /// same end-point function and the same two samples. Its end points are the same bit for
-  /// bit (the function is deterministic), so a trial forms them once; approx_dp and
-  /// cross_product share them.
-  std::vector<std::size_t> first_with_endpoints;
-  /// A trial's chains, by first_with_dp (an Arithmetic serves one run_trials, on one thread).
-  mutable std::vector<variants::Mat3<T>> chains;
-  /// A trial's end points, by first_with_endpoints; `trapped` when forming them took a
-  /// program interrupt.
-  struct Endpoints {
-    variants::Vec3<T> first, last;
-    bool trapped = false;
-  };
-  mutable std::vector<Endpoints> endpoints;
-  /// A trial's samples in T, each converted once, by sample index.
-  mutable std::array<variants::Vec3<T>, kLastSample + 1> samples_in;
   std::vector<int> used_samples;
+  // A batch's working arrays (an Arithmetic serves one run_trials, on one thread).
+  /// The chains by first_with_dp, one a trial, stored in T.
+  mutable std::vector<std::vector<variants::Mat3<T>>> chains;
+  /// The rotations of each trial's gimbals, the inner gimbals' product, and a chain in C.
+  mutable std::vector<M> rz, rx, ry, outer, inner, repeated_dp, chain;
+  /// The samples in T, each converted once, by sample index then trial.
+  mutable std::array<std::vector<variants::Vec3<T>>, kLastSample + 1> samples_in;
+  mutable std::vector<std::uint8_t> decisions, interrupted;
 
   ArithmeticIn(const McConfig& c, const flight::Policy& p)
       : config(c), policy(p), delta(make_delta(c, policy)), th(make_th(c, policy)) {
@@ -141,24 +144,11 @@ struct ArithmeticIn final : Arithmetic {
       std::size_t first = 0;
       while (c.variants[first]->ops<C>().dp != e->ops<C>().dp) ++first;
       first_with_dp.push_back(first);
-    }
-    for (std::size_t k = 0; k < c.variants.size(); ++k) {
-      const variants::Entry& e = *c.variants[k];
-      std::size_t first = 0;
-      for (;; ++first) {
-        const variants::Entry& f = *c.variants[first];
-        if (first_with_dp[first] == first_with_dp[k] &&
-            f.ops<T>().endpoint == e.ops<T>().endpoint && f.first_sample == e.first_sample &&
-            f.last_sample == e.last_sample)
-          break;
-      }
-      first_with_endpoints.push_back(first);
-      for (int sample : {e.first_sample, e.last_sample})
+      for (int sample : {e->first_sample, e->last_sample})
         if (std::find(used_samples.begin(), used_samples.end(), sample) == used_samples.end())
           used_samples.push_back(sample);
     }
     chains.resize(c.variants.size());
-    endpoints.resize(c.variants.size());
   }
 
   static C make_delta(const McConfig& c, const flight::Policy& p) {
@@ -174,31 +164,49 @@ struct ArithmeticIn final : Arithmetic {
     return {static_cast<T>(a[0]), static_cast<T>(a[1]), static_cast<T>(a[2])};
   }
 
-  /// A program interrupt in the end points or the test (exponent overflow, divide by zero:
-  /// flight/hfp.hpp) leaves the flight code no decision; the pair is not used, which counts
-  /// as a rejection, and *interrupted is set. Only a candidate's defect can trap here: the
-  /// measurement vectors are unit vectors.
-  static void form_endpoints(const variants::Ops<T>& o, const variants::Mat3<T>& chain,
-                             const variants::Vec3<T>& first, const variants::Vec3<T>& last,
-                             Endpoints& out) {
-    out.trapped = false;
-    try {
-      out.first = o.endpoint(chain, first);
-      out.last = o.endpoint(chain, last);
-    } catch (const flight::ExponentOverflow&) {
-      out.trapped = true;
-    } catch (const flight::DivideByZero&) {
-      out.trapped = true;
+  /// out[i] = a[i] * b[i], the scalar product (in hfp32 in lanes, bit for bit); out may be b.
+  static void multiply(const std::vector<M>& a, const std::vector<M>& b, std::vector<M>& out) {
+    if constexpr (std::is_same_v<C, variants::hfp32>) {
+      flight::lanes::matmul_each(a, b, out);
+    } else {
+      for (std::size_t i = 0; i < out.size(); ++i) out[i] = a[i] * b[i];
     }
   }
-  static bool accepts_unless_interrupted(const variants::Ops<T>& o, const Endpoints& ends,
-                                         const variants::Thresholds<T>& th, bool* interrupted) {
-    if (ends.trapped) {
-      *interrupted = true;
-      return false;
+
+  /// The batch's chains: TNB_CL = Rz(az) · (Rx(ir) · Ry(p)) · (dp · Rx(or)), in the
+  /// associations of geometry::inner_gimbals and geometry::tnb_cl, stored in T.
+  void form_chains(std::span<const TrialGeometry> g) const {
+    const std::size_t n = g.size();
+    for (auto* a : {&rz, &rx, &ry, &outer, &inner, &repeated_dp, &chain}) a->resize(n);
+    for (std::size_t t = 0; t < n; ++t) {
+      const auto r = geometry::resolvers(geometry::gimbals_in<C>(g[t].gimbals));
+      rz[t] = geometry::rot_z(r.azimuth);
+      rx[t] = geometry::rot_x(r.inner_roll);
+      ry[t] = geometry::rot_y(r.pitch);
+      outer[t] = geometry::rot_x(r.outer_roll);
     }
+    multiply(rx, ry, inner);
+    multiply(rz, inner, inner);
+    for (std::size_t k = 0; k < config.variants.size(); ++k) {
+      if (first_with_dp[k] != k) continue;
+      std::fill(repeated_dp.begin(), repeated_dp.end(), dps[k]);
+      multiply(repeated_dp, outer, chain);
+      multiply(inner, chain, chain);
+      chains[k].resize(n);
+      for (std::size_t t = 0; t < n; ++t) chains[k][t] = stored_as<T>(chain[t]);
+    }
+  }
+
+  /// One trial's decision as the flight code reaches it, or none: a program interrupt in the
+  /// end points or the test (exponent overflow, divide by zero: flight/hfp.hpp) leaves the
+  /// flight code no decision; the pair is not used, which counts as a rejection, and
+  /// *interrupted is set. Only a candidate's defect can trap here: the measurement vectors
+  /// are unit vectors.
+  static bool decide_one(const variants::Ops<T>& o, const variants::Mat3<T>& chain,
+                         const variants::Vec3<T>& first, const variants::Vec3<T>& last,
+                         const variants::Thresholds<T>& th, bool* interrupted) {
     try {
-      return o.accepts(ends.first, ends.last, th);
+      return o.accepts(o.endpoint(chain, first), o.endpoint(chain, last), th);
     } catch (const flight::ExponentOverflow&) {
       *interrupted = true;
     } catch (const flight::DivideByZero&) {
@@ -207,32 +215,47 @@ struct ArithmeticIn final : Arithmetic {
     return false;
   }
 
-  void run(const TrialGeometry& g, int arith, McCounts& out, bool ideal, bool far) const override {
+  void run(std::span<const TrialGeometry> g, std::span<const std::uint8_t> ideal,
+           std::span<const std::uint8_t> far, int arith, McCounts& out) const override {
     const flight::PolicyScope scope(policy);
-    const auto r = geometry::resolvers(geometry::gimbals_in<C>(g.gimbals));
-    const variants::Mat3<C> inner = geometry::inner_gimbals(r);
-    const variants::Mat3<C> outer = geometry::rot_x(r.outer_roll);
-    for (int sample : used_samples) samples_in[sample] = in_t(g.samples[sample]);
+    const std::size_t n = g.size();
+    form_chains(g);
+    for (int sample : used_samples) {
+      samples_in[sample].resize(n);
+      for (std::size_t t = 0; t < n; ++t) samples_in[sample][t] = in_t(g[t].samples[sample]);
+    }
+    decisions.resize(n);
     for (std::size_t k = 0; k < config.variants.size(); ++k) {
       const variants::Entry& e = *config.variants[k];
       const auto& o = e.ops<T>();
-      // The same association as geometry::tnb_cl: inner · (dp · outer).
-      if (first_with_dp[k] == k) {
-        const variants::Mat3<C> skewed = dps[k] * outer;
-        chains[k] = stored_as<T>(variants::Mat3<C>(inner * skewed));
+      const auto& ch = chains[first_with_dp[k]];
+      const auto& u = samples_in[e.first_sample];
+      const auto& v = samples_in[e.last_sample];
+      interrupted.assign(n, 0);
+      // The batch at once; if it takes an interrupt (a candidate's defect), trial by trial.
+      bool trapped = false;
+      try {
+        o.decide(ch, u, v, th, decisions);
+      } catch (const flight::ExponentOverflow&) {
+        trapped = true;
+      } catch (const flight::DivideByZero&) {
+        trapped = true;
       }
-      if (first_with_endpoints[k] == k)
-        form_endpoints(o, chains[first_with_dp[k]], samples_in[e.first_sample],
-                       samples_in[e.last_sample], endpoints[k]);
-      bool interrupted = false;
-      const bool accepts =
-          accepts_unless_interrupted(o, endpoints[first_with_endpoints[k]], th, &interrupted);
-      const std::size_t at = out.at(arith, static_cast<int>(k), g.bin);
-      if (interrupted) ++out.interrupted[at];
-      if (accepts) ++out.accepted[out.cell_at(arith, static_cast<int>(k), g.cell)];
-      if (accepts != ideal) {
-        ++(accepts ? out.excess : out.missed)[at];
-        if (far) ++(accepts ? out.far_excess : out.far_missed)[at];
+      if (trapped)
+        for (std::size_t t = 0; t < n; ++t) {
+          bool stopped = false;
+          decisions[t] = decide_one(o, ch[t], u[t], v[t], th, &stopped) ? 1 : 0;
+          interrupted[t] = stopped ? 1 : 0;
+        }
+      for (std::size_t t = 0; t < n; ++t) {
+        const bool accepts = decisions[t] != 0;
+        const std::size_t at = out.at(arith, static_cast<int>(k), g[t].bin);
+        if (interrupted[t]) ++out.interrupted[at];
+        if (accepts) ++out.accepted[out.cell_at(arith, static_cast<int>(k), g[t].cell)];
+        if (accepts != (ideal[t] != 0)) {
+          ++(accepts ? out.excess : out.missed)[at];
+          if (far[t]) ++(accepts ? out.far_excess : out.far_missed)[at];
+        }
       }
     }
   }
@@ -307,31 +330,41 @@ McCounts run_trials(const McConfig& c, std::int64_t begin, std::int64_t end) {
   const Fine limit = ideal_limit(c.tol12_decimal);
   const double limit_d = limit.convert_to<double>();
 
-  for (std::int64_t i = begin; i < end; ++i) {
-    const TrialGeometry g = draw(c, used, i);
-    // The ideal test on the true angle between the noisy samples 1 and 21 (oracle's
-    // atan2(|u×v|, u·v)). In double its relative error near the limit is below
-    // 6√3 u / θ ≈ 5e-13 (the cross product of near-parallel unit vectors errs by a few u
-    // absolute); within 1e-9 of the limit the angle is recomputed at 40 digits from the
-    // same doubles, so the decision is the exact one.
-    const oracle::RVec3<double> a{g.samples[0][0], g.samples[0][1], g.samples[0][2]};
-    const oracle::RVec3<double> b{g.samples[kLastSample][0], g.samples[kLastSample][1],
-                                  g.samples[kLastSample][2]};
-    const double theta = oracle::angle_between(a, b);
-    bool ideal = theta < limit_d;
-    if (std::abs(theta - limit_d) <= 1e-9 * limit_d) {
-      const oracle::RVec3<Fine> fa{Fine(a.x), Fine(a.y), Fine(a.z)};
-      const oracle::RVec3<Fine> fb{Fine(b.x), Fine(b.y), Fine(b.z)};
-      ideal = oracle::angle_between(fa, fb) < limit;
-      ++out.near_limit[g.bin];
+  const std::int64_t batch = std::max(1, c.batch);
+  std::vector<TrialGeometry> g;
+  std::vector<std::uint8_t> ideal, far;
+  for (std::int64_t b = begin; b < end; b += batch) {
+    g.clear();
+    ideal.clear();
+    far.clear();
+    for (std::int64_t i = b; i < std::min(end, b + batch); ++i) {
+      g.push_back(draw(c, used, i));
+      const TrialGeometry& t = g.back();
+      // The ideal test on the true angle between the noisy samples 1 and 21 (oracle's
+      // atan2(|u×v|, u·v)). In double its relative error near the limit is below
+      // 6√3 u / θ ≈ 5e-13 (the cross product of near-parallel unit vectors errs by a few u
+      // absolute); within 1e-9 of the limit the angle is recomputed at 40 digits from the
+      // same doubles, so the decision is the exact one.
+      const oracle::RVec3<double> a{t.samples[0][0], t.samples[0][1], t.samples[0][2]};
+      const oracle::RVec3<double> e{t.samples[kLastSample][0], t.samples[kLastSample][1],
+                                    t.samples[kLastSample][2]};
+      const double theta = oracle::angle_between(a, e);
+      bool accepted = theta < limit_d;
+      if (std::abs(theta - limit_d) <= 1e-9 * limit_d) {
+        const oracle::RVec3<Fine> fa{Fine(a.x), Fine(a.y), Fine(a.z)};
+        const oracle::RVec3<Fine> fe{Fine(e.x), Fine(e.y), Fine(e.z)};
+        accepted = oracle::angle_between(fa, fe) < limit;
+        ++out.near_limit[t.bin];
+      }
+      ++out.trials[t.cell];
+      if (accepted) ++out.ideal[t.cell];
+      ideal.push_back(accepted ? 1 : 0);
+      // Outside the band the ideal decision is far from the limit; the double angle's error
+      // (5e-13 relative) is far below any band a configuration can set (one step, 1.1e-2).
+      far.push_back(std::abs(theta - limit_d) > c.band_rel * limit_d ? 1 : 0);
     }
-    ++out.trials[g.cell];
-    if (ideal) ++out.ideal[g.cell];
-    // Outside the band the ideal decision is far from the limit; the double angle's error
-    // (5e-13 relative) is far below any band a configuration can set (one step, 1.1e-2).
-    const bool far = std::abs(theta - limit_d) > c.band_rel * limit_d;
     for (std::size_t k = 0; k < arith.size(); ++k)
-      arith[k]->run(g, static_cast<int>(k), out, ideal, far);
+      arith[k]->run(g, ideal, far, static_cast<int>(k), out);
   }
   return out;
 }

@@ -65,6 +65,11 @@ struct McConfig {
   /// test's on a trial whose true angle lies more than band_rel * limit from the limit is
   /// counted as far (far_excess, far_missed). 0: every differing decision is far.
   double band_rel = 0;
+  /// Trials run together, each step for all of them at once (in hfp32 the chains' products
+  /// and the LOS tests in lanes across trials). The counts are the same for every batch: a
+  /// batch of 1 runs the scalar routines throughout, which is what the lanes are held to
+  /// (tests/analysis/test_monte_carlo.cpp).
+  int batch = 256;
 };
 
 /// Rate cells per bin: the 50 % rate is read on cells finer than the bins, about 1280 of

@@ -11,6 +11,7 @@
 #include "analysis/random_stream.hpp"
 #include "analysis/wilson.hpp"
 #include "flight/hfp.hpp"
+#include "flight/hfp_lanes.hpp"
 #include "variants/all.hpp"
 #include "variants/registry.hpp"
 
@@ -120,10 +121,10 @@ struct TrapEndpoints : vb::Assembled<vb::SmallAngleMatrix, TrapsInEndpoints, vb:
 
 }  // namespace trap
 
-// A trial forms the end points once for every variant with the same chain, end-point
-// function and samples. A variant that traps in its test, sharing approx_dp's end points,
-// and one that traps in end points of its own, must leave every other variant's counts,
-// their `interrupted` among them, as each has them alone, and have their own likewise.
+// A variant that traps in its test (approx_dp's end points) and one that traps in end points
+// of its own must leave every other variant's counts, their `interrupted` among them, as each
+// has them alone, and have their own likewise: a batch that takes an interrupt is redone
+// trial by trial for that variant alone.
 TEST(MonteCarlo, SharedEndPointsKeepEachVariantsCountsAndInterrupts) {
   static const dpcheck::variants::Entry in_test = dpcheck::variants::make_entry<trap::TrapTest>();
   static const dpcheck::variants::Entry in_endpoints =
@@ -161,6 +162,41 @@ TEST(MonteCarlo, SharedEndPointsKeepEachVariantsCountsAndInterrupts) {
       EXPECT_LT(interrupted_h32, c.trials);
     } else {
       EXPECT_EQ(interrupted_h32, 0) << e->name;
+    }
+  }
+}
+
+// The trials go in batches, each step for all of a batch at once (in hfp32 the chains'
+// products and the LOS tests in lanes across trials). Every count is what one trial at a time
+// gives (batch 1: the scalar routines throughout), for whole batches and a ragged last one,
+// in every kind of arithmetic (the chain in the test's scalar or in hfp64, both add policies)
+// and with variants that trap; and the hfp32 batches did go through the lanes.
+TEST(MonteCarlo, BatchesCountAsOneTrialAtATime) {
+  static const dpcheck::variants::Entry in_test = dpcheck::variants::make_entry<trap::TrapTest>();
+  static const dpcheck::variants::Entry in_endpoints =
+      dpcheck::variants::make_entry<trap::TrapEndpoints>();
+  an::McConfig c = config(700);
+  c.variants.push_back(&in_test);
+  c.variants.push_back(&in_endpoints);
+  using dpcheck::properties::Scalar;
+  c.arithmetics = {
+      Scalar::f64, Scalar::h32,
+      an::McArithmetic("MIXED", Scalar::h32, Scalar::h64, dpcheck::flight::AddPolicy::guard_digit),
+      an::McArithmetic("SCALAR-WIDE", Scalar::h32, Scalar::h32, dpcheck::flight::AddPolicy::wide)};
+  an::McConfig one = c;
+  one.batch = 1;
+  const an::McCounts want = an::run_trials(one, 3, c.trials);
+  std::int64_t interrupted = 0;
+  for (std::int64_t n : want.interrupted) interrupted += n;
+  EXPECT_GT(interrupted, 0) << "the trapping variants trap";
+  for (int batch : {256, 37}) {
+    an::McConfig b = c;
+    b.batch = batch;
+    const auto before = dpcheck::flight::lanes::counts();
+    EXPECT_EQ(an::run_trials(b, 3, c.trials), want) << "batches of " << batch;
+    const auto after = dpcheck::flight::lanes::counts();
+    if (dpcheck::flight::lanes::avx2_available()) {
+      EXPECT_GT(after.lane_blocks - before.lane_blocks, 1000u) << "batches of " << batch;
     }
   }
 }
