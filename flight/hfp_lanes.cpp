@@ -430,7 +430,29 @@ template <class In, class Out>
   return true;
 }
 
-/// Eight matrix products a[l] * b[l]: coefficient (i, j) = (a_i0 b_0j + a_i1 b_1j) + a_i2 b_2j.
+/// What an entry is in all eight lanes at once: a true zero, the unit X'41100000', or
+/// anything else (the rotations' and DP matrices' fixed entries are the first two in every
+/// trial of a batch).
+[[gnu::target("avx2"), gnu::always_inline]] inline Entry uniform_kind(V w) {
+  if (_mm256_testz_si256(w, w)) return Entry::zero;
+  const V one = _mm256_cmpeq_epi32(w, splat(0x41100000u));
+  return _mm256_movemask_ps(_mm256_castsi256_ps(one)) == 0xFF ? Entry::one : Entry::general;
+}
+
+/// a b in every lane, by the format's identities where a or b is the same zero or unit in
+/// every lane (term's, above), else the short multiply; *known_zero when it is a true zero
+/// in every lane.
+[[gnu::target("avx2"), gnu::always_inline]] inline V product(V a, Entry ka, V b, Entry kb,
+                                                             V& special, bool* known_zero) {
+  *known_zero = ka == Entry::zero || kb == Entry::zero;
+  if (*known_zero) return _mm256_setzero_si256();
+  if (ka == Entry::one) return b;
+  if (kb == Entry::one) return a;
+  return mul8(a, b, special);
+}
+
+/// Eight matrix products a[l] * b[l]: coefficient (i, j) = (a_i0 b_0j + a_i1 b_1j) + a_i2 b_2j,
+/// the sums by accumulate (so a product known to be zero costs no add, its zero sums counted).
 /// Every operand is read before anything is stored, so out may be a or b.
 [[gnu::target("avx2")]] bool matmul_each_block(const Mat3s* a, const Mat3s* b, Mat3s* out,
                                                std::uint64_t* significance) {
@@ -438,15 +460,28 @@ template <class In, class Out>
   V ea[9], eb[9];
   load9(a, ea, special);
   load9(b, eb, special);
+  Entry ka[9], kb[9];
+#pragma GCC unroll 9
+  for (int k = 0; k < 9; ++k) {
+    ka[k] = uniform_kind(ea[k]);
+    kb[k] = uniform_kind(eb[k]);
+  }
   unsigned zeros = 0;
   alignas(32) std::uint32_t r[9][8];  // r[3 j + i][l]: coefficient (i, j) of product l
 #pragma GCC unroll 3
   for (int j = 0; j < 3; ++j)
 #pragma GCC unroll 3
-    for (int i = 0; i < 3; ++i)
-      _mm256_store_si256(reinterpret_cast<V*>(r[3 * j + i]),
-                         sum3(ea[i], eb[3 * j], ea[3 + i], eb[3 * j + 1], ea[6 + i], eb[3 * j + 2],
-                              special, zeros));
+    for (int i = 0; i < 3; ++i) {
+      bool acc_zero, t_zero;
+      V acc = product(ea[i], ka[i], eb[3 * j], kb[3 * j], special, &acc_zero);
+#pragma GCC unroll 2
+      for (int k = 1; k < 3; ++k) {
+        const V t =
+            product(ea[3 * k + i], ka[3 * k + i], eb[3 * j + k], kb[3 * j + k], special, &t_zero);
+        accumulate(acc, acc_zero, t, t_zero, special, zeros);
+      }
+      _mm256_store_si256(reinterpret_cast<V*>(r[3 * j + i]), acc);
+    }
   if (!_mm256_testz_si256(special, special)) return false;
   for (int l = 0; l < 8; ++l)
     for (int k = 0; k < 9; ++k) out[l](k % 3, k / 3) = hfp32::raw(r[k][l]);

@@ -925,14 +925,26 @@ struct EachDraw {
     return r == 0 ? hfp32() : r == 1 ? hfp32(1) : hfp32::raw(static_cast<std::uint32_t>(w));
   }
   Mat3s matrix(long k) {
-    if (k % 2 == 0) return chain_matrix(rng);
+    if (k % 4 == 0) return chain_matrix(rng);
     Mat3s m;
+    if (k % 4 == 2) {
+      // Zeros and units in the same places through the array (as in the rotations about one
+      // axis and the DP matrices, which the lanes take by the identities 0 v = 0, 1 v = v),
+      // the places drawn per array.
+      std::mt19937_64 places(static_cast<std::uint64_t>(k));
+      for (int i = 0; i < 9; ++i) {
+        const unsigned r = places() % 3;
+        m(i / 3, i % 3) = r == 0 ? hfp32() : r == 1 ? hfp32(1) : word(true);
+      }
+      return m;
+    }
     for (int i = 0; i < 9; ++i) m(i / 3, i % 3) = word(k % 8 != 1);
     if (k % 32 == 3) m(rng() % 3, rng() % 3) = hfp32::raw(0x40000001u);  // unnormalized
     return m;
   }
   Vec3s vector(long k) {
     if (k % 2 == 0) return unit_vector(rng);
+    if (k % 4 == 3) return Vec3s(word(true), word(true), word(true));
     return Vec3s(word(k % 8 != 1), word(k % 8 != 1), word(k % 8 != 1));
   }
 };
