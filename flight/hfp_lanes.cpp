@@ -800,8 +800,9 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
 
 /// Four positive binary64 values (normal, their short characteristic in range) as short
 /// words, truncated: the leading 21 + k bits of the significand, k = the binary exponent
-/// modulo 4 (the leading hexadecimal digit holds k + 1 of them).
-[[gnu::target("avx2"), gnu::always_inline]] inline __m128i short_word4(D y) {
+/// modulo 4 (the leading hexadecimal digit holds k + 1 of them). *dropped: how many of the
+/// 52 stored significand bits the truncation drops, 32 - k, a 64-bit lane each.
+[[gnu::target("avx2"), gnu::always_inline]] inline __m128i short_word4(D y, V* dropped) {
   const V bits = _mm256_castpd_si256(y);
   const V e1 = _mm256_add_epi64(_mm256_srli_epi64(bits, 52), _mm256_set1_epi64x(1));  // biased + 1
   const V k = _mm256_and_si256(e1, _mm256_set1_epi64x(3));
@@ -810,7 +811,8 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
   const V mant =
       _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi64x((std::int64_t(1) << 52) - 1)),
                       _mm256_set1_epi64x(std::int64_t(1) << 52));
-  const V frac = _mm256_srlv_epi64(mant, _mm256_sub_epi64(_mm256_set1_epi64x(32), k));
+  *dropped = _mm256_sub_epi64(_mm256_set1_epi64x(32), k);
+  const V frac = _mm256_srlv_epi64(mant, *dropped);
   const V w = _mm256_or_si256(_mm256_slli_epi64(c, 24), frac);
   return _mm256_castsi256_si128(
       _mm256_permutevar8x32_epi32(w, _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
@@ -820,6 +822,17 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
 [[gnu::target("avx2"), gnu::always_inline]] inline __m128i narrow(D m) {
   return _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
       _mm256_castpd_si256(m), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
+}
+
+/// Whether positive binary64 values lo <= hi truncate to the same short word, given the bits
+/// short_word4 dropped from lo: yes when their patterns differ only in those bits (the same
+/// exponent and every kept bit). Where hi has the next binary exponent but the same word this
+/// says no, which leaves the lane to the scalar routine and costs nothing else. As four 32-bit
+/// lane masks.
+[[gnu::target("avx2"), gnu::always_inline]] inline __m128i same_word4(D lo, D hi, V dropped) {
+  const V x = _mm256_xor_si256(_mm256_castpd_si256(lo), _mm256_castpd_si256(hi));
+  return narrow(_mm256_castsi256_pd(
+      _mm256_cmpeq_epi64(_mm256_srlv_epi64(x, dropped), _mm256_setzero_si256())));
 }
 
 /// One component of VX6S3 in four lanes: to_short(a b - c d), the exact ME products' long
@@ -843,12 +856,12 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
   // Where |d| <= B the values are replaced by 1, whose word is harmless: the lane is
   // undecided or zero.
   const D out = _mm256_or_pd(near_zero, equal);
-  const __m128i lo =
-      short_word4(_mm256_blendv_pd(_mm256_sub_pd(mag, bound), _mm256_set1_pd(1.0), out));
-  const __m128i hi =
-      short_word4(_mm256_blendv_pd(_mm256_add_pd(mag, bound), _mm256_set1_pd(1.0), out));
-  *undecided =
-      _mm_or_si128(_mm_xor_si128(_mm_cmpeq_epi32(lo, hi), _mm_set1_epi32(-1)), narrow(near_zero));
+  const D below = _mm256_blendv_pd(_mm256_sub_pd(mag, bound), _mm256_set1_pd(1.0), out);
+  const D above = _mm256_blendv_pd(_mm256_add_pd(mag, bound), _mm256_set1_pd(1.0), out);
+  V dropped;
+  const __m128i lo = short_word4(below, &dropped);
+  *undecided = _mm_or_si128(_mm_xor_si128(same_word4(below, above, dropped), _mm_set1_epi32(-1)),
+                            narrow(near_zero));
   *zero_lanes = narrow(equal);
   const __m128i sign = _mm_and_si128(narrow(_mm256_cmp_pd(diff, _mm256_setzero_pd(), _CMP_LT_OQ)),
                                      _mm_set1_epi32(static_cast<int>(0x80000000u)));
@@ -936,11 +949,11 @@ template <class In, class Out>
           _mm256_mul_pd(_mm256_max_pd(sq[0], _mm256_max_pd(sq[1], sq[2])), _mm256_set1_pd(0x1p-44));
       // A zero vector's lanes take 1 (harmless: they are special).
       const D nothing = _mm256_cmp_pd(sum, _mm256_setzero_pd(), _CMP_EQ_OQ);
-      const __m128i lo =
-          short_word4(_mm256_blendv_pd(_mm256_sub_pd(sum, bound), _mm256_set1_pd(1.0), nothing));
-      const __m128i hi =
-          short_word4(_mm256_blendv_pd(_mm256_add_pd(sum, bound), _mm256_set1_pd(1.0), nothing));
-      if (_mm_movemask_epi8(_mm_cmpeq_epi32(lo, hi)) != 0xFFFF) return false;
+      const D below = _mm256_blendv_pd(_mm256_sub_pd(sum, bound), _mm256_set1_pd(1.0), nothing);
+      const D above = _mm256_blendv_pd(_mm256_add_pd(sum, bound), _mm256_set1_pd(1.0), nothing);
+      V dropped;
+      const __m128i lo = short_word4(below, &dropped);
+      if (_mm_movemask_epi8(same_word4(below, above, dropped)) != 0xFFFF) return false;
       words[h] = lo;
     }
     t[b] = _mm256_set_m128i(words[1], words[0]);
