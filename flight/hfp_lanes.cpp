@@ -301,6 +301,15 @@ template <int r>
       std::popcount(static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(mask)))));
 }
 
+/// Eight decisions, bit i for element i, stored as eight bytes 0 or 1.
+[[gnu::target("avx2"), gnu::always_inline]] inline void store_bits8(unsigned bits,
+                                                                    std::uint8_t* out) {
+  const __m128i bit = _mm_setr_epi8(1, 2, 4, 8, 16, 32, 64, -128, 0, 0, 0, 0, 0, 0, 0, 0);
+  const __m128i set =
+      _mm_cmpeq_epi8(_mm_and_si128(_mm_set1_epi8(static_cast<char>(bits & 0xFFu)), bit), bit);
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_and_si128(set, _mm_set1_epi8(1)));
+}
+
 /// The matrix's nine words, m[3 i + j] = m(i, j), and what each is to the product: a true
 /// zero, the unit X'41100000', or any other value.
 enum class Entry : std::uint8_t { zero, one, general };
@@ -569,7 +578,7 @@ template <class In>
   for (int h = 0; h < 2; ++h) dot4(u2[h], v2[h], t_plus, &accept[h], &undecided[h], &zero_first[h]);
   if ((undecided[0] | undecided[1]) != 0) return false;
   const unsigned bits = static_cast<unsigned>(accept[0] | (accept[1] << 4));
-  for (int i = 0; i < 8; ++i) out[i] = static_cast<std::uint8_t>((bits >> i) & 1u);
+  store_bits8(bits, out);
   *significance += static_cast<unsigned>(
       std::popcount(static_cast<unsigned>(zero_first[0] | (zero_first[1] << 4))));
   return true;
@@ -578,19 +587,18 @@ template <class In>
 // ---- Divide, SQRT, ABVAL (VV9S3) and the cross product (VX6S3) --------------------------
 
 /// floor(num / fb) in four lanes, num = fa 2^24, or fa 2^20 where fa >= fb: the quotient's
-/// six digits (flight/hfp.hpp, div). num < 2^48 and fb < 2^24 are exact in binary64, whose
-/// correctly rounded quotient, truncated, is the floor or one above it (rounding cannot
-/// carry it below an integer the quotient reaches); the exact product q fb < 2^48 settles it.
+/// six digits (flight/hfp.hpp, div). num < 2^48 and fb < 2^24 are exact in binary64 and the
+/// quotient is below 2^24, so binary64's correctly rounded quotient lies within 2^-30 of the
+/// exact one; an exact quotient that is not an integer lies at least 1 / fb > 2^-24 from every
+/// integer. So the rounded quotient has the exact one's integer part, and truncation (the
+/// conversion's own) gives the floor with no correction.
 [[gnu::target("avx2"), gnu::always_inline]] inline __m128i quotient4(__m128i fa, __m128i fb,
                                                                      __m128i ge) {
   const D a = _mm256_cvtepi32_pd(fa), b = _mm256_cvtepi32_pd(fb);
   const D wide = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(ge));
   const D num =
       _mm256_mul_pd(a, _mm256_blendv_pd(_mm256_set1_pd(0x1p24), _mm256_set1_pd(0x1p20), wide));
-  D q = _mm256_round_pd(_mm256_div_pd(num, b), _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
-  const D over = _mm256_cmp_pd(_mm256_mul_pd(q, b), num, _CMP_GT_OQ);
-  q = _mm256_sub_pd(q, _mm256_and_pd(over, _mm256_set1_pd(1.0)));
-  return _mm256_cvttpd_epi32(q);
+  return _mm256_cvttpd_epi32(_mm256_div_pd(num, b));
 }
 
 [[gnu::target("avx2"), gnu::always_inline]] inline __m128i low(V a) {
@@ -1045,7 +1053,7 @@ template <class In>
             << (8 * b);
     const auto yes = static_cast<unsigned>(
         _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_and_si256(pass, positive[b]))));
-    for (int i = 0; i < 8; ++i) out[8 * b + i] = static_cast<std::uint8_t>((yes >> i) & 1u);
+    store_bits8(yes, out + 8 * b);
   }
   *significance += zeros;
   *patch = left;
