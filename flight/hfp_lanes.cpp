@@ -157,6 +157,29 @@ using V = __m256i;
   return _mm256_andnot_si256(zero, w);
 }
 
+/// add8 for operands whose sign bits are clear (squares, SQRT's positive steps), the same sum
+/// with what the signs settle taken out: the words order as the values, the fractions add with
+/// no cancellation, so the sum r of the two windows (the larger's digits and guard digit, at
+/// least 2^24 unless both are zero) is normalized by at most a carry out of its top digit
+/// (r >= 2^28: one digit right and the characteristic one higher). Only the carry can leave the
+/// range; a zero sum is two zeros.
+[[gnu::target("avx2"), gnu::always_inline]] inline V add8_positive(V x, V y, V& special, V& zero) {
+  const V fm = splat(0xFFFFFF);
+  const V swap = _mm256_cmpgt_epi32(y, x);
+  const V big = _mm256_blendv_epi8(x, y, swap), small = _mm256_blendv_epi8(y, x, swap);
+  const V cx = _mm256_srli_epi32(big, 24), cs = _mm256_srli_epi32(small, 24);
+  const V bits = _mm256_slli_epi32(_mm256_sub_epi32(cx, cs), 2);
+  const V gx = _mm256_slli_epi32(_mm256_and_si256(big, fm), 4);
+  const V gy = _mm256_srlv_epi32(_mm256_slli_epi32(_mm256_and_si256(small, fm), 4), bits);
+  const V r = _mm256_add_epi32(gx, gy);
+  const V carry = _mm256_cmpgt_epi32(r, splat((1u << 28) - 1));
+  const V n = _mm256_blendv_epi8(_mm256_srli_epi32(r, 4), _mm256_srli_epi32(r, 8), carry);
+  const V c = _mm256_sub_epi32(cx, carry);
+  zero = _mm256_cmpeq_epi32(r, _mm256_setzero_si256());
+  special = _mm256_or_si256(special, _mm256_cmpgt_epi32(c, splat(0x7F)));
+  return _mm256_or_si256(_mm256_slli_epi32(c, 24), n);
+}
+
 /// The multiply: the exact 12-digit product of the fractions (48 bits, formed four lanes at
 /// a time in 64 bits), one leading zero digit shifted out, truncated to 6 digits.
 [[gnu::target("avx2"), gnu::always_inline]] inline V mul8(V x, V y, V& special) {
@@ -181,6 +204,29 @@ using V = __m256i;
   special = _mm256_or_si256(special, _mm256_andnot_si256(zero, out_of_range));
   const V w = _mm256_or_si256(_mm256_and_si256(_mm256_xor_si256(x, y), splat(0x80000000u)),
                               _mm256_or_si256(_mm256_slli_epi32(c, 24), frac));
+  return _mm256_andnot_si256(zero, w);
+}
+
+/// x times one half (X'40800000', SQRT's F3), as mul8(x, splat(X'40800000')) gives it: the
+/// fractions' product f 2^23 has a leading zero digit exactly when f < X'200000', and is then
+/// shifted left one digit, so the six digits are f / 2 truncated (f >> 1) with x's
+/// characteristic, or f 8 exactly (f << 3) with the characteristic one lower, which is out of
+/// range (special) for a characteristic of 0. A true zero gives a true zero. (SQRT never
+/// halves a value that small: its arguments are at least 16^-65, so y1 and the difference
+/// (y1 + unit) - q, a whole number of q's last digits, are at least 16^-39. The check keeps
+/// the function's contract; no SQRT operand reaches it, so the SQRT tests cannot.)
+[[gnu::target("avx2"), gnu::always_inline]] inline V half8(V x, V& special) {
+  const V fm = splat(0xFFFFFF);
+  const V f = _mm256_and_si256(x, fm);
+  const V shifted = _mm256_cmpgt_epi32(splat(0x200000), f);  // all ones: the left shift
+  const V frac = _mm256_blendv_epi8(_mm256_srli_epi32(f, 1), _mm256_slli_epi32(f, 3), shifted);
+  const V top = _mm256_andnot_si256(fm, x);  // sign and characteristic
+  const V zero = _mm256_cmpeq_epi32(x, _mm256_setzero_si256());
+  const V lowest =
+      _mm256_cmpeq_epi32(_mm256_and_si256(top, splat(0x7F000000u)), _mm256_setzero_si256());
+  special = _mm256_or_si256(special, _mm256_andnot_si256(zero, _mm256_and_si256(shifted, lowest)));
+  const V w =
+      _mm256_or_si256(_mm256_add_epi32(top, _mm256_and_si256(shifted, splat(0xFF000000u))), frac);
   return _mm256_andnot_si256(zero, w);
 }
 
@@ -688,7 +734,8 @@ template <int N>
 [[gnu::target("avx2"), gnu::always_inline]] inline void sqrt_n(const V (&x)[N], V (&out)[N],
                                                                V& special, V (&events)[N]) {
   using namespace sqrt_data;
-  const V fm = splat(0xFFFFFF), m7f = splat(0x7F), half = splat(kFhalf);
+  static_assert(kFhalf == 0x40800000u, "SQRT's F3 is one half, which half8 multiplies by");
+  const V fm = splat(0xFFFFFF), m7f = splat(0x7F);
   V xzero[N], bad[N], q1[N], seed[N], y1[N], q[N], f0[N], zero;
 #pragma GCC unroll 9
   for (int b = 0; b < N; ++b) {
@@ -716,11 +763,11 @@ template <int N>
   for (int b = 0; b < N; ++b) y1[b] = div8(x[b], seed[b], bad[b]);
 #pragma GCC unroll 9
   for (int b = 0; b < N; ++b) {
-    y1[b] = add8(y1[b], seed[b], bad[b], zero);
+    y1[b] = add8_positive(y1[b], seed[b], bad[b], zero);  // both positive (else bad)
     events[b] = counted(events[b], _mm256_andnot_si256(xzero[b], zero));
   }
 #pragma GCC unroll 9
-  for (int b = 0; b < N; ++b) y1[b] = mul8(y1[b], half, bad[b]);
+  for (int b = 0; b < N; ++b) y1[b] = half8(y1[b], bad[b]);
 // DER F2,F0.
 #pragma GCC unroll 9
   for (int b = 0; b < N; ++b) q[b] = div8(x[b], y1[b], bad[b]);
@@ -746,7 +793,7 @@ template <int N>
     events[b] = counted(events[b], _mm256_andnot_si256(xzero[b], zero));
   }
 #pragma GCC unroll 9
-  for (int b = 0; b < N; ++b) f0[b] = mul8(f0[b], half, bad[b]);
+  for (int b = 0; b < N; ++b) f0[b] = half8(f0[b], bad[b]);
 #pragma GCC unroll 9
   for (int b = 0; b < N; ++b) {
     f0[b] = add8(f0[b], q[b], bad[b], zero);
@@ -790,9 +837,9 @@ constexpr std::size_t kRootBlock = 8 * kRootChains;
     load3(v + 8 * b, x, y, z);
     special = _mm256_or_si256(special,
                               _mm256_or_si256(invalid(x), _mm256_or_si256(invalid(y), invalid(z))));
-    s[b] = add8(mul8(x, x, special), mul8(y, y, special), special, zero);
+    s[b] = add8_positive(mul8(x, x, special), mul8(y, y, special), special, zero);
     zeros += lanes_set(zero);
-    s[b] = add8(s[b], mul8(z, z, special), special, zero);
+    s[b] = add8_positive(s[b], mul8(z, z, special), special, zero);
     zeros += lanes_set(zero);
   }
   V ev[kRootChains] = {};
@@ -1034,9 +1081,9 @@ template <class In>
     dot_undecided[b] = lane_mask(und[0] | (und[1] << 4));
     dot_zero_first[b] = lane_mask(zf[0] | (zf[1] << 4));
     V zero;
-    s[b] = add8(mul8(c[0], c[0], special), mul8(c[1], c[1], special), special, zero);
+    s[b] = add8_positive(mul8(c[0], c[0], special), mul8(c[1], c[1], special), special, zero);
     ev[b] = counted(ev[b], zero);
-    s[b] = add8(s[b], mul8(c[2], c[2], special), special, zero);
+    s[b] = add8_positive(s[b], mul8(c[2], c[2], special), special, zero);
     ev[b] = counted(ev[b], zero);
   }
   sqrt_n<kRootChains>(s, sine, special, ev);
