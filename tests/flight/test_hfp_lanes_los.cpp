@@ -978,6 +978,22 @@ Outcome run_matmul_each(const std::vector<Mat3s>& a, const std::vector<Mat3s>& b
   });
 }
 
+/// What the per-element stages' draws must show: no mismatch, every kind of event, and under
+/// the guard-digit add most blocks in lanes and some redone scalar (the wide add has none).
+void expect_each(const Totals& run, fl::AddPolicy policy) {
+  run.report();
+  EXPECT_EQ(run.mismatches, 0) << run.name;
+  EXPECT_GT(run.overflowed, 0) << run.name;
+  EXPECT_GT(run.underflow, 0u) << run.name;
+  EXPECT_GT(run.significance, 0u) << run.name;
+  if (policy == fl::AddPolicy::guard_digit) {
+    EXPECT_GT(run.lane_blocks, run.arrays * 8 / 2) << run.name;
+    EXPECT_GT(run.scalar_blocks, 0) << run.name;
+  } else {
+    EXPECT_EQ(run.lane_blocks, 0) << run.name << ": the wide add has no lanes";
+  }
+}
+
 // A matrix an element: the Monte Carlo's chains on unit vectors, and words of the whole
 // range (overflow, underflow, zero sums, special words) in both.
 TEST_F(HfpLanesLos, MatvecEachOnChainsAndAnyWords) {
@@ -996,17 +1012,7 @@ TEST_F(HfpLanesLos, MatvecEachOnChainsAndAnyWords) {
       }
       run.compare([&](lanes::Path p) { return run_matvec_each(m, in, p); }, "matrices");
     }
-    run.report();
-    EXPECT_EQ(run.mismatches, 0) << run.name;
-    EXPECT_GT(run.overflowed, 0) << run.name;
-    EXPECT_GT(run.underflow, 0u) << run.name;
-    EXPECT_GT(run.significance, 0u) << run.name;
-    if (policy == fl::AddPolicy::guard_digit) {
-      EXPECT_GT(run.lane_blocks, run.arrays * 8 / 2) << run.name;
-      EXPECT_GT(run.scalar_blocks, 0) << run.name;
-    } else {
-      EXPECT_EQ(run.lane_blocks, 0) << run.name << ": the wide add has no lanes";
-    }
+    expect_each(run, policy);
   }
 }
 
@@ -1025,17 +1031,7 @@ TEST_F(HfpLanesLos, MatmulEachOnChainsAndAnyWords) {
       }
       run.compare([&](lanes::Path p) { return run_matmul_each(a, b, p); }, "matrices");
     }
-    run.report();
-    EXPECT_EQ(run.mismatches, 0) << run.name;
-    EXPECT_GT(run.overflowed, 0) << run.name;
-    EXPECT_GT(run.underflow, 0u) << run.name;
-    EXPECT_GT(run.significance, 0u) << run.name;
-    if (policy == fl::AddPolicy::guard_digit) {
-      EXPECT_GT(run.lane_blocks, run.arrays * 8 / 2) << run.name;
-      EXPECT_GT(run.scalar_blocks, 0) << run.name;
-    } else {
-      EXPECT_EQ(run.lane_blocks, 0) << run.name << ": the wide add has no lanes";
-    }
+    expect_each(run, policy);
   }
 }
 
