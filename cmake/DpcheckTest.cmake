@@ -22,3 +22,17 @@ function(dpcheck_add_test name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${_labels}"
                        ENVIRONMENT "DPCHECK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
+
+# dpcheck_add_long_run(NAME LABELS label...)
+# The same executable registered again for its long run: every test once more, named with
+# the suffix ".long", with DPCHECK_LONG=1 in its environment (the test reads the count of
+# its draws from it: tests/flight/hfp_pairs.hpp, long_run) and the given labels. One build
+# serves both runs.
+function(dpcheck_add_long_run name)
+  cmake_parse_arguments(ARG "" "" "LABELS" ${ARGN})
+  string(REPLACE ";" "\\;" _labels "${ARG_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_SUFFIX ".long"
+                       PROPERTIES LABELS "${_labels}"
+                       ENVIRONMENT "DPCHECK_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                       ENVIRONMENT_MODIFICATION "DPCHECK_LONG=set:1")
+endfunction()

@@ -9,18 +9,15 @@ dpcheck_add_test(test_hfp_fast_long SOURCES test_hfp_fast.cpp LIBS dpcheck::flig
                  LABELS flight-long)
 target_compile_definitions(test_hfp_fast_long PRIVATE DPCHECK_HFP_FAST_LONG)
 # The short add, subtract and multiply in AVX2 lanes against the scalar operators: 10^6 pairs
-# an operation and policy, and 10^7 in test_hfp_lanes_long (label flight-long).
+# an operation and policy, and 10^7 in the long run (tests named *.long, label flight-long).
 dpcheck_add_test(test_hfp_lanes SOURCES test_hfp_lanes.cpp LIBS dpcheck::flight LABELS flight)
-dpcheck_add_test(test_hfp_lanes_long SOURCES test_hfp_lanes.cpp LIBS dpcheck::flight
-                 LABELS flight-long)
-target_compile_definitions(test_hfp_lanes_long PRIVATE DPCHECK_HFP_LANES_LONG)
-# The LOS test's stages in lanes (matrix-vector product, dot product against a limit)
-# against the scalar loops: 10^6 vectors a stage and policy, 10^7 in the _long test.
+dpcheck_add_long_run(test_hfp_lanes LABELS flight-long)
+# The LOS test's stages in lanes (matrix-vector products, dot product against a limit, SQRT,
+# ABVAL, UNIT, the cross product and its test) against the scalar routines: 10^6 vectors a
+# stage and policy, 10^7 in the long run.
 dpcheck_add_test(test_hfp_lanes_los SOURCES test_hfp_lanes_los.cpp LIBS dpcheck::flight
                  LABELS flight)
-dpcheck_add_test(test_hfp_lanes_los_long SOURCES test_hfp_lanes_los.cpp LIBS dpcheck::flight
-                 LABELS flight-long)
-target_compile_definitions(test_hfp_lanes_los_long PRIVATE DPCHECK_HFP_LANES_LONG)
+dpcheck_add_long_run(test_hfp_lanes_los LABELS flight-long)
 # The HAL/S run-time routines, short and long (flight/halsrt.hpp), against a second, independent reading in
 # exact rationals (GMP's C++ interface, libgmpxx: part of Debian's libgmp-dev).
 find_library(GMPXX_LIBRARY NAMES gmpxx REQUIRED)

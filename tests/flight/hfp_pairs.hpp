@@ -5,6 +5,7 @@
 // test_hfp_lanes.cpp).
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <utility>
@@ -40,6 +41,13 @@ inline Outcome observe(F&& f) {
   o.underflow = fl::events().underflow;
   o.significance = fl::events().significance;
   return o;
+}
+
+/// Whether this is a test's long run (DPCHECK_LONG=1 in the environment, as
+/// dpcheck_add_long_run registers it): draw ten times as many operands.
+inline bool long_run() {
+  const char* v = std::getenv("DPCHECK_LONG");
+  return v != nullptr && std::string(v) == "1";
 }
 
 inline std::string hex(Word w, int digits) {

@@ -4,7 +4,7 @@
 // it), and the underflow and significance counts. Operands as test_hfp_fast draws them
 // (the whole characteristic range, clustered characteristics, close fractions, true
 // zeros), in arrays of 64 (eight blocks), 10^6 pairs an operation and policy (10^7 in
-// test_hfp_lanes_long, label flight-long); every pair of a list of edge cases; and operands
+// the long run: tests named *.long, label flight-long); every pair of a list of edge cases; and operands
 // that are neither normalized nor a true zero, which the lanes leave to the scalar operator.
 #include <gtest/gtest.h>
 
@@ -27,11 +27,7 @@ using dpcheck::flight::testing::Word;
 using fl::hfp32;
 
 constexpr std::uint64_t kSeed = 0x4C414E4553485054ull;  // "LANESHPT"
-#ifdef DPCHECK_HFP_LANES_LONG
-constexpr long kPairs = 10'000'000;
-#else
-constexpr long kPairs = 1'000'000;
-#endif
+const long kPairs = dpcheck::flight::testing::long_run() ? 10'000'000 : 1'000'000;
 constexpr std::size_t kArray = 64;
 
 enum class Op { add, sub, mul };

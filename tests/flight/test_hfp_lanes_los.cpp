@@ -3,7 +3,7 @@
 // and comparison): every stored word or decision, the exponent overflow and the element it
 // is taken at (with what was written before it), and the underflow and significance counts.
 //
-// Draws, 10^6 vectors (pairs) a stage and add policy (10^7 in test_hfp_lanes_los_long,
+// Draws, 10^6 vectors (pairs) a stage and add policy (10^7 in the long run, tests named *.long,
 // label flight-long), in arrays of 64 (eight blocks), each draw family required to reach
 // what it is for:
 // - the variants' own operands: unit vectors, the small-angle and exact DP matrices for
@@ -41,11 +41,7 @@ using lanes::Mat3s;
 using lanes::Vec3s;
 
 constexpr std::uint64_t kSeed = 0x4C414E45534C4F53ull;  // "LANESLOS"
-#ifdef DPCHECK_HFP_LANES_LONG
-constexpr long kItems = 10'000'000;
-#else
-constexpr long kItems = 1'000'000;
-#endif
+const long kItems = dpcheck::flight::testing::long_run() ? 10'000'000 : 1'000'000;
 constexpr std::size_t kArray = 64;
 
 /// What one call did: the stored words (or decisions; untouched elements keep a marker),
