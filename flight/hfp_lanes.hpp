@@ -2,10 +2,11 @@
 // The AP-101's short arithmetic over arrays in AVX2 lanes, chosen at run time, each function
 // held to the scalar emulator it replaces: the add, subtract and multiply, eight words an
 // instruction; and the LOS test's stages over arrays of 3-vectors, which the variants'
-// batched decision (Ops::decide, variants/building_blocks.hpp) composes: MV6S3 (matvec),
-// VV6S3 against a limit (dot_exceeds), SQRT as coded, VV9S3 (abval), VV10S3 (unit), VX6S3
-// (cross) and the cross-product test fused (cross_test). The add, subtract and multiply
-// alone serve tests and benchmarks.
+// batched decision (Ops::decide, variants/building_blocks.hpp) composes: MV6S3 (matvec, and
+// matvec_each with a matrix a vector), VV6S3 against a limit (dot_exceeds), SQRT as coded,
+// VV9S3 (abval), VV10S3 (unit), VX6S3 (cross) and the cross-product test fused (cross_test);
+// and the 3x3 product with a matrix pair an element (matmul_each), for the Monte Carlo's
+// chains. The add, subtract and multiply alone serve tests and benchmarks.
 //
 // The contract is the scalar loop's: add(x, y, out) leaves out[i] == x[i] + y[i] for every i,
 // bit for bit as hfp32's own operator gives it, counts the same underflow and significance
