@@ -452,39 +452,6 @@ static_assert(sizeof(Mat3s) == 9 * sizeof(hfp32), "Mat3s holds its nine words co
   }
 }
 
-/// (a0 b0 + a1 b1) + a2 b2 in every lane: the scalar product's sum for one coefficient (short
-/// multiplies, guard-digit adds, left to right), its zero sums counted in *zeros. With no
-/// identities: the entries differ from lane to lane.
-[[gnu::target("avx2"), gnu::always_inline]] inline V sum3(V a0, V b0, V a1, V b1, V a2, V b2,
-                                                          V& special, unsigned& zeros) {
-  V zero;
-  V acc = add8(mul8(a0, b0, special), mul8(a1, b1, special), special, zero);
-  zeros += lanes_set(zero);
-  acc = add8(acc, mul8(a2, b2, special), special, zero);
-  zeros += lanes_set(zero);
-  return acc;
-}
-
-/// Eight products m[l] * in[l], each with its own matrix: row i = (m_i0 x + m_i1 y) + m_i2 z.
-/// Stored with its zero sums added to *significance, or (a special lane) nothing done and false.
-template <class In, class Out>
-[[gnu::target("avx2")]] bool matvec_each_block(const Mat3s* m, In in, Out out,
-                                               std::uint64_t* significance) {
-  V x, y, z;
-  load3(in, x, y, z);
-  V special = _mm256_or_si256(invalid(x), _mm256_or_si256(invalid(y), invalid(z)));
-  V e[9];
-  load9(m, e, special);
-  unsigned zeros = 0;
-  const V r0 = sum3(e[0], x, e[3], y, e[6], z, special, zeros);
-  const V r1 = sum3(e[1], x, e[4], y, e[7], z, special, zeros);
-  const V r2 = sum3(e[2], x, e[5], y, e[8], z, special, zeros);
-  if (!_mm256_testz_si256(special, special)) return false;
-  store3(out, r0, r1, r2);
-  *significance += zeros;
-  return true;
-}
-
 /// What an entry is in all eight lanes at once: a true zero, the unit X'41100000', or
 /// anything else (the rotations' and DP matrices' fixed entries are the first two in every
 /// trial of a batch).
@@ -506,8 +473,48 @@ template <class In, class Out>
   return mul8(a, b, special);
 }
 
+/// (a0 b0 + a1 b1) + a2 b2 in every lane: the scalar product's sum for one coefficient (short
+/// multiplies, guard-digit adds, left to right), its zero sums counted in *zeros; a product
+/// whose operand is the same zero or unit in every lane (ka, kb) by the identities, and a sum
+/// with a known zero by accumulate.
+[[gnu::target("avx2"), gnu::always_inline]] inline V sum3(const V (&a)[3], const Entry (&ka)[3],
+                                                          const V (&b)[3], const Entry (&kb)[3],
+                                                          V& special, unsigned& zeros) {
+  bool acc_zero, t_zero;
+  V acc = product(a[0], ka[0], b[0], kb[0], special, &acc_zero);
+#pragma GCC unroll 2
+  for (int k = 1; k < 3; ++k) {
+    const V t = product(a[k], ka[k], b[k], kb[k], special, &t_zero);
+    accumulate(acc, acc_zero, t, t_zero, special, zeros);
+  }
+  return acc;
+}
+
+/// Eight products m[l] * in[l], each with its own matrix: row i = (m_i0 x + m_i1 y) + m_i2 z.
+/// Stored with its zero sums added to *significance, or (a special lane) nothing done and false.
+template <class In, class Out>
+[[gnu::target("avx2")]] bool matvec_each_block(const Mat3s* m, In in, Out out,
+                                               std::uint64_t* significance) {
+  V x, y, z;
+  load3(in, x, y, z);
+  V special = _mm256_or_si256(invalid(x), _mm256_or_si256(invalid(y), invalid(z)));
+  V e[9];
+  load9(m, e, special);
+  unsigned zeros = 0;
+  // No identities: the entries differ from lane to lane (the Monte Carlo's chains).
+  constexpr Entry any[3] = {Entry::general, Entry::general, Entry::general};
+  const V v[3] = {x, y, z};
+  const V r0 = sum3({e[0], e[3], e[6]}, any, v, any, special, zeros);
+  const V r1 = sum3({e[1], e[4], e[7]}, any, v, any, special, zeros);
+  const V r2 = sum3({e[2], e[5], e[8]}, any, v, any, special, zeros);
+  if (!_mm256_testz_si256(special, special)) return false;
+  store3(out, r0, r1, r2);
+  *significance += zeros;
+  return true;
+}
+
 /// Eight matrix products a[l] * b[l]: coefficient (i, j) = (a_i0 b_0j + a_i1 b_1j) + a_i2 b_2j,
-/// the sums by accumulate (so a product known to be zero costs no add, its zero sums counted).
+/// by sum3 (so a product known to be zero costs no add, its zero sums counted).
 /// Every operand is read before anything is stored, so out may be a or b.
 [[gnu::target("avx2")]] bool matmul_each_block(const Mat3s* a, const Mat3s* b, Mat3s* out,
                                                std::uint64_t* significance) {
@@ -526,17 +533,11 @@ template <class In, class Out>
 #pragma GCC unroll 3
   for (int j = 0; j < 3; ++j)
 #pragma GCC unroll 3
-    for (int i = 0; i < 3; ++i) {
-      bool acc_zero, t_zero;
-      V acc = product(ea[i], ka[i], eb[3 * j], kb[3 * j], special, &acc_zero);
-#pragma GCC unroll 2
-      for (int k = 1; k < 3; ++k) {
-        const V t =
-            product(ea[3 * k + i], ka[3 * k + i], eb[3 * j + k], kb[3 * j + k], special, &t_zero);
-        accumulate(acc, acc_zero, t, t_zero, special, zeros);
-      }
-      _mm256_store_si256(reinterpret_cast<V*>(r[3 * j + i]), acc);
-    }
+    for (int i = 0; i < 3; ++i)
+      _mm256_store_si256(reinterpret_cast<V*>(r[3 * j + i]),
+                         sum3({ea[i], ea[3 + i], ea[6 + i]}, {ka[i], ka[3 + i], ka[6 + i]},
+                              {eb[3 * j], eb[3 * j + 1], eb[3 * j + 2]},
+                              {kb[3 * j], kb[3 * j + 1], kb[3 * j + 2]}, special, zeros));
   if (!_mm256_testz_si256(special, special)) return false;
   for (int l = 0; l < 8; ++l)
     for (int k = 0; k < 9; ++k) out[l](k % 3, k / 3) = hfp32::raw(r[k][l]);
