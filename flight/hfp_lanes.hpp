@@ -47,6 +47,9 @@ struct Counts {
   /// Single elements of a lanes block left to the scalar path (cross_test: a pair whose
   /// decision the lanes could not settle).
   std::uint64_t patched = 0;
+  /// The long format's decisions (flight/hfp_long_lanes.hpp), counted in elements: settled in
+  /// lanes, and left open to the scalar routine.
+  std::uint64_t long_settled = 0, long_open = 0;
 };
 Counts& counts();
 

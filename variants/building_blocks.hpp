@@ -11,6 +11,7 @@
 
 #include "flight/halsrt.hpp"
 #include "flight/hfp_lanes.hpp"
+#include "flight/hfp_long_lanes.hpp"
 #include "variants/types.hpp"
 #include "variants/variant.hpp"
 
@@ -81,6 +82,11 @@ struct RawEndpoints {
     else
       flight::lanes::matvec_each(dp, in, out);
   }
+  /// In hfp64, the products enclosed in binary64 (flight/hfp_long_lanes.hpp).
+  static void endpoints(std::span<const Mat3<hfp64>> dp, std::span<const Vec3<hfp64>> in,
+                        const flight::lanes::Enclosures& out) {
+    flight::lanes::enclose_matvec(dp, in, out);
+  }
 };
 
 /// End points unitized after rotation, before the LOS test (memo fix 2), as HAL/S UNIT.
@@ -98,6 +104,12 @@ struct UnitizedEndpoints {
                         flight::lanes::Columns out) {
     RawEndpoints::endpoints(dp, in, out);
     flight::lanes::unit(out, in.size());
+  }
+  /// In hfp64, the products and UNIT (VV10D3) enclosed in binary64.
+  static void endpoints(std::span<const Mat3<hfp64>> dp, std::span<const Vec3<hfp64>> in,
+                        const flight::lanes::Enclosures& out) {
+    RawEndpoints::endpoints(dp, in, out);
+    flight::lanes::enclose_unit(out, in.size());
   }
 };
 
@@ -128,6 +140,12 @@ struct InnerProductTest {
                      const Thresholds<hfp32>& th, std::span<std::uint8_t> out) {
     flight::lanes::dot_exceeds(u, v, th.tol12, out);
   }
+  /// In hfp64, decided on the end points' enclosures; a pair they cannot settle is marked open.
+  static void decide(const flight::lanes::Enclosures& u, const flight::lanes::Enclosures& v,
+                     const Thresholds<hfp64>& th, std::span<std::uint8_t> out, std::uint8_t* events,
+                     std::uint8_t* open) {
+    flight::lanes::decide_dot(u, v, th.tol12, out, events, open);
+  }
 };
 
 /// sin ρ = |U×V| (memo fix 3), accepted when below sin(acos TOL12); U·V > 0 rejects the
@@ -149,6 +167,12 @@ struct CrossProductTest {
   static void decide(flight::lanes::Columns u, flight::lanes::Columns v,
                      const Thresholds<hfp32>& th, std::span<std::uint8_t> out) {
     flight::lanes::cross_test(u, v, th.sin_tol, out);
+  }
+  /// In hfp64, decided on the end points' enclosures; a pair they cannot settle is marked open.
+  static void decide(const flight::lanes::Enclosures& u, const flight::lanes::Enclosures& v,
+                     const Thresholds<hfp64>& th, std::span<std::uint8_t> out, std::uint8_t* events,
+                     std::uint8_t* open) {
+    flight::lanes::decide_cross(u, v, th.sin_tol, out, events, open);
   }
 };
 
@@ -243,6 +267,52 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
                                 ? 1
                                 : 0;
           }
+        } catch (...) {
+          flight::events() = before;
+          decide_pairs<Self, T>(m, u.subspan(at, n), v.subspan(at, n), th, out.subspan(at, n));
+        }
+      }
+    } else if constexpr (std::is_same_v<T, hfp64> && batched<Endpoints>() && batched<Test>()) {
+      const bool own = &Self::template endpoint<T> == &Endpoints::template endpoint<T> &&
+                       &Self::template accepts<T> == &Test::template accepts<T>;
+      if (!own) return decide_pairs<Self, T>(dp, u, v, th, out);
+      check_decide(dp, u.size(), v.size(), out.size());
+      // The end points of U and of V enclosed in binary64, then the test decided on them
+      // (flight/hfp_long_lanes.hpp); a pair they leave open is decided by the loop, alone. The
+      // settled pairs' decisions are stored and their events, certain, counted in pair order; a
+      // chunk in which an open pair takes a program interrupt is done again by the loop from the
+      // chunk's events (settled pairs never take one), so the interrupt comes at the same pair
+      // as the loop's, with nothing stored after it.
+      constexpr std::size_t kChunk = 256;
+      struct Enclosed {
+        std::array<double, kChunk> x, y, z, rx, ry, rz;
+      };
+      Enclosed eu, ev;
+      std::array<std::uint8_t, kChunk> events, open, decided;
+      const auto columns = [&](Enclosed& e) {
+        return flight::lanes::Enclosures{e.x.data(),  e.y.data(),  e.z.data(),    e.rx.data(),
+                                         e.ry.data(), e.rz.data(), events.data(), open.data()};
+      };
+      const flight::lanes::Enclosures cu = columns(eu), cv = columns(ev);
+      for (std::size_t at = 0; at < out.size(); at += kChunk) {
+        const std::size_t n = std::min(kChunk, out.size() - at);
+        const auto m = dp.size() == 1 ? dp : dp.subspan(at, n);  // the chunk's matrices
+        std::fill_n(events.begin(), n, std::uint8_t{0});
+        std::fill_n(open.begin(), n, std::uint8_t{0});
+        Endpoints::endpoints(m, u.subspan(at, n), cu);
+        Endpoints::endpoints(m, v.subspan(at, n), cv);
+        Test::decide(cu, cv, th, std::span(decided).first(n), events.data(), open.data());
+        const flight::Events before = flight::events();
+        try {
+          std::uint64_t significance = 0;
+          for (std::size_t i = 0; i < n; ++i) {
+            if (open[i] != 0)
+              decide_pairs<Self, T>(m.size() == 1 ? m : m.subspan(i, 1), u.subspan(at + i, 1),
+                                    v.subspan(at + i, 1), th, out.subspan(at + i, 1));
+            else
+              out[at + i] = decided[i], significance += events[i];
+          }
+          flight::events().significance += significance;
         } catch (...) {
           flight::events() = before;
           decide_pairs<Self, T>(m, u.subspan(at, n), v.subspan(at, n), th, out.subspan(at, n));

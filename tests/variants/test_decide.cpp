@@ -153,7 +153,10 @@ void check_entry(const Entry& e, long& compared) {
     ++compared;
     EXPECT_TRUE(got == want) << e.name << " in " << typeid(T).name() << ", delta " << delta
                              << ": accepted " << count_accepted(got) << " against "
-                             << count_accepted(want);
+                             << count_accepted(want) << "; significance events "
+                             << got.events.significance << " against " << want.events.significance
+                             << ", underflows " << got.events.underflow << " against "
+                             << want.events.underflow;
     // The draw splits the decisions (a fifth to four fifths accepted) for the memo's designs
     // (the 83 pairs of the 50-digit type excepted: approx_dp's stretch accepts 82 % there).
     if (e.design() != vs::Design::generic && e.name == e.role && std::string(delta) == "0.002" &&
