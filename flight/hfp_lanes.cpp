@@ -1175,7 +1175,7 @@ void run(Op op, std::span<const hfp32> x, std::span<const hfp32> y, std::span<hf
     throw std::invalid_argument("flight::lanes: an operand array is shorter than the result");
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
-  const bool lanes = path == Path::automatic && avx2_available() &&
+  const bool lanes = path != Path::scalar && avx2_available() &&
                      (op == Op::mul || policy().add == AddPolicy::guard_digit);
   if (lanes) {
     switch (op) {
@@ -1226,8 +1226,7 @@ template <class In, class Out>
 void matvec_impl(const Mat3s& m, In in, Out out, std::size_t n, Path path) {
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
-  bool lanes =
-      path == Path::automatic && avx2_available() && policy().add == AddPolicy::guard_digit;
+  bool lanes = path != Path::scalar && avx2_available() && policy().add == AddPolicy::guard_digit;
   for (int k = 0; k < 9 && lanes; ++k) {
     const hfp32 e = m(k / 3, k % 3);
     lanes = e.is_zero() || (e.bits() & 0x00F00000u) != 0;
@@ -1260,7 +1259,7 @@ template <class In, class Out>
 void matvec_each_impl(const Mat3s* m, In in, Out out, std::size_t n, Path path) {
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
-  if (path == Path::automatic && avx2_available() && policy().add == AddPolicy::guard_digit)
+  if (path != Path::scalar && avx2_available() && policy().add == AddPolicy::guard_digit)
     i = lanes_detail::stage_blocks(
         n,
         [&](std::size_t at, std::uint64_t* significance) {
@@ -1282,7 +1281,7 @@ void sqrt(std::span<const hfp32> x, std::span<hfp32> out, Path path) {
         "flight::lanes::sqrt: the argument array is shorter than the result");
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
-  if (path == Path::automatic && avx2_available() && policy().sqrt == SqrtModel::as_coded)
+  if (path != Path::scalar && avx2_available() && policy().sqrt == SqrtModel::as_coded)
     i = lanes_detail::stage_blocks<lanes_detail::kRootBlock>(
         n,
         [&](std::size_t at, std::uint64_t* significance) {
@@ -1304,7 +1303,7 @@ void abval(std::span<const Vec3s> v, std::span<hfp32> out, Path path) {
         "flight::lanes::abval: the vector array is shorter than the result");
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
-  if (path == Path::automatic && avx2_available() && policy().sqrt == SqrtModel::as_coded &&
+  if (path != Path::scalar && avx2_available() && policy().sqrt == SqrtModel::as_coded &&
       policy().add == AddPolicy::guard_digit)
     i = lanes_detail::stage_blocks<lanes_detail::kRootBlock>(
         n,
@@ -1326,7 +1325,7 @@ void cross_test_impl(In u, In v, hfp32 sin_tol, std::span<std::uint8_t> out, Pat
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
   const int c = sin_tol.characteristic();
-  if (path == Path::automatic && avx2_available() && policy().cross == CrossModel::as_coded &&
+  if (path != Path::scalar && avx2_available() && policy().cross == CrossModel::as_coded &&
       policy().sqrt == SqrtModel::as_coded && policy().add == AddPolicy::guard_digit &&
       !sin_tol.negative() && !sin_tol.is_zero() && c >= 0x30 && c <= 0x50)
     i = lanes_detail::stage_blocks_patched<lanes_detail::kRootBlock>(
@@ -1348,7 +1347,7 @@ template <class In, class Out>
 void unit_impl(In v, Out out, std::size_t n, Path path) {
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
-  if (path == Path::automatic && avx2_available() && policy().unit == UnitModel::as_coded &&
+  if (path != Path::scalar && avx2_available() && policy().unit == UnitModel::as_coded &&
       policy().sqrt == SqrtModel::as_coded && policy().add == AddPolicy::guard_digit)
     i = lanes_detail::stage_blocks<lanes_detail::kRootBlock>(
         n,
@@ -1369,7 +1368,7 @@ void cross(std::span<const Vec3s> u, std::span<const Vec3s> v, std::span<Vec3s> 
         "flight::lanes::cross: an operand array is shorter than the result");
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
-  if (path == Path::automatic && avx2_available() && policy().cross == CrossModel::as_coded)
+  if (path != Path::scalar && avx2_available() && policy().cross == CrossModel::as_coded)
     i = lanes_detail::stage_blocks(
         n,
         [&](std::size_t at, std::uint64_t* significance) {
@@ -1391,7 +1390,7 @@ void dot_impl(In u, In v, hfp32 t, std::span<std::uint8_t> out, Path path) {
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
   const int c = t.characteristic();
-  if (path == Path::automatic && avx2_available() && !t.negative() &&
+  if (path != Path::scalar && avx2_available() && !t.negative() &&
       (t.is_zero() || (c >= 0x30 && c <= 0x50))) {
     const double t_plus = static_cast<double>(t.next_up());
     i = lanes_detail::stage_blocks(
@@ -1433,7 +1432,7 @@ void matmul_each(std::span<const Mat3s> a, std::span<const Mat3s> b, std::span<M
         "flight::lanes::matmul_each: an operand array is shorter than the result");
   std::size_t i = 0;
 #ifdef DPCHECK_HFP_LANES_AVX2
-  if (path == Path::automatic && avx2_available() && policy().add == AddPolicy::guard_digit)
+  if (path != Path::scalar && avx2_available() && policy().add == AddPolicy::guard_digit)
     i = lanes_detail::stage_blocks(
         n,
         [&](std::size_t at, std::uint64_t* significance) {

@@ -34,7 +34,10 @@ namespace dpcheck::flight::lanes {
 
 /// automatic: AVX2 lanes when the processor has them, the scalar operator otherwise;
 /// scalar: the scalar operator always (the reference the lanes are held to).
-enum class Path { automatic, scalar };
+/// avx2: the AVX2 lanes even where wider ones are available (the long format's decisions have
+/// AVX-512 lanes too, flight/hfp_long_lanes.hpp; for the short format it is automatic), so that
+/// tests hold both.
+enum class Path { automatic, avx2, scalar };
 
 /// Whether this processor runs the lanes (AVX2).
 bool avx2_available();

@@ -302,6 +302,14 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
         Endpoints::endpoints(m, u.subspan(at, n), cu);
         Endpoints::endpoints(m, v.subspan(at, n), cv);
         Test::decide(cu, cv, th, std::span(decided).first(n), events.data(), open.data());
+        if (std::all_of(open.begin(), open.begin() + n, [](std::uint8_t o) { return o == 0; })) {
+          // Every pair settled (the common case): the decisions and the events as they stand.
+          std::copy_n(decided.begin(), n, out.begin() + at);
+          std::uint64_t significance = 0;
+          for (std::size_t i = 0; i < n; ++i) significance += events[i];
+          flight::events().significance += significance;
+          continue;
+        }
         const flight::Events before = flight::events();
         try {
           std::uint64_t significance = 0;
