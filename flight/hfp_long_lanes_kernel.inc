@@ -101,35 +101,36 @@ DPCHECK_LANE void in_range(const E& a, I& open) {
 }
 
 /// The square root under the thread's SqrtModel, of an argument known to be positive:
-/// x.f - x.r > 2^-200, x.f + x.r < 2^200 and x.r <= 2^-20 x.f, or the lane is open. With w = x.r /
-/// x.f: |root(Hx) - sqrt(Hx)| <= eps sqrt(Hx) <= eps f (1 + 2^-21)(1 + 2^-53); |sqrt(Hx) -
-/// sqrt(fx)| <= x.r / sqrt(fx) <= 2 x.r / f; |sqrt(fx) - f| <= 2^-53 f; 2^-50 f covers that and
-/// the formula's roundings. eps: kDsqrtRelativeError for DSQRT as coded (held in
-/// tests/flight/test_dsqrt.cpp for arguments from 16^-56 up; here 2^-200 = 16^-50 and up), 2^-52
-/// for the exact root truncated.
+/// x.f - x.r > 2^-200, x.f + x.r < 2^200 and w = x.r / x.f <= 2^-8, or the lane is open.
+/// |root(Hx) - sqrt(Hx)| <= eps sqrt(Hx) <= eps f (1 + w / 2)(1 + 2^-53) <= eps f (1 + 2^-7);
+/// |sqrt(Hx) - sqrt(fx)| = |Hx - fx| / (sqrt(Hx) + sqrt(fx)) <= x.r / sqrt(fx) <= 2 x.r / f;
+/// |sqrt(fx) - f| <= 2^-53 f; 2^-50 f covers that and the formula's roundings. eps:
+/// kDsqrtRelativeError for DSQRT as coded (held in tests/flight/test_dsqrt.cpp for arguments
+/// from 16^-56 up; here 2^-200 = 16^-50 and up), 2^-52 for the exact root truncated.
 ///
 /// DSQRT as coded counts a significance event when its residual x - X2 X2 is zero, X2 a short
-/// value: so Hx = X2^2, and X2 lies within h = f (w + 2^-51) of f. In the binade [2^k, 2^(k+1))
-/// of f every short value is a multiple of g = 2^(k - 23) (a short value below 16^e has 24
-/// fraction bits of weight 2^(4e - 24), and 2^k < 16^e). So when [f - h, f + h] lies in that
-/// binade and f's distance to the nearest multiple of g exceeds 2 h, no X2 has X2^2 = Hx: the
-/// residual is not zero, and DSQRT counts no event (its other steps, for arguments in this range,
-/// neither: tests/flight/test_hfp_long_lanes.cpp counts them). Otherwise the lane is open.
+/// value (tests/flight/test_hfp_long_lanes.cpp holds such arguments): then Hx = X2^2, and X2
+/// lies in [sqrt(fx - x.r), sqrt(fx + x.r)], within h = f (w + 2^-51) of f. Every short value
+/// of 2^k or more is a multiple of g = 2^(k - 23) (one in [2^j, 2^(j+1)), j >= k, lies below
+/// 16^e with 4e > j and has 24 fraction bits of weight 2^(4e - 24) >= 2^(j - 23)). So with 2^k
+/// the binade of f - 2 h (below f - h even after its rounding): when f's distance to the nearest
+/// multiple of g exceeds 2 h, no X2 has X2^2 = Hx, the residual is not zero, and DSQRT counts no
+/// event (none of its other steps can for arguments in this range). Otherwise the lane is open.
+/// (An argument within a few units of the format of a square, such as the sum of squares of an
+/// exactly unit vector under an orthogonal matrix, which may be 1 exactly, is open.)
 DPCHECK_LANE E root(const E& x, bool as_coded, I& open) {
   const D f = lanes_sqrt(x.f);
-  open |= ~(((x.f - x.r) > 0x1p-200) & ((x.f + x.r) < 0x1p200) & (x.r <= x.f * 0x1p-20));
+  open |= ~(((x.f - x.r) > 0x1p-200) & ((x.f + x.r) < 0x1p200) & (x.r <= x.f * 0x1p-8));
   if (as_coded) {
     const D h = f * (x.r / x.f + 0x1p-51);
-    const U exponent = U(f) & 0x7FF0000000000000ull;
-    const D binade = D(exponent);
+    const U exponent = U(f - 2 * h) & 0x7FF0000000000000ull;
     const D g = D(exponent - (std::uint64_t{23} << 52));
     const D q = f / g;  // exact: a power of two
-    const D nearest = lanes_nearest(q);
-    const D distance = mag(q - nearest) * g;  // exact
-    open |= ~(((f - h) > binade) & ((f + h) < binade * 2) & (distance > h * 2));
+    const D distance = mag(q - lanes_nearest(q)) * g;  // exact
+    open |= ~(distance > h * 2);
   }
   const double eps = as_coded ? kDsqrtRelativeError : 0x1p-52;
-  return {f, (eps * (1 + 0x1p-18) + 0x1p-50) * f + 2 * x.r / f};
+  return {f, (eps * (1 + 0x1p-7) + 0x1p-50) * f + 2 * x.r / f};
 }
 
 /// The long reciprocal 1 / s (QDEDR, truncated) of a value known to be positive with s.r <=
@@ -270,8 +271,7 @@ DPCHECK_LANE void mark(std::uint8_t* events, std::uint8_t* open, const Block& b,
 }
 
 template <bool each>
-DPCHECK_KERNEL void matvec(const Mat3d* m, const Vec3d* in, std::size_t n,
-                                    const Enclosures& out) {
+DPCHECK_KERNEL void matvec(const Mat3d* m, const Vec3d* in, std::size_t n, const Enclosures& out) {
   // One matrix: its entries enclosed once, with their kinds (row-major).
   E one[9];
   Kind kinds[9];
@@ -361,9 +361,8 @@ DPCHECK_LANE void count(const Block& b, I open) {
   }
 }
 
-DPCHECK_KERNEL void dot_test(const Enclosures& u, const Enclosures& v, hfp64 t,
-                                      std::uint8_t* out, std::size_t n, std::uint8_t* ev_out,
-                                      std::uint8_t* open_out) {
+DPCHECK_KERNEL void dot_test(const Enclosures& u, const Enclosures& v, hfp64 t, std::uint8_t* out,
+                             std::size_t n, std::uint8_t* ev_out, std::uint8_t* open_out) {
   I t_open = I{};
   const E tt = splat_word(t, t_open);
   for (std::size_t at = 0; at < n; at += W) {
@@ -383,8 +382,8 @@ DPCHECK_KERNEL void dot_test(const Enclosures& u, const Enclosures& v, hfp64 t,
 }
 
 DPCHECK_KERNEL void cross_test(const Enclosures& u, const Enclosures& v, hfp64 sin_tol,
-                                        std::uint8_t* out, std::size_t n, std::uint8_t* ev_out,
-                                        std::uint8_t* open_out, bool as_coded) {
+                               std::uint8_t* out, std::size_t n, std::uint8_t* ev_out,
+                               std::uint8_t* open_out, bool as_coded) {
   I t_open = I{};
   const E tt = splat_word(sin_tol, t_open);
   const E zero = {splat(0), splat(0)};
@@ -420,4 +419,3 @@ DPCHECK_KERNEL void cross_test(const Enclosures& u, const Enclosures& v, hfp64 s
     count(b, open);
   }
 }
-

@@ -18,6 +18,11 @@ dpcheck_add_long_run(test_hfp_lanes LABELS flight-long)
 dpcheck_add_test(test_hfp_lanes_los SOURCES test_hfp_lanes_los.cpp LIBS dpcheck::flight
                  LABELS flight)
 dpcheck_add_long_run(test_hfp_lanes_los LABELS flight-long)
+# The long format's LOS decisions in lanes (enclosures in binary64) against the scalar routines,
+# on both widths: 10^6 pairs a pipeline, 10^7 in the long run.
+dpcheck_add_test(test_hfp_long_lanes SOURCES test_hfp_long_lanes.cpp LIBS dpcheck::flight
+                 LABELS flight)
+dpcheck_add_long_run(test_hfp_long_lanes LABELS flight-long)
 # The HAL/S run-time routines, short and long (flight/halsrt.hpp), against a second, independent reading in
 # exact rationals (GMP's C++ interface, libgmpxx: part of Debian's libgmp-dev).
 find_library(GMPXX_LIBRARY NAMES gmpxx REQUIRED)
