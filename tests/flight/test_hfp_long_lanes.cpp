@@ -146,8 +146,8 @@ Scalar scalar(const Mat3d& m, const Vec3d& u, const Vec3d& v, Ends ends, LosTest
 
 /// What the lanes did with a set of pairs against the scalar routines.
 struct Tally {
-  long pairs = 0, settled = 0, wrong_decision = 0, wrong_events = 0, interrupted = 0,
-       outside = 0, events = 0;
+  long pairs = 0, settled = 0, wrong_decision = 0, wrong_events = 0, interrupted = 0, outside = 0,
+       events = 0;
   double widest = 0;  ///< the largest radius, relative to its vector's largest component
 };
 
@@ -166,9 +166,9 @@ void run_chunk(const Data& d, std::size_t at, std::size_t n, Ends ends, LosTest 
   std::vector<double> col(12 * n);
   std::vector<std::uint8_t> events(n, 0), open(n, 0), decided(n, 0);
   auto at_col = [&](int k) { return col.data() + static_cast<std::size_t>(k) * n; };
-  const ln::Enclosures eu{at_col(0), at_col(1), at_col(2), at_col(3), at_col(4),
-                          at_col(5), events.data(), open.data()};
-  const ln::Enclosures ev{at_col(6), at_col(7),  at_col(8),    at_col(9),
+  const ln::Enclosures eu{at_col(0), at_col(1), at_col(2),     at_col(3),
+                          at_col(4), at_col(5), events.data(), open.data()};
+  const ln::Enclosures ev{at_col(6),  at_col(7),  at_col(8),     at_col(9),
                           at_col(10), at_col(11), events.data(), open.data()};
   const std::span<const Mat3d> m =
       d.m.size() == 1 ? std::span<const Mat3d>(d.m) : std::span<const Mat3d>(d.m).subspan(at, n);
@@ -239,8 +239,8 @@ std::string label(Ends e, LosTest t, ln::Path p, const fl::Policy& pol) {
 
 void expect_clean(const Tally& t, const std::string& what) {
   std::printf("%s: %ld pairs, %ld settled (%.3f %%), %ld events counted, widest radius 2^%.1f\n",
-              what.c_str(), t.pairs, t.settled, 100.0 * t.settled / std::max(1L, t.pairs),
-              t.events, t.widest > 0 ? std::log2(t.widest) : -1074.0);
+              what.c_str(), t.pairs, t.settled, 100.0 * t.settled / std::max(1L, t.pairs), t.events,
+              t.widest > 0 ? std::log2(t.widest) : -1074.0);
   EXPECT_EQ(t.wrong_decision, 0) << what;
   EXPECT_EQ(t.wrong_events, 0) << what;
   EXPECT_EQ(t.interrupted, 0) << what;
@@ -314,8 +314,8 @@ TEST(HfpLongLanes, AMatrixAPairIsTheScalarRoutines) {
       for (LosTest test : {LosTest::inner, LosTest::cross}) {
         // The exact matrix with raw end points, the small-angle one with unitized end points (an
         // orthogonal chain keeps an exactly unit vector's squares at 1, open: see above).
-        const Data d = los_pairs(static_cast<std::size_t>(kPairs / 10), 0x45414348,
-                                 ends == Ends::raw, true);
+        const Data d =
+            los_pairs(static_cast<std::size_t>(kPairs / 10), 0x45414348, ends == Ends::raw, true);
         const Tally t = run(d, ends, test, threshold(test), path);
         const std::string what = std::string("a matrix a pair, ") + label(ends, test, path, {});
         expect_clean(t, what);
@@ -338,9 +338,9 @@ TEST(HfpLongLanes, WordsAroundTheWindowAreTheScalarRoutines) {
           // A threshold in the middle of the values these pairs give.
           const hfp64 t = test == LosTest::inner ? hfp64(0.0) : hfp64(1.0);
           const Tally tally = run(d, ends, test, t, path);
-          const std::string what =
-              std::string("wild words") + (each ? ", a matrix a pair, " : ", ") +
-              label(ends, test, path, {});
+          const std::string what = std::string("wild words") +
+                                   (each ? ", a matrix a pair, " : ", ") +
+                                   label(ends, test, path, {});
           expect_clean(tally, what);
           EXPECT_GT(tally.settled, 0) << what;
           // Settled pairs have every word in the window (X'30'..X'50', or a true zero).
@@ -386,17 +386,18 @@ TEST(HfpLongLanes, ThresholdsAtTheScalarValue) {
           d.u.assign(8, all.u[i]);
           d.v.assign(8, all.v[i]);
           const Scalar s = scalar(all.m[0], all.u[i], all.v[i], ends, test, threshold(test));
-          const hfp64 h = test == LosTest::inner ? s.a.dot(s.b) : fl::hal_abval(fl::hal_cross(s.a, s.b));
+          const hfp64 h =
+              test == LosTest::inner ? s.a.dot(s.b) : fl::hal_abval(fl::hal_cross(s.a, s.b));
           std::vector<std::uint8_t> decided, open;
           std::vector<double> centre;
           run_chunk(d, 0, 8, ends, test, h, path, tally, &decided, &open, &centre);
           settled += open[0] == 0 ? 1 : 0;
           const bool by_centre = test == LosTest::inner ? centre[0] > static_cast<double>(h)
-                                                     : centre[0] < static_cast<double>(h);
+                                                        : centre[0] < static_cast<double>(h);
           wrong_by_centre += by_centre ? 1 : 0;  // the scalar decision is false
         }
-        const std::string what = std::string("thresholds at the value, ") +
-                                 label(ends, test, path, {});
+        const std::string what =
+            std::string("thresholds at the value, ") + label(ends, test, path, {});
         std::printf("%s: %ld of %ld settled; the binary64 value alone decides %ld wrongly\n",
                     what.c_str(), settled, static_cast<long>(all.u.size()), wrong_by_centre);
         expect_clean(tally, what);
@@ -436,6 +437,28 @@ TEST(HfpLongLanes, DirectedEvents) {
       {los, los, Want::open_cross, "U = V"},
       {x_only, near, Want::any, "U = (0.6, 0, 0)"},
       {los, near, Want::settled, "nothing special"}};
+  // A dot product whose first sum underflows: end points 2^-68 (p, q, 0) and 2^-68 (c, d, 0)
+  // (the matrix 16^-17 I), near 2^-119 a component, with p c + q d = 2^-40 p c: the sum is near
+  // 2^-278, below the format's 16^-65 = 2^-260. The scalar routine counts an underflow; the
+  // lanes leave it open (their sums must stay above 2^-120).
+  {
+    const hfp64 e = hfp64::raw(0x3010000000000000ull);  // 16^-17 = 2^-68
+    const Mat3d tiny = Mat3d::Identity() * e;
+    Data d;
+    d.m.push_back(tiny);
+    const hfp64 p(std::ldexp(1 + 0x1p-40, -51)), q(std::ldexp(1.0, -51));
+    d.u.assign(8, Vec3d(p, q, hfp64()));
+    d.v.assign(8, Vec3d(q, -q, hfp64()));
+    for (ln::Path path : ps) {
+      Tally tally;
+      std::vector<std::uint8_t> decided, open;
+      run_chunk(d, 0, 8, Ends::raw, LosTest::inner, hfp64(), path, tally, &decided, &open);
+      const Scalar s = scalar(tiny, d.u[0], d.v[0], Ends::raw, LosTest::inner, hfp64());
+      EXPECT_EQ(s.underflow, 1u) << "the dot product's first sum underflows";
+      EXPECT_NE(open[0], 0) << "an underflowing sum is open";
+      expect_clean(tally, "a dot product that underflows");
+    }
+  }
   for (ln::Path path : ps)
     for (Ends ends : {Ends::raw, Ends::unitized})
       for (LosTest test : {LosTest::inner, LosTest::cross})
