@@ -32,11 +32,11 @@
 
 namespace dpcheck::flight::lanes {
 
-/// automatic: AVX2 lanes when the processor has them, the scalar operator otherwise;
-/// scalar: the scalar operator always (the reference the lanes are held to).
-/// avx2: the AVX2 lanes even where wider ones are available (the long format's decisions have
-/// AVX-512 lanes too, flight/hfp_long_lanes.hpp; for the short format it is automatic), so that
-/// tests hold both.
+/// automatic: the widest lanes the processor has (AVX2 for the short format; AVX-512 or AVX2
+/// for the long format's decisions, flight/hfp_long_lanes.hpp), the scalar operator otherwise;
+/// avx2: the AVX2 lanes even where wider ones exist (for the short format the same as
+/// automatic), so that tests hold both; scalar: the scalar operator always (the reference the
+/// lanes are held to).
 enum class Path { automatic, avx2, scalar };
 
 /// Whether this processor runs the lanes (AVX2).

@@ -1,15 +1,58 @@
 // The long format's lanes (flight/hfp_long_lanes.hpp), written once for a width of W binary64
-// lanes and included by flight/hfp_long_lanes.cpp once per instruction set (AVX2 with FMA,
-// W = 4; AVX-512, W = 8), each time inside its own namespace, which defines before it: W; the
-// vector types D (double), I (std::int64_t), U (std::uint64_t) and Bytes (std::uint8_t) of W
-// lanes (GCC's vector extension: the operators act lane by lane, a comparison gives -1 or 0 a
-// lane); DPCHECK_LANE (an always-inline helper) and DPCHECK_KERNEL (a loop), each with the
-// instruction set's target; and lanes_sqrt, lanes_nearest (round to nearest), lanes_columns (three
-// registers of interleaved x, y, z words into columns) and lanes_gather9 (word k of W matrices of
-// nine). Where the compiler fuses a multiply and an add, one rounding is removed: every bound
-// below counts each operation's rounding separately, so it holds with fewer.
+// lanes and included by flight/hfp_long_lanes.cpp once per instruction set, each time inside its
+// own namespace, with DPCHECK_LANES_W (4: AVX2 with FMA; 8: AVX-512F and DQ) and
+// DPCHECK_LANES_TARGET (the target attribute's string) defined. The vector types are GCC's
+// vector extension: the operators act lane by lane, and a comparison gives -1 or 0 a lane.
+// Where the compiler fuses a multiply and an add, one rounding is removed: every bound below
+// counts each operation's rounding separately, so it holds with fewer.
 //
 // No include guard: this is not a header.
+
+constexpr int W = DPCHECK_LANES_W;
+using D = double __attribute__((vector_size(8 * DPCHECK_LANES_W)));
+using I = std::int64_t __attribute__((vector_size(8 * DPCHECK_LANES_W)));
+using U = std::uint64_t __attribute__((vector_size(8 * DPCHECK_LANES_W)));
+using Bytes = std::uint8_t __attribute__((vector_size(DPCHECK_LANES_W)));
+#define DPCHECK_LANE [[gnu::target(DPCHECK_LANES_TARGET), gnu::always_inline]] inline
+#define DPCHECK_KERNEL [[gnu::target(DPCHECK_LANES_TARGET)]]
+
+// The instructions the width names: the square root, rounding to the nearest integer, three
+// registers of interleaved x, y, z words into columns, and word k of W matrices of nine.
+#if DPCHECK_LANES_W == 4
+DPCHECK_LANE D lanes_sqrt(D x) { return D(_mm256_sqrt_pd(x)); }
+DPCHECK_LANE D lanes_nearest(D x) {
+  return D(_mm256_round_pd(x, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+}
+/// a = x0 y0 z0 x1, c = y1 z1 x2 y2, d = z2 x3 y3 z3.
+DPCHECK_LANE void lanes_columns(U a, U c, U d, U (&w)[3]) {
+  w[0] = __builtin_shuffle(__builtin_shuffle(a, c, U{0, 3, 6, 0}), d, U{0, 1, 2, 5});
+  w[1] = __builtin_shuffle(__builtin_shuffle(a, c, U{1, 4, 7, 0}), d, U{0, 1, 2, 6});
+  w[2] = __builtin_shuffle(__builtin_shuffle(a, c, U{2, 5, 0, 0}), d, U{0, 1, 4, 7});
+}
+DPCHECK_LANE U lanes_gather9(const long long* base) {
+  return U(_mm256_i64gather_epi64(base, _mm256_setr_epi64x(0, 9, 18, 27), 8));
+}
+#else
+// The masked forms, all lanes on: the unmasked ones start from _mm512_undefined_pd, which GCC 12
+// reports as maybe uninitialized.
+DPCHECK_LANE D lanes_sqrt(D x) { return D(_mm512_mask_sqrt_pd(x, 0xFF, x)); }
+DPCHECK_LANE D lanes_nearest(D x) {
+  return D(_mm512_mask_roundscale_pd(x, 0xFF, x, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+}
+/// a = x0 y0 z0 x1 y1 z1 x2 y2, c = z2 x3 y3 z3 x4 y4 z4 x5, d = y5 z5 x6 y6 z6 x7 y7 z7.
+DPCHECK_LANE void lanes_columns(U a, U c, U d, U (&w)[3]) {
+  w[0] = __builtin_shuffle(__builtin_shuffle(a, c, U{0, 3, 6, 9, 12, 15, 0, 0}), d,
+                           U{0, 1, 2, 3, 4, 5, 10, 13});
+  w[1] = __builtin_shuffle(__builtin_shuffle(a, c, U{1, 4, 7, 10, 13, 0, 0, 0}), d,
+                           U{0, 1, 2, 3, 4, 8, 11, 14});
+  w[2] = __builtin_shuffle(__builtin_shuffle(a, c, U{2, 5, 8, 11, 14, 0, 0, 0}), d,
+                           U{0, 1, 2, 3, 4, 9, 12, 15});
+}
+DPCHECK_LANE U lanes_gather9(const long long* base) {
+  return U(_mm512_mask_i64gather_epi64(_mm512_setzero_si512(), 0xFF,
+                                       _mm512_setr_epi64(0, 9, 18, 27, 36, 45, 54, 63), base, 8));
+}
+#endif
 
 // The allowance of one operation, 2^-48 of its operands' magnitude bound (in the rules below:
 // 32 units of 2^-53). What it covers, in units of 2^-53 of that bound: the long operation's own
@@ -125,7 +168,7 @@ DPCHECK_LANE E root(const E& x, bool as_coded, I& open) {
     const D h = f * (x.r / x.f + 0x1p-51);
     const U exponent = U(f - 2 * h) & 0x7FF0000000000000ull;
     const D g = D(exponent - (std::uint64_t{23} << 52));
-    const D q = f / g;  // exact: a power of two
+    const D q = f / g;                                 // exact: a power of two
     const D distance = mag(q - lanes_nearest(q)) * g;  // exact
     open |= ~(distance > h * 2);
   }
@@ -419,3 +462,6 @@ DPCHECK_KERNEL void cross_test(const Enclosures& u, const Enclosures& v, hfp64 s
     count(b, open);
   }
 }
+
+#undef DPCHECK_LANE
+#undef DPCHECK_KERNEL
