@@ -267,6 +267,20 @@ std::vector<ln::Path> paths() {
   return p;
 }
 
+/// Every pipeline on every width: (path, end points, test).
+struct Pipeline {
+  ln::Path path;
+  Ends ends;
+  LosTest test;
+};
+std::vector<Pipeline> pipelines(const std::vector<ln::Path>& ps) {
+  std::vector<Pipeline> out;
+  for (ln::Path path : ps)
+    for (Ends ends : {Ends::raw, Ends::unitized})
+      for (LosTest test : {LosTest::inner, LosTest::cross}) out.push_back({path, ends, test});
+  return out;
+}
+
 TEST(HfpLongLanes, LosPairsAreTheScalarRoutines) {
   const auto ps = paths();
   if (ps.empty()) GTEST_SKIP() << "this processor has no long lanes (AVX2 with FMA)";
@@ -276,53 +290,49 @@ TEST(HfpLongLanes, LosPairsAreTheScalarRoutines) {
       {.sqrt = fl::SqrtModel::exact_truncated},
       {.unit = fl::UnitModel::vv6_dot},
   };
-  for (ln::Path path : ps)
-    for (Ends ends : {Ends::raw, Ends::unitized})
-      for (LosTest test : {LosTest::inner, LosTest::cross})
-        for (std::size_t k = 0; k < policies.size(); ++k) {
-          if (ends == Ends::raw && policies[k].unit == fl::UnitModel::vv6_dot) continue;
-          const fl::PolicyScope scope(policies[k]);
-          const std::size_t n = static_cast<std::size_t>(k == 0 ? kPairs : kPairs / 10);
-          // The exact matrix in every other policy for raw end points; unitized ones take the
-          // small-angle matrix, as the memo's fix 2 does (under an orthogonal matrix an exactly
-          // unit vector's squares may sum to 1 exactly, which DSQRT's check leaves open).
-          const bool exact = (k % 2) == 1 && ends == Ends::raw;
-          const Data d = los_pairs(n, 0x4C4F4E47 + k, exact, false);
-          const Tally t = run(d, ends, test, threshold(test), path);
-          const std::string what = label(ends, test, path, policies[k]);
-          expect_clean(t, what);
-          if (policies[k].unit == fl::UnitModel::vv6_dot && ends == Ends::unitized) {
-            EXPECT_EQ(t.settled, 0) << what << ": the idealized UNIT is the scalar routine's";
-          } else {
-            // The bound is not vacuous: each radius is a small multiple of the format's last
-            // digit (DSQRT's 2^-30 under unitized end points), and the lanes settle almost every
-            // LOS pair, except where settling would take DSQRT's argument to a few units of the
-            // short format (the check for a zero residual).
-            EXPECT_LT(t.widest, ends == Ends::raw ? 0x1p-44 : 0x1p-28) << what;
-            if (!settles_few(ends, test)) {
-              EXPECT_GE(t.settled, t.pairs * 99 / 100) << what;
-            }
-          }
+  for (const auto& [path, ends, test] : pipelines(ps))
+    for (std::size_t k = 0; k < policies.size(); ++k) {
+      if (ends == Ends::raw && policies[k].unit == fl::UnitModel::vv6_dot) continue;
+      const fl::PolicyScope scope(policies[k]);
+      const std::size_t n = static_cast<std::size_t>(k == 0 ? kPairs : kPairs / 10);
+      // The exact matrix in every other policy for raw end points; unitized ones take the
+      // small-angle matrix, as the memo's fix 2 does (under an orthogonal matrix an exactly
+      // unit vector's squares may sum to 1 exactly, which DSQRT's check leaves open).
+      const bool exact = (k % 2) == 1 && ends == Ends::raw;
+      const Data d = los_pairs(n, 0x4C4F4E47 + k, exact, false);
+      const Tally t = run(d, ends, test, threshold(test), path);
+      const std::string what = label(ends, test, path, policies[k]);
+      expect_clean(t, what);
+      if (policies[k].unit == fl::UnitModel::vv6_dot && ends == Ends::unitized) {
+        EXPECT_EQ(t.settled, 0) << what << ": the idealized UNIT is the scalar routine's";
+      } else {
+        // The bound is not vacuous: each radius is a small multiple of the format's last
+        // digit (DSQRT's 2^-30 under unitized end points), and the lanes settle almost every
+        // LOS pair, except where settling would take DSQRT's argument to a few units of the
+        // short format (the check for a zero residual).
+        EXPECT_LT(t.widest, ends == Ends::raw ? 0x1p-44 : 0x1p-28) << what;
+        if (!settles_few(ends, test)) {
+          EXPECT_GE(t.settled, t.pairs * 99 / 100) << what;
         }
+      }
+    }
 }
 
 TEST(HfpLongLanes, AMatrixAPairIsTheScalarRoutines) {
   const auto ps = paths();
   if (ps.empty()) GTEST_SKIP() << "this processor has no long lanes (AVX2 with FMA)";
-  for (ln::Path path : ps)
-    for (Ends ends : {Ends::raw, Ends::unitized})
-      for (LosTest test : {LosTest::inner, LosTest::cross}) {
-        // The exact matrix with raw end points, the small-angle one with unitized end points (an
-        // orthogonal chain keeps an exactly unit vector's squares at 1, open: see above).
-        const Data d =
-            los_pairs(static_cast<std::size_t>(kPairs / 10), 0x45414348, ends == Ends::raw, true);
-        const Tally t = run(d, ends, test, threshold(test), path);
-        const std::string what = std::string("a matrix a pair, ") + label(ends, test, path, {});
-        expect_clean(t, what);
-        if (!settles_few(ends, test)) {
-          EXPECT_GE(t.settled, t.pairs * 99 / 100) << what;
-        }
-      }
+  for (const auto& [path, ends, test] : pipelines(ps)) {
+    // The exact matrix with raw end points, the small-angle one with unitized end points (an
+    // orthogonal chain keeps an exactly unit vector's squares at 1, open: see above).
+    const Data d =
+        los_pairs(static_cast<std::size_t>(kPairs / 10), 0x45414348, ends == Ends::raw, true);
+    const Tally t = run(d, ends, test, threshold(test), path);
+    const std::string what = std::string("a matrix a pair, ") + label(ends, test, path, {});
+    expect_clean(t, what);
+    if (!settles_few(ends, test)) {
+      EXPECT_GE(t.settled, t.pairs * 99 / 100) << what;
+    }
+  }
 }
 
 // Words of the whole range around the window: whatever the lanes settle is the scalar
@@ -330,40 +340,37 @@ TEST(HfpLongLanes, AMatrixAPairIsTheScalarRoutines) {
 TEST(HfpLongLanes, WordsAroundTheWindowAreTheScalarRoutines) {
   const auto ps = paths();
   if (ps.empty()) GTEST_SKIP() << "this processor has no long lanes (AVX2 with FMA)";
-  for (ln::Path path : ps)
-    for (bool each : {false, true})
-      for (Ends ends : {Ends::raw, Ends::unitized})
-        for (LosTest test : {LosTest::inner, LosTest::cross}) {
-          const Data d = wild_pairs(static_cast<std::size_t>(kPairs / 10), 0x57494C44 + each, each);
-          // A threshold in the middle of the values these pairs give.
-          const hfp64 t = test == LosTest::inner ? hfp64(0.0) : hfp64(1.0);
-          const Tally tally = run(d, ends, test, t, path);
-          const std::string what = std::string("wild words") +
-                                   (each ? ", a matrix a pair, " : ", ") +
-                                   label(ends, test, path, {});
-          expect_clean(tally, what);
-          EXPECT_GT(tally.settled, 0) << what;
-          // Settled pairs have every word in the window (X'30'..X'50', or a true zero).
-          long outside_window = 0;
-          std::vector<std::uint8_t> open;
-          Tally unused;
-          for (std::size_t at = 0; at < d.u.size(); at += kChunk) {
-            const std::size_t n = std::min(kChunk, d.u.size() - at);
-            run_chunk(d, at, n, ends, test, t, path, unused, nullptr, &open);
-            for (std::size_t i = 0; i < n; ++i) {
-              if (open[i] != 0) continue;
-              auto bad = [](hfp64 w) {
-                const std::uint64_t c = (w.bits() >> 56) & 0x7F;
-                return !w.is_zero() && (c < 0x30 || c > 0x50 || w.fraction() < (1ull << 52));
-              };
-              for (int k = 0; k < 3; ++k)
-                outside_window += bad(d.u[at + i](k)) || bad(d.v[at + i](k)) ? 1 : 0;
-              if (d.m.size() > 1)
-                for (int k = 0; k < 9; ++k) outside_window += bad(d.m[at + i](k / 3, k % 3));
-            }
-          }
-          EXPECT_EQ(outside_window, 0) << what;
+  for (bool each : {false, true})
+    for (const auto& [path, ends, test] : pipelines(ps)) {
+      const Data d = wild_pairs(static_cast<std::size_t>(kPairs / 10), 0x57494C44 + each, each);
+      // A threshold in the middle of the values these pairs give.
+      const hfp64 t = test == LosTest::inner ? hfp64(0.0) : hfp64(1.0);
+      const Tally tally = run(d, ends, test, t, path);
+      const std::string what = std::string("wild words") + (each ? ", a matrix a pair, " : ", ") +
+                               label(ends, test, path, {});
+      expect_clean(tally, what);
+      EXPECT_GT(tally.settled, 0) << what;
+      // Settled pairs have every word in the window (X'30'..X'50', or a true zero).
+      long outside_window = 0;
+      std::vector<std::uint8_t> open;
+      Tally unused;
+      for (std::size_t at = 0; at < d.u.size(); at += kChunk) {
+        const std::size_t n = std::min(kChunk, d.u.size() - at);
+        run_chunk(d, at, n, ends, test, t, path, unused, nullptr, &open);
+        for (std::size_t i = 0; i < n; ++i) {
+          if (open[i] != 0) continue;
+          auto bad = [](hfp64 w) {
+            const std::uint64_t c = (w.bits() >> 56) & 0x7F;
+            return !w.is_zero() && (c < 0x30 || c > 0x50 || w.fraction() < (1ull << 52));
+          };
+          for (int k = 0; k < 3; ++k)
+            outside_window += bad(d.u[at + i](k)) || bad(d.v[at + i](k)) ? 1 : 0;
+          if (d.m.size() > 1)
+            for (int k = 0; k < 9; ++k) outside_window += bad(d.m[at + i](k / 3, k % 3));
         }
+      }
+      EXPECT_EQ(outside_window, 0) << what;
+    }
 }
 
 // A threshold equal to the scalar value (H > H is false; so is H < H) must not be settled the
@@ -373,36 +380,33 @@ TEST(HfpLongLanes, WordsAroundTheWindowAreTheScalarRoutines) {
 TEST(HfpLongLanes, ThresholdsAtTheScalarValue) {
   const auto ps = paths();
   if (ps.empty()) GTEST_SKIP() << "this processor has no long lanes (AVX2 with FMA)";
-  for (ln::Path path : ps)
-    for (Ends ends : {Ends::raw, Ends::unitized})
-      for (LosTest test : {LosTest::inner, LosTest::cross}) {
-        const Data all = los_pairs(2000, 0x54485245, false, false);
-        long wrong_by_centre = 0, settled = 0;
-        Tally tally;
-        for (std::size_t i = 0; i < all.u.size(); ++i) {
-          // Eight copies of pair i (a whole block at either width), at its own scalar value.
-          Data d;
-          d.m = all.m;
-          d.u.assign(8, all.u[i]);
-          d.v.assign(8, all.v[i]);
-          const Scalar s = scalar(all.m[0], all.u[i], all.v[i], ends, test, threshold(test));
-          const hfp64 h =
-              test == LosTest::inner ? s.a.dot(s.b) : fl::hal_abval(fl::hal_cross(s.a, s.b));
-          std::vector<std::uint8_t> decided, open;
-          std::vector<double> centre;
-          run_chunk(d, 0, 8, ends, test, h, path, tally, &decided, &open, &centre);
-          settled += open[0] == 0 ? 1 : 0;
-          const bool by_centre = test == LosTest::inner ? centre[0] > static_cast<double>(h)
-                                                        : centre[0] < static_cast<double>(h);
-          wrong_by_centre += by_centre ? 1 : 0;  // the scalar decision is false
-        }
-        const std::string what =
-            std::string("thresholds at the value, ") + label(ends, test, path, {});
-        std::printf("%s: %ld of %ld settled; the binary64 value alone decides %ld wrongly\n",
-                    what.c_str(), settled, static_cast<long>(all.u.size()), wrong_by_centre);
-        expect_clean(tally, what);
-        EXPECT_GT(wrong_by_centre, 0) << what;
-      }
+  for (const auto& [path, ends, test] : pipelines(ps)) {
+    const Data all = los_pairs(2000, 0x54485245, false, false);
+    long wrong_by_centre = 0, settled = 0;
+    Tally tally;
+    for (std::size_t i = 0; i < all.u.size(); ++i) {
+      // Eight copies of pair i (a whole block at either width), at its own scalar value.
+      Data d;
+      d.m = all.m;
+      d.u.assign(8, all.u[i]);
+      d.v.assign(8, all.v[i]);
+      const Scalar s = scalar(all.m[0], all.u[i], all.v[i], ends, test, threshold(test));
+      const hfp64 h =
+          test == LosTest::inner ? s.a.dot(s.b) : fl::hal_abval(fl::hal_cross(s.a, s.b));
+      std::vector<std::uint8_t> decided, open;
+      std::vector<double> centre;
+      run_chunk(d, 0, 8, ends, test, h, path, tally, &decided, &open, &centre);
+      settled += open[0] == 0 ? 1 : 0;
+      const bool by_centre = test == LosTest::inner ? centre[0] > static_cast<double>(h)
+                                                    : centre[0] < static_cast<double>(h);
+      wrong_by_centre += by_centre ? 1 : 0;  // the scalar decision is false
+    }
+    const std::string what = std::string("thresholds at the value, ") + label(ends, test, path, {});
+    std::printf("%s: %ld of %ld settled; the binary64 value alone decides %ld wrongly\n",
+                what.c_str(), settled, static_cast<long>(all.u.size()), wrong_by_centre);
+    expect_clean(tally, what);
+    EXPECT_GT(wrong_by_centre, 0) << what;
+  }
 }
 
 // Directed events: zero components (the rows' 0 + 0), a zero end point (UNIT's AERROR 28),
@@ -459,32 +463,30 @@ TEST(HfpLongLanes, DirectedEvents) {
       expect_clean(tally, "a dot product that underflows");
     }
   }
-  for (ln::Path path : ps)
-    for (Ends ends : {Ends::raw, Ends::unitized})
-      for (LosTest test : {LosTest::inner, LosTest::cross})
-        for (const Case& c : cases) {
-          Data d;
-          d.m.push_back(dp_matrix(0.002, false));
-          d.u.assign(9, c.u);  // a whole block and a tail
-          d.v.assign(9, c.v);
-          Tally tally;
-          std::vector<std::uint8_t> decided, open;
-          run_chunk(d, 0, 9, ends, test, threshold(test), path, tally, &decided, &open);
-          const std::string what = std::string(c.what) + ", " + label(ends, test, path, {});
-          expect_clean(tally, what);
-          for (int i : {0, 8}) {  // in the block and in the tail
-            const std::size_t k = static_cast<std::size_t>(i);
-            if (c.want == Want::open_unitized && ends == Ends::unitized) {
-              EXPECT_NE(open[k], 0) << what;
-            }
-            if (c.want == Want::open_cross && test == LosTest::cross) {
-              EXPECT_NE(open[k], 0) << what;
-            }
-            if (c.want == Want::settled && !settles_few(ends, test)) {
-              EXPECT_EQ(open[k], 0) << what;
-            }
-          }
+  for (const auto& [path, ends, test] : pipelines(ps))
+    for (const Case& c : cases) {
+      Data d;
+      d.m.push_back(dp_matrix(0.002, false));
+      d.u.assign(9, c.u);  // a whole block and a tail
+      d.v.assign(9, c.v);
+      Tally tally;
+      std::vector<std::uint8_t> decided, open;
+      run_chunk(d, 0, 9, ends, test, threshold(test), path, tally, &decided, &open);
+      const std::string what = std::string(c.what) + ", " + label(ends, test, path, {});
+      expect_clean(tally, what);
+      for (int i : {0, 8}) {  // in the block and in the tail
+        const std::size_t k = static_cast<std::size_t>(i);
+        if (c.want == Want::open_unitized && ends == Ends::unitized) {
+          EXPECT_NE(open[k], 0) << what;
         }
+        if (c.want == Want::open_cross && test == LosTest::cross) {
+          EXPECT_NE(open[k], 0) << what;
+        }
+        if (c.want == Want::settled && !settles_few(ends, test)) {
+          EXPECT_EQ(open[k], 0) << what;
+        }
+      }
+    }
 }
 
 }  // namespace
