@@ -1,6 +1,7 @@
 #include "flight/hfp_long_lanes.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <stdexcept>
 
@@ -12,6 +13,11 @@
 namespace dpcheck::flight::lanes {
 
 namespace long_detail {
+
+// The kernel reads W vectors (three words each) and W matrices (nine words each) as contiguous
+// words.
+static_assert(sizeof(Vec3d) == 3 * sizeof(std::uint64_t) &&
+              sizeof(Mat3d) == 9 * sizeof(std::uint64_t));
 
 /// Every element open: no lanes, or a policy the lanes do not model.
 void all_open(std::uint8_t* open, std::size_t n) { std::fill(open, open + n, std::uint8_t{1}); }
@@ -50,6 +56,8 @@ int width(Path) { return 0; }
 #endif  // DPCHECK_LONG_LANES_X86
 
 }  // namespace long_detail
+
+int long_lanes_width(Path path) { return long_detail::width(path); }
 
 // Each public function runs the kernel of the width this processor and path allow.
 #ifdef DPCHECK_LONG_LANES_X86

@@ -35,6 +35,10 @@ namespace dpcheck::flight::lanes {
 using Vec3d = Eigen::Matrix<hfp64, 3, 1>;
 using Mat3d = Eigen::Matrix<hfp64, 3, 3>;
 
+/// The widest long lanes this processor runs under `path`: 8 (AVX-512F and DQ), 4 (AVX2 with
+/// FMA), or 0 (none: every element open). Path::avx2 caps it at 4.
+int long_lanes_width(Path path = Path::automatic);
+
 /// Long 3-vectors enclosed in binary64, held as columns: element i's components as the scalar
 /// routine forms them lie within (rx, ry, rz)[i] of (x, y, z)[i]. events[i] counts the
 /// significance events certain in forming them (stages add to it); open[i] != 0 marks an

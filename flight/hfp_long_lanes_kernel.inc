@@ -390,24 +390,35 @@ DPCHECK_LANE E splat_word(hfp64 t, I& open) {
 }
 
 /// Decisions of a block stored, with the lane counts.
-DPCHECK_LANE void decisions(std::uint8_t* out, const Block& b, I accept, I open) {
-  for (int l = 0; l < b.lanes(); ++l)
+/// A block's decisions stored (0 where open); returns how many of its lanes are open.
+DPCHECK_LANE int decisions(std::uint8_t* out, const Block& b, I accept, I open) {
+  if (b.whole()) {
+    const Bytes d = __builtin_convertvector(accept & ~open & 1, Bytes);
+    const Bytes o = __builtin_convertvector(open & 1, Bytes);
+    std::memcpy(out + b.at, &d, W);
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &o, W);
+    return std::popcount(bits);
+  }
+  int opened = 0;
+  for (int l = 0; l < b.lanes(); ++l) {
     out[b.at + static_cast<std::size_t>(l)] = accept[l] != 0 && open[l] == 0 ? 1 : 0;
+    opened += open[l] != 0 ? 1 : 0;
+  }
+  return opened;
 }
 
-DPCHECK_LANE void count(const Block& b, I open) {
-  for (int l = 0; l < b.lanes(); ++l) {
-    if (open[l] != 0)
-      ++counts().long_open;
-    else
-      ++counts().long_settled;
-  }
+/// The lanes' tally (Counts), once a call.
+void count(std::size_t n, std::size_t opened) {
+  counts().long_open += opened;
+  counts().long_settled += n - opened;
 }
 
 DPCHECK_KERNEL void dot_test(const Enclosures& u, const Enclosures& v, hfp64 t, std::uint8_t* out,
                              std::size_t n, std::uint8_t* ev_out, std::uint8_t* open_out) {
   I t_open = I{};
   const E tt = splat_word(t, t_open);
+  std::size_t opened = 0;
   for (std::size_t at = 0; at < n; at += W) {
     const Block b{at, n};
     I events = I{}, open = t_open;
@@ -418,10 +429,10 @@ DPCHECK_KERNEL void dot_test(const Enclosures& u, const Enclosures& v, hfp64 t, 
     I above, below;
     compare(d, tt, above, below);
     open |= ~(above | below);
-    decisions(out, b, above, open);
+    opened += static_cast<std::size_t>(decisions(out, b, above, open));
     mark(ev_out, open_out, b, events, open);
-    count(b, open);
   }
+  count(n, opened);
 }
 
 DPCHECK_KERNEL void cross_test(const Enclosures& u, const Enclosures& v, hfp64 sin_tol,
@@ -430,6 +441,7 @@ DPCHECK_KERNEL void cross_test(const Enclosures& u, const Enclosures& v, hfp64 s
   I t_open = I{};
   const E tt = splat_word(sin_tol, t_open);
   const E zero = {splat(0), splat(0)};
+  std::size_t opened = 0;
   for (std::size_t at = 0; at < n; at += W) {
     const Block b{at, n};
     I events = I{}, open = t_open;
@@ -457,10 +469,10 @@ DPCHECK_KERNEL void cross_test(const Enclosures& u, const Enclosures& v, hfp64 s
     dot_open |= ~(positive | not_positive);
     events += dot_events & below;
     open |= dot_open & below;
-    decisions(out, b, below & positive, open);
+    opened += static_cast<std::size_t>(decisions(out, b, below & positive, open));
     mark(ev_out, open_out, b, events, open);
-    count(b, open);
   }
+  count(n, opened);
 }
 
 #undef DPCHECK_LANE

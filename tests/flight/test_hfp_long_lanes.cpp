@@ -256,14 +256,13 @@ bool settles_few(Ends ends, LosTest test) {
          fl::policy().sqrt == fl::SqrtModel::as_coded;
 }
 
+/// The widths this processor has: automatic (the widest), and AVX2 where that is narrower.
 std::vector<ln::Path> paths() {
   std::vector<ln::Path> p;
-  for (ln::Path x : {ln::Path::automatic, ln::Path::avx2}) {
-    // A width with no lanes settles nothing: then there is nothing to hold.
-    Data d = los_pairs(8, 1, false, false);
-    Tally t = run(d, Ends::raw, LosTest::inner, threshold(LosTest::inner), x);
-    if (t.settled > 0) p.push_back(x);
-  }
+  if (ln::long_lanes_width(ln::Path::automatic) > 0) p.push_back(ln::Path::automatic);
+  if (ln::long_lanes_width(ln::Path::avx2) > 0 &&
+      ln::long_lanes_width(ln::Path::avx2) != ln::long_lanes_width(ln::Path::automatic))
+    p.push_back(ln::Path::avx2);
   return p;
 }
 

@@ -5,7 +5,7 @@
 // before it (a DP matrix with an entry of 16^62 and one pair whose end point overflows), under both
 // add policies. And the lanes do the work where the pieces have them: in hfp32 the raw end points
 // and the inner-product test (flight/hfp_lanes.hpp, whose own tests hold them bit for bit to the
-// scalar stages).
+// scalar stages), in hfp64 the long format's enclosures (flight/hfp_long_lanes.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "flight/hfp_lanes.hpp"
+#include "flight/hfp_long_lanes.hpp"
 #include "mutants/registry.hpp"
 #include "variants/all.hpp"
 #include "variants/decimal.hpp"
@@ -247,6 +248,36 @@ TEST(Decide, TheFlightArithmeticUsesTheLanes) {
       EXPECT_EQ(blocks, want) << e->name << ", matrices " << matrices;
       EXPECT_GE(after.lane_blocks - before.lane_blocks, blocks * 99 / 100)
           << e->name << ", matrices " << matrices;
+    }
+  }
+}
+
+// In hfp64 each of the memo's designs decides in the long format's lanes (enclosures in
+// binary64, flight/hfp_long_lanes.hpp), the pairs they leave open by the loop: counted by the
+// lanes' own tally, so a decide that quietly fell back to the loop fails here.
+TEST(Decide, TheLongFormatUsesItsLanes) {
+  if (fl::lanes::long_lanes_width() == 0) GTEST_SKIP() << "this processor has no long lanes";
+  const Pairs p = make_pairs(4096, 8);
+  const std::vector<Vec3<vs::hfp64>> u = in_t<vs::hfp64>(p.u), v = in_t<vs::hfp64>(p.v);
+  const auto th = vs::make_thresholds<vs::hfp64>(kTol12);
+  for (vs::Design d : {vs::Design::approx_dp, vs::Design::exact_dp, vs::Design::unitized_endpoints,
+                       vs::Design::cross_product}) {
+    const Entry* e = vs::registry().first_of(d);
+    ASSERT_NE(e, nullptr);
+    const auto dp = e->ops<vs::hfp64>().dp(vs::from_decimal<vs::hfp64>("0.002"));
+    for (std::size_t matrices : {std::size_t{1}, u.size()}) {  // one, or one a pair
+      const std::vector<vs::Mat3<vs::hfp64>> m(matrices, dp);
+      const fl::lanes::Counts before = fl::lanes::counts();
+      std::vector<std::uint8_t> out(u.size());
+      e->ops<vs::hfp64>().decide(m, u, v, th, out);
+      const fl::lanes::Counts after = fl::lanes::counts();
+      const std::uint64_t settled = after.long_settled - before.long_settled;
+      const std::uint64_t open = after.long_open - before.long_open;
+      std::printf("%s in hfp64: %llu pairs settled in lanes, %llu open\n",
+                  std::string(e->name).c_str(), static_cast<unsigned long long>(settled),
+                  static_cast<unsigned long long>(open));
+      EXPECT_EQ(settled + open, u.size()) << e->name << ", matrices " << matrices;
+      EXPECT_GE(settled, u.size() * 99 / 100) << e->name << ", matrices " << matrices;
     }
   }
 }
