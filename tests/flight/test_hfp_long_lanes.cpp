@@ -158,34 +158,43 @@ bool contains(hfp64 h, double f, double r) {
 
 constexpr std::size_t kChunk = 4096;
 
-/// The lanes on pairs [at, at + n) of d, each settled pair against the scalar routines.
-void run_chunk(const Data& d, std::size_t at, std::size_t n, Ends ends, LosTest test, hfp64 t,
-               ln::Path path, Tally& tally, std::vector<std::uint8_t>* decided_out = nullptr,
-               std::vector<std::uint8_t>* open_out = nullptr,
-               std::vector<double>* centre_dot = nullptr) {
-  std::vector<double> col(12 * n);
-  std::vector<std::uint8_t> events(n, 0), open(n, 0), decided(n, 0);
-  auto at_col = [&](int k) { return col.data() + static_cast<std::size_t>(k) * n; };
-  const ln::Enclosures eu{at_col(0), at_col(1), at_col(2),     at_col(3),
-                          at_col(4), at_col(5), events.data(), open.data()};
-  const ln::Enclosures ev{at_col(6),  at_col(7),  at_col(8),     at_col(9),
-                          at_col(10), at_col(11), events.data(), open.data()};
-  const std::span<const Mat3d> m =
-      d.m.size() == 1 ? std::span<const Mat3d>(d.m) : std::span<const Mat3d>(d.m).subspan(at, n);
-  const std::span<const Vec3d> u = std::span<const Vec3d>(d.u).subspan(at, n);
-  const std::span<const Vec3d> v = std::span<const Vec3d>(d.v).subspan(at, n);
-  ln::enclose_matvec(m, u, eu, path);
-  ln::enclose_matvec(m, v, ev, path);
-  if (ends == Ends::unitized) ln::enclose_unit(eu, n, path), ln::enclose_unit(ev, n, path);
-  if (test == LosTest::inner)
-    ln::decide_dot(eu, ev, t, decided, events.data(), open.data(), path);
-  else
-    ln::decide_cross(eu, ev, t, decided, events.data(), open.data(), path);
-  for (std::size_t i = 0; i < n; ++i) {
-    ++tally.pairs;
-    if (open[i] != 0) continue;
+/// One width's lanes over a chunk of pairs: the enclosures, decisions, events and open marks.
+struct Lanes {
+  std::vector<double> col = std::vector<double>(12 * kChunk);
+  std::vector<std::uint8_t> events = std::vector<std::uint8_t>(kChunk),
+                            open = std::vector<std::uint8_t>(kChunk),
+                            decided = std::vector<std::uint8_t>(kChunk);
+  ln::Enclosures eu{}, ev{};
+
+  /// The stages on pairs [at, at + n) of d (n <= kChunk).
+  void run(const Data& d, std::size_t at, std::size_t n, Ends ends, LosTest test, hfp64 t,
+           ln::Path path) {
+    std::fill_n(events.begin(), n, std::uint8_t{0});
+    std::fill_n(open.begin(), n, std::uint8_t{0});
+    auto c = [&](int k) { return col.data() + static_cast<std::size_t>(k) * kChunk; };
+    eu = {c(0), c(1), c(2), c(3), c(4), c(5), events.data(), open.data()};
+    ev = {c(6), c(7), c(8), c(9), c(10), c(11), events.data(), open.data()};
+    const auto m = matrices(d, at, n);
+    const std::span<const Vec3d> u = std::span<const Vec3d>(d.u).subspan(at, n);
+    const std::span<const Vec3d> v = std::span<const Vec3d>(d.v).subspan(at, n);
+    ln::enclose_matvec(m, u, eu, path);
+    ln::enclose_matvec(m, v, ev, path);
+    if (ends == Ends::unitized) ln::enclose_unit(eu, n, path), ln::enclose_unit(ev, n, path);
+    const std::span<std::uint8_t> out = std::span(decided).first(n);
+    if (test == LosTest::inner)
+      ln::decide_dot(eu, ev, t, out, events.data(), open.data(), path);
+    else
+      ln::decide_cross(eu, ev, t, out, events.data(), open.data(), path);
+  }
+
+  static std::span<const Mat3d> matrices(const Data& d, std::size_t at, std::size_t n) {
+    return d.m.size() == 1 ? std::span<const Mat3d>(d.m)
+                           : std::span<const Mat3d>(d.m).subspan(at, n);
+  }
+
+  /// Pair i of the chunk, settled, against its scalar outcome.
+  void compare(std::size_t i, const Scalar& s, Tally& tally) const {
     ++tally.settled;
-    const Scalar s = scalar(m.size() == 1 ? m[0] : m[i], u[i], v[i], ends, test, t);
     tally.interrupted += s.interrupted ? 1 : 0;
     tally.wrong_decision += s.accepted != (decided[i] != 0) ? 1 : 0;
     tally.wrong_events += s.significance != events[i] || s.underflow != 0 ? 1 : 0;
@@ -202,27 +211,54 @@ void run_chunk(const Data& d, std::size_t at, std::size_t n, Ends ends, LosTest 
       }
     }
   }
-  if (decided_out) *decided_out = decided;
-  if (open_out) *open_out = open;
-  if (centre_dot) {
-    centre_dot->resize(n);
+
+  /// The binary64 value the test compares, from the enclosures' centres alone (no radius).
+  double centre(std::size_t i, LosTest test) const {
+    const double a[3] = {eu.x[i], eu.y[i], eu.z[i]}, b[3] = {ev.x[i], ev.y[i], ev.z[i]};
+    if (test == LosTest::inner) return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2];
+    const double c[3] = {b[2] * a[1] - b[1] * a[2], a[2] * b[0] - a[0] * b[2],
+                         a[0] * b[1] - a[1] * b[0]};
+    return std::sqrt((c[2] * c[2] + c[1] * c[1]) + c[0] * c[0]);
+  }
+};
+
+/// Every width of `paths` over d, each settled pair against the scalar routines (formed once a
+/// pair for all widths): a tally a width.
+std::vector<Tally> run(const Data& d, Ends ends, LosTest test, hfp64 t,
+                       const std::vector<ln::Path>& paths) {
+  std::vector<Tally> tallies(paths.size());
+  std::vector<Lanes> lanes(paths.size());
+  for (std::size_t at = 0; at < d.u.size(); at += kChunk) {
+    const std::size_t n = std::min(kChunk, d.u.size() - at);
+    for (std::size_t p = 0; p < paths.size(); ++p) lanes[p].run(d, at, n, ends, test, t, paths[p]);
+    const auto m = Lanes::matrices(d, at, n);
     for (std::size_t i = 0; i < n; ++i) {
-      const double a[3] = {eu.x[i], eu.y[i], eu.z[i]}, b[3] = {ev.x[i], ev.y[i], ev.z[i]};
-      if (test == LosTest::inner) {
-        (*centre_dot)[i] = (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2];
-      } else {
-        const double c[3] = {b[2] * a[1] - b[1] * a[2], a[2] * b[0] - a[0] * b[2],
-                             a[0] * b[1] - a[1] * b[0]};
-        (*centre_dot)[i] = std::sqrt((c[2] * c[2] + c[1] * c[1]) + c[0] * c[0]);
+      bool any = false;
+      for (std::size_t p = 0; p < paths.size(); ++p) {
+        ++tallies[p].pairs;
+        any = any || lanes[p].open[i] == 0;
       }
+      if (!any) continue;
+      const Scalar s = scalar(m.size() == 1 ? m[0] : m[i], d.u[at + i], d.v[at + i], ends, test, t);
+      for (std::size_t p = 0; p < paths.size(); ++p)
+        if (lanes[p].open[i] == 0) lanes[p].compare(i, s, tallies[p]);
     }
   }
+  return tallies;
 }
 
-Tally run(const Data& d, Ends ends, LosTest test, hfp64 t, ln::Path path) {
+/// One width over all of d (at most kChunk pairs), its lanes kept for the caller to read.
+Tally run_one(const Data& d, Ends ends, LosTest test, hfp64 t, ln::Path path, Lanes& lanes) {
   Tally tally;
-  for (std::size_t at = 0; at < d.u.size(); at += kChunk)
-    run_chunk(d, at, std::min(kChunk, d.u.size() - at), ends, test, t, path, tally);
+  lanes.run(d, 0, d.u.size(), ends, test, t, path);
+  for (std::size_t i = 0; i < d.u.size(); ++i) {
+    ++tally.pairs;
+    if (lanes.open[i] == 0)
+      lanes.compare(i,
+                    scalar(Lanes::matrices(d, 0, d.u.size())[d.m.size() == 1 ? 0 : i], d.u[i],
+                           d.v[i], ends, test, t),
+                    tally);
+  }
   return tally;
 }
 
@@ -266,30 +302,31 @@ std::vector<ln::Path> paths() {
   return p;
 }
 
-/// Every pipeline on every width: (path, end points, test).
+/// The four pipelines: (end points, test).
 struct Pipeline {
-  ln::Path path;
   Ends ends;
   LosTest test;
 };
-std::vector<Pipeline> pipelines(const std::vector<ln::Path>& ps) {
+std::vector<Pipeline> pipelines() {
   std::vector<Pipeline> out;
-  for (ln::Path path : ps)
-    for (Ends ends : {Ends::raw, Ends::unitized})
-      for (LosTest test : {LosTest::inner, LosTest::cross}) out.push_back({path, ends, test});
+  for (Ends ends : {Ends::raw, Ends::unitized})
+    for (LosTest test : {LosTest::inner, LosTest::cross}) out.push_back({ends, test});
   return out;
 }
 
+#define DPCHECK_NEEDS_LONG_LANES(ps) \
+  if ((ps).empty()) GTEST_SKIP() << "this processor has no long lanes (AVX2 with FMA)"
+
 TEST(HfpLongLanes, LosPairsAreTheScalarRoutines) {
   const auto ps = paths();
-  if (ps.empty()) GTEST_SKIP() << "this processor has no long lanes (AVX2 with FMA)";
+  DPCHECK_NEEDS_LONG_LANES(ps);
   const std::vector<fl::Policy> policies = {
       {},
       {.add = fl::AddPolicy::wide},
       {.sqrt = fl::SqrtModel::exact_truncated},
       {.unit = fl::UnitModel::vv6_dot},
   };
-  for (const auto& [path, ends, test] : pipelines(ps))
+  for (const auto& [ends, test] : pipelines())
     for (std::size_t k = 0; k < policies.size(); ++k) {
       if (ends == Ends::raw && policies[k].unit == fl::UnitModel::vv6_dot) continue;
       const fl::PolicyScope scope(policies[k]);
@@ -299,16 +336,19 @@ TEST(HfpLongLanes, LosPairsAreTheScalarRoutines) {
       // unit vector's squares may sum to 1 exactly, which DSQRT's check leaves open).
       const bool exact = (k % 2) == 1 && ends == Ends::raw;
       const Data d = los_pairs(n, 0x4C4F4E47 + k, exact, false);
-      const Tally t = run(d, ends, test, threshold(test), path);
-      const std::string what = label(ends, test, path, policies[k]);
-      expect_clean(t, what);
-      if (policies[k].unit == fl::UnitModel::vv6_dot && ends == Ends::unitized) {
-        EXPECT_EQ(t.settled, 0) << what << ": the idealized UNIT is the scalar routine's";
-      } else {
-        // The bound is not vacuous: each radius is a small multiple of the format's last
-        // digit (DSQRT's 2^-30 under unitized end points), and the lanes settle almost every
-        // LOS pair, except where settling would take DSQRT's argument to a few units of the
-        // short format (the check for a zero residual).
+      const std::vector<Tally> tallies = run(d, ends, test, threshold(test), ps);
+      for (std::size_t p = 0; p < ps.size(); ++p) {
+        const Tally& t = tallies[p];
+        const std::string what = label(ends, test, ps[p], policies[k]);
+        expect_clean(t, what);
+        if (policies[k].unit == fl::UnitModel::vv6_dot && ends == Ends::unitized) {
+          EXPECT_EQ(t.settled, 0) << what << ": the idealized UNIT is the scalar routine's";
+          continue;
+        }
+        // The bound is not vacuous: each radius is a small multiple of the format's last digit
+        // (DSQRT's 2^-30 under unitized end points), and the lanes settle almost every LOS
+        // pair, except where settling would take DSQRT's argument to a few units of the short
+        // format (the check for a zero residual).
         EXPECT_LT(t.widest, ends == Ends::raw ? 0x1p-44 : 0x1p-28) << what;
         if (!settles_few(ends, test)) {
           EXPECT_GE(t.settled, t.pairs * 99 / 100) << what;
@@ -319,56 +359,60 @@ TEST(HfpLongLanes, LosPairsAreTheScalarRoutines) {
 
 TEST(HfpLongLanes, AMatrixAPairIsTheScalarRoutines) {
   const auto ps = paths();
-  if (ps.empty()) GTEST_SKIP() << "this processor has no long lanes (AVX2 with FMA)";
-  for (const auto& [path, ends, test] : pipelines(ps)) {
+  DPCHECK_NEEDS_LONG_LANES(ps);
+  for (const auto& [ends, test] : pipelines()) {
     // The exact matrix with raw end points, the small-angle one with unitized end points (an
     // orthogonal chain keeps an exactly unit vector's squares at 1, open: see above).
     const Data d =
         los_pairs(static_cast<std::size_t>(kPairs / 10), 0x45414348, ends == Ends::raw, true);
-    const Tally t = run(d, ends, test, threshold(test), path);
-    const std::string what = std::string("a matrix a pair, ") + label(ends, test, path, {});
-    expect_clean(t, what);
-    if (!settles_few(ends, test)) {
-      EXPECT_GE(t.settled, t.pairs * 99 / 100) << what;
+    const std::vector<Tally> tallies = run(d, ends, test, threshold(test), ps);
+    for (std::size_t p = 0; p < ps.size(); ++p) {
+      const std::string what = std::string("a matrix a pair, ") + label(ends, test, ps[p], {});
+      expect_clean(tallies[p], what);
+      if (!settles_few(ends, test)) {
+        EXPECT_GE(tallies[p].settled, tallies[p].pairs * 99 / 100) << what;
+      }
     }
   }
+}
+
+/// Whether a word is outside the lanes' window (X'30'..X'50' normalized, or a true zero).
+bool outside_window(hfp64 w) {
+  const std::uint64_t c = (w.bits() >> 56) & 0x7F;
+  return !w.is_zero() && (c < 0x30 || c > 0x50 || w.fraction() < (std::uint64_t{1} << 52));
 }
 
 // Words of the whole range around the window: whatever the lanes settle is the scalar
 // routines', and they settle nothing with a word outside it.
 TEST(HfpLongLanes, WordsAroundTheWindowAreTheScalarRoutines) {
   const auto ps = paths();
-  if (ps.empty()) GTEST_SKIP() << "this processor has no long lanes (AVX2 with FMA)";
+  DPCHECK_NEEDS_LONG_LANES(ps);
   for (bool each : {false, true})
-    for (const auto& [path, ends, test] : pipelines(ps)) {
+    for (const auto& [ends, test] : pipelines()) {
       const Data d = wild_pairs(static_cast<std::size_t>(kPairs / 10), 0x57494C44 + each, each);
       // A threshold in the middle of the values these pairs give.
       const hfp64 t = test == LosTest::inner ? hfp64(0.0) : hfp64(1.0);
-      const Tally tally = run(d, ends, test, t, path);
-      const std::string what = std::string("wild words") + (each ? ", a matrix a pair, " : ", ") +
-                               label(ends, test, path, {});
-      expect_clean(tally, what);
-      EXPECT_GT(tally.settled, 0) << what;
-      // Settled pairs have every word in the window (X'30'..X'50', or a true zero).
-      long outside_window = 0;
-      std::vector<std::uint8_t> open;
-      Tally unused;
-      for (std::size_t at = 0; at < d.u.size(); at += kChunk) {
-        const std::size_t n = std::min(kChunk, d.u.size() - at);
-        run_chunk(d, at, n, ends, test, t, path, unused, nullptr, &open);
-        for (std::size_t i = 0; i < n; ++i) {
-          if (open[i] != 0) continue;
-          auto bad = [](hfp64 w) {
-            const std::uint64_t c = (w.bits() >> 56) & 0x7F;
-            return !w.is_zero() && (c < 0x30 || c > 0x50 || w.fraction() < (1ull << 52));
-          };
-          for (int k = 0; k < 3; ++k)
-            outside_window += bad(d.u[at + i](k)) || bad(d.v[at + i](k)) ? 1 : 0;
-          if (d.m.size() > 1)
-            for (int k = 0; k < 9; ++k) outside_window += bad(d.m[at + i](k / 3, k % 3));
+      const std::vector<Tally> tallies = run(d, ends, test, t, ps);
+      for (std::size_t p = 0; p < ps.size(); ++p) {
+        const std::string what = std::string("wild words") + (each ? ", a matrix a pair, " : ", ") +
+                                 label(ends, test, ps[p], {});
+        expect_clean(tallies[p], what);
+        EXPECT_GT(tallies[p].settled, 0) << what;
+        long outside = 0;
+        Lanes lanes;
+        for (std::size_t at = 0; at < d.u.size(); at += kChunk) {
+          const std::size_t n = std::min(kChunk, d.u.size() - at);
+          lanes.run(d, at, n, ends, test, t, ps[p]);
+          for (std::size_t i = 0; i < n; ++i) {
+            if (lanes.open[i] != 0) continue;
+            for (int k = 0; k < 3; ++k)
+              outside += outside_window(d.u[at + i](k)) || outside_window(d.v[at + i](k)) ? 1 : 0;
+            if (d.m.size() > 1)
+              for (int k = 0; k < 9; ++k) outside += outside_window(d.m[at + i](k / 3, k % 3));
+          }
         }
+        EXPECT_EQ(outside, 0) << what << ": settled pairs with a word outside the window";
       }
-      EXPECT_EQ(outside_window, 0) << what;
     }
 }
 
@@ -378,42 +422,48 @@ TEST(HfpLongLanes, WordsAroundTheWindowAreTheScalarRoutines) {
 // radius is what decides them right.
 TEST(HfpLongLanes, ThresholdsAtTheScalarValue) {
   const auto ps = paths();
-  if (ps.empty()) GTEST_SKIP() << "this processor has no long lanes (AVX2 with FMA)";
-  for (const auto& [path, ends, test] : pipelines(ps)) {
-    const Data all = los_pairs(2000, 0x54485245, false, false);
-    long wrong_by_centre = 0, settled = 0;
-    Tally tally;
-    for (std::size_t i = 0; i < all.u.size(); ++i) {
-      // Eight copies of pair i (a whole block at either width), at its own scalar value.
-      Data d;
-      d.m = all.m;
-      d.u.assign(8, all.u[i]);
-      d.v.assign(8, all.v[i]);
-      const Scalar s = scalar(all.m[0], all.u[i], all.v[i], ends, test, threshold(test));
-      const hfp64 h =
-          test == LosTest::inner ? s.a.dot(s.b) : fl::hal_abval(fl::hal_cross(s.a, s.b));
-      std::vector<std::uint8_t> decided, open;
-      std::vector<double> centre;
-      run_chunk(d, 0, 8, ends, test, h, path, tally, &decided, &open, &centre);
-      settled += open[0] == 0 ? 1 : 0;
-      const bool by_centre = test == LosTest::inner ? centre[0] > static_cast<double>(h)
-                                                    : centre[0] < static_cast<double>(h);
-      wrong_by_centre += by_centre ? 1 : 0;  // the scalar decision is false
+  DPCHECK_NEEDS_LONG_LANES(ps);
+  const Data all = los_pairs(2000, 0x54485245, false, false);
+  for (ln::Path path : ps)
+    for (const auto& [ends, test] : pipelines()) {
+      long wrong_by_centre = 0, settled = 0;
+      Tally tally;
+      Lanes lanes;
+      for (std::size_t i = 0; i < all.u.size(); ++i) {
+        // Eight copies of pair i (a whole block at either width), at its own scalar value.
+        Data d;
+        d.m = all.m;
+        d.u.assign(8, all.u[i]);
+        d.v.assign(8, all.v[i]);
+        const Scalar s = scalar(all.m[0], all.u[i], all.v[i], ends, test, threshold(test));
+        const hfp64 h =
+            test == LosTest::inner ? s.a.dot(s.b) : fl::hal_abval(fl::hal_cross(s.a, s.b));
+        const Tally one = run_one(d, ends, test, h, path, lanes);
+        tally.pairs += one.pairs, tally.settled += one.settled;
+        tally.wrong_decision += one.wrong_decision, tally.wrong_events += one.wrong_events;
+        tally.interrupted += one.interrupted, tally.outside += one.outside;
+        settled += lanes.open[0] == 0 ? 1 : 0;
+        const double c = lanes.centre(0, test);
+        const bool by_centre =
+            test == LosTest::inner ? c > static_cast<double>(h) : c < static_cast<double>(h);
+        wrong_by_centre += by_centre ? 1 : 0;  // the scalar decision is false
+      }
+      const std::string what =
+          std::string("thresholds at the value, ") + label(ends, test, path, {});
+      std::printf("%s: %ld of %ld settled; the binary64 value alone decides %ld wrongly\n",
+                  what.c_str(), settled, static_cast<long>(all.u.size()), wrong_by_centre);
+      expect_clean(tally, what);
+      EXPECT_GT(wrong_by_centre, 0) << what;
     }
-    const std::string what = std::string("thresholds at the value, ") + label(ends, test, path, {});
-    std::printf("%s: %ld of %ld settled; the binary64 value alone decides %ld wrongly\n",
-                what.c_str(), settled, static_cast<long>(all.u.size()), wrong_by_centre);
-    expect_clean(tally, what);
-    EXPECT_GT(wrong_by_centre, 0) << what;
-  }
 }
 
 // Directed events: zero components (the rows' 0 + 0), a zero end point (UNIT's AERROR 28),
-// equal vectors (a zero cross product), and end points whose DSQRT residual is zero (DSQRT
-// counts a significance event the lanes cannot see: such an element must be open).
+// equal vectors (a zero cross product), end points whose DSQRT residual is zero (DSQRT counts a
+// significance event the lanes cannot see: such an element must be open), and a dot product
+// whose first sum underflows.
 TEST(HfpLongLanes, DirectedEvents) {
   const auto ps = paths();
-  if (ps.empty()) GTEST_SKIP() << "this processor has no long lanes (AVX2 with FMA)";
+  DPCHECK_NEEDS_LONG_LANES(ps);
   // DSQRT of X'40B86F68' squared: X2 is X'40B86F68' itself, the residual zero, one significance
   // event. (0.25 and 1 are not such arguments: their X2 is off by a few units.)
   const hfp64 root = fl::to_long(fl::hfp32::raw(0x40B86F68u));
@@ -422,6 +472,27 @@ TEST(HfpLongLanes, DirectedEvents) {
   EXPECT_EQ(steps.x2, 0x40B86F68u);
   EXPECT_EQ(steps.residual, 0u);
   EXPECT_EQ(fl::events().significance, 1u) << "DSQRT's zero residual";
+  Lanes lanes;
+  // A dot product whose first sum underflows: end points 2^-68 (p, q, 0) and 2^-68 (c, d, 0)
+  // (the matrix 16^-17 I), near 2^-119 a component, with p c + q d = 2^-40 p c: the sum is near
+  // 2^-278, below the format's 16^-65 = 2^-260. The scalar routine counts an underflow; the
+  // lanes leave it open (their sums must stay above 2^-120).
+  {
+    const hfp64 e = hfp64::raw(0x3010000000000000ull);  // 16^-17 = 2^-68
+    const Mat3d tiny = Mat3d::Identity() * e;
+    Data d;
+    d.m.push_back(tiny);
+    const hfp64 p(std::ldexp(1 + 0x1p-40, -51)), q(std::ldexp(1.0, -51));
+    d.u.assign(8, Vec3d(p, q, hfp64()));
+    d.v.assign(8, Vec3d(q, -q, hfp64()));
+    const Scalar s = scalar(tiny, d.u[0], d.v[0], Ends::raw, LosTest::inner, hfp64());
+    EXPECT_EQ(s.underflow, 1u) << "the dot product's first sum underflows";
+    for (ln::Path path : ps) {
+      expect_clean(run_one(d, Ends::raw, LosTest::inner, hfp64(), path, lanes),
+                   "a dot product that underflows");
+      EXPECT_NE(lanes.open[0], 0) << "an underflowing sum is open";
+    }
+  }
   const Vec3d zero{hfp64(), hfp64(), hfp64()};
   const Vec3d square_z{hfp64(), hfp64(), root};
   const Vec3d x_only{hfp64(0.6), hfp64(), hfp64()};
@@ -440,52 +511,27 @@ TEST(HfpLongLanes, DirectedEvents) {
       {los, los, Want::open_cross, "U = V"},
       {x_only, near, Want::any, "U = (0.6, 0, 0)"},
       {los, near, Want::settled, "nothing special"}};
-  // A dot product whose first sum underflows: end points 2^-68 (p, q, 0) and 2^-68 (c, d, 0)
-  // (the matrix 16^-17 I), near 2^-119 a component, with p c + q d = 2^-40 p c: the sum is near
-  // 2^-278, below the format's 16^-65 = 2^-260. The scalar routine counts an underflow; the
-  // lanes leave it open (their sums must stay above 2^-120).
-  {
-    const hfp64 e = hfp64::raw(0x3010000000000000ull);  // 16^-17 = 2^-68
-    const Mat3d tiny = Mat3d::Identity() * e;
-    Data d;
-    d.m.push_back(tiny);
-    const hfp64 p(std::ldexp(1 + 0x1p-40, -51)), q(std::ldexp(1.0, -51));
-    d.u.assign(8, Vec3d(p, q, hfp64()));
-    d.v.assign(8, Vec3d(q, -q, hfp64()));
-    for (ln::Path path : ps) {
-      Tally tally;
-      std::vector<std::uint8_t> decided, open;
-      run_chunk(d, 0, 8, Ends::raw, LosTest::inner, hfp64(), path, tally, &decided, &open);
-      const Scalar s = scalar(tiny, d.u[0], d.v[0], Ends::raw, LosTest::inner, hfp64());
-      EXPECT_EQ(s.underflow, 1u) << "the dot product's first sum underflows";
-      EXPECT_NE(open[0], 0) << "an underflowing sum is open";
-      expect_clean(tally, "a dot product that underflows");
-    }
-  }
-  for (const auto& [path, ends, test] : pipelines(ps))
-    for (const Case& c : cases) {
-      Data d;
-      d.m.push_back(dp_matrix(0.002, false));
-      d.u.assign(9, c.u);  // a whole block and a tail
-      d.v.assign(9, c.v);
-      Tally tally;
-      std::vector<std::uint8_t> decided, open;
-      run_chunk(d, 0, 9, ends, test, threshold(test), path, tally, &decided, &open);
-      const std::string what = std::string(c.what) + ", " + label(ends, test, path, {});
-      expect_clean(tally, what);
-      for (int i : {0, 8}) {  // in the block and in the tail
-        const std::size_t k = static_cast<std::size_t>(i);
-        if (c.want == Want::open_unitized && ends == Ends::unitized) {
-          EXPECT_NE(open[k], 0) << what;
-        }
-        if (c.want == Want::open_cross && test == LosTest::cross) {
-          EXPECT_NE(open[k], 0) << what;
-        }
-        if (c.want == Want::settled && !settles_few(ends, test)) {
-          EXPECT_EQ(open[k], 0) << what;
+  for (ln::Path path : ps)
+    for (const auto& [ends, test] : pipelines())
+      for (const Case& c : cases) {
+        Data d;
+        d.m.push_back(dp_matrix(0.002, false));
+        d.u.assign(9, c.u);  // a whole block and a tail
+        d.v.assign(9, c.v);
+        const std::string what = std::string(c.what) + ", " + label(ends, test, path, {});
+        expect_clean(run_one(d, ends, test, threshold(test), path, lanes), what);
+        for (std::size_t k : {std::size_t{0}, std::size_t{8}}) {  // in the block and in the tail
+          if (c.want == Want::open_unitized && ends == Ends::unitized) {
+            EXPECT_NE(lanes.open[k], 0) << what;
+          }
+          if (c.want == Want::open_cross && test == LosTest::cross) {
+            EXPECT_NE(lanes.open[k], 0) << what;
+          }
+          if (c.want == Want::settled && !settles_few(ends, test)) {
+            EXPECT_EQ(lanes.open[k], 0) << what;
+          }
         }
       }
-    }
 }
 
 }  // namespace
