@@ -250,45 +250,55 @@ DPCHECK_LANE Kind kind_of(std::uint64_t w) {
   return w == 0 ? Kind::zero : w == 0x4110000000000000ull ? Kind::one : Kind::general;
 }
 
-/// A term m v of a row (kind: the entry's) and the row's running sum (kind zero: every lane a
-/// known zero; general: anything, lanes that are known zeros included).
-DPCHECK_LANE Kind term(Kind k, const E& m, const E& v, E& out) {
+/// Where a row's running value comes from, for the range check the products reading it need:
+/// every lane a known zero; an input word itself (1 v: in the window, or a true zero); a
+/// product of two window words (in [2^-136, 2^128]: checked both ways); or a sum (held above
+/// kLow by sum: checked above).
+enum class Source { zero, input, product, sum };
+
+/// A term m v of a row, by the entry's kind.
+DPCHECK_LANE Source term(Kind k, const E& m, const E& v, E& out) {
   if (k == Kind::zero) {
     out = {splat(0), splat(0)};
-    return Kind::zero;
+    return Source::zero;
   }
-  out = k == Kind::one ? v : product(m, v);
-  return Kind::general;
+  if (k == Kind::one) {
+    out = v;
+    return Source::input;
+  }
+  out = product(m, v);
+  return Source::product;
 }
-DPCHECK_LANE Kind accumulate(E& acc, Kind ka, const E& t, Kind kt, I& events, I& open) {
-  if (ka == Kind::zero && kt == Kind::zero) {
+DPCHECK_LANE Source accumulate(E& acc, Source sa, const E& t, Source st, I& events, I& open) {
+  if (sa == Source::zero && st == Source::zero) {
     events -= I{} - 1;  // 0 + 0 in every lane
-    return Kind::zero;
+    return Source::zero;
   }
-  if (kt == Kind::zero) {  // acc + 0: acc, but 0 + 0 in the lanes where acc is a known zero
+  if (st == Source::zero) {  // acc + 0: acc, but 0 + 0 in the lanes where acc is a known zero
     events -= known_zero(acc);
-    return Kind::general;
+    return sa;
   }
-  if (ka == Kind::zero) {
+  if (sa == Source::zero) {
     events -= known_zero(t);
     acc = t;
-    return Kind::general;
+    return st;
   }
   acc = sum(acc, t, events, open);
-  return Kind::general;
+  return Source::sum;
 }
 
 /// A row r = (m0 v0 + m1 v1) + m2 v2 by the identities where the entries allow, then held to
-/// [kLow, kHigh] for the products that read it.
+/// [kLow, kHigh] for the products that read it (as far as its source leaves that open).
 DPCHECK_LANE E row(const E* m, const Kind* k, const E (&v)[3], I& events, I& open) {
   E acc, t;
-  Kind ka = term(k[0], m[0], v[0], acc);
+  Source sa = term(k[0], m[0], v[0], acc);
 #pragma GCC unroll 2
   for (int c = 1; c < 3; ++c) {
-    const Kind kt = term(k[c], m[c], v[c], t);
-    ka = accumulate(acc, ka, t, kt, events, open);
+    const Source st = term(k[c], m[c], v[c], t);
+    sa = accumulate(acc, sa, t, st, events, open);
   }
-  in_range(acc, open);
+  if (sa == Source::product) in_range(acc, open);
+  if (sa == Source::sum) open |= ~((mag(acc.f) + acc.r) < kHigh);
   return acc;
 }
 
