@@ -48,7 +48,7 @@ int width(Path path) {
                             : avx2_available() && __builtin_cpu_supports("fma") ? 4
                                                                                 : 0;
   if (path == Path::scalar) return 0;
-  return std::min(widest, 4);
+  return path == Path::avx2 ? std::min(widest, 4) : widest;
 }
 
 #else
