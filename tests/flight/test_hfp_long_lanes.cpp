@@ -302,6 +302,23 @@ std::vector<ln::Path> paths() {
   return p;
 }
 
+// The dispatch: the widest lanes the processor has run under Path::automatic, AVX2 under
+// Path::avx2, none under Path::scalar (so a width capped by mistake, or a path that quietly runs
+// no lanes, fails here).
+TEST(HfpLongLanes, TheWidestLanesRun) {
+#if defined(__x86_64__)
+  const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+  const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+  const bool avx512 = false, avx2 = false;
+#endif
+  EXPECT_EQ(ln::long_lanes_width(ln::Path::automatic), avx512 ? 8 : avx2 ? 4 : 0);
+  EXPECT_EQ(ln::long_lanes_width(ln::Path::avx2), avx2 ? 4 : 0);
+  EXPECT_EQ(ln::long_lanes_width(ln::Path::scalar), 0);
+  std::printf("long lanes: %d wide (automatic), %d (avx2)\n",
+              ln::long_lanes_width(ln::Path::automatic), ln::long_lanes_width(ln::Path::avx2));
+}
+
 /// The four pipelines: (end points, test).
 struct Pipeline {
   Ends ends;
