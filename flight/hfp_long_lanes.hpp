@@ -5,8 +5,9 @@
 //
 // The long format's 14 digits do not fit binary64, so the lanes do not form its words. They
 // form each value the scalar routine would form, H, as a binary64 value F with a radius R such
-// that |H - F| <= R, lane by lane, four lanes a register (AVX2). Each operation's rule for R is
-// derived once (flight/hfp_long_lanes.cpp, beside it) from the format's own error bounds: a
+// that |H - F| <= R, lane by lane: eight lanes a register with AVX-512F and DQ, four with AVX2
+// and FMA, chosen at run time (one kernel, flight/hfp_long_lanes_kernel.inc, compiled for each).
+// Each operation's rule for R is derived once, beside it, from the format's own error bounds: a
 // guard-digit or wide add errs by under (2^-52 + 2^-56)(|a| + |b|), a long multiply or divide
 // by under 2^-52 of its result, DSQRT as coded by under kDsqrtRelativeError of the root
 // (flight/hfp.hpp), the exact root truncated by 2^-52; binary64 rounds by 2^-53. A decision
@@ -22,7 +23,13 @@
 //
 // Inputs the lanes take: words that are true zeros or normalized with a characteristic in
 // X'30'..X'50' (magnitudes 16^-17 .. 16^16); any other word leaves its element open. Without
-// AVX2, or under a policy the lanes do not model (UnitModel::vv6_dot), every element is open.
+// AVX2 and FMA, or under a policy the lanes do not model (UnitModel::vv6_dot), every element is
+// open. Open by their nature, and so decided by the scalar routines (correct, and slow): a
+// threshold within the radius of the value (about 2^-47 of it, 2^-29 with unitized end points);
+// unitized end points whose squares may sum to a square of a short value (an exactly unit
+// vector under an orthogonal matrix); and, under DSQRT as coded, nearly every pair of unitized
+// end points under the cross-product test (their 2^-30 leaves the cross product's sum of
+// squares too wide to exclude a zero residual).
 #include <cstdint>
 #include <span>
 

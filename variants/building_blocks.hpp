@@ -189,6 +189,21 @@ constexpr bool batched() {
     return false;
 }
 
+/// Whether a batched end-point piece and test have the long format's forms as well (enclosures,
+/// flight/hfp_long_lanes.hpp): the four production pieces do; a piece of yours that declares a
+/// batched form for hfp32 alone runs the loop in hfp64.
+template <class Endpoints, class Test>
+constexpr bool batched_long() {
+  using flight::lanes::Enclosures;
+  return batched<Endpoints>() && batched<Test>() &&
+         requires(std::span<const Mat3<hfp64>> m, std::span<const Vec3<hfp64>> in,
+                  const Enclosures& e, const Thresholds<hfp64>& th, std::span<std::uint8_t> out,
+                  std::uint8_t* bytes) {
+    Endpoints::endpoints(m, in, e);
+    Test::decide(e, e, th, out, bytes, bytes);
+  };
+}
+
 template <class Matrix>
 constexpr MatrixForm form_of() {
   if constexpr (requires { Matrix::form; })
@@ -272,7 +287,7 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
           decide_pairs<Self, T>(m, u.subspan(at, n), v.subspan(at, n), th, out.subspan(at, n));
         }
       }
-    } else if constexpr (std::is_same_v<T, hfp64> && batched<Endpoints>() && batched<Test>()) {
+    } else if constexpr (std::is_same_v<T, hfp64> && batched_long<Endpoints, Test>()) {
       const bool own = &Self::template endpoint<T> == &Endpoints::template endpoint<T> &&
                        &Self::template accepts<T> == &Test::template accepts<T>;
       if (!own) return decide_pairs<Self, T>(dp, u, v, th, out);
