@@ -4,3 +4,6 @@
 add_library(dpcheck_flight hfp.cpp hfp_lanes.cpp hfp_long_lanes.cpp halsrt.cpp halsrt_long.cpp)
 add_library(dpcheck::flight ALIAS dpcheck_flight)
 target_link_libraries(dpcheck_flight PUBLIC dpcheck::options Eigen3::Eigen MPFR::MPFR)
+# The long lanes (two instantiations of one kernel) compile on their own, beside the rest of the
+# library's unity batch rather than after it: the library is on every target's path.
+set_source_files_properties(hfp_long_lanes.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

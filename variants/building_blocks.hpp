@@ -176,6 +176,27 @@ struct CrossProductTest {
   }
 };
 
+/// Ops::decide in hfp64 through a variant's pieces' enclosures (variants/building_blocks.cpp):
+/// chunks of 256 pairs, the end points of U and of V enclosed in binary64, the test decided on
+/// them (flight/hfp_long_lanes.hpp), and a pair they leave open decided by `loop` (the variant's
+/// decide_pairs) alone. The settled pairs' decisions are stored and their events, certain,
+/// counted in pair order; a chunk in which an open pair takes a program interrupt is done again
+/// by `loop` from the chunk's events (settled pairs never take one), so the interrupt comes at
+/// the same pair as the loop's, with nothing stored after it. Not a template: each variant
+/// passes its pieces' functions.
+using LongEndpoints = void (*)(std::span<const Mat3<hfp64>>, std::span<const Vec3<hfp64>>,
+                               const flight::lanes::Enclosures&);
+using LongTest = void (*)(const flight::lanes::Enclosures&, const flight::lanes::Enclosures&,
+                          const Thresholds<hfp64>&, std::span<std::uint8_t>, std::uint8_t*,
+                          std::uint8_t*);
+using LongLoop = void (*)(std::span<const Mat3<hfp64>>, std::span<const Vec3<hfp64>>,
+                          std::span<const Vec3<hfp64>>, const Thresholds<hfp64>&,
+                          std::span<std::uint8_t>);
+void decide_enclosed(std::span<const Mat3<hfp64>> dp, std::span<const Vec3<hfp64>> u,
+                     std::span<const Vec3<hfp64>> v, const Thresholds<hfp64>& th,
+                     std::span<std::uint8_t> out, LongEndpoints endpoints, LongTest test,
+                     LongLoop loop);
+
 /// Whether a piece's batched form is its own: it declares one (batched_form) and is that
 /// piece itself. A piece derived from it (a mutant's test that changes accepts, say)
 /// inherits the declaration but not the form: it runs the loop. (A type check, not a
@@ -292,55 +313,8 @@ struct Assembled : Matrix, Endpoints, Test, Alignment {
                        &Self::template accepts<T> == &Test::template accepts<T>;
       if (!own) return decide_pairs<Self, T>(dp, u, v, th, out);
       check_decide(dp, u.size(), v.size(), out.size());
-      // The end points of U and of V enclosed in binary64, then the test decided on them
-      // (flight/hfp_long_lanes.hpp); a pair they leave open is decided by the loop, alone. The
-      // settled pairs' decisions are stored and their events, certain, counted in pair order; a
-      // chunk in which an open pair takes a program interrupt is done again by the loop from the
-      // chunk's events (settled pairs never take one), so the interrupt comes at the same pair
-      // as the loop's, with nothing stored after it.
-      constexpr std::size_t kChunk = 256;
-      struct Enclosed {
-        std::array<double, kChunk> x, y, z, rx, ry, rz;
-      };
-      Enclosed eu, ev;
-      std::array<std::uint8_t, kChunk> events, open, decided;
-      const auto columns = [&](Enclosed& e) {
-        return flight::lanes::Enclosures{e.x.data(),  e.y.data(),  e.z.data(),    e.rx.data(),
-                                         e.ry.data(), e.rz.data(), events.data(), open.data()};
-      };
-      const flight::lanes::Enclosures cu = columns(eu), cv = columns(ev);
-      for (std::size_t at = 0; at < out.size(); at += kChunk) {
-        const std::size_t n = std::min(kChunk, out.size() - at);
-        const auto m = dp.size() == 1 ? dp : dp.subspan(at, n);  // the chunk's matrices
-        std::fill_n(events.begin(), n, std::uint8_t{0});
-        std::fill_n(open.begin(), n, std::uint8_t{0});
-        Endpoints::endpoints(m, u.subspan(at, n), cu);
-        Endpoints::endpoints(m, v.subspan(at, n), cv);
-        Test::decide(cu, cv, th, std::span(decided).first(n), events.data(), open.data());
-        if (std::all_of(open.begin(), open.begin() + n, [](std::uint8_t o) { return o == 0; })) {
-          // Every pair settled (the common case): the decisions and the events as they stand.
-          std::copy_n(decided.begin(), n, out.begin() + at);
-          std::uint64_t significance = 0;
-          for (std::size_t i = 0; i < n; ++i) significance += events[i];
-          flight::events().significance += significance;
-          continue;
-        }
-        const flight::Events before = flight::events();
-        try {
-          std::uint64_t significance = 0;
-          for (std::size_t i = 0; i < n; ++i) {
-            if (open[i] != 0)
-              decide_pairs<Self, T>(m.size() == 1 ? m : m.subspan(i, 1), u.subspan(at + i, 1),
-                                    v.subspan(at + i, 1), th, out.subspan(at + i, 1));
-            else
-              out[at + i] = decided[i], significance += events[i];
-          }
-          flight::events().significance += significance;
-        } catch (...) {
-          flight::events() = before;
-          decide_pairs<Self, T>(m, u.subspan(at, n), v.subspan(at, n), th, out.subspan(at, n));
-        }
-      }
+      decide_enclosed(dp, u, v, th, out, &Endpoints::endpoints, &Test::decide,
+                      &decide_pairs<Self, T>);
     } else {
       decide_pairs<Self, T>(dp, u, v, th, out);
     }
